@@ -1,0 +1,15 @@
+# Scenario files, run folders and the `stylet` command. yaml/json/CLI11 headers stay in these few files.
+add_library(stylet_app STATIC
+  scenario/scenario_schema.cpp
+  scenario/scenario_loader.cpp
+  run/step_log.cpp
+  run/run_plots.cpp
+  run/scenario_runner.cpp)
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader yaml-cpp::yaml-cpp
+                      PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
+
+add_executable(stylet stylet_main.cpp)
+target_link_libraries(stylet PRIVATE stylet_app CLI11::CLI11 stylet_warnings)
+# The plugins are runtime dependencies: build them with the command.
+add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric)
+install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,53 @@
+#include "apps/run/run_plots.hpp"
+
+#include <cstdlib>
+#include <fstream>
+
+namespace stylet {
+
+std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& title) {
+  const std::filesystem::path script = run_dir / "plots.gp";
+  std::ofstream gp(script);
+  if (!gp) return "cannot write " + script.string();
+  // Columns of log.csv: 2 time, 3-5 tip, 9-11 reference, 12 error, 16-18 virtual inputs, 19-21 tensions.
+  gp << "set datafile separator ','\n"
+        "set terminal pngcairo size 1200,420 font 'Sans,10'\n"
+        "set grid\nset key top left\n"
+        "log = 'log.csv'\n"
+        "set output 'path_3d.png'\n"
+        "set multiplot layout 1,3 title '"
+     << title
+     << " - tip path'\n"
+        "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]' rotate\nset view 60,30\n"
+        "splot log u 3:4:5 every ::1 w l lw 2 t 'tip', log u 9:10:11 every ::1 w l dt 2 lw 2 t 'reference'\n"
+        "set xlabel 'z [mm]'\nset ylabel 'x [mm]'\n"
+        "plot log u 5:3 every ::1 w l lw 2 t 'tip', log u 11:9 every ::1 w l dt 2 lw 2 t 'reference'\n"
+        "set ylabel 'y [mm]'\n"
+        "plot log u 5:4 every ::1 w l lw 2 t 'tip', log u 11:10 every ::1 w l dt 2 lw 2 t 'reference'\n"
+        "unset multiplot\n"
+        "set terminal pngcairo size 900,420 font 'Sans,10'\n"
+        "set output 'error.png'\nset title '"
+     << title
+     << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_{ref}| [mm]'\nset logscale y\n"
+        "plot log u 2:($12>0?$12:1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n"
+        "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '"
+     << title
+     << " - virtual inputs'\nunset title\n"
+        "set ylabel 'u_s [mm/s]'\nplot log u 2:16 every ::1 w steps lw 2 t 'u_s'\n"
+        "set ylabel 'bend rate [rad/s]'\n"
+        "plot log u 2:17 every ::1 w steps lw 2 t 'u_x', log u 2:18 every ::1 w steps lw 2 t 'u_y'\n"
+        "unset multiplot\n"
+        "set output 'tensions.png'\nset title '"
+     << title
+     << " - tendon tensions'\nset ylabel 'tension [N]'\n"
+        "plot log u 2:19 every ::1 w steps lw 2 t 'tendon 1', log u 2:20 every ::1 w steps lw 2 t 'tendon 2', "
+        "log u 2:21 every ::1 w steps lw 2 t 'tendon 3'\n";
+  gp.close();
+  const std::string command =
+      "cd '" + run_dir.string() + "' && gnuplot plots.gp > plots.log 2>&1";
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return "gnuplot not found (apt-get install gnuplot-nox)";
+  if (std::system(command.c_str()) != 0) return "gnuplot failed, see " + (run_dir / "plots.log").string();
+  return {};
+}
+
+}  // namespace stylet

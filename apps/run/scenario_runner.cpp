@@ -1,0 +1,116 @@
+#include "apps/run/scenario_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "apps/run/run_plots.hpp"
+#include "plugins/plugin_loader.hpp"
+
+namespace stylet {
+namespace {
+
+// Forwards steps to the log and prints progress once the run has taken a second.
+class ProgressObserver final : public StepObserver {
+ public:
+  ProgressObserver(StepObserver& inner, const std::string& name, int steps, bool enabled)
+      : inner_(inner), name_(name), steps_(steps), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  ~ProgressObserver() override {
+    if (printed_) std::fprintf(stderr, "\n");
+  }
+  void onStep(const StepRecord& record) override {
+    inner_.onStep(record);
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    printed_ = true;
+    std::fprintf(stderr, "\r%s: step %d/%d (%.0f %%)", name_.c_str(), record.step, steps_,
+                 100.0 * record.step / steps_);
+  }
+
+ private:
+  StepObserver& inner_;
+  std::string name_;
+  int steps_;
+  bool enabled_, printed_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+void writeSummary(const std::filesystem::path& file, const Scenario& s, const LoadedPlugins& plugins,
+                  const RunReport& r) {
+  using nlohmann::json;
+  const RunStatistics& st = r.statistics;
+  json summary = {
+      {"scenario", s.name},
+      {"source_file", s.source_file},
+      {"steps", st.rows > 0 ? st.rows - 1 : 0},
+      {"steps_planned", s.steps},
+      {"sample_time_s", s.sample_time_s},
+      {"final_error_mm", st.final_error_mm},
+      {"max_error_mm", st.max_error_mm},
+      {"rms_error_mm", st.rms_error_mm},
+      {"final_position_mm", {st.final_position_mm.x(), st.final_position_mm.y(), st.final_position_mm.z()}},
+      {"max_tension_N", st.max_tension_N},
+      {"solve_time_us", {{"median", r.median_solve_us}, {"p99", r.p99_solve_us}, {"max", percentile(st.solve_times_us, 1.0)}}},
+      {"solver_failures", st.solver_failures},
+      {"solver_status_counts", st.solver_status_counts},
+      {"tensions_unreachable_steps", st.unreachable_steps},
+      {"safety_clamped_steps", st.clamped_steps},
+      {"reference_mode", s.reference_mode},
+      {"input_space", s.input_space},
+      {"controller_plugin", plugins.controller_file},
+      {"plant_driver", plugins.plant_file},
+      {"stopped_early", r.outcome.stopped_early},
+      {"stop_reason", r.outcome.stop_reason},
+      {"wall_time_s", r.wall_time_s},
+      {"simulated_time_s", st.simulated_time_s},
+      {"real_time_factor", r.wall_time_s > 0 ? st.simulated_time_s / r.wall_time_s : 0.0},
+  };
+  json paper = json::object();
+  if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
+  if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
+  if (!s.paper_figure.empty()) paper["figure"] = s.paper_figure;
+  if (!paper.empty()) summary["paper"] = paper;
+  std::ofstream(file) << summary.dump(2) << "\n";
+}
+
+}  // namespace
+
+LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
+  LoadedPlugins plugins;
+  plugins.controller_file = locatePlugin(PluginKind::controller, scenario.controller_plugin).string();
+  plugins.plant_file = locatePlugin(PluginKind::driver, scenario.plant_driver).string();
+  plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config_yaml);
+  plugins.plant = loadDriverPlugin(plugins.plant_file, scenario.plant_config_yaml);
+  return plugins;
+}
+
+RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,
+                      bool show_progress) {
+  std::filesystem::create_directories(out_dir);
+  std::ofstream(out_dir / "scenario.resolved.yaml") << "# " << scenario.source_file
+                                                    << " with every default filled in\n"
+                                                    << emitYaml(scenario.resolved);
+  RunReport report;
+  const ReferenceTrajectory reference(scenario.reference);
+  SensorModel sensor(scenario.sensor);
+  const SafetyLimiter limiter(scenario.safety);
+  StepLog log((out_dir / "log.csv").string());
+  const auto start = std::chrono::steady_clock::now();
+  {
+    ProgressObserver progress(log, scenario.name, scenario.steps, show_progress);
+    report.outcome = runClosedLoop(*plugins.plant, *plugins.controller, reference, sensor, limiter,
+                                   {scenario.sample_time_s, scenario.steps}, progress);
+  }
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.statistics = log.statistics();
+  report.median_solve_us = percentile(report.statistics.solve_times_us, 0.5);
+  report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
+  writeSummary(out_dir / "summary.json", scenario, plugins, report);
+  if (scenario.plots) report.plot_problem = writeRunPlots(out_dir, scenario.name);
+  return report;
+}
+
+}  // namespace stylet

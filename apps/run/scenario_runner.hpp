@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Runs one resolved scenario: loads its plugins, runs the closed loop and writes the run folder
+/// (log.csv, summary.json, scenario.resolved.yaml, plots).
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "apps/run/step_log.hpp"
+#include "apps/scenario/scenario.hpp"
+#include "simulation/plant_driver.hpp"
+#include "simulation/tip_controller.hpp"
+
+namespace stylet {
+
+/// The plugins of a scenario, loaded and configured (so a bad plugin or configuration fails before any
+/// output is written). Throws PluginLoadError.
+struct LoadedPlugins {
+  std::unique_ptr<TipController> controller;
+  std::unique_ptr<PlantDriver> plant;
+  std::string controller_file, plant_file;
+};
+LoadedPlugins loadScenarioPlugins(const Scenario& scenario);
+
+struct RunReport {
+  RunStatistics statistics;
+  ClosedLoopOutcome outcome;
+  double median_solve_us = 0.0, p99_solve_us = 0.0;
+  double wall_time_s = 0.0;
+  std::string plot_problem;  ///< empty when the plots were written
+};
+
+/// Runs and writes into out_dir (created). Progress goes to stderr when the run takes over a second.
+RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,
+                      bool show_progress);
+
+}  // namespace stylet

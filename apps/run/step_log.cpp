@@ -1,0 +1,57 @@
+#include "apps/run/step_log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace stylet {
+
+StepLog::StepLog(const std::string& csv_path) : csv_(csv_path) {
+  if (!csv_) throw std::runtime_error(csv_path + ": cannot create log file");
+  csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_z_mm,"
+          "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
+          "solver_iterations,solve_time_us,cost,status,unreachable,clamped\n";
+  csv_.precision(10);
+}
+
+void StepLog::onStep(const StepRecord& r) {
+  const Measurement& t = r.truth;
+  const Command& c = r.command;
+  const std::string status = r.final_row ? "final" : r.report.status_name;
+  csv_ << r.step << ',' << t.time_s << ',' << t.tip_position_mm.x() << ',' << t.tip_position_mm.y() << ','
+       << t.tip_position_mm.z() << ',' << t.tip_direction.x() << ',' << t.tip_direction.y() << ','
+       << t.tip_direction.z() << ',' << r.reference_mm.x() << ',' << r.reference_mm.y() << ',' << r.reference_mm.z()
+       << ',' << r.error_mm << ',' << r.measured.tip_position_mm.x() << ',' << r.measured.tip_position_mm.y() << ','
+       << r.measured.tip_position_mm.z() << ',' << c.virtual_input(0) << ',' << c.virtual_input(1) << ','
+       << c.virtual_input(2) << ',' << c.tendon_tensions_N(0) << ',' << c.tendon_tensions_N(1) << ','
+       << c.tendon_tensions_N(2) << ',' << t.stage_position_mm << ',' << r.report.iterations << ','
+       << r.solve_time_us << ',' << r.report.cost << ',' << status << ',' << int(r.report.tensions_unreachable) << ','
+       << int(r.clamped) << '\n';
+  csv_.flush();  // an interrupted run keeps its rows
+
+  ++stats_.rows;
+  stats_.final_error_mm = r.error_mm;
+  stats_.final_position_mm = t.tip_position_mm;
+  stats_.max_error_mm = std::max(stats_.max_error_mm, r.error_mm);
+  squared_error_sum_ += r.error_mm * r.error_mm;
+  stats_.rms_error_mm = std::sqrt(squared_error_sum_ / stats_.rows);
+  stats_.simulated_time_s = t.time_s;
+  if (r.final_row || status.empty()) return;
+  stats_.max_tension_N = std::max(stats_.max_tension_N, c.tendon_tensions_N.maxCoeff());
+  stats_.solve_times_us.push_back(r.solve_time_us);
+  ++stats_.solver_status_counts[status];
+  if (status == "solver_failure" || status == "invalid_input") ++stats_.solver_failures;
+  if (r.report.tensions_unreachable) ++stats_.unreachable_steps;
+  if (r.clamped) ++stats_.clamped_steps;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double position = fraction * static_cast<double>(values.size() - 1);
+  const auto lower = static_cast<std::size_t>(std::floor(position));
+  const std::size_t upper = std::min(lower + 1, values.size() - 1);
+  return values[lower] + (position - static_cast<double>(lower)) * (values[upper] - values[lower]);
+}
+
+}  // namespace stylet

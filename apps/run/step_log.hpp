@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Writes log.csv as the run goes (a row per step, flushed) and gathers the figures of summary.json.
+
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "simulation/closed_loop_run.hpp"
+
+namespace stylet {
+
+struct RunStatistics {
+  int rows = 0;
+  double final_error_mm = 0.0, max_error_mm = 0.0, rms_error_mm = 0.0, max_tension_N = 0.0;
+  Eigen::Vector3d final_position_mm = Eigen::Vector3d::Zero();
+  std::vector<double> solve_times_us;
+  std::map<std::string, int> solver_status_counts;
+  int solver_failures = 0, unreachable_steps = 0, clamped_steps = 0;
+  double simulated_time_s = 0.0;
+};
+
+class StepLog final : public StepObserver {
+ public:
+  /// Throws std::runtime_error if the file cannot be created.
+  explicit StepLog(const std::string& csv_path);
+  void onStep(const StepRecord& record) override;
+  const RunStatistics& statistics() const { return stats_; }
+
+ private:
+  std::ofstream csv_;
+  RunStatistics stats_;
+  double squared_error_sum_ = 0.0;
+};
+
+double percentile(std::vector<double> values, double fraction);
+
+}  // namespace stylet

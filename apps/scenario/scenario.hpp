@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// A validated scenario with every default filled in.
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "simulation/reference_trajectory.hpp"
+#include "simulation/safety_limiter.hpp"
+#include "simulation/sensor_model.hpp"
+
+namespace stylet {
+
+/// All problems found in one scenario, one per line, each "file:line:column: key: what was expected".
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+struct Scenario {
+  std::string source_file;
+  std::string name, description;
+  double sample_time_s = 0.05;
+  int steps = 210;
+  std::string plant_driver;
+  std::string plant_config_yaml;       ///< the resolved `plant` section, given to the driver plugin
+  std::string controller_plugin;
+  std::string controller_config_yaml;  ///< the resolved `controller` section, given to the controller plugin
+  std::string input_space, reference_mode;
+  ReferenceSpec reference;
+  SensorSettings sensor;
+  SafetyLimits safety;
+  bool plots = true;
+  std::optional<double> paper_final_error_mm, paper_max_error_mm;
+  std::string paper_figure;
+  YAML::Node resolved;  ///< the whole resolved scenario, saved beside the results
+};
+
+/// Reads, validates and resolves a scenario file; `overrides` are "key.path=value" (YAML value) applied
+/// first. Throws ScenarioError listing every problem; nothing is run or written.
+Scenario loadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+/// YAML text of a node, block style.
+std::string emitYaml(const YAML::Node& node);
+
+}  // namespace stylet

@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Every key a scenario file may hold: its type, unit, default, range and meaning. The loader validates
+/// against this table and fills defaults from it; scenarios/README.md is generated from it.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace stylet {
+
+enum class ValueKind {
+  number,            ///< finite real
+  integer,
+  text,
+  boolean,
+  choice,            ///< one of `choices`
+  vector2,           ///< [a, b]
+  vector3,           ///< [x, y, z]
+  number_or_vector3, ///< one number for all three, or three
+  point_list,        ///< [[x, y, z], ...]
+  file,              ///< a path, relative to the scenario file's folder
+};
+
+struct KeySpec {
+  std::string path;           ///< dotted, e.g. "controller.horizon"
+  ValueKind kind = ValueKind::number;
+  std::string unit;           ///< "mm", "s", "1/(mm N)", or "" for none
+  std::string default_yaml;   ///< YAML text of the default; empty with required = false: none
+  std::string doc;
+  bool required = false;
+  double minimum = -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and vector entries
+  double maximum = std::numeric_limits<double>::infinity();
+  bool minimum_exclusive = false;
+  bool allow_infinity = false;
+  std::vector<std::string> choices;
+  /// The key applies only when the key `only_when_key` has one of `only_when_values`.
+  std::string only_when_key;
+  std::vector<std::string> only_when_values;
+};
+
+const std::vector<KeySpec>& scenarioSchema();
+const KeySpec* findKeySpec(const std::string& path);
+/// True when some key lies below `path` (it is a section).
+bool isSchemaSection(const std::string& path);
+/// Keys directly below a section, for "expected one of" messages.
+std::vector<std::string> sectionKeys(const std::string& section);
+/// Human text for what a key expects, e.g. "a number > 0 (s)".
+std::string describeExpected(const KeySpec& spec);
+/// The scenario key reference as Markdown.
+std::string scenarioSchemaMarkdown();
+
+}  // namespace stylet

@@ -1,0 +1,153 @@
+// The `stylet` command: run, validate, list plugins, print the scenario key reference.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/run/scenario_runner.hpp"
+#include "apps/scenario/scenario.hpp"
+#include "apps/scenario/scenario_schema.hpp"
+#include "plugins/plugin_loader.hpp"
+
+namespace stylet {
+namespace {
+
+constexpr int kExitRunStopped = 1;
+constexpr int kExitBadInput = 2;
+
+// Loads every scenario first, so that one broken file stops everything before anything runs.
+bool loadAll(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+             std::vector<Scenario>& scenarios) {
+  bool ok = true;
+  for (const auto& file : files) {
+    try {
+      scenarios.push_back(loadScenario(file, overrides));
+    } catch (const ScenarioError& e) {
+      for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+std::string formatMm(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.4f", v);
+  return buffer;
+}
+
+int commandRun(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+               const std::string& out_dir) {
+  std::vector<Scenario> scenarios;
+  if (!loadAll(files, overrides, scenarios)) return kExitBadInput;
+  // Names must not collide, or one run folder would overwrite another.
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scenarios[i].name == scenarios[j].name) {
+        std::cerr << "error: two scenarios are named " << scenarios[i].name << " (" << scenarios[j].source_file
+                  << ", " << scenarios[i].source_file << ")\n";
+        return kExitBadInput;
+      }
+    }
+  }
+  std::vector<LoadedPlugins> plugins;
+  for (const auto& s : scenarios) {
+    try {
+      plugins.push_back(loadScenarioPlugins(s));
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  const bool several = scenarios.size() > 1;
+  int exit_code = 0;
+  std::printf("%-28s %12s %10s %12s %10s %10s %9s  %s\n", "scenario", "final_err_mm", "paper", "max_err_mm",
+              "paper", "solve_us", "tension_N", "status");
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
+    const std::filesystem::path dir = several ? std::filesystem::path(out_dir) / s.name : std::filesystem::path(out_dir);
+    RunReport r;
+    try {
+      r = runScenario(s, plugins[i], dir, true);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << s.name << ": " << e.what() << "\n";
+      return kExitRunStopped;
+    }
+    const auto& st = r.statistics;
+    std::printf("%-28s %12s %10s %12s %10s %10.1f %9.3f  %s\n", s.name.c_str(), formatMm(st.final_error_mm).c_str(),
+                s.paper_final_error_mm ? formatMm(*s.paper_final_error_mm).c_str() : "-",
+                formatMm(st.max_error_mm).c_str(), s.paper_max_error_mm ? formatMm(*s.paper_max_error_mm).c_str() : "-",
+                r.median_solve_us, st.max_tension_N, r.outcome.stopped_early ? "STOPPED" : "ok");
+    std::fflush(stdout);
+    if (r.outcome.stopped_early) {
+      std::cerr << "stopped safely: " << s.name << ": " << r.outcome.stop_reason << " (tensions released, insertion stopped)\n";
+      exit_code = kExitRunStopped;
+    }
+    if (!r.plot_problem.empty()) std::cerr << "warning: " << s.name << ": no plots: " << r.plot_problem << "\n";
+  }
+  std::cerr << "results in " << out_dir << "\n";
+  return exit_code;
+}
+
+int commandValidate(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+  std::vector<Scenario> scenarios;
+  if (!loadAll(files, overrides, scenarios)) return kExitBadInput;
+  for (const auto& s : scenarios) {
+    try {
+      loadScenarioPlugins(s);  // the plugins may reject their configuration too
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    std::cout << s.source_file << ": ok (" << s.name << ", " << s.steps << " steps)\n";
+  }
+  return 0;
+}
+
+int commandPlugins() {
+  std::cout << "search path:";
+  for (const auto& dir : pluginSearchDirectories()) std::cout << " " << dir.string();
+  std::cout << "\n";
+  for (const auto& p : discoverPlugins()) {
+    if (p.usable) {
+      std::cout << pluginKindName(p.kind) << "  " << p.name << "  " << p.file.string() << "\n    " << p.description << "\n";
+    } else {
+      std::cout << "refused  " << p.file.string() << "\n    " << p.refusal << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace stylet
+
+int main(int argc, char** argv) {
+  CLI::App app{"stylet: simulation testbed and bilinear MPC for the OncoReach steerable stylet"};
+  app.require_subcommand(1);
+
+  std::vector<std::string> run_files, overrides;
+  std::string out_dir = "results";
+  auto* run = app.add_subcommand("run", "Run scenarios headless; one run folder each");
+  run->add_option("scenarios", run_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", out_dir, "Output folder (several scenarios: one subfolder each)")->capture_default_str();
+  run->add_option("--set", overrides, "Override a scenario key: key.path=value (YAML value)");
+
+  std::vector<std::string> validate_files;
+  auto* validate = app.add_subcommand("validate", "Check scenarios and their plugins without running");
+  validate->add_option("scenarios", validate_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  validate->add_option("--set", overrides, "Override a scenario key: key.path=value");
+
+  app.add_subcommand("plugins", "List the plugins found, and why any were refused");
+  app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
+
+  CLI11_PARSE(app, argc, argv);
+  if (*run) return stylet::commandRun(run_files, overrides, out_dir);
+  if (*validate) return stylet::commandValidate(validate_files, overrides);
+  if (app.got_subcommand("plugins")) return stylet::commandPlugins();
+  if (app.got_subcommand("schema")) {
+    std::cout << stylet::scenarioSchemaMarkdown();
+    return 0;
+  }
+  return 0;
+}

@@ -1,0 +1,9 @@
+# Pure math: the geometric model, the MPC, the input mapping and calibration fits. Eigen + NLopt only.
+add_library(stylet_controller STATIC
+  geometric_model.cpp
+  tendon_curvature_curve.cpp
+  tension_mapping.cpp
+  bilinear_mpc.cpp)
+target_include_directories(stylet_controller PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_controller PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt stylet_warnings)
+target_compile_definitions(stylet_controller PUBLIC $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)

@@ -1,0 +1,300 @@
+#include "controller/bilinear_mpc.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace stylet {
+
+std::optional<ReferenceMode> parseReferenceMode(std::string_view name) {
+  if (name == "preview") return ReferenceMode::preview;
+  if (name == "held") return ReferenceMode::held;
+  return std::nullopt;
+}
+std::string_view referenceModeName(ReferenceMode mode) { return mode == ReferenceMode::preview ? "preview" : "held"; }
+
+std::optional<InputSpace> parseInputSpace(std::string_view name) {
+  if (name == "virtual") return InputSpace::virtual_rates;
+  if (name == "tensions") return InputSpace::tendon_tensions;
+  return std::nullopt;
+}
+std::string_view inputSpaceName(InputSpace space) {
+  return space == InputSpace::virtual_rates ? "virtual" : "tensions";
+}
+
+std::string_view mpcStatusName(MpcStatus status) {
+  switch (status) {
+    case MpcStatus::converged:
+      return "converged";
+    case MpcStatus::max_evaluations:
+      return "max_evaluations";
+    case MpcStatus::max_time:
+      return "max_time";
+    case MpcStatus::roundoff_limited:
+      return "roundoff_limited";
+    case MpcStatus::solver_failure:
+      return "solver_failure";
+    case MpcStatus::invalid_input:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+struct BilinearMpc::NloptHandle {
+  nlopt_opt opt = nullptr;
+  ~NloptHandle() {
+    if (opt) nlopt_destroy(opt);
+  }
+};
+
+namespace {
+
+void require(bool condition, const char* message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+bool allFinite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
+
+}  // namespace
+
+BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
+    : settings_(settings),
+      mapping_(std::move(mapping)),
+      stage_size_(settings.input_space == InputSpace::virtual_rates ? 3 : 4),
+      nlopt_(std::make_unique<NloptHandle>()) {
+  const MpcSettings& s = settings_;
+  require(s.horizon >= 1 && s.horizon <= 200, "horizon must be between 1 and 200 stages");
+  require(std::isfinite(s.sample_time_s) && s.sample_time_s > 0.0, "sample time must be > 0 s");
+  require(s.position_weight.allFinite() && (s.position_weight.array() >= 0.0).all() &&
+              s.position_weight.sum() > 0.0,
+          "position weight must be finite, >= 0 and not all zero");
+  require(s.virtual_input_weight.allFinite() && (s.virtual_input_weight.array() >= 0.0).all(),
+          "virtual input weight must be finite and >= 0");
+  require(std::isfinite(s.tension_space_speed_weight) && s.tension_space_speed_weight >= 0.0 &&
+              std::isfinite(s.tension_space_tension_weight) && s.tension_space_tension_weight >= 0.0,
+          "tension-space weights must be finite and >= 0");
+  require(std::isfinite(s.min_insertion_speed_mm_per_s) && std::isfinite(s.max_insertion_speed_mm_per_s) &&
+              s.min_insertion_speed_mm_per_s < s.max_insertion_speed_mm_per_s,
+          "insertion speed bounds must be finite with min < max");
+  require(std::isfinite(s.max_bend_rate_rad_per_s) && s.max_bend_rate_rad_per_s >= 0.0,
+          "bend rate bound must be finite and >= 0 rad/s");
+  require(s.solver.max_evaluations >= 1, "solver max evaluations must be >= 1");
+  require(std::isfinite(s.solver.relative_x_tolerance) && s.solver.relative_x_tolerance >= 0.0 &&
+              std::isfinite(s.solver.relative_cost_tolerance) && s.solver.relative_cost_tolerance >= 0.0,
+          "solver tolerances must be finite and >= 0");
+  require(std::isfinite(s.solver.max_time_s) && s.solver.max_time_s >= 0.0, "solver max time must be >= 0 s");
+  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(s.solver.algorithm.c_str());
+  require(static_cast<int>(algorithm) >= 0, "unknown NLopt algorithm name");
+  const std::string algorithm_name = nlopt_algorithm_to_string(algorithm);
+  require(algorithm_name.rfind("LD_", 0) == 0 || algorithm_name.rfind("LN_", 0) == 0,
+          "NLopt algorithm must be a local one (LD_* or LN_*)");
+
+  const int n = decisionSize();
+  decision_ = Eigen::VectorXd::Zero(n);
+  best_decision_ = Eigen::VectorXd::Zero(n);
+  lower_bounds_.resize(n);
+  upper_bounds_.resize(n);
+  for (int i = 0; i < s.horizon; ++i) {
+    const int o = i * stage_size_;
+    lower_bounds_(o) = s.min_insertion_speed_mm_per_s;
+    upper_bounds_(o) = s.max_insertion_speed_mm_per_s;
+    for (int j = 1; j < stage_size_; ++j) {
+      const bool rates = s.input_space == InputSpace::virtual_rates;
+      lower_bounds_(o + j) = rates ? -s.max_bend_rate_rad_per_s : 0.0;
+      upper_bounds_(o + j) = rates ? s.max_bend_rate_rad_per_s : mapping_.maxTension();
+    }
+  }
+  reference_.resize(3, s.horizon + 1);
+  steps_.resize(static_cast<std::size_t>(s.horizon));
+  input_jacobians_.resize(static_cast<std::size_t>(s.horizon));
+  stage_inputs_.resize(static_cast<std::size_t>(s.horizon));
+
+  nlopt_->opt = nlopt_create(algorithm, static_cast<unsigned>(n));
+  require(nlopt_->opt != nullptr, "NLopt could not create the optimizer");
+  nlopt_set_lower_bounds(nlopt_->opt, lower_bounds_.data());
+  nlopt_set_upper_bounds(nlopt_->opt, upper_bounds_.data());
+  nlopt_set_min_objective(nlopt_->opt, &BilinearMpc::nloptObjective, this);
+  nlopt_set_xtol_rel(nlopt_->opt, s.solver.relative_x_tolerance);
+  nlopt_set_ftol_rel(nlopt_->opt, s.solver.relative_cost_tolerance);
+  nlopt_set_maxeval(nlopt_->opt, s.solver.max_evaluations);
+  if (s.solver.max_time_s > 0.0) nlopt_set_maxtime(nlopt_->opt, s.solver.max_time_s);
+}
+
+BilinearMpc::~BilinearMpc() = default;
+
+void BilinearMpc::reset() {
+  decision_.setZero();
+  warm_ = false;
+}
+
+void BilinearMpc::stageInputAndJacobian(const double* z, VirtualInput& input,
+                                        Eigen::Matrix<double, 3, 4>& jacobian) const {
+  jacobian.setZero();
+  if (settings_.input_space == InputSpace::virtual_rates) {
+    input << z[0], z[1], z[2];
+    jacobian.leftCols<3>().setIdentity();
+    return;
+  }
+  const Eigen::Vector3d tensions(z[1], z[2], z[3]);
+  const Eigen::Vector2d curvature = mapping_.curvatureFromTensions(tensions);
+  input << z[0], z[0] * curvature.x(), z[0] * curvature.y();
+  jacobian(0, 0) = 1.0;
+  jacobian.block<2, 1>(1, 0) = curvature;
+  jacobian.block<2, 3>(1, 1) = z[0] * mapping_.curvatureJacobian(tensions);
+}
+
+VirtualInput BilinearMpc::stageVirtualInput(const Eigen::Ref<const Eigen::VectorXd>& decision, int stage) const {
+  VirtualInput input;
+  Eigen::Matrix<double, 3, 4> jacobian;
+  stageInputAndJacobian(decision.data() + stage * stage_size_, input, jacobian);
+  return input;
+}
+
+double BilinearMpc::costAndGradient(const double* z, double* gradient) {
+  const int N = settings_.horizon;
+  const auto& Q = settings_.position_weight;
+  const bool rates = settings_.input_space == InputSpace::virtual_rates;
+  // Forward pass: predicted states and step Jacobians.
+  TipState state = initial_state_;
+  Eigen::Vector3d error = tipPosition(state) - reference_.col(0);
+  double cost = error.dot(Q.cwiseProduct(error));
+  for (int i = 0; i < N; ++i) {
+    const double* zi = z + i * stage_size_;
+    const auto si = static_cast<std::size_t>(i);
+    stageInputAndJacobian(zi, stage_inputs_[si], input_jacobians_[si]);
+    if (rates) {
+      cost += stage_inputs_[si].dot(settings_.virtual_input_weight.cwiseProduct(stage_inputs_[si]));
+    } else {
+      cost += settings_.tension_space_speed_weight * zi[0] * zi[0] +
+              settings_.tension_space_tension_weight * (zi[1] * zi[1] + zi[2] * zi[2] + zi[3] * zi[3]);
+    }
+    steps_[si] = linearizeTipStep(state, stage_inputs_[si], settings_.sample_time_s, settings_.prediction_model);
+    state = steps_[si].next_state;
+    error = tipPosition(state) - reference_.col(i + 1);
+    cost += error.dot(Q.cwiseProduct(error));
+  }
+  if (gradient == nullptr) return cost;
+  // Backward pass (discrete adjoint): lambda_i = dJ/ds_i.
+  Vector6d lambda = Vector6d::Zero();
+  lambda.head<3>() = 2.0 * Q.cwiseProduct(tipPosition(state) - reference_.col(N));
+  for (int i = N - 1; i >= 0; --i) {
+    const auto si = static_cast<std::size_t>(i);
+    const double* zi = z + i * stage_size_;
+    double* gi = gradient + i * stage_size_;
+    const Eigen::Vector3d d_input = steps_[si].wrt_input.transpose() * lambda;
+    if (rates) {
+      const Eigen::Vector3d g = d_input + 2.0 * settings_.virtual_input_weight.cwiseProduct(stage_inputs_[si]);
+      gi[0] = g(0), gi[1] = g(1), gi[2] = g(2);
+    } else {
+      const Eigen::Vector4d g = input_jacobians_[si].transpose() * d_input;
+      gi[0] = g(0) + 2.0 * settings_.tension_space_speed_weight * zi[0];
+      for (int j = 1; j < 4; ++j) gi[j] = g(j) + 2.0 * settings_.tension_space_tension_weight * zi[j];
+    }
+    const TipState& si_state = i == 0 ? initial_state_ : steps_[si - 1].next_state;
+    Vector6d next_lambda = steps_[si].wrt_state.transpose() * lambda;
+    next_lambda.head<3>() += 2.0 * Q.cwiseProduct(tipPosition(si_state) - reference_.col(i));
+    lambda = next_lambda;
+  }
+  return cost;
+}
+
+double BilinearMpc::nloptObjective(unsigned /*n*/, const double* z, double* gradient, void* self) {
+  auto* mpc = static_cast<BilinearMpc*>(self);
+  const double cost = mpc->costAndGradient(z, gradient);
+  ++mpc->evaluations_;
+  if (cost < mpc->best_cost_) {  // NLopt may return a worse point when it stops on a failure
+    mpc->best_cost_ = cost;
+    std::copy(z, z + mpc->decisionSize(), mpc->best_decision_.data());
+  }
+  return cost;
+}
+
+double BilinearMpc::evaluateCost(const TipState& initial_state,
+                                 const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm,
+                                 const Eigen::Ref<const Eigen::VectorXd>& decision, Eigen::Ref<Eigen::VectorXd> gradient,
+                                 bool want_gradient) {
+  if (reference_preview_mm.cols() != previewLength() || decision.size() != decisionSize() ||
+      (want_gradient && gradient.size() != decisionSize())) {
+    throw std::invalid_argument("evaluateCost: preview or decision of the wrong size");
+  }
+  initial_state_ = initial_state;
+  reference_ = reference_preview_mm;
+  return costAndGradient(decision.data(), want_gradient ? gradient.data() : nullptr);
+}
+
+MpcStepResult BilinearMpc::solve(const TipState& measured_state,
+                                 const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm) {
+  MpcStepResult result;
+  if (reference_preview_mm.cols() != previewLength() || !allFinite(measured_state) ||
+      !allFinite(reference_preview_mm) || measured_state.tail<3>().norm() < 1e-9) {
+    result.status = MpcStatus::invalid_input;
+    return result;
+  }
+  initial_state_ = measured_state;
+  initial_state_.tail<3>().normalize();
+  if (settings_.reference_mode == ReferenceMode::preview) {
+    reference_ = reference_preview_mm;
+  } else {
+    reference_.colwise() = reference_preview_mm.col(0);
+  }
+  // Warm start: the previous plan shifted by one stage, its last stage repeated.
+  const int n = decisionSize();
+  if (warm_) {
+    std::copy(decision_.data() + stage_size_, decision_.data() + n, decision_.data());  // no temporary
+  }
+  decision_ = decision_.cwiseMax(lower_bounds_).cwiseMin(upper_bounds_);
+  evaluations_ = 0;
+  best_cost_ = std::numeric_limits<double>::infinity();
+  double cost = 0.0;
+  const nlopt_result code = nlopt_optimize(nlopt_->opt, decision_.data(), &cost);
+  if (std::isfinite(best_cost_) && best_cost_ < cost) {
+    decision_ = best_decision_;
+    cost = best_cost_;
+  }
+  switch (code) {
+    case NLOPT_SUCCESS:
+    case NLOPT_STOPVAL_REACHED:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+      result.status = MpcStatus::converged;
+      break;
+    case NLOPT_MAXEVAL_REACHED:
+      result.status = MpcStatus::max_evaluations;
+      break;
+    case NLOPT_MAXTIME_REACHED:
+      result.status = MpcStatus::max_time;
+      break;
+    case NLOPT_ROUNDOFF_LIMITED:
+      result.status = MpcStatus::roundoff_limited;
+      break;
+    default:
+      result.status = MpcStatus::solver_failure;
+      break;
+  }
+  if (!std::isfinite(cost) || !decision_.allFinite()) {
+    result.status = MpcStatus::solver_failure;
+    decision_.setZero();
+    warm_ = false;
+    return result;
+  }
+  warm_ = true;
+  result.cost = cost;
+  result.evaluations = evaluations_;
+  result.virtual_input = stageVirtualInput(decision_, 0);
+  if (settings_.input_space == InputSpace::virtual_rates) {
+    result.tensions = mapping_.tensionsForVirtualInput(result.virtual_input);
+  } else {
+    const Eigen::Vector3d tensions = decision_.segment<3>(1);
+    result.tensions.tensions_N = tensions;
+    result.tensions.achieved_curvature_per_mm = mapping_.curvatureFromTensions(tensions);
+    for (int j = 0; j < 3; ++j) {
+      result.tensions.saturated[static_cast<std::size_t>(j)] = tensions(j) >= mapping_.maxTension() - 1e-9;
+    }
+  }
+  return result;
+}
+
+}  // namespace stylet

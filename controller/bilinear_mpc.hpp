@@ -1,0 +1,139 @@
+#pragma once
+/// @file
+/// The bilinear MPC of the paper (eqs. 8-9) and its tension-aware variant.
+///
+/// Over a horizon of N stages the predicted tip positions p_{k+i} are compared with the reference:
+///   J = sum_{i=0..N} e_i' Q e_i + sum_{i=0..N-1} effort(z_i),   e_i = p_{k+i} - p_ref_i,
+/// where z_i are the decision variables of stage i (u_{k+N} affects nothing and is zero). The gradient is
+/// computed exactly by a discrete adjoint, and the problem is solved with NLopt under box bounds.
+///   virtual space: z_i = (u_s, u_x, u_y), effort = z' R z (the paper).
+///   tension space: z_i = (u_s, tau_1, tau_2, tau_3), u = (u_s, u_s kappa(tau)), effort = r_s u_s^2 + r_tau |tau|^2,
+///                  so that every planned input is realisable (0 <= tau <= tau_max).
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/geometric_model.hpp"
+#include "controller/tension_mapping.hpp"
+
+namespace stylet {
+
+/// Which reference each horizon stage sees.
+enum class ReferenceMode {
+  preview,  ///< stage i sees p_ref(t_{k+i})
+  held,     ///< every stage sees p_ref(t_k)
+};
+std::optional<ReferenceMode> parseReferenceMode(std::string_view name);
+std::string_view referenceModeName(ReferenceMode mode);
+
+enum class InputSpace {
+  virtual_rates,    ///< decide (u_s, u_x, u_y), map to tensions afterwards (the paper)
+  tendon_tensions,  ///< decide (u_s, tau_1..3) directly
+};
+std::optional<InputSpace> parseInputSpace(std::string_view name);
+std::string_view inputSpaceName(InputSpace space);
+
+struct MpcSolverSettings {
+  std::string algorithm = "LD_LBFGS";  ///< an NLopt gradient-based algorithm name
+  double relative_x_tolerance = 1e-8;
+  double relative_cost_tolerance = 1e-12;
+  int max_evaluations = 400;
+  double max_time_s = 0.0;  ///< 0 = no limit
+};
+
+struct MpcSettings {
+  int horizon = 5;                                                 ///< N stages
+  double sample_time_s = 0.05;                                     ///< prediction step Ts
+  Discretization prediction_model = Discretization::euler_normalized;
+  ReferenceMode reference_mode = ReferenceMode::preview;
+  InputSpace input_space = InputSpace::virtual_rates;
+  Eigen::Vector3d position_weight{100.0, 100.0, 200.0};           ///< diag Q [1/mm^2]
+  Eigen::Vector3d virtual_input_weight{1.0, 1.0, 1.0};            ///< diag R for (u_s, u_x, u_y)
+  double tension_space_speed_weight = 1.0;                         ///< r_s [s^2/mm^2]
+  double tension_space_tension_weight = 1e-3;                      ///< r_tau [1/N^2]
+  double min_insertion_speed_mm_per_s = -1.0;
+  double max_insertion_speed_mm_per_s = 24.0;
+  double max_bend_rate_rad_per_s = 5.0;                            ///< |u_x|, |u_y| bound (virtual space)
+  MpcSolverSettings solver{};
+};
+
+enum class MpcStatus {
+  converged,         ///< NLopt met a tolerance
+  max_evaluations,   ///< stopped at the evaluation budget; best point used
+  max_time,          ///< stopped at the time budget; best point used
+  roundoff_limited,  ///< NLopt stopped on roundoff; best point used
+  solver_failure,    ///< NLopt failed; best point used
+  invalid_input,     ///< non-finite measurement or reference; zero command
+};
+std::string_view mpcStatusName(MpcStatus status);
+inline bool mpcStatusIsFailure(MpcStatus status) {
+  return status == MpcStatus::solver_failure || status == MpcStatus::invalid_input;
+}
+
+struct MpcStepResult {
+  VirtualInput virtual_input = VirtualInput::Zero();  ///< first stage, to apply now
+  TensionRequest tensions{};                           ///< tensions for the first stage
+  double cost = 0.0;
+  int evaluations = 0;
+  MpcStatus status = MpcStatus::converged;
+};
+
+class BilinearMpc final {
+ public:
+  /// Throws std::invalid_argument on inconsistent settings (bounds, weights, horizon, unknown algorithm).
+  BilinearMpc(const MpcSettings& settings, TensionMapping mapping);
+  ~BilinearMpc();
+  BilinearMpc(const BilinearMpc&) = delete;
+  BilinearMpc& operator=(const BilinearMpc&) = delete;
+
+  const MpcSettings& settings() const { return settings_; }
+  const TensionMapping& mapping() const { return mapping_; }
+  int horizon() const { return settings_.horizon; }
+  /// Number of reference points solve() reads: N + 1 (stages 0..N).
+  int previewLength() const { return settings_.horizon + 1; }
+  int decisionSize() const { return stage_size_ * settings_.horizon; }
+
+  /// Forget the warm start.
+  void reset();
+
+  /// One receding-horizon step from the measured state. reference_preview_mm has previewLength() columns,
+  /// column i = p_ref(t_k + i Ts). Allocates nothing.
+  MpcStepResult solve(const TipState& measured_state, const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm);
+
+  /// J and (if gradient is non-null) dJ/dz for decision vector z, for the given problem data.
+  double evaluateCost(const TipState& initial_state, const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm,
+                      const Eigen::Ref<const Eigen::VectorXd>& decision, Eigen::Ref<Eigen::VectorXd> gradient,
+                      bool want_gradient);
+
+  /// The last solution (decision vector), e.g. for plotting the plan.
+  const Eigen::VectorXd& lastDecision() const { return decision_; }
+  /// The virtual input that decision stage `stage` stands for.
+  VirtualInput stageVirtualInput(const Eigen::Ref<const Eigen::VectorXd>& decision, int stage) const;
+
+ private:
+  struct NloptHandle;
+  double costAndGradient(const double* z, double* gradient);
+  static double nloptObjective(unsigned n, const double* z, double* gradient, void* self);
+  void stageInputAndJacobian(const double* z, VirtualInput& input, Eigen::Matrix<double, 3, 4>& jacobian) const;
+
+  MpcSettings settings_;
+  TensionMapping mapping_;
+  int stage_size_;
+  std::unique_ptr<NloptHandle> nlopt_;
+
+  // Problem data and workspace, sized once.
+  TipState initial_state_;
+  Eigen::Matrix3Xd reference_;
+  Eigen::VectorXd decision_, lower_bounds_, upper_bounds_, best_decision_;
+  double best_cost_ = 0.0;
+  int evaluations_ = 0;
+  std::vector<TipStepLinearization> steps_;
+  std::vector<Eigen::Matrix<double, 3, 4>> input_jacobians_;
+  std::vector<VirtualInput> stage_inputs_;
+  bool warm_ = false;
+};
+
+}  // namespace stylet

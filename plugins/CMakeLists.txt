@@ -1,0 +1,24 @@
+# The plugin ABI, the loader, and the plugin targets. Plugins export only their entry function.
+add_library(stylet_plugin_support STATIC plugin_config.cpp driver_adapter.cpp)
+target_link_libraries(stylet_plugin_support PUBLIC stylet_simulation yaml-cpp::yaml-cpp PRIVATE stylet_warnings)
+
+add_library(stylet_plugin_loader STATIC plugin_loader.cpp)
+target_link_libraries(stylet_plugin_loader PUBLIC stylet_simulation PRIVATE stylet_plugin_support stylet_warnings ${CMAKE_DL_LIBS})
+target_compile_definitions(stylet_plugin_loader PRIVATE
+  STYLET_BUILD_PLUGIN_DIR="${STYLET_OUTPUT_DIR}" STYLET_INSTALL_PLUGIN_DIR="${STYLET_INSTALL_PLUGIN_DIR}")
+
+# stylet_add_plugin(<target> <kind> <name> sources... LIBS libs...)
+function(stylet_add_plugin kind name)
+  cmake_parse_arguments(PLUGIN "" "" "SOURCES;LIBS" ${ARGN})
+  set(target stylet_${kind}_${name})
+  add_library(${target} MODULE ${PLUGIN_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_libraries(${target} PRIVATE ${PLUGIN_LIBS} stylet_warnings)
+  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+endfunction()
+
+stylet_add_plugin(controller bilinear_mpc SOURCES bilinear_mpc/bilinear_mpc_plugin.cpp
+                  LIBS stylet_plugin_support stylet_controller)
+stylet_add_plugin(driver geometric SOURCES geometric_driver/geometric_driver_plugin.cpp
+                  LIBS stylet_plugin_support stylet_simulation)

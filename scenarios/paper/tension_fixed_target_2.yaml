@@ -1,0 +1,27 @@
+# Tension-aware variant of paper target 2: the MPC decides (u_s, tau_1..3) with 0 <= tau <= 7 N, and the
+# plant bends by its own forward mapping of those tensions. Q is isotropic: the paper's diag(100,100,200)
+# makes this controller under-steer (final errors of 2-9 mm), see docs/tension_aware_mpc.md.
+name: tension_fixed_target_2
+description: Target 2 of the paper with the tension-aware MPC, Q diag(100,100,100)
+sample_time_s: 0.05
+steps: 210
+plant:
+  driver: geometric
+  discretization: euler_normalized
+  input: tensions
+controller:
+  plugin: bilinear_mpc
+  input_space: tensions
+  horizon: 5
+  prediction_model: euler_normalized
+  position_weight: [100, 100, 100]
+  tension_space_speed_weight: 1
+  tension_space_tension_weight: 1e-3
+  min_insertion_speed_mm_per_s: -1
+  max_insertion_speed_mm_per_s: 24
+reference:
+  type: fixed
+  target_mm: [-25, 10, 190]
+paper:
+  final_error_mm: 0.137
+  figure: Fig. 6 (virtual inputs)

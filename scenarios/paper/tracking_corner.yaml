@@ -1,0 +1,25 @@
+# Paper Sec. IV-B(c): a path with a sharp corner. Straight along z for 100 mm, then an 8 degree corner toward
+# +x and -y, then straight for another 120 mm (past the end of the run), travelled at 20 mm/s.
+name: tracking_corner
+description: Polyline with a sharp 8 degree corner, preview reference, paper weights
+sample_time_s: 0.05
+steps: 210
+plant:
+  discretization: euler_normalized
+  input: virtual
+controller:
+  input_space: virtual
+  horizon: 5
+  reference_mode: preview
+  position_weight: [100, 100, 200]
+  virtual_input_weight: [1, 1, 1]
+reference:
+  type: polyline
+  speed_mm_per_s: 20
+  waypoints_mm:
+    - [0, 0, 0]
+    - [0, 0, 100]
+    - [14.46, -8.35, 218.83]
+paper:
+  max_error_mm: 1.0
+  figure: Fig. 7(c)

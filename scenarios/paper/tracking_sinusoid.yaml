@@ -1,0 +1,25 @@
+# Paper Sec. IV-B(a): a 3-D path with sinusoidal segments. After a 40 mm straight run the path waves in x
+# (amplitude 2 mm, wavelength 240 mm) and y (0.8 mm, 160 mm) while advancing 20 mm/s along z. Its curvature
+# stays below 1.9e-3 1/mm, inside what three 7 N tendons can produce (2.24e-3 1/mm in the worst direction).
+name: tracking_sinusoid
+description: Sinusoidal 3-D path, preview reference, paper weights
+sample_time_s: 0.05
+steps: 210
+plant:
+  discretization: euler_normalized
+  input: virtual
+controller:
+  input_space: virtual
+  horizon: 5
+  reference_mode: preview
+  position_weight: [100, 100, 200]
+  virtual_input_weight: [1, 1, 1]
+reference:
+  type: sinusoid
+  axial_speed_mm_per_s: 20
+  amplitude_mm: [2.0, 0.8]
+  wavelength_mm: [240, 160]
+  straight_depth_mm: 40
+paper:
+  max_error_mm: 3.122
+  figure: Fig. 7(a)

@@ -1,0 +1,8 @@
+# Plants, references, sensing, safety and the run loop. Knows the controller math, not the plugins.
+add_library(stylet_simulation STATIC
+  geometric_plant.cpp
+  reference_trajectory.cpp
+  sensor_model.cpp
+  safety_limiter.cpp
+  closed_loop_run.cpp)
+target_link_libraries(stylet_simulation PUBLIC stylet_controller PRIVATE stylet_warnings)

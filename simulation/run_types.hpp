@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// What flows between the host, the controller and the plant in one sample period. Units: mm, s, rad, N.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "controller/geometric_model.hpp"
+
+namespace stylet {
+
+struct Measurement {
+  double time_s = 0.0;  ///< the plant's clock
+  Eigen::Vector3d tip_position_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tip_direction = Eigen::Vector3d::UnitZ();
+  double stage_position_mm = 0.0;
+  Eigen::Vector3d tendon_tensions_N = Eigen::Vector3d::Zero();
+  bool has_tendon_tensions = false;
+
+  TipState tipState() const { return makeTipState(tip_position_mm, tip_direction); }
+};
+
+/// Both representations of one command: the virtual inputs (u_s, u_x, u_y) and the physical ones
+/// (insertion speed u_s and three tendon tensions).
+struct Command {
+  VirtualInput virtual_input = VirtualInput::Zero();
+  Eigen::Vector3d tendon_tensions_N = Eigen::Vector3d::Zero();
+
+  double insertionSpeed() const { return virtual_input(0); }
+  static Command stop() { return {}; }
+};
+
+struct ControllerReport {
+  std::uint32_t solver_status = 0;
+  std::string status_name;
+  std::uint32_t iterations = 0;
+  bool tensions_unreachable = false;
+  bool tension_saturated = false;
+  double cost = 0.0;
+};
+
+}  // namespace stylet
