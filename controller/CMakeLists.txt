@@ -7,3 +7,7 @@ add_library(stylet_controller STATIC
 target_include_directories(stylet_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_controller PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt stylet_warnings)
 target_compile_definitions(stylet_controller PUBLIC $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
+
+stylet_add_test(geometric_model_test geometric_model_test.cpp stylet_controller)
+stylet_add_test(tension_mapping_test tension_mapping_test.cpp stylet_controller)
+stylet_add_test(bilinear_mpc_test bilinear_mpc_test.cpp stylet_controller)

@@ -107,6 +107,7 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
       upper_bounds_(o + j) = rates ? s.max_bend_rate_rad_per_s : mapping_.maxTension();
     }
   }
+  gradient_workspace_.resize(n);
   reference_.resize(3, s.horizon + 1);
   steps_.resize(static_cast<std::size_t>(s.horizon));
   input_jacobians_.resize(static_cast<std::size_t>(s.horizon));
@@ -225,6 +226,17 @@ double BilinearMpc::evaluateCost(const TipState& initial_state,
   return costAndGradient(decision.data(), want_gradient ? gradient.data() : nullptr);
 }
 
+bool BilinearMpc::isStationary(double cost) {
+  costAndGradient(decision_.data(), gradient_workspace_.data());
+  double largest = 0.0;
+  for (int i = 0; i < decisionSize(); ++i) {
+    const double g = gradient_workspace_(i);
+    const bool blocked = (decision_(i) <= lower_bounds_(i) && g > 0.0) || (decision_(i) >= upper_bounds_(i) && g < 0.0);
+    if (!blocked) largest = std::max(largest, std::abs(g));
+  }
+  return largest <= kStationaryGradientTolerance * (1.0 + std::abs(cost));
+}
+
 MpcStepResult BilinearMpc::solve(const TipState& measured_state,
                                  const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm) {
   MpcStepResult result;
@@ -271,7 +283,9 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
       result.status = MpcStatus::roundoff_limited;
       break;
     default:
-      result.status = MpcStatus::solver_failure;
+      // Quasi-Newton line searches report a generic failure when they cannot improve an optimum further:
+      // call it converged only if the point satisfies first-order optimality.
+      result.status = isStationary(cost) ? MpcStatus::converged : MpcStatus::solver_failure;
       break;
   }
   if (!std::isfinite(cost) || !decision_.allFinite()) {

@@ -115,6 +115,9 @@ class BilinearMpc final {
 
  private:
   struct NloptHandle;
+  /// Largest free projected-gradient entry allowed, relative to 1 + |J|, to accept a stalled solve.
+  static constexpr double kStationaryGradientTolerance = 1e-6;
+  bool isStationary(double cost);
   double costAndGradient(const double* z, double* gradient);
   static double nloptObjective(unsigned n, const double* z, double* gradient, void* self);
   void stageInputAndJacobian(const double* z, VirtualInput& input, Eigen::Matrix<double, 3, 4>& jacobian) const;
@@ -127,7 +130,7 @@ class BilinearMpc final {
   // Problem data and workspace, sized once.
   TipState initial_state_;
   Eigen::Matrix3Xd reference_;
-  Eigen::VectorXd decision_, lower_bounds_, upper_bounds_, best_decision_;
+  Eigen::VectorXd decision_, lower_bounds_, upper_bounds_, best_decision_, gradient_workspace_;
   double best_cost_ = 0.0;
   int evaluations_ = 0;
   std::vector<TipStepLinearization> steps_;
