@@ -38,7 +38,7 @@ include(GoogleTest)
 # Adds a GoogleTest executable from one source file and registers its cases with ctest.
 function(stylet_add_test name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main stylet_warnings)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json stylet_warnings)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}")
 endfunction()

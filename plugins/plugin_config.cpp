@@ -6,7 +6,7 @@ namespace stylet {
 namespace {
 
 YAML::Node child(const YAML::Node& parent, const std::string& key, const std::string& path) {
-  if (!parent.IsMap()) throw ConfigError(path + ": expected a mapping");
+  if (!parent || !parent.IsMap()) throw ConfigError(path + ": missing, or not a mapping");
   YAML::Node node = parent[key];
   if (!node) throw ConfigError(path + "." + key + ": missing");
   return node;

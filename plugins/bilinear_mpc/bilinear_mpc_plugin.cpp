@@ -42,18 +42,18 @@ MpcSettings readMpcSettings(const YAML::Node& config) {
 }
 
 struct MpcInstance {
-  explicit MpcInstance(const YAML::Node& config)
-      : mpc(readMpcSettings(config), TensionMapping(readTensionMapping(config["mapping"], "controller.mapping"))),
-        preview(3, mpc.previewLength()) {}
+  MpcInstance(const MpcSettings& settings, const TensionMappingParameters& mapping)
+      : mpc(settings, TensionMapping(mapping)) {}
   BilinearMpc mpc;
-  Eigen::Matrix3Xd preview;
   std::string last_error;
 };
 
 void* create(const char* config_text, char* error, size_t capacity) {
   return guardedCreate<MpcInstance>(error, capacity, [&] {
     try {
-      return new MpcInstance(parseConfigText(config_text));
+      const YAML::Node config = parseConfigText(config_text);
+      const MpcSettings settings = readMpcSettings(config);  // read in key order, so errors come in that order
+      return new MpcInstance(settings, readTensionMapping(config["mapping"], "controller.mapping"));
     } catch (const std::invalid_argument& e) {
       throw ConfigError(std::string("controller: ") + e.what());
     }

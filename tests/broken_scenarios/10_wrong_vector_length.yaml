@@ -1,0 +1,2 @@
+# expect: reference.target_mm: expected a list of 3 finite numbers (mm), got a list of 2
+reference: {type: fixed, target_mm: [0, 10]}

@@ -1,0 +1,3 @@
+# expect: reference.target_mm: missing; expected a list of 3 finite numbers (mm)
+reference:
+  type: fixed

@@ -1,0 +1,4 @@
+# expect: reference: polyline waypoints must be distinct
+reference:
+  type: polyline
+  waypoints_mm: [[0, 0, 0], [0, 0, 0], [0, 0, 10]]

@@ -1,0 +1,133 @@
+// The `stylet` command end to end, as a user runs it.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result stylet(const std::string& arguments) {
+  const std::string command = std::string(STYLET_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("stylet_cli_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(std::ifstream(dir / "summary.json")); }
+
+TEST(Cli, RunWritesTheRunFolder) {
+  const fs::path out = freshDir("run");
+  const Result r = stylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary(out);
+  EXPECT_NEAR(s["final_error_mm"].get<double>(), 0.144, 0.005);
+  EXPECT_EQ(s["steps"], 210);
+  EXPECT_EQ(s["reference_mode"], "preview");
+  EXPECT_NE(s["controller_plugin"].get<std::string>().find("libstylet_controller_bilinear_mpc.so"), std::string::npos);
+  for (const char* key : {"max_error_mm", "rms_error_mm", "max_tension_N", "solver_failures"}) EXPECT_TRUE(s.contains(key));
+  EXPECT_GT(s["solve_time_us"]["median"].get<double>(), 0.0);
+  EXPECT_GE(s["solve_time_us"]["p99"].get<double>(), s["solve_time_us"]["median"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "scenario.resolved.yaml"));
+  std::ifstream log(out / "log.csv");
+  int lines = 0;
+  for (std::string line; std::getline(log, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 211);  // header, steps 0..209, final state
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    for (const char* png : {"path_3d.png", "error.png", "virtual_inputs.png", "tensions.png"}) {
+      EXPECT_GT(fs::file_size(out / png), 1000u) << png;
+    }
+  }
+}
+
+TEST(Cli, SeveralScenariosGetATableAndAFolderEach) {
+  const fs::path out = freshDir("several");
+  const Result r = stylet("run scenarios/paper/fixed_target_2.yaml scenarios/paper/tension_fixed_target_2.yaml --out " +
+                          out.string() + " --set outputs.plots=false");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fixed_target_2"), std::string::npos);
+  EXPECT_NE(r.output.find("0.1370"), std::string::npos);  // the paper's figure beside ours
+  const auto tension = summary(out / "tension_fixed_target_2");
+  EXPECT_LT(tension["final_error_mm"].get<double>(), 0.1);
+  EXPECT_LE(tension["max_tension_N"].get<double>(), 7.0);
+}
+
+TEST(Cli, BrokenScenarioFailsCleanlyWithoutResults) {
+  const fs::path out = freshDir("broken");
+  const Result r = stylet("run tests/broken_scenarios/05_horizon_not_integer.yaml --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("05_horizon_not_integer.yaml:3:12: controller.horizon: expected an integer"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, EveryShippedScenarioValidates) {
+  for (const auto& entry : fs::recursive_directory_iterator("scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Result r = stylet("validate " + entry.path().string());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+  }
+}
+
+TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
+  const Result r = stylet("plugins");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("controller  bilinear_mpc"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("driver  geometric"), std::string::npos) << r.output;
+  const Result refused = stylet("plugins");  // the test plugins are on no default path
+  EXPECT_EQ(refused.output.find("bad_abi"), std::string::npos);
+  const std::string env = "STYLET_PLUGIN_PATH=" STYLET_TEST_PLUGIN_DIR " ";
+  FILE* pipe = popen((env + STYLET_BINARY + " plugins 2>&1").c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+  pclose(pipe);
+  EXPECT_NE(output.find("ABI version 99, host expects 1"), std::string::npos) << output;
+  EXPECT_NE(output.find("missing symbol stylet_controller_entry"), std::string::npos) << output;
+}
+
+TEST(Cli, ControllerNanStopsTheRunSafely) {
+  const fs::path out = freshDir("nan");
+  const Result r = stylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                          " --set outputs.plots=false --set controller.plugin=" STYLET_TEST_PLUGIN_DIR
+                          "/libstylet_controller_test_nan_after_3.so");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("stopped safely: fixed_target_1: controller returned a non-finite command"), std::string::npos)
+      << r.output;
+  const auto s = summary(out);
+  EXPECT_TRUE(s["stopped_early"].get<bool>());
+  EXPECT_EQ(s["steps"], 3);
+}
+
+TEST(Cli, PreviewTracksTighterThanHeld) {
+  const fs::path preview = freshDir("preview"), held = freshDir("held");
+  ASSERT_EQ(stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --out " + preview.string()).exit_code, 0);
+  ASSERT_EQ(stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --set controller.reference_mode=held --out " +
+                   held.string())
+                .exit_code,
+            0);
+  const double preview_max = summary(preview)["max_error_mm"], held_max = summary(held)["max_error_mm"];
+  EXPECT_LT(preview_max, 0.5);
+  EXPECT_GT(held_max, 3.0 * preview_max);
+}
+
+}  // namespace
