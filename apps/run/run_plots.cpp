@@ -5,13 +5,17 @@
 
 namespace stylet {
 
-std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& title) {
+std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title) {
+  std::string title = raw_title;
+  for (char& c : title) {
+    if (c == '\'' || c == '\\' || c == '\n') c = ' ';  // keep gnuplot's quoting intact
+  }
   const std::filesystem::path script = run_dir / "plots.gp";
   std::ofstream gp(script);
   if (!gp) return "cannot write " + script.string();
   // Columns of log.csv: 2 time, 3-5 tip, 9-11 reference, 12 error, 16-18 virtual inputs, 19-21 tensions.
   gp << "set datafile separator ','\n"
-        "set terminal pngcairo size 1200,420 font 'Sans,10'\n"
+        "set terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\n"
         "set grid\nset key top left\n"
         "log = 'log.csv'\n"
         "set output 'path_3d.png'\n"
@@ -25,10 +29,10 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
         "set ylabel 'y [mm]'\n"
         "plot log u 5:4 every ::1 w l lw 2 t 'tip', log u 11:10 every ::1 w l dt 2 lw 2 t 'reference'\n"
         "unset multiplot\n"
-        "set terminal pngcairo size 900,420 font 'Sans,10'\n"
+        "set terminal pngcairo size 900,420 font 'Sans,10' noenhanced\n"
         "set output 'error.png'\nset title '"
      << title
-     << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_{ref}| [mm]'\nset logscale y\n"
+     << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_ref| [mm]'\nset logscale y\n"
         "plot log u 2:($12>0?$12:1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n"
         "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '"
      << title
