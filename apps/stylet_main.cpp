@@ -45,8 +45,8 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (scenarios[i].name == scenarios[j].name) {
-        std::cerr << "error: two scenarios are named " << scenarios[i].name << " (" << scenarios[j].source_file
-                  << ", " << scenarios[i].source_file << ")\n";
+        std::cerr << "error: two scenarios are named " << scenarios[i].name << " ("
+                  << scenarios[j].source_file << ", " << scenarios[i].source_file << ")\n";
         return kExitBadInput;
       }
     }
@@ -66,7 +66,8 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
               "paper", "solve_us", "tension_N", "status");
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
-    const std::filesystem::path dir = several ? std::filesystem::path(out_dir) / s.name : std::filesystem::path(out_dir);
+    const std::filesystem::path dir =
+        several ? std::filesystem::path(out_dir) / s.name : std::filesystem::path(out_dir);
     RunReport r;
     try {
       r = runScenario(s, plugins[i], dir, true);
@@ -75,16 +76,20 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
       return kExitRunStopped;
     }
     const auto& st = r.statistics;
-    std::printf("%-28s %12s %10s %12s %10s %10.1f %9.3f  %s\n", s.name.c_str(), formatMm(st.final_error_mm).c_str(),
+    std::printf("%-28s %12s %10s %12s %10s %10.1f %9.3f  %s\n", s.name.c_str(),
+                formatMm(st.final_error_mm).c_str(),
                 s.paper_final_error_mm ? formatMm(*s.paper_final_error_mm).c_str() : "-",
-                formatMm(st.max_error_mm).c_str(), s.paper_max_error_mm ? formatMm(*s.paper_max_error_mm).c_str() : "-",
-                r.median_solve_us, st.max_tension_N, r.outcome.stopped_early ? "STOPPED" : "ok");
+                formatMm(st.max_error_mm).c_str(),
+                s.paper_max_error_mm ? formatMm(*s.paper_max_error_mm).c_str() : "-", r.median_solve_us,
+                st.max_tension_N, r.outcome.stopped_early ? "STOPPED" : "ok");
     std::fflush(stdout);
     if (r.outcome.stopped_early) {
-      std::cerr << "stopped safely: " << s.name << ": " << r.outcome.stop_reason << " (tensions released, insertion stopped)\n";
+      std::cerr << "stopped safely: " << s.name << ": " << r.outcome.stop_reason
+                << " (tensions released, insertion stopped)\n";
       exit_code = kExitRunStopped;
     }
-    if (!r.plot_problem.empty()) std::cerr << "warning: " << s.name << ": no plots: " << r.plot_problem << "\n";
+    if (!r.plot_problem.empty())
+      std::cerr << "warning: " << s.name << ": no plots: " << r.plot_problem << "\n";
   }
   std::cerr << "results in " << out_dir << "\n";
   return exit_code;
@@ -111,7 +116,8 @@ int commandPlugins() {
   std::cout << "\n";
   for (const auto& p : discoverPlugins()) {
     if (p.usable) {
-      std::cout << pluginKindName(p.kind) << "  " << p.name << "  " << p.file.string() << "\n    " << p.description << "\n";
+      std::cout << pluginKindName(p.kind) << "  " << p.name << "  " << p.file.string() << "\n    "
+                << p.description << "\n";
     } else {
       std::cout << "refused  " << p.file.string() << "\n    " << p.refusal << "\n";
     }
@@ -130,12 +136,15 @@ int main(int argc, char** argv) {
   std::string out_dir = "results";
   auto* run = app.add_subcommand("run", "Run scenarios headless; one run folder each");
   run->add_option("scenarios", run_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out_dir, "Output folder (several scenarios: one subfolder each)")->capture_default_str();
+  run->add_option("--out", out_dir, "Output folder (several scenarios: one subfolder each)")
+      ->capture_default_str();
   run->add_option("--set", overrides, "Override a scenario key: key.path=value (YAML value)");
 
   std::vector<std::string> validate_files;
   auto* validate = app.add_subcommand("validate", "Check scenarios and their plugins without running");
-  validate->add_option("scenarios", validate_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  validate->add_option("scenarios", validate_files, "Scenario YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
   validate->add_option("--set", overrides, "Override a scenario key: key.path=value");
 
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");

@@ -44,13 +44,14 @@ void solvePaperProblem(benchmark::State& state, const char* algorithm, bool warm
     evaluations += r.evaluations;
     k = (k + 1) % states.size();
   }
-  state.counters["evaluations"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
+  state.counters["evaluations"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
 }
 
-#define STYLET_SOLVE_BENCHMARK(ALGORITHM)                                                                      \
-  BENCHMARK_CAPTURE(solvePaperProblem, ALGORITHM##_warm, #ALGORITHM, true, InputSpace::virtual_rates)          \
-      ->Unit(benchmark::kMicrosecond);                                                                         \
-  BENCHMARK_CAPTURE(solvePaperProblem, ALGORITHM##_cold, #ALGORITHM, false, InputSpace::virtual_rates)         \
+#define STYLET_SOLVE_BENCHMARK(ALGORITHM)                                                              \
+  BENCHMARK_CAPTURE(solvePaperProblem, ALGORITHM##_warm, #ALGORITHM, true, InputSpace::virtual_rates)  \
+      ->Unit(benchmark::kMicrosecond);                                                                 \
+  BENCHMARK_CAPTURE(solvePaperProblem, ALGORITHM##_cold, #ALGORITHM, false, InputSpace::virtual_rates) \
       ->Unit(benchmark::kMicrosecond);
 
 STYLET_SOLVE_BENCHMARK(LD_MMA)

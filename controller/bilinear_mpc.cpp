@@ -14,7 +14,9 @@ std::optional<ReferenceMode> parseReferenceMode(std::string_view name) {
   if (name == "held") return ReferenceMode::held;
   return std::nullopt;
 }
-std::string_view referenceModeName(ReferenceMode mode) { return mode == ReferenceMode::preview ? "preview" : "held"; }
+std::string_view referenceModeName(ReferenceMode mode) {
+  return mode == ReferenceMode::preview ? "preview" : "held";
+}
 
 std::optional<InputSpace> parseInputSpace(std::string_view name) {
   if (name == "virtual") return InputSpace::virtual_rates;
@@ -147,7 +149,8 @@ void BilinearMpc::stageInputAndJacobian(const double* z, VirtualInput& input,
   jacobian.block<2, 3>(1, 1) = z[0] * mapping_.curvatureJacobian(tensions);
 }
 
-VirtualInput BilinearMpc::stageVirtualInput(const Eigen::Ref<const Eigen::VectorXd>& decision, int stage) const {
+VirtualInput BilinearMpc::stageVirtualInput(const Eigen::Ref<const Eigen::VectorXd>& decision,
+                                            int stage) const {
   VirtualInput input;
   Eigen::Matrix<double, 3, 4> jacobian;
   stageInputAndJacobian(decision.data() + stage * stage_size_, input, jacobian);
@@ -172,7 +175,8 @@ double BilinearMpc::costAndGradient(const double* z, double* gradient) {
       cost += settings_.tension_space_speed_weight * zi[0] * zi[0] +
               settings_.tension_space_tension_weight * (zi[1] * zi[1] + zi[2] * zi[2] + zi[3] * zi[3]);
     }
-    steps_[si] = linearizeTipStep(state, stage_inputs_[si], settings_.sample_time_s, settings_.prediction_model);
+    steps_[si] =
+        linearizeTipStep(state, stage_inputs_[si], settings_.sample_time_s, settings_.prediction_model);
     state = steps_[si].next_state;
     error = tipPosition(state) - reference_.col(i + 1);
     cost += error.dot(Q.cwiseProduct(error));
@@ -187,7 +191,8 @@ double BilinearMpc::costAndGradient(const double* z, double* gradient) {
     double* gi = gradient + i * stage_size_;
     const Eigen::Vector3d d_input = steps_[si].wrt_input.transpose() * lambda;
     if (rates) {
-      const Eigen::Vector3d g = d_input + 2.0 * settings_.virtual_input_weight.cwiseProduct(stage_inputs_[si]);
+      const Eigen::Vector3d g =
+          d_input + 2.0 * settings_.virtual_input_weight.cwiseProduct(stage_inputs_[si]);
       gi[0] = g(0), gi[1] = g(1), gi[2] = g(2);
     } else {
       const Eigen::Vector4d g = input_jacobians_[si].transpose() * d_input;
@@ -215,8 +220,8 @@ double BilinearMpc::nloptObjective(unsigned /*n*/, const double* z, double* grad
 
 double BilinearMpc::evaluateCost(const TipState& initial_state,
                                  const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm,
-                                 const Eigen::Ref<const Eigen::VectorXd>& decision, Eigen::Ref<Eigen::VectorXd> gradient,
-                                 bool want_gradient) {
+                                 const Eigen::Ref<const Eigen::VectorXd>& decision,
+                                 Eigen::Ref<Eigen::VectorXd> gradient, bool want_gradient) {
   if (reference_preview_mm.cols() != previewLength() || decision.size() != decisionSize() ||
       (want_gradient && gradient.size() != decisionSize())) {
     throw std::invalid_argument("evaluateCost: preview or decision of the wrong size");
@@ -231,7 +236,8 @@ bool BilinearMpc::isStationary(double cost) {
   double largest = 0.0;
   for (int i = 0; i < decisionSize(); ++i) {
     const double g = gradient_workspace_(i);
-    const bool blocked = (decision_(i) <= lower_bounds_(i) && g > 0.0) || (decision_(i) >= upper_bounds_(i) && g < 0.0);
+    const bool blocked =
+        (decision_(i) <= lower_bounds_(i) && g > 0.0) || (decision_(i) >= upper_bounds_(i) && g < 0.0);
     if (!blocked) largest = std::max(largest, std::abs(g));
   }
   return largest <= kStationaryGradientTolerance * (1.0 + std::abs(cost));

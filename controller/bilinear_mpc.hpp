@@ -7,7 +7,8 @@
 /// where z_i are the decision variables of stage i (u_{k+N} affects nothing and is zero). The gradient is
 /// computed exactly by a discrete adjoint, and the problem is solved with NLopt under box bounds.
 ///   virtual space: z_i = (u_s, u_x, u_y), effort = z' R z (the paper).
-///   tension space: z_i = (u_s, tau_1, tau_2, tau_3), u = (u_s, u_s kappa(tau)), effort = r_s u_s^2 + r_tau |tau|^2,
+///   tension space: z_i = (u_s, tau_1, tau_2, tau_3), u = (u_s, u_s kappa(tau)), effort = r_s u_s^2 + r_tau
+///   |tau|^2,
 ///                  so that every planned input is realisable (0 <= tau <= tau_max).
 
 #include <Eigen/Core>
@@ -45,18 +46,18 @@ struct MpcSolverSettings {
 };
 
 struct MpcSettings {
-  int horizon = 5;                                                 ///< N stages
-  double sample_time_s = 0.05;                                     ///< prediction step Ts
+  int horizon = 5;              ///< N stages
+  double sample_time_s = 0.05;  ///< prediction step Ts
   Discretization prediction_model = Discretization::euler_normalized;
   ReferenceMode reference_mode = ReferenceMode::preview;
   InputSpace input_space = InputSpace::virtual_rates;
-  Eigen::Vector3d position_weight{100.0, 100.0, 200.0};           ///< diag Q [1/mm^2]
-  Eigen::Vector3d virtual_input_weight{1.0, 1.0, 1.0};            ///< diag R for (u_s, u_x, u_y)
-  double tension_space_speed_weight = 1.0;                         ///< r_s [s^2/mm^2]
-  double tension_space_tension_weight = 1e-3;                      ///< r_tau [1/N^2]
+  Eigen::Vector3d position_weight{100.0, 100.0, 200.0};  ///< diag Q [1/mm^2]
+  Eigen::Vector3d virtual_input_weight{1.0, 1.0, 1.0};   ///< diag R for (u_s, u_x, u_y)
+  double tension_space_speed_weight = 1.0;               ///< r_s [s^2/mm^2]
+  double tension_space_tension_weight = 1e-3;            ///< r_tau [1/N^2]
   double min_insertion_speed_mm_per_s = -1.0;
   double max_insertion_speed_mm_per_s = 24.0;
-  double max_bend_rate_rad_per_s = 5.0;                            ///< |u_x|, |u_y| bound (virtual space)
+  double max_bend_rate_rad_per_s = 5.0;  ///< |u_x|, |u_y| bound (virtual space)
   MpcSolverSettings solver{};
 };
 
@@ -75,7 +76,7 @@ inline bool mpcStatusIsFailure(MpcStatus status) {
 
 struct MpcStepResult {
   VirtualInput virtual_input = VirtualInput::Zero();  ///< first stage, to apply now
-  TensionRequest tensions{};                           ///< tensions for the first stage
+  TensionRequest tensions{};                          ///< tensions for the first stage
   double cost = 0.0;
   int evaluations = 0;
   MpcStatus status = MpcStatus::converged;
@@ -101,10 +102,12 @@ class BilinearMpc final {
 
   /// One receding-horizon step from the measured state. reference_preview_mm has previewLength() columns,
   /// column i = p_ref(t_k + i Ts). Allocates nothing.
-  MpcStepResult solve(const TipState& measured_state, const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm);
+  MpcStepResult solve(const TipState& measured_state,
+                      const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm);
 
   /// J and (if gradient is non-null) dJ/dz for decision vector z, for the given problem data.
-  double evaluateCost(const TipState& initial_state, const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm,
+  double evaluateCost(const TipState& initial_state,
+                      const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm,
                       const Eigen::Ref<const Eigen::VectorXd>& decision, Eigen::Ref<Eigen::VectorXd> gradient,
                       bool want_gradient);
 
@@ -120,7 +123,8 @@ class BilinearMpc final {
   bool isStationary(double cost);
   double costAndGradient(const double* z, double* gradient);
   static double nloptObjective(unsigned n, const double* z, double* gradient, void* self);
-  void stageInputAndJacobian(const double* z, VirtualInput& input, Eigen::Matrix<double, 3, 4>& jacobian) const;
+  void stageInputAndJacobian(const double* z, VirtualInput& input,
+                             Eigen::Matrix<double, 3, 4>& jacobian) const;
 
   MpcSettings settings_;
   TensionMapping mapping_;

@@ -7,7 +7,8 @@
 namespace stylet {
 namespace {
 
-double closedLoopFinalError(MpcSettings settings, const Eigen::Vector3d& target, Discretization plant, int steps = 210) {
+double closedLoopFinalError(MpcSettings settings, const Eigen::Vector3d& target, Discretization plant,
+                            int steps = 210) {
   BilinearMpc mpc(settings, TensionMapping{});
   const TensionMapping plant_mapping;
   TipState x = makeTipState(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
@@ -16,9 +17,10 @@ double closedLoopFinalError(MpcSettings settings, const Eigen::Vector3d& target,
   for (int k = 0; k < steps; ++k) {
     const MpcStepResult r = mpc.solve(x, preview);
     EXPECT_FALSE(mpcStatusIsFailure(r.status));
-    const VirtualInput applied = settings.input_space == InputSpace::virtual_rates
-                                     ? r.virtual_input
-                                     : plant_mapping.virtualInputFromTensions(r.virtual_input(0), r.tensions.tensions_N);
+    const VirtualInput applied =
+        settings.input_space == InputSpace::virtual_rates
+            ? r.virtual_input
+            : plant_mapping.virtualInputFromTensions(r.virtual_input(0), r.tensions.tensions_N);
     x = stepTipState(x, applied, settings.sample_time_s, plant);
   }
   return (tipPosition(x) - target).norm();
@@ -26,7 +28,8 @@ double closedLoopFinalError(MpcSettings settings, const Eigen::Vector3d& target,
 
 TEST(BilinearMpc, CostGradientMatchesFiniteDifferences) {
   for (const auto space : {InputSpace::virtual_rates, InputSpace::tendon_tensions}) {
-    for (const auto model : {Discretization::euler, Discretization::euler_normalized, Discretization::exact}) {
+    for (const auto model :
+         {Discretization::euler, Discretization::euler_normalized, Discretization::exact}) {
       MpcSettings s;
       s.input_space = space;
       s.prediction_model = model;
@@ -35,7 +38,8 @@ TEST(BilinearMpc, CostGradientMatchesFiniteDifferences) {
       Eigen::Matrix3Xd ref(3, mpc.previewLength());
       for (int i = 0; i < ref.cols(); ++i) ref.col(i) = Eigen::Vector3d(2.0 + i, -1.0, 5.0 + 2 * i);
       Eigen::VectorXd z(mpc.decisionSize());
-      for (int i = 0; i < z.size(); ++i) z(i) = 0.5 + 0.37 * std::sin(1.3 * i) * ((i % (space == InputSpace::virtual_rates ? 3 : 4)) ? 1 : 20);
+      for (int i = 0; i < z.size(); ++i)
+        z(i) = 0.5 + 0.37 * std::sin(1.3 * i) * ((i % (space == InputSpace::virtual_rates ? 3 : 4)) ? 1 : 20);
       Eigen::VectorXd gradient(z.size()), unused(z.size()), fd(z.size());
       mpc.evaluateCost(x, ref, z, gradient, true);
       for (int i = 0; i < z.size(); ++i) {
@@ -43,9 +47,12 @@ TEST(BilinearMpc, CostGradientMatchesFiniteDifferences) {
         const double h = 1e-6;
         plus(i) += h;
         minus(i) -= h;
-        fd(i) = (mpc.evaluateCost(x, ref, plus, unused, false) - mpc.evaluateCost(x, ref, minus, unused, false)) / (2 * h);
+        fd(i) =
+            (mpc.evaluateCost(x, ref, plus, unused, false) - mpc.evaluateCost(x, ref, minus, unused, false)) /
+            (2 * h);
       }
-      EXPECT_LT((gradient - fd).norm() / fd.norm(), 1e-6) << inputSpaceName(space) << " " << discretizationName(model);
+      EXPECT_LT((gradient - fd).norm() / fd.norm(), 1e-6)
+          << inputSpaceName(space) << " " << discretizationName(model);
     }
   }
 }
@@ -120,7 +127,8 @@ TEST(BilinearMpc, InvalidSettingsThrow) {
   };
   EXPECT_THROW(make([](MpcSettings& s) { s.horizon = 0; }), std::invalid_argument);
   EXPECT_THROW(make([](MpcSettings& s) { s.sample_time_s = -1; }), std::invalid_argument);
-  EXPECT_THROW(make([](MpcSettings& s) { s.position_weight = Eigen::Vector3d::Zero(); }), std::invalid_argument);
+  EXPECT_THROW(make([](MpcSettings& s) { s.position_weight = Eigen::Vector3d::Zero(); }),
+               std::invalid_argument);
   EXPECT_THROW(make([](MpcSettings& s) { s.min_insertion_speed_mm_per_s = 30; }), std::invalid_argument);
   EXPECT_THROW(make([](MpcSettings& s) { s.solver.algorithm = "LD_NOPE"; }), std::invalid_argument);
   EXPECT_THROW(make([](MpcSettings& s) { s.solver.algorithm = "GN_DIRECT"; }), std::invalid_argument);
@@ -130,7 +138,8 @@ TEST(BilinearMpc, EveryGradientAlgorithmReachesTheSameAnswer) {
   for (const char* algorithm : {"LD_MMA", "LD_LBFGS", "LD_SLSQP", "LD_CCSAQ"}) {
     MpcSettings s;
     s.solver.algorithm = algorithm;
-    EXPECT_NEAR(closedLoopFinalError(s, {5, -15, 150}, Discretization::euler_normalized), 0.144, 0.005) << algorithm;
+    EXPECT_NEAR(closedLoopFinalError(s, {5, -15, 150}, Discretization::euler_normalized), 0.144, 0.005)
+        << algorithm;
   }
 }
 

@@ -38,8 +38,8 @@ RotationCoefficients<Scalar> rotationCoefficients(const Scalar& x_squared) {
 // Exact zero-order-hold step. With W = [w]x, w = (u_x, u_y, 0), d' = -W d, so over a step of length T
 //   d+ = exp(-T W) d,  p+ = p + u_s (integral_0^T exp(-t W) dt) d.
 template <typename Scalar>
-Eigen::Matrix<Scalar, 6, 1> exactStep(const Eigen::Matrix<Scalar, 6, 1>& s, const Eigen::Matrix<Scalar, 3, 1>& u,
-                                      double T) {
+Eigen::Matrix<Scalar, 6, 1> exactStep(const Eigen::Matrix<Scalar, 6, 1>& s,
+                                      const Eigen::Matrix<Scalar, 3, 1>& u, double T) {
   const Eigen::Matrix<Scalar, 3, 1> d = s.template tail<3>();
   const Eigen::Matrix<Scalar, 3, 1> w(u(1), u(2), Scalar(0.0));
   const Eigen::Matrix<Scalar, 3, 1> wd = w.cross(d);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <random>
 
 namespace stylet {
@@ -24,7 +23,8 @@ TEST(GeometricModel, Eq5MatricesEqualElementWiseEq3) {
     const double dx = s(3), dy = s(4), dz = s(5), us = in(0), ux = in(1), uy = in(2);
     TipState elementwise;
     elementwise << us * dx, us * dy, us * dz, -dz * uy, dz * ux, dx * uy - dy * ux;  // eq. 3
-    const TipState bilinear = (us * bilinearMatrixB1() + ux * bilinearMatrixB2() + uy * bilinearMatrixB3()) * s;
+    const TipState bilinear =
+        (us * bilinearMatrixB1() + ux * bilinearMatrixB2() + uy * bilinearMatrixB3()) * s;
     EXPECT_LT((bilinear - elementwise).norm(), 1e-12);
     EXPECT_LT((tipStateDerivative(s, in) - elementwise).norm(), 1e-12);
   }

@@ -6,7 +6,8 @@
 
 namespace stylet {
 
-TendonCurvatureCurve::TendonCurvatureCurve(std::vector<double> tensions_N, std::vector<double> curvatures_per_mm)
+TendonCurvatureCurve::TendonCurvatureCurve(std::vector<double> tensions_N,
+                                           std::vector<double> curvatures_per_mm)
     : tensions_N_(std::move(tensions_N)), curvatures_per_mm_(std::move(curvatures_per_mm)) {}
 
 TendonCurvatureCurve TendonCurvatureCurve::linear(double curvature_per_tension_per_mm_N) {
@@ -23,8 +24,8 @@ TendonCurvatureCurve TendonCurvatureCurve::fromSamples(std::vector<double> tensi
   }
   std::vector<double> tensions{0.0}, curvatures{0.0};
   for (std::size_t i = 0; i < tensions_N.size(); ++i) {
-    if (!std::isfinite(tensions_N[i]) || !std::isfinite(curvatures_per_mm[i]) || tensions_N[i] <= tensions.back() ||
-        curvatures_per_mm[i] <= curvatures.back()) {
+    if (!std::isfinite(tensions_N[i]) || !std::isfinite(curvatures_per_mm[i]) ||
+        tensions_N[i] <= tensions.back() || curvatures_per_mm[i] <= curvatures.back()) {
       throw std::invalid_argument(
           "curvature curve samples must be finite, with tension > 0 N and curvature > 0 1/mm, both strictly "
           "increasing");
@@ -55,7 +56,8 @@ double TendonCurvatureCurve::tension(double curvature_per_mm) const {
   const double k = std::max(curvature_per_mm, 0.0);
   const auto upper = std::upper_bound(curvatures_per_mm_.begin() + 1, curvatures_per_mm_.end() - 1, k);
   const std::size_t i = static_cast<std::size_t>(upper - curvatures_per_mm_.begin()) - 1;
-  const double inverse_slope = (tensions_N_[i + 1] - tensions_N_[i]) / (curvatures_per_mm_[i + 1] - curvatures_per_mm_[i]);
+  const double inverse_slope =
+      (tensions_N_[i + 1] - tensions_N_[i]) / (curvatures_per_mm_[i + 1] - curvatures_per_mm_[i]);
   return tensions_N_[i] + inverse_slope * (k - curvatures_per_mm_[i]);
 }
 

@@ -18,7 +18,8 @@ class TendonCurvatureCurve final {
   static TendonCurvatureCurve linear(double curvature_per_tension_per_mm_N);
   /// Samples with tensions strictly increasing and > 0 [N], curvatures strictly increasing and > 0 [1/mm].
   /// Throws std::invalid_argument otherwise.
-  static TendonCurvatureCurve fromSamples(std::vector<double> tensions_N, std::vector<double> curvatures_per_mm);
+  static TendonCurvatureCurve fromSamples(std::vector<double> tensions_N,
+                                          std::vector<double> curvatures_per_mm);
 
   TendonCurvatureCurve() : TendonCurvatureCurve(linear(kPaperCurvaturePerTension)) {}
 

@@ -23,7 +23,8 @@ TensionMapping::TensionMapping(TensionMappingParameters parameters) : parameters
 
 Eigen::Vector2d TensionMapping::curvatureFromTensions(const Eigen::Vector3d& tensions_N) const {
   Eigen::Vector2d curvature = Eigen::Vector2d::Zero();
-  for (int j = 0; j < 3; ++j) curvature += parameters_.tendon_curves[j].curvature(tensions_N(j)) * directions_.col(j);
+  for (int j = 0; j < 3; ++j)
+    curvature += parameters_.tendon_curves[j].curvature(tensions_N(j)) * directions_.col(j);
   return curvature;
 }
 
@@ -91,7 +92,8 @@ TensionRequest TensionMapping::tensionsForCurvature(const Eigen::Vector2d& curva
     const double residual = (directions_ * k - curvature_per_mm).norm();
     double total = 0.0;
     for (int j = 0; j < 3; ++j) total += parameters_.tendon_curves[j].tension(k(j));
-    if (residual < best_residual - tolerance || (residual <= best_residual + tolerance && total < best_total)) {
+    if (residual < best_residual - tolerance ||
+        (residual <= best_residual + tolerance && total < best_total)) {
       best_residual = residual;
       best_total = total;
       best_k = k;
@@ -99,7 +101,8 @@ TensionRequest TensionMapping::tensionsForCurvature(const Eigen::Vector2d& curva
   }
   TensionRequest request;
   for (int j = 0; j < 3; ++j) {
-    request.tensions_N(j) = std::min(parameters_.tendon_curves[j].tension(best_k(j)), parameters_.max_tension_N);
+    request.tensions_N(j) =
+        std::min(parameters_.tendon_curves[j].tension(best_k(j)), parameters_.max_tension_N);
     request.saturated[static_cast<std::size_t>(j)] = best_k(j) >= max_contribution_per_mm_(j) - tolerance;
   }
   request.achieved_curvature_per_mm = directions_ * best_k;
@@ -114,7 +117,8 @@ TensionRequest TensionMapping::tensionsForVirtualInput(const VirtualInput& input
   if (std::abs(speed) < kMinimumInsertionSpeed_mm_per_s) {
     if (bend_rates.norm() == 0.0) return TensionRequest{};
     // Any finite tension is too little; ask for the tendons' limit in the requested direction.
-    TensionRequest request = tensionsForCurvature(bend_rates.normalized() * 1e3 * max_contribution_per_mm_.maxCoeff());
+    TensionRequest request =
+        tensionsForCurvature(bend_rates.normalized() * 1e3 * max_contribution_per_mm_.maxCoeff());
     request.reachable = false;
     return request;
   }

@@ -24,9 +24,9 @@ struct TensionMappingParameters {
 struct TensionRequest {
   Eigen::Vector3d tensions_N = Eigen::Vector3d::Zero();
   Eigen::Vector2d achieved_curvature_per_mm = Eigen::Vector2d::Zero();
-  bool reachable = true;                      ///< the requested curvature is produced exactly
-  std::array<bool, 3> saturated{};            ///< tendon j is at max_tension_N
-  double curvature_error_per_mm = 0.0;        ///< |achieved - requested|
+  bool reachable = true;                ///< the requested curvature is produced exactly
+  std::array<bool, 3> saturated{};      ///< tendon j is at max_tension_N
+  double curvature_error_per_mm = 0.0;  ///< |achieved - requested|
 };
 
 class TensionMapping final {
@@ -44,7 +44,8 @@ class TensionMapping final {
   /// d(kappa_x, kappa_y)/d tau [1/(mm N)].
   Eigen::Matrix<double, 2, 3> curvatureJacobian(const Eigen::Vector3d& tensions_N) const;
   /// Forward map eq. 10: (u_s, u_x, u_y).
-  VirtualInput virtualInputFromTensions(double insertion_speed_mm_per_s, const Eigen::Vector3d& tensions_N) const;
+  VirtualInput virtualInputFromTensions(double insertion_speed_mm_per_s,
+                                        const Eigen::Vector3d& tensions_N) const;
 
   /// Inverse map: bounded least squares min |kappa(tau) - kappa_ref| with 0 <= tau <= max_tension_N; among
   /// the minimizers (the common-mode null space) the least total tension.

@@ -70,7 +70,9 @@ uint32_t centerline(void* instance, double* points_mm, uint32_t capacity) {
   }
 }
 
-const char* lastError(const void* instance) { return static_cast<const DriverInstance*>(instance)->last_error.c_str(); }
+const char* lastError(const void* instance) {
+  return static_cast<const DriverInstance*>(instance)->last_error.c_str();
+}
 
 }  // namespace
 
@@ -100,7 +102,8 @@ stylet_measurement toAbi(const Measurement& m) {
     out.tendon_tension_N[i] = m.tendon_tensions_N(i);
   }
   out.stage_position_mm = m.stage_position_mm;
-  out.valid_fields = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION | STYLET_MEASURED_STAGE_POSITION |
+  out.valid_fields = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION |
+                     STYLET_MEASURED_STAGE_POSITION |
                      (m.has_tendon_tensions ? static_cast<uint32_t>(STYLET_MEASURED_TENDON_TENSIONS) : 0u);
   return out;
 }

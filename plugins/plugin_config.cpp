@@ -34,8 +34,9 @@ TendonCurvatureCurve calibrationCurve(const YAML::Node& tendon, const std::strin
     if (tendon["curvature_per_tension_per_mm_N"]) {
       return TendonCurvatureCurve::linear(asFiniteNumber(tendon["curvature_per_tension_per_mm_N"], where));
     }
-    return TendonCurvatureCurve::fromSamples(asNumberList(child(tendon, "tension_N", where), where + ".tension_N"),
-                                             asNumberList(child(tendon, "curvature_per_mm", where), where + ".curvature_per_mm"));
+    return TendonCurvatureCurve::fromSamples(
+        asNumberList(child(tendon, "tension_N", where), where + ".tension_N"),
+        asNumberList(child(tendon, "curvature_per_mm", where), where + ".curvature_per_mm"));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(where + ": " + e.what());
   }
@@ -88,8 +89,9 @@ TensionMappingParameters readTensionMapping(const YAML::Node& mapping, const std
   }
   const YAML::Node coefficient = child(mapping, "curvature_per_tension_per_mm_N", path);
   const std::string where = path + ".curvature_per_tension_per_mm_N";
-  std::vector<double> values =
-      coefficient.IsSequence() ? asNumberList(coefficient, where) : std::vector<double>{asFiniteNumber(coefficient, where)};
+  std::vector<double> values = coefficient.IsSequence()
+                                   ? asNumberList(coefficient, where)
+                                   : std::vector<double>{asFiniteNumber(coefficient, where)};
   if (values.size() == 1) values.assign(3, values[0]);
   if (values.size() != 3) throw ConfigError(where + ": expected one number or three");
   try {
@@ -113,9 +115,11 @@ std::array<TendonCurvatureCurve, 3> readCalibrationFile(const std::string& file)
     throw ConfigError(file + ": expected 'format: stylet-calibration/1'");
   }
   const YAML::Node tendons = root["tendons"];
-  if (!tendons.IsSequence() || tendons.size() != 3) throw ConfigError(file + ": tendons: expected a list of 3 entries");
+  if (!tendons.IsSequence() || tendons.size() != 3)
+    throw ConfigError(file + ": tendons: expected a list of 3 entries");
   std::array<TendonCurvatureCurve, 3> curves;
-  for (std::size_t j = 0; j < 3; ++j) curves[j] = calibrationCurve(tendons[j], file + ": tendons[" + std::to_string(j) + "]");
+  for (std::size_t j = 0; j < 3; ++j)
+    curves[j] = calibrationCurve(tendons[j], file + ": tendons[" + std::to_string(j) + "]");
   return curves;
 }
 

@@ -61,8 +61,8 @@ const Api* checkedApi(const SharedLibrary& library, const Api* api) {
 const stylet_controller_api* controllerApi(const SharedLibrary& library) {
   auto entry = reinterpret_cast<stylet_controller_entry_fn>(library.symbol(STYLET_CONTROLLER_ENTRY));
   const stylet_controller_api* api = checkedApi(library, entry());
-  if (!api->create || !api->destroy || !api->preview_length || !api->reset || !api->update || !api->status_name ||
-      !api->last_error) {
+  if (!api->create || !api->destroy || !api->preview_length || !api->reset || !api->update ||
+      !api->status_name || !api->last_error) {
     throw PluginLoadError(library.file().string() + ": controller API has a null function");
   }
   return api;
@@ -92,14 +92,17 @@ void* createInstance(const SharedLibrary& library, const Api* api, const std::st
 class ControllerPlugin final : public TipController {
  public:
   ControllerPlugin(const std::filesystem::path& file, const std::string& config_text)
-      : library_(file), api_(controllerApi(library_)), instance_(createInstance(library_, api_, config_text)) {
+      : library_(file),
+        api_(controllerApi(library_)),
+        instance_(createInstance(library_, api_, config_text)) {
     preview_length_ = static_cast<int>(api_->preview_length(instance_));
   }
   ~ControllerPlugin() override { api_->destroy(instance_); }
 
   int previewLength() const override { return preview_length_; }
   void reset() override { check(api_->reset(instance_), "reset"); }
-  Command update(const Measurement& measurement, const Eigen::Matrix3Xd& preview, ControllerReport& report) override {
+  Command update(const Measurement& measurement, const Eigen::Matrix3Xd& preview,
+                 ControllerReport& report) override {
     const stylet_measurement m = toAbi(measurement);
     stylet_command command{};
     stylet_controller_report r{};
@@ -118,7 +121,8 @@ class ControllerPlugin final : public TipController {
  private:
   void check(stylet_status status, const char* call) const {
     if (status != STYLET_OK) {
-      throw ControllerError(library_.file().filename().string() + " " + call + ": " + api_->last_error(instance_));
+      throw ControllerError(library_.file().filename().string() + " " + call + ": " +
+                            api_->last_error(instance_));
     }
   }
   SharedLibrary library_;
@@ -179,7 +183,9 @@ std::filesystem::path executableDirectory() {
 
 }  // namespace
 
-std::string_view pluginKindName(PluginKind kind) { return kind == PluginKind::controller ? "controller" : "driver"; }
+std::string_view pluginKindName(PluginKind kind) {
+  return kind == PluginKind::controller ? "controller" : "driver";
+}
 
 std::string pluginFileName(PluginKind kind, const std::string& name) {
   return "libstylet_" + std::string(pluginKindName(kind)) + "_" + name + ".so";
@@ -195,7 +201,8 @@ std::vector<std::filesystem::path> pluginSearchDirectories() {
     }
   }
   for (const std::filesystem::path& dir :
-       {executableDirectory(), std::filesystem::path(STYLET_BUILD_PLUGIN_DIR), std::filesystem::path(STYLET_INSTALL_PLUGIN_DIR)}) {
+       {executableDirectory(), std::filesystem::path(STYLET_BUILD_PLUGIN_DIR),
+        std::filesystem::path(STYLET_INSTALL_PLUGIN_DIR)}) {
     if (!dir.empty()) dirs.push_back(dir);
   }
   return dirs;
@@ -212,11 +219,13 @@ std::filesystem::path locatePlugin(PluginKind kind, const std::string& name_or_p
   throw PluginLoadError(file + ": not found in " + searched + " (set STYLET_PLUGIN_PATH)");
 }
 
-std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path, const std::string& config_text) {
+std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
+                                                    const std::string& config_text) {
   return std::make_unique<ControllerPlugin>(locatePlugin(PluginKind::controller, name_or_path), config_text);
 }
 
-std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path, const std::string& config_text) {
+std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path,
+                                              const std::string& config_text) {
   return std::make_unique<DriverPlugin>(locatePlugin(PluginKind::driver, name_or_path), config_text);
 }
 
@@ -227,7 +236,8 @@ std::vector<PluginListing> discoverPlugins() {
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
       const std::string file = entry.path().filename().string();
-      if (file.rfind("libstylet_", 0) != 0 || entry.path().extension() != ".so" || !seen.insert(file).second) continue;
+      if (file.rfind("libstylet_", 0) != 0 || entry.path().extension() != ".so" || !seen.insert(file).second)
+        continue;
       PluginListing listing;
       listing.file = entry.path();
       listing.kind = file.rfind("libstylet_driver_", 0) == 0 ? PluginKind::driver : PluginKind::controller;

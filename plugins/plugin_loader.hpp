@@ -32,9 +32,11 @@ std::vector<std::filesystem::path> pluginSearchDirectories();
 std::filesystem::path locatePlugin(PluginKind kind, const std::string& name_or_path);
 
 /// Loads a controller plugin and creates an instance from config_text (YAML).
-std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path, const std::string& config_text);
+std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
+                                                    const std::string& config_text);
 /// Loads a driver plugin and creates an instance from config_text (YAML).
-std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path, const std::string& config_text);
+std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path,
+                                              const std::string& config_text);
 
 struct PluginListing {
   std::filesystem::path file;

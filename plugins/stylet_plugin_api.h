@@ -21,10 +21,10 @@ extern "C" {
 
 typedef enum stylet_status {
   STYLET_OK = 0,
-  STYLET_INVALID_CONFIG = 1,   /* create() rejected its configuration */
-  STYLET_INVALID_INPUT = 2,    /* a non-finite or out-of-range argument */
-  STYLET_SOLVER_FAILURE = 3,   /* the controller found no usable command */
-  STYLET_DEVICE_FAILURE = 4,   /* the driver's plant or hardware failed */
+  STYLET_INVALID_CONFIG = 1, /* create() rejected its configuration */
+  STYLET_INVALID_INPUT = 2,  /* a non-finite or out-of-range argument */
+  STYLET_SOLVER_FAILURE = 3, /* the controller found no usable command */
+  STYLET_DEVICE_FAILURE = 4, /* the driver's plant or hardware failed */
   STYLET_INTERNAL_ERROR = 5
 } stylet_status;
 
@@ -37,20 +37,20 @@ enum {
 };
 
 typedef struct stylet_measurement {
-  double time_s;                /* the driver's clock */
+  double time_s; /* the driver's clock */
   double tip_position_mm[3];
-  double tip_direction[3];      /* unit vector */
-  double stage_position_mm;     /* insertion stage travel along z */
+  double tip_direction[3];  /* unit vector */
+  double stage_position_mm; /* insertion stage travel along z */
   double tendon_tension_N[3];
-  uint32_t valid_fields;        /* STYLET_MEASURED_* bits */
+  uint32_t valid_fields; /* STYLET_MEASURED_* bits */
   uint32_t reserved;
 } stylet_measurement;
 
 /* A command carries both representations; a plant uses the one its configuration names. */
 typedef struct stylet_command {
-  double insertion_speed_mm_per_s;  /* u_s */
-  double bend_rate_rad_per_s[2];    /* u_x, u_y (virtual inputs) */
-  double tendon_tension_N[3];       /* physical inputs */
+  double insertion_speed_mm_per_s; /* u_s */
+  double bend_rate_rad_per_s[2];   /* u_x, u_y (virtual inputs) */
+  double tendon_tension_N[3];      /* physical inputs */
 } stylet_command;
 
 enum {
@@ -59,9 +59,9 @@ enum {
 };
 
 typedef struct stylet_controller_report {
-  uint32_t solver_status;    /* plugin-specific code, named by status_name */
-  uint32_t iterations;       /* objective evaluations */
-  uint32_t flags;            /* STYLET_REPORT_* bits */
+  uint32_t solver_status; /* plugin-specific code, named by status_name */
+  uint32_t iterations;    /* objective evaluations */
+  uint32_t flags;         /* STYLET_REPORT_* bits */
   uint32_t reserved;
   double cost;
   double planned_tip_position_mm[3]; /* end of the plan, for display; NaN if unknown */
@@ -79,8 +79,9 @@ typedef struct stylet_controller_api {
   uint32_t (*preview_length)(const void* instance);
   stylet_status (*reset)(void* instance);
   /* reference_preview_mm: preview_count points, 3 doubles each. Allocates nothing. */
-  stylet_status (*update)(void* instance, const stylet_measurement* measurement, const double* reference_preview_mm,
-                          uint32_t preview_count, stylet_command* command, stylet_controller_report* report);
+  stylet_status (*update)(void* instance, const stylet_measurement* measurement,
+                          const double* reference_preview_mm, uint32_t preview_count, stylet_command* command,
+                          stylet_controller_report* report);
   const char* (*status_name)(uint32_t solver_status);
   const char* (*last_error)(const void* instance);
 } stylet_controller_api;

@@ -12,8 +12,9 @@ ClosedLoopOutcome safeStop(PlantDriver& plant, int steps, std::string reason) {
 
 }  // namespace
 
-ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller, const ReferenceTrajectory& reference,
-                                SensorModel& sensor, const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
+ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
+                                const ReferenceTrajectory& reference, SensorModel& sensor,
+                                const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
                                 StepObserver& observer) {
   Eigen::Matrix3Xd preview(3, controller.previewLength());
   double previous_time_s = -1.0;
@@ -32,7 +33,8 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller, c
     } catch (const std::exception& e) {
       return safeStop(plant, k, std::string("plant measurement failed: ") + e.what());
     }
-    if (auto problem = limiter.checkMeasurement(record.truth, previous_time_s)) return safeStop(plant, k, *problem);
+    if (auto problem = limiter.checkMeasurement(record.truth, previous_time_s))
+      return safeStop(plant, k, *problem);
     previous_time_s = record.truth.time_s;
     // The reference is indexed by step, so the plant's clock jitter (hardware) does not shift it.
     const double t_k = k * settings.sample_time_s;

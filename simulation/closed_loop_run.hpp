@@ -44,8 +44,9 @@ struct ClosedLoopOutcome {
   std::string stop_reason;  ///< empty when the run completed
 };
 
-ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller, const ReferenceTrajectory& reference,
-                                SensorModel& sensor, const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
+ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
+                                const ReferenceTrajectory& reference, SensorModel& sensor,
+                                const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
                                 StepObserver& observer);
 
 }  // namespace stylet

@@ -57,9 +57,11 @@ void GeometricPlant::writeCommand(const Command& command) {
 }
 
 void GeometricPlant::advance(double duration_s) {
-  if (!(std::isfinite(duration_s) && duration_s >= 0.0)) throw PlantError("geometric plant: bad advance duration");
+  if (!(std::isfinite(duration_s) && duration_s >= 0.0))
+    throw PlantError("geometric plant: bad advance duration");
   const double dt = duration_s / settings_.substeps;
-  for (int i = 0; i < settings_.substeps; ++i) state_ = stepTipState(state_, applied_input_, dt, settings_.discretization);
+  for (int i = 0; i < settings_.substeps; ++i)
+    state_ = stepTipState(state_, applied_input_, dt, settings_.discretization);
   if (!state_.allFinite()) throw PlantError("geometric plant: state became non-finite");
   time_s_ += duration_s;
   stage_position_mm_ += applied_input_(0) * duration_s;

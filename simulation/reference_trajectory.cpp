@@ -11,7 +11,8 @@ namespace stylet {
 namespace {
 
 // Interpolates linearly between knots (increasing), clamping outside.
-Eigen::Vector3d interpolate(const std::vector<double>& knots, const std::vector<Eigen::Vector3d>& values, double at) {
+Eigen::Vector3d interpolate(const std::vector<double>& knots, const std::vector<Eigen::Vector3d>& values,
+                            double at) {
   if (at <= knots.front()) return values.front();
   if (at >= knots.back()) return values.back();
   const auto upper = std::upper_bound(knots.begin(), knots.end(), at);
@@ -36,7 +37,8 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
         throw std::invalid_argument("helix needs pitch > 0 mm, radius >= 0 mm and speed > 0 mm/s");
       }
       // A circular helix q(phi) = (r cos phi, r sin phi, c phi), c = pitch / 2 pi, tilted about x by
-      // beta = atan(r / c) so that its tangent at the start is +z: constant curvature r / (r^2 + c^2) from t = 0.
+      // beta = atan(r / c) so that its tangent at the start is +z: constant curvature r / (r^2 + c^2) from t
+      // = 0.
       const double c = spec_.pitch_mm / two_pi;
       const double length_per_rad = std::hypot(spec_.radius_mm, c);
       const double beta = std::atan2(spec_.radius_mm, c);
@@ -49,12 +51,14 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
       break;
     }
     case ReferenceType::sinusoid:
-      if (!(spec_.wavelength_mm.array() > 0.0).all()) throw std::invalid_argument("sinusoid wavelengths must be > 0 mm");
+      if (!(spec_.wavelength_mm.array() > 0.0).all())
+        throw std::invalid_argument("sinusoid wavelengths must be > 0 mm");
       path_ = [s = spec_, two_pi](double t) -> Eigen::Vector3d {
         const double z = s.axial_speed_mm_per_s * t;
         const double w = std::max(z - s.straight_depth_mm, 0.0);
-        return s.start_mm + Eigen::Vector3d(s.amplitude_mm.x() * (1.0 - std::cos(two_pi * w / s.wavelength_mm.x())),
-                                            s.amplitude_mm.y() * (1.0 - std::cos(two_pi * w / s.wavelength_mm.y())), z);
+        return s.start_mm +
+               Eigen::Vector3d(s.amplitude_mm.x() * (1.0 - std::cos(two_pi * w / s.wavelength_mm.x())),
+                               s.amplitude_mm.y() * (1.0 - std::cos(two_pi * w / s.wavelength_mm.y())), z);
       };
       break;
     case ReferenceType::polyline: {
@@ -66,9 +70,8 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
         if (length <= 0.0) throw std::invalid_argument("polyline waypoints must be distinct");
         cumulative_length_mm_.push_back(cumulative_length_mm_.back() + length);
       }
-      path_ = [lengths = cumulative_length_mm_, points = spec_.waypoints_mm, speed = spec_.speed_mm_per_s](double t) {
-        return interpolate(lengths, points, speed * t);
-      };
+      path_ = [lengths = cumulative_length_mm_, points = spec_.waypoints_mm,
+               speed = spec_.speed_mm_per_s](double t) { return interpolate(lengths, points, speed * t); };
       break;
     }
     case ReferenceType::waypoints_csv:
@@ -76,20 +79,27 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
         throw std::invalid_argument("waypoint table needs at least one row");
       }
       for (std::size_t i = 1; i < spec_.times_s.size(); ++i) {
-        if (!(spec_.times_s[i] > spec_.times_s[i - 1])) throw std::invalid_argument("waypoint times must increase");
+        if (!(spec_.times_s[i] > spec_.times_s[i - 1]))
+          throw std::invalid_argument("waypoint times must increase");
       }
-      path_ = [times = spec_.times_s, points = spec_.points_mm](double t) { return interpolate(times, points, t); };
+      path_ = [times = spec_.times_s, points = spec_.points_mm](double t) {
+        return interpolate(times, points, t);
+      };
       break;
   }
 }
 
-Eigen::Vector3d ReferenceTrajectory::positionAt(double time_s) const { return path_(std::min(time_s, spec_.end_time_s)); }
-
-void ReferenceTrajectory::sample(double start_time_s, double step_s, Eigen::Matrix3Xd& out) const {
-  for (Eigen::Index i = 0; i < out.cols(); ++i) out.col(i) = positionAt(start_time_s + static_cast<double>(i) * step_s);
+Eigen::Vector3d ReferenceTrajectory::positionAt(double time_s) const {
+  return path_(std::min(time_s, spec_.end_time_s));
 }
 
-void readWaypointsCsv(const std::string& path, std::vector<double>& times_s, std::vector<Eigen::Vector3d>& points_mm) {
+void ReferenceTrajectory::sample(double start_time_s, double step_s, Eigen::Matrix3Xd& out) const {
+  for (Eigen::Index i = 0; i < out.cols(); ++i)
+    out.col(i) = positionAt(start_time_s + static_cast<double>(i) * step_s);
+}
+
+void readWaypointsCsv(const std::string& path, std::vector<double>& times_s,
+                      std::vector<Eigen::Vector3d>& points_mm) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open waypoint file");
   times_s.clear();
@@ -111,7 +121,8 @@ void readWaypointsCsv(const std::string& path, std::vector<double>& times_s, std
                                ": expected 4 numbers time_s,x_mm,y_mm,z_mm");
     }
     for (double x : v) {
-      if (!std::isfinite(x)) throw std::runtime_error(path + ":" + std::to_string(line_number) + ": non-finite value");
+      if (!std::isfinite(x))
+        throw std::runtime_error(path + ":" + std::to_string(line_number) + ": non-finite value");
     }
     if (!times_s.empty() && !(v[0] > times_s.back())) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": time_s must increase");

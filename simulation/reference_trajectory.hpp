@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Reference tip paths p_ref(t) [mm] over time [s]. Every parametric path starts at its start point tangent to
-/// +z (the helix's axis is tilted to make it so); after end_time_s the reference holds its last point.
+/// Reference tip paths p_ref(t) [mm] over time [s]. Every parametric path starts at its start point tangent
+/// to +z (the helix's axis is tilted to make it so); after end_time_s the reference holds its last point.
 
 #include <Eigen/Core>
 #include <functional>
@@ -33,7 +33,8 @@ struct ReferenceSpec {
 
 class ReferenceTrajectory final {
  public:
-  /// Throws std::invalid_argument on a spec that cannot define a path (too few waypoints, times not increasing).
+  /// Throws std::invalid_argument on a spec that cannot define a path (too few waypoints, times not
+  /// increasing).
   explicit ReferenceTrajectory(const ReferenceSpec& spec);
 
   Eigen::Vector3d positionAt(double time_s) const;
@@ -47,8 +48,9 @@ class ReferenceTrajectory final {
   std::vector<double> cumulative_length_mm_;  // polyline arc length at each waypoint
 };
 
-/// Reads "time_s,x_mm,y_mm,z_mm" rows (one header line allowed). Throws std::runtime_error naming the file and
-/// line on a malformed row, a non-finite value or times that do not increase.
-void readWaypointsCsv(const std::string& path, std::vector<double>& times_s, std::vector<Eigen::Vector3d>& points_mm);
+/// Reads "time_s,x_mm,y_mm,z_mm" rows (one header line allowed). Throws std::runtime_error naming the file
+/// and line on a malformed row, a non-finite value or times that do not increase.
+void readWaypointsCsv(const std::string& path, std::vector<double>& times_s,
+                      std::vector<Eigen::Vector3d>& points_mm);
 
 }  // namespace stylet

@@ -7,13 +7,16 @@
 namespace stylet {
 
 SafetyLimiter::SafetyLimiter(const SafetyLimits& limits) : limits_(limits) {
-  if (!(limits_.max_tension_N > 0.0) || !(limits_.min_insertion_speed_mm_per_s < limits_.max_insertion_speed_mm_per_s) ||
+  if (!(limits_.max_tension_N > 0.0) ||
+      !(limits_.min_insertion_speed_mm_per_s < limits_.max_insertion_speed_mm_per_s) ||
       !(limits_.max_depth_mm > 0.0) || !(limits_.controller_deadline_s >= 0.0)) {
-    throw std::invalid_argument("safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0");
+    throw std::invalid_argument(
+        "safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0");
   }
 }
 
-std::optional<std::string> SafetyLimiter::checkMeasurement(const Measurement& m, double previous_time_s) const {
+std::optional<std::string> SafetyLimiter::checkMeasurement(const Measurement& m,
+                                                           double previous_time_s) const {
   if (!std::isfinite(m.time_s) || !m.tip_position_mm.allFinite() || !m.tip_direction.allFinite() ||
       !std::isfinite(m.stage_position_mm) || (m.has_tendon_tensions && !m.tendon_tensions_N.allFinite())) {
     return "plant returned a non-finite measurement";
@@ -27,7 +30,8 @@ std::optional<std::string> SafetyLimiter::checkMeasurement(const Measurement& m,
   return std::nullopt;
 }
 
-std::optional<std::string> SafetyLimiter::checkCommand(const Command& command, double update_wall_time_s) const {
+std::optional<std::string> SafetyLimiter::checkCommand(const Command& command,
+                                                       double update_wall_time_s) const {
   if (!command.virtual_input.allFinite() || !command.tendon_tensions_N.allFinite()) {
     return "controller returned a non-finite command";
   }
@@ -43,7 +47,8 @@ LimitedCommand SafetyLimiter::limit(const Command& command) const {
   double& speed = out.command.virtual_input(0);
   const double clamped_speed =
       std::clamp(speed, limits_.min_insertion_speed_mm_per_s, limits_.max_insertion_speed_mm_per_s);
-  const Eigen::Vector3d clamped_tensions = command.tendon_tensions_N.cwiseMax(0.0).cwiseMin(limits_.max_tension_N);
+  const Eigen::Vector3d clamped_tensions =
+      command.tendon_tensions_N.cwiseMax(0.0).cwiseMin(limits_.max_tension_N);
   out.clamped = clamped_speed != speed || clamped_tensions != command.tendon_tensions_N;
   speed = clamped_speed;
   out.command.tendon_tensions_N = clamped_tensions;

@@ -15,8 +15,8 @@ struct SafetyLimits {
   double max_tension_N = 7.0;
   double max_insertion_speed_mm_per_s = 25.0;
   double min_insertion_speed_mm_per_s = -5.0;
-  double max_depth_mm = 300.0;        ///< tip z and stage travel
-  double controller_deadline_s = 0.0; ///< wall time allowed per controller update; 0 = none
+  double max_depth_mm = 300.0;         ///< tip z and stage travel
+  double controller_deadline_s = 0.0;  ///< wall time allowed per controller update; 0 = none
 };
 
 struct LimitedCommand {

@@ -15,10 +15,12 @@ SensorModel::SensorModel(const SensorSettings& settings) : settings_(settings), 
 Measurement SensorModel::observe(const Measurement& truth) {
   Measurement seen = truth;
   if (settings_.position_noise_std_mm > 0.0) {
-    for (int i = 0; i < 3; ++i) seen.tip_position_mm(i) += settings_.position_noise_std_mm * normal_(generator_);
+    for (int i = 0; i < 3; ++i)
+      seen.tip_position_mm(i) += settings_.position_noise_std_mm * normal_(generator_);
   }
   if (settings_.direction_noise_std_rad > 0.0) {
-    for (int i = 0; i < 3; ++i) seen.tip_direction(i) += settings_.direction_noise_std_rad * normal_(generator_);
+    for (int i = 0; i < 3; ++i)
+      seen.tip_direction(i) += settings_.direction_noise_std_rad * normal_(generator_);
     seen.tip_direction.normalize();
   }
   return seen;

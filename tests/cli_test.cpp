@@ -33,7 +33,9 @@ fs::path freshDir(const std::string& name) {
   return dir;
 }
 
-nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(std::ifstream(dir / "summary.json")); }
+nlohmann::json summary(const fs::path& dir) {
+  return nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+}
 
 TEST(Cli, RunWritesTheRunFolder) {
   const fs::path out = freshDir("run");
@@ -43,8 +45,10 @@ TEST(Cli, RunWritesTheRunFolder) {
   EXPECT_NEAR(s["final_error_mm"].get<double>(), 0.144, 0.005);
   EXPECT_EQ(s["steps"], 210);
   EXPECT_EQ(s["reference_mode"], "preview");
-  EXPECT_NE(s["controller_plugin"].get<std::string>().find("libstylet_controller_bilinear_mpc.so"), std::string::npos);
-  for (const char* key : {"max_error_mm", "rms_error_mm", "max_tension_N", "solver_failures"}) EXPECT_TRUE(s.contains(key));
+  EXPECT_NE(s["controller_plugin"].get<std::string>().find("libstylet_controller_bilinear_mpc.so"),
+            std::string::npos);
+  for (const char* key : {"max_error_mm", "rms_error_mm", "max_tension_N", "solver_failures"})
+    EXPECT_TRUE(s.contains(key));
   EXPECT_GT(s["solve_time_us"]["median"].get<double>(), 0.0);
   EXPECT_GE(s["solve_time_us"]["p99"].get<double>(), s["solve_time_us"]["median"].get<double>());
   EXPECT_TRUE(fs::exists(out / "scenario.resolved.yaml"));
@@ -61,8 +65,9 @@ TEST(Cli, RunWritesTheRunFolder) {
 
 TEST(Cli, SeveralScenariosGetATableAndAFolderEach) {
   const fs::path out = freshDir("several");
-  const Result r = stylet("run scenarios/paper/fixed_target_2.yaml scenarios/paper/tension_fixed_target_2.yaml --out " +
-                          out.string() + " --set outputs.plots=false");
+  const Result r =
+      stylet("run scenarios/paper/fixed_target_2.yaml scenarios/paper/tension_fixed_target_2.yaml --out " +
+             out.string() + " --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("fixed_target_2"), std::string::npos);
   EXPECT_NE(r.output.find("0.1370"), std::string::npos);  // the paper's figure beside ours
@@ -75,7 +80,8 @@ TEST(Cli, BrokenScenarioFailsCleanlyWithoutResults) {
   const fs::path out = freshDir("broken");
   const Result r = stylet("run tests/broken_scenarios/05_horizon_not_integer.yaml --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("05_horizon_not_integer.yaml:3:12: controller.horizon: expected an integer"), std::string::npos)
+  EXPECT_NE(r.output.find("05_horizon_not_integer.yaml:3:12: controller.horizon: expected an integer"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -111,7 +117,8 @@ TEST(Cli, ControllerNanStopsTheRunSafely) {
                           " --set outputs.plots=false --set controller.plugin=" STYLET_TEST_PLUGIN_DIR
                           "/libstylet_controller_test_nan_after_3.so");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("stopped safely: fixed_target_1: controller returned a non-finite command"), std::string::npos)
+  EXPECT_NE(r.output.find("stopped safely: fixed_target_1: controller returned a non-finite command"),
+            std::string::npos)
       << r.output;
   const auto s = summary(out);
   EXPECT_TRUE(s["stopped_early"].get<bool>());
@@ -120,8 +127,12 @@ TEST(Cli, ControllerNanStopsTheRunSafely) {
 
 TEST(Cli, PreviewTracksTighterThanHeld) {
   const fs::path preview = freshDir("preview"), held = freshDir("held");
-  ASSERT_EQ(stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --out " + preview.string()).exit_code, 0);
-  ASSERT_EQ(stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --set controller.reference_mode=held --out " +
+  ASSERT_EQ(
+      stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --out " + preview.string())
+          .exit_code,
+      0);
+  ASSERT_EQ(stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --set "
+                   "controller.reference_mode=held --out " +
                    held.string())
                 .exit_code,
             0);

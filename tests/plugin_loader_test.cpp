@@ -1,9 +1,10 @@
 // Loading plugins: every failure names the file and the reason; the host stops safely on a bad command.
 
+#include "plugins/plugin_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include "apps/scenario/scenario.hpp"
-#include "plugins/plugin_loader.hpp"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
@@ -21,7 +22,8 @@ std::string loadError(const std::string& file, const std::string& config = "a: 1
 }
 
 TEST(PluginLoader, MissingFile) {
-  EXPECT_EQ(loadError(kDir + "/libstylet_controller_nothing.so"), kDir + "/libstylet_controller_nothing.so: no such file");
+  EXPECT_EQ(loadError(kDir + "/libstylet_controller_nothing.so"),
+            kDir + "/libstylet_controller_nothing.so: no such file");
 }
 
 TEST(PluginLoader, UnknownNameListsTheSearchPath) {
@@ -57,7 +59,8 @@ TEST(PluginLoader, RejectedConfiguration) {
   EXPECT_EQ(loadError(file, "x"), file + ": rejected its configuration: config starts with x");
   // The real MPC plugin names the key it rejects.
   const std::string mpc = loadError("bilinear_mpc", "horizon: 5\n");
-  EXPECT_NE(mpc.find("rejected its configuration: controller.sample_time_s: missing"), std::string::npos) << mpc;
+  EXPECT_NE(mpc.find("rejected its configuration: controller.sample_time_s: missing"), std::string::npos)
+      << mpc;
 }
 
 TEST(PluginLoader, FindsTheShippedPluginsByName) {
@@ -81,8 +84,8 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   auto plant = loadDriverPlugin(s.plant_driver, s.plant_config_yaml);
   SensorModel sensor(SensorSettings{});
   RecordingObserver observer;
-  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor,
-                                                  SafetyLimiter(s.safety), {0.05, 50}, observer);
+  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
+                                                  sensor, SafetyLimiter(s.safety), {0.05, 50}, observer);
   EXPECT_TRUE(outcome.stopped_early);
   EXPECT_EQ(outcome.steps_completed, 3);
   EXPECT_EQ(outcome.stop_reason, "controller returned a non-finite command");
@@ -103,8 +106,8 @@ TEST(HostSafety, MissedDeadlineStopsSafely) {
   SafetyLimits limits = s.safety;
   limits.controller_deadline_s = 1e-9;  // no solve is that fast
   RecordingObserver observer;
-  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor,
-                                                  SafetyLimiter(limits), {0.05, 10}, observer);
+  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
+                                                  sensor, SafetyLimiter(limits), {0.05, 10}, observer);
   EXPECT_TRUE(outcome.stopped_early);
   EXPECT_EQ(outcome.steps_completed, 0);
   EXPECT_NE(outcome.stop_reason.find("missed its deadline"), std::string::npos);

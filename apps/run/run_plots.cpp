@@ -44,12 +44,13 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
         "set output 'tensions.png'\nset title '"
      << title
      << " - tendon tensions'\nset ylabel 'tension [N]'\n"
-        "plot log u 2:19 every ::1 w steps lw 2 t 'tendon 1', log u 2:20 every ::1 w steps lw 2 t 'tendon 2', "
+        "plot log u 2:19 every ::1 w steps lw 2 t 'tendon 1', log u 2:20 every ::1 w steps lw 2 t 'tendon "
+        "2', "
         "log u 2:21 every ::1 w steps lw 2 t 'tendon 3'\n";
   gp.close();
-  const std::string command =
-      "cd '" + run_dir.string() + "' && gnuplot plots.gp > plots.log 2>&1";
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return "gnuplot not found (apt-get install gnuplot-nox)";
+  const std::string command = "cd '" + run_dir.string() + "' && gnuplot plots.gp > plots.log 2>&1";
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    return "gnuplot not found (apt-get install gnuplot-nox)";
   if (std::system(command.c_str()) != 0) return "gnuplot failed, see " + (run_dir / "plots.log").string();
   return {};
 }

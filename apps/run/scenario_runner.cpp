@@ -15,7 +15,11 @@ namespace {
 class ProgressObserver final : public StepObserver {
  public:
   ProgressObserver(StepObserver& inner, const std::string& name, int steps, bool enabled)
-      : inner_(inner), name_(name), steps_(steps), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+      : inner_(inner),
+        name_(name),
+        steps_(steps),
+        enabled_(enabled),
+        start_(std::chrono::steady_clock::now()) {}
   ~ProgressObserver() override {
     if (printed_) std::fprintf(stderr, "\n");
   }
@@ -53,7 +57,8 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"rms_error_mm", st.rms_error_mm},
       {"final_position_mm", {st.final_position_mm.x(), st.final_position_mm.y(), st.final_position_mm.z()}},
       {"max_tension_N", st.max_tension_N},
-      {"solve_time_us", {{"median", r.median_solve_us}, {"p99", r.p99_solve_us}, {"max", percentile(st.solve_times_us, 1.0)}}},
+      {"solve_time_us",
+       {{"median", r.median_solve_us}, {"p99", r.p99_solve_us}, {"max", percentile(st.solve_times_us, 1.0)}}},
       {"solver_failures", st.solver_failures},
       {"solver_status_counts", st.solver_status_counts},
       {"tensions_unreachable_steps", st.unreachable_steps},
@@ -90,9 +95,9 @@ LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
 RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,
                       bool show_progress) {
   std::filesystem::create_directories(out_dir);
-  std::ofstream(out_dir / "scenario.resolved.yaml") << "# " << scenario.source_file
-                                                    << " with every default filled in\n"
-                                                    << emitYaml(scenario.resolved);
+  std::ofstream(out_dir / "scenario.resolved.yaml")
+      << "# " << scenario.source_file << " with every default filled in\n"
+      << emitYaml(scenario.resolved);
   RunReport report;
   const ReferenceTrajectory reference(scenario.reference);
   SensorModel sensor(scenario.sensor);

@@ -8,7 +8,8 @@ namespace stylet {
 
 StepLog::StepLog(const std::string& csv_path) : csv_(csv_path) {
   if (!csv_) throw std::runtime_error(csv_path + ": cannot create log file");
-  csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_z_mm,"
+  csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
+          "z_mm,"
           "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
           "solver_iterations,solve_time_us,cost,status,unreachable,clamped\n";
   csv_.precision(10);
@@ -20,13 +21,13 @@ void StepLog::onStep(const StepRecord& r) {
   const std::string status = r.final_row ? "final" : r.report.status_name;
   csv_ << r.step << ',' << t.time_s << ',' << t.tip_position_mm.x() << ',' << t.tip_position_mm.y() << ','
        << t.tip_position_mm.z() << ',' << t.tip_direction.x() << ',' << t.tip_direction.y() << ','
-       << t.tip_direction.z() << ',' << r.reference_mm.x() << ',' << r.reference_mm.y() << ',' << r.reference_mm.z()
-       << ',' << r.error_mm << ',' << r.measured.tip_position_mm.x() << ',' << r.measured.tip_position_mm.y() << ','
-       << r.measured.tip_position_mm.z() << ',' << c.virtual_input(0) << ',' << c.virtual_input(1) << ','
-       << c.virtual_input(2) << ',' << c.tendon_tensions_N(0) << ',' << c.tendon_tensions_N(1) << ','
-       << c.tendon_tensions_N(2) << ',' << t.stage_position_mm << ',' << r.report.iterations << ','
-       << r.solve_time_us << ',' << r.report.cost << ',' << status << ',' << int(r.report.tensions_unreachable) << ','
-       << int(r.clamped) << '\n';
+       << t.tip_direction.z() << ',' << r.reference_mm.x() << ',' << r.reference_mm.y() << ','
+       << r.reference_mm.z() << ',' << r.error_mm << ',' << r.measured.tip_position_mm.x() << ','
+       << r.measured.tip_position_mm.y() << ',' << r.measured.tip_position_mm.z() << ',' << c.virtual_input(0)
+       << ',' << c.virtual_input(1) << ',' << c.virtual_input(2) << ',' << c.tendon_tensions_N(0) << ','
+       << c.tendon_tensions_N(1) << ',' << c.tendon_tensions_N(2) << ',' << t.stage_position_mm << ','
+       << r.report.iterations << ',' << r.solve_time_us << ',' << r.report.cost << ',' << status << ','
+       << int(r.report.tensions_unreachable) << ',' << int(r.clamped) << '\n';
   csv_.flush();  // an interrupted run keeps its rows
 
   ++stats_.rows;

@@ -31,7 +31,7 @@ struct Scenario {
   double sample_time_s = 0.05;
   int steps = 210;
   std::string plant_driver;
-  std::string plant_config_yaml;       ///< the resolved `plant` section, given to the driver plugin
+  std::string plant_config_yaml;  ///< the resolved `plant` section, given to the driver plugin
   std::string controller_plugin;
   std::string controller_config_yaml;  ///< the resolved `controller` section, given to the controller plugin
   std::string input_space, reference_mode;

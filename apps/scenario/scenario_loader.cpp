@@ -21,7 +21,9 @@ std::string joinLines(const std::vector<std::string>& lines) {
 class Validator {
  public:
   Validator(std::string file, std::set<std::string> overridden)
-      : file_(std::move(file)), folder_(std::filesystem::path(file_).parent_path()), overridden_(std::move(overridden)) {}
+      : file_(std::move(file)),
+        folder_(std::filesystem::path(file_).parent_path()),
+        overridden_(std::move(overridden)) {}
 
   std::vector<std::string> problems;
 
@@ -104,7 +106,8 @@ class Validator {
       const std::string path = section.empty() ? name : section + "." + name;
       const YAML::Node value = it->second;
       if (const KeySpec* spec = findKeySpec(path)) {
-        if (!checkValue(value, *spec)) fail(value, path, "expected " + describeExpected(*spec) + ", got " + shown(value));
+        if (!checkValue(value, *spec))
+          fail(value, path, "expected " + describeExpected(*spec) + ", got " + shown(value));
       } else if (isSchemaSection(path)) {
         if (!value.IsMap()) {
           fail(value, path, "expected a mapping (section), got " + shown(value));
@@ -222,8 +225,8 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   } catch (const YAML::BadFile&) {
     throw ScenarioError({file + ": cannot open scenario file"});
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                         ": not valid YAML: " + e.msg});
+    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                         std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg});
   }
   if (!root.IsMap()) throw ScenarioError({file + ": expected a mapping of scenario keys at the top level"});
 
@@ -280,13 +283,16 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   if (!resolved["controller"]["sample_time_s"]) resolved["controller"]["sample_time_s"] = ts;
   if (!resolved["safety"]["controller_deadline_s"]) resolved["safety"]["controller_deadline_s"] = ts;
   if (lookup(root, "duration_s")) {
-    if (lookup(root, "steps")) v.fail(lookup(root, "duration_s"), "duration_s", "give steps or duration_s, not both");
+    if (lookup(root, "steps"))
+      v.fail(lookup(root, "duration_s"), "duration_s", "give steps or duration_s, not both");
     const double steps = std::round(resolved["duration_s"].as<double>() / ts);
-    if (steps < 1 || steps > 1e8) v.fail(lookup(root, "duration_s"), "duration_s", "gives fewer than 1 or more than 1e8 steps");
+    if (steps < 1 || steps > 1e8)
+      v.fail(lookup(root, "duration_s"), "duration_s", "gives fewer than 1 or more than 1e8 steps");
     resolved["steps"] = static_cast<long long>(steps);
   }
   for (const std::string section : {"controller", "safety"}) {
-    const std::string lo = section + ".min_insertion_speed_mm_per_s", hi = section + ".max_insertion_speed_mm_per_s";
+    const std::string lo = section + ".min_insertion_speed_mm_per_s",
+                      hi = section + ".max_insertion_speed_mm_per_s";
     if (!(lookup(resolved, lo).as<double>() < lookup(resolved, hi).as<double>())) {
       v.fail(lookup(root, lo) ? lookup(root, lo) : lookup(root, hi), lo, "must be below " + hi);
     }
@@ -294,7 +300,8 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   if (vector3(resolved["plant"]["initial_direction"]).norm() < 1e-9) {
     v.fail(lookup(root, "plant.initial_direction"), "plant.initial_direction", "must not be the zero vector");
   }
-  for (const std::string path : {"plant.mapping.calibration_file", "controller.mapping.calibration_file", "reference.file"}) {
+  for (const std::string path :
+       {"plant.mapping.calibration_file", "controller.mapping.calibration_file", "reference.file"}) {
     if (YAML::Node node = lookup(resolved, path)) v.resolveFile(node, path);
   }
   if (!v.problems.empty()) throw ScenarioError(v.problems);
@@ -332,8 +339,10 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
   s.plots = resolved["outputs"]["plots"].as<bool>();
   if (resolved["paper"]) {
-    if (resolved["paper"]["final_error_mm"]) s.paper_final_error_mm = resolved["paper"]["final_error_mm"].as<double>();
-    if (resolved["paper"]["max_error_mm"]) s.paper_max_error_mm = resolved["paper"]["max_error_mm"].as<double>();
+    if (resolved["paper"]["final_error_mm"])
+      s.paper_final_error_mm = resolved["paper"]["final_error_mm"].as<double>();
+    if (resolved["paper"]["max_error_mm"])
+      s.paper_max_error_mm = resolved["paper"]["max_error_mm"].as<double>();
     if (resolved["paper"]["figure"]) s.paper_figure = resolved["paper"]["figure"].as<std::string>();
   }
   s.resolved = resolved;

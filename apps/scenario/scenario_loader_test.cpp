@@ -27,7 +27,8 @@ TEST(ScenarioLoader, EveryBrokenScenarioGivesItsMessage) {
     } catch (const ScenarioError& e) {
       const std::string message = e.what();
       EXPECT_NE(message.find(expected), std::string::npos) << entry.path() << "\n got: " << message;
-      EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u) << "message must start with the file: " << message;
+      EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u)
+          << "message must start with the file: " << message;
     }
     ++checked;
   }
@@ -52,7 +53,8 @@ TEST(ScenarioLoader, ShippedScenariosLoadAndResolveEveryDefault) {
 }
 
 TEST(ScenarioLoader, OverridesApplyAndAreValidated) {
-  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml", {"controller.horizon=8", "steps=20"});
+  const Scenario s =
+      loadScenario("scenarios/paper/fixed_target_1.yaml", {"controller.horizon=8", "steps=20"});
   EXPECT_EQ(s.steps, 20);
   EXPECT_EQ(s.resolved["controller"]["horizon"].as<int>(), 8);
   try {
@@ -68,7 +70,8 @@ TEST(ScenarioLoader, OverridesApplyAndAreValidated) {
 
 TEST(ScenarioLoader, DurationGivesSteps) {
   const fs::path file = fs::temp_directory_path() / "stylet_duration_test.yaml";
-  std::ofstream(file) << "sample_time_s: 0.1\nduration_s: 2.0\nreference: {type: fixed, target_mm: [0, 0, 10]}\n";
+  std::ofstream(file)
+      << "sample_time_s: 0.1\nduration_s: 2.0\nreference: {type: fixed, target_mm: [0, 0, 10]}\n";
   EXPECT_EQ(loadScenario(file.string()).steps, 20);
   fs::remove(file);
 }

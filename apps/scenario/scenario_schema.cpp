@@ -25,7 +25,8 @@ KeySpec& atLeast(KeySpec& s, double minimum, bool exclusive = false) {
   return s;
 }
 
-KeySpec choice(std::string path, std::vector<std::string> choices, std::string default_yaml, std::string doc) {
+KeySpec choice(std::string path, std::vector<std::string> choices, std::string default_yaml,
+               std::string doc) {
   KeySpec s = key(std::move(path), ValueKind::choice, "", std::move(default_yaml), std::move(doc));
   s.choices = std::move(choices);
   return s;
@@ -38,21 +39,25 @@ KeySpec when(KeySpec s, std::string selector, std::vector<std::string> values) {
 }
 
 void addMapping(std::vector<KeySpec>& keys, const std::string& section, const std::string& whose) {
-  KeySpec c = key(section + ".curvature_per_tension_per_mm_N", ValueKind::number_or_vector3, "1/(mm N)", "3.7e-4",
-                  "c in kappa_j = c tau_j (eq. 12), one number or one per tendon; the " + whose + "'s own.");
+  KeySpec c =
+      key(section + ".curvature_per_tension_per_mm_N", ValueKind::number_or_vector3, "1/(mm N)", "3.7e-4",
+          "c in kappa_j = c tau_j (eq. 12), one number or one per tendon; the " + whose + "'s own.");
   keys.push_back(atLeast(c, 0.0, true));
   keys.push_back(key(section + ".tendon_angle_offset_rad", ValueKind::number, "rad", "0",
                      "theta_e of eq. 11: tendon j lies at 2 pi j / 3 - theta_e."));
-  KeySpec t = key(section + ".max_tension_N", ValueKind::number, "N", "7", "Tendons pull with 0 <= tau <= this.");
+  KeySpec t =
+      key(section + ".max_tension_N", ValueKind::number, "N", "7", "Tendons pull with 0 <= tau <= this.");
   keys.push_back(atLeast(t, 0.0, true));
-  keys.push_back(key(section + ".calibration_file", ValueKind::file, "", "\"\"",
-                     "A calibration file (stylet-calibration/1) whose per-tendon curves replace the coefficient; "
-                     "empty for none."));
+  keys.push_back(
+      key(section + ".calibration_file", ValueKind::file, "", "\"\"",
+          "A calibration file (stylet-calibration/1) whose per-tendon curves replace the coefficient; "
+          "empty for none."));
 }
 
 std::vector<KeySpec> buildSchema() {
   std::vector<KeySpec> k;
-  k.push_back(key("name", ValueKind::text, "", "", "Scenario name; defaults to the file name without .yaml."));
+  k.push_back(
+      key("name", ValueKind::text, "", "", "Scenario name; defaults to the file name without .yaml."));
   k.push_back(key("description", ValueKind::text, "", "\"\"", "Free text."));
   KeySpec ts = key("sample_time_s", ValueKind::number, "s", "0.05", "Control period Ts.");
   k.push_back(atLeast(ts, 0.0, true));
@@ -62,26 +67,32 @@ std::vector<KeySpec> buildSchema() {
                          "Alternative to steps: steps = round(duration_s / Ts). Give one of the two.");
   k.push_back(atLeast(duration, 0.0, true));
 
-  k.push_back(key("plant.driver", ValueKind::text, "", "geometric",
-                  "Driver plugin: a name (libstylet_driver_<name>.so on the plugin path) or a path to a .so."));
-  k.push_back(choice("plant.discretization", {"euler", "euler_normalized", "exact"}, "euler_normalized",
-                     "How the geometric plant integrates: eq. 7 as written, eq. 7 then d <- d/|d|, or the exact "
-                     "zero-order-hold solution."));
-  k.push_back(choice("plant.input", {"virtual", "tensions"}, "virtual",
-                     "virtual: the plant applies (u_s, u_x, u_y) as commanded (the paper's simulation); tensions: "
-                     "it applies u_s and its own forward mapping of the commanded tensions."));
-  k.push_back(key("plant.initial_position_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Tip position at t = 0."));
+  k.push_back(
+      key("plant.driver", ValueKind::text, "", "geometric",
+          "Driver plugin: a name (libstylet_driver_<name>.so on the plugin path) or a path to a .so."));
+  k.push_back(
+      choice("plant.discretization", {"euler", "euler_normalized", "exact"}, "euler_normalized",
+             "How the geometric plant integrates: eq. 7 as written, eq. 7 then d <- d/|d|, or the exact "
+             "zero-order-hold solution."));
+  k.push_back(
+      choice("plant.input", {"virtual", "tensions"}, "virtual",
+             "virtual: the plant applies (u_s, u_x, u_y) as commanded (the paper's simulation); tensions: "
+             "it applies u_s and its own forward mapping of the commanded tensions."));
+  k.push_back(
+      key("plant.initial_position_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Tip position at t = 0."));
   k.push_back(key("plant.initial_direction", ValueKind::vector3, "", "[0, 0, 1]",
                   "Tip direction at t = 0 (normalised; must not be zero)."));
-  KeySpec sub = key("plant.substeps", ValueKind::integer, "", "1", "Integration substeps per control period.");
+  KeySpec sub =
+      key("plant.substeps", ValueKind::integer, "", "1", "Integration substeps per control period.");
   k.push_back(atLeast(sub, 1));
   addMapping(k, "plant.mapping", "plant");
 
   k.push_back(key("controller.plugin", ValueKind::text, "", "bilinear_mpc",
                   "Controller plugin: a name (libstylet_controller_<name>.so) or a path to a .so."));
-  k.push_back(choice("controller.input_space", {"virtual", "tensions"}, "virtual",
-                     "virtual: the paper's MPC over (u_s, u_x, u_y), tensions mapped afterwards; tensions: the "
-                     "tension-aware MPC over (u_s, tau_1..3) with 0 <= tau <= max_tension_N."));
+  k.push_back(
+      choice("controller.input_space", {"virtual", "tensions"}, "virtual",
+             "virtual: the paper's MPC over (u_s, u_x, u_y), tensions mapped afterwards; tensions: the "
+             "tension-aware MPC over (u_s, tau_1..3) with 0 <= tau <= max_tension_N."));
   KeySpec horizon = key("controller.horizon", ValueKind::integer, "", "5", "Prediction horizon N (stages).");
   horizon.minimum = 1;
   horizon.maximum = 200;
@@ -89,11 +100,12 @@ std::vector<KeySpec> buildSchema() {
   KeySpec pts = key("controller.sample_time_s", ValueKind::number, "s", "",
                     "Prediction step; defaults to the scenario's sample_time_s.");
   k.push_back(atLeast(pts, 0.0, true));
-  k.push_back(choice("controller.prediction_model", {"euler", "euler_normalized", "exact"}, "euler_normalized",
-                     "Discretization the MPC predicts with."));
+  k.push_back(choice("controller.prediction_model", {"euler", "euler_normalized", "exact"},
+                     "euler_normalized", "Discretization the MPC predicts with."));
   k.push_back(choice("controller.reference_mode", {"preview", "held"}, "preview",
                      "preview: stage i sees p_ref(t_k + i Ts); held: every stage sees p_ref(t_k)."));
-  KeySpec q = key("controller.position_weight", ValueKind::vector3, "1/mm^2", "[100, 100, 200]", "diag Q of eq. 8.");
+  KeySpec q =
+      key("controller.position_weight", ValueKind::vector3, "1/mm^2", "[100, 100, 200]", "diag Q of eq. 8.");
   k.push_back(atLeast(q, 0.0));
   KeySpec r = key("controller.virtual_input_weight", ValueKind::vector3, "", "[1, 1, 1]",
                   "diag R of eq. 8 for (u_s [mm/s], u_x, u_y [rad/s]) (virtual input space).");
@@ -104,33 +116,40 @@ std::vector<KeySpec> buildSchema() {
   KeySpec rt = key("controller.tension_space_tension_weight", ValueKind::number, "1/N^2", "1e-3",
                    "Weight on |tau|^2 (tension input space); picks the least common-mode tension.");
   k.push_back(atLeast(rt, 0.0));
-  k.push_back(key("controller.min_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "-1", "Lower bound on u_s."));
-  k.push_back(key("controller.max_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "24", "Upper bound on u_s."));
+  k.push_back(
+      key("controller.min_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "-1", "Lower bound on u_s."));
+  k.push_back(
+      key("controller.max_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "24", "Upper bound on u_s."));
   KeySpec br = key("controller.max_bend_rate_rad_per_s", ValueKind::number, "rad/s", "5",
                    "Bound on |u_x| and |u_y| (virtual input space).");
   k.push_back(atLeast(br, 0.0));
   addMapping(k, "controller.mapping", "controller");
   k.push_back(key("controller.solver.algorithm", ValueKind::text, "", "LD_MMA",
                   "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ."));
-  KeySpec xt = key("controller.solver.relative_x_tolerance", ValueKind::number, "", "1e-8", "NLopt xtol_rel.");
+  KeySpec xt =
+      key("controller.solver.relative_x_tolerance", ValueKind::number, "", "1e-8", "NLopt xtol_rel.");
   k.push_back(atLeast(xt, 0.0));
-  KeySpec ft = key("controller.solver.relative_cost_tolerance", ValueKind::number, "", "1e-10", "NLopt ftol_rel.");
+  KeySpec ft =
+      key("controller.solver.relative_cost_tolerance", ValueKind::number, "", "1e-10", "NLopt ftol_rel.");
   k.push_back(atLeast(ft, 0.0));
   KeySpec me = key("controller.solver.max_evaluations", ValueKind::integer, "", "500",
                    "Objective evaluations per solve; the best point so far is used when reached.");
   k.push_back(atLeast(me, 1));
-  KeySpec mt = key("controller.solver.max_time_s", ValueKind::number, "s", "0", "Wall time per solve; 0 = none.");
+  KeySpec mt =
+      key("controller.solver.max_time_s", ValueKind::number, "s", "0", "Wall time per solve; 0 = none.");
   k.push_back(atLeast(mt, 0.0));
 
   const std::vector<std::string> types = {"fixed", "line", "helix", "sinusoid", "polyline", "csv"};
   KeySpec rtype = choice("reference.type", types, "", "Kind of reference path.");
   rtype.required = true;
   k.push_back(rtype);
-  KeySpec target = when(key("reference.target_mm", ValueKind::vector3, "mm", "", "The fixed target."), "reference.type", {"fixed"});
+  KeySpec target = when(key("reference.target_mm", ValueKind::vector3, "mm", "", "The fixed target."),
+                        "reference.type", {"fixed"});
   target.required = true;
   k.push_back(target);
-  k.push_back(when(key("reference.start_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Where the path starts (t = 0)."),
-                   "reference.type", {"line", "helix", "sinusoid"}));
+  k.push_back(
+      when(key("reference.start_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Where the path starts (t = 0)."),
+           "reference.type", {"line", "helix", "sinusoid"}));
   k.push_back(when(key("reference.velocity_mm_per_s", ValueKind::vector3, "mm/s", "[0, 0, 20]",
                        "p_ref(t) = start + t velocity."),
                    "reference.type", {"line"}));
@@ -141,17 +160,21 @@ std::vector<KeySpec> buildSchema() {
                             "atan(2 pi r / pitch) from z so that the path starts tangent to z."),
                         "reference.type", {"helix"});
   k.push_back(atLeast(radius, 0.0));
-  KeySpec pitch = when(key("reference.pitch_mm", ValueKind::number, "mm", "250", "Advance along the axis per turn."),
-                       "reference.type", {"helix"});
+  KeySpec pitch =
+      when(key("reference.pitch_mm", ValueKind::number, "mm", "250", "Advance along the axis per turn."),
+           "reference.type", {"helix"});
   k.push_back(atLeast(pitch, 0.0, true));
-  k.push_back(when(key("reference.amplitude_mm", ValueKind::vector2, "mm", "[2, 0.8]",
-                       "x and y amplitudes A of A (1 - cos(2 pi w / wavelength)), w = depth past straight_depth_mm."),
-                   "reference.type", {"sinusoid"}));
-  KeySpec wl = when(key("reference.wavelength_mm", ValueKind::vector2, "mm", "[240, 160]", "x and y wavelengths."),
-                    "reference.type", {"sinusoid"});
+  k.push_back(
+      when(key("reference.amplitude_mm", ValueKind::vector2, "mm", "[2, 0.8]",
+               "x and y amplitudes A of A (1 - cos(2 pi w / wavelength)), w = depth past straight_depth_mm."),
+           "reference.type", {"sinusoid"}));
+  KeySpec wl =
+      when(key("reference.wavelength_mm", ValueKind::vector2, "mm", "[240, 160]", "x and y wavelengths."),
+           "reference.type", {"sinusoid"});
   k.push_back(atLeast(wl, 0.0, true));
-  KeySpec sd = when(key("reference.straight_depth_mm", ValueKind::number, "mm", "0", "Straight run before the waves."),
-                    "reference.type", {"sinusoid"});
+  KeySpec sd =
+      when(key("reference.straight_depth_mm", ValueKind::number, "mm", "0", "Straight run before the waves."),
+           "reference.type", {"sinusoid"});
   k.push_back(atLeast(sd, 0.0));
   KeySpec wp = when(key("reference.waypoints_mm", ValueKind::point_list, "mm", "",
                         "Corners of the polyline, travelled at speed_mm_per_s from the first."),
@@ -166,38 +189,49 @@ std::vector<KeySpec> buildSchema() {
                       "reference.type", {"csv"});
   file.required = true;
   k.push_back(file);
-  KeySpec end = key("reference.end_time_s", ValueKind::number, "s", ".inf", "After this the reference holds still.");
+  KeySpec end =
+      key("reference.end_time_s", ValueKind::number, "s", ".inf", "After this the reference holds still.");
   end.allow_infinity = true;
   k.push_back(atLeast(end, 0.0));
 
   k.push_back(choice("sensor.type", {"ideal", "gaussian"}, "ideal", "What the controller sees of the tip."));
-  KeySpec pn = when(key("sensor.position_noise_std_mm", ValueKind::number, "mm", "0", "Per-axis position noise."),
-                    "sensor.type", {"gaussian"});
+  KeySpec pn =
+      when(key("sensor.position_noise_std_mm", ValueKind::number, "mm", "0", "Per-axis position noise."),
+           "sensor.type", {"gaussian"});
   k.push_back(atLeast(pn, 0.0));
-  KeySpec dn = when(key("sensor.direction_noise_std_rad", ValueKind::number, "rad", "0", "Per-axis direction noise."),
-                    "sensor.type", {"gaussian"});
+  KeySpec dn =
+      when(key("sensor.direction_noise_std_rad", ValueKind::number, "rad", "0", "Per-axis direction noise."),
+           "sensor.type", {"gaussian"});
   k.push_back(atLeast(dn, 0.0));
-  KeySpec seed = when(key("sensor.seed", ValueKind::integer, "", "1", "Random seed; equal seeds give equal runs."),
-                      "sensor.type", {"gaussian"});
+  KeySpec seed =
+      when(key("sensor.seed", ValueKind::integer, "", "1", "Random seed; equal seeds give equal runs."),
+           "sensor.type", {"gaussian"});
   k.push_back(atLeast(seed, 0));
 
-  KeySpec smt = key("safety.max_tension_N", ValueKind::number, "N", "7", "Host clamp on every commanded tension.");
+  KeySpec smt =
+      key("safety.max_tension_N", ValueKind::number, "N", "7", "Host clamp on every commanded tension.");
   k.push_back(atLeast(smt, 0.0, true));
-  k.push_back(key("safety.max_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "25", "Host clamp on u_s."));
-  k.push_back(key("safety.min_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "-5", "Host clamp on u_s."));
+  k.push_back(
+      key("safety.max_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "25", "Host clamp on u_s."));
+  k.push_back(
+      key("safety.min_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "-5", "Host clamp on u_s."));
   KeySpec depth = key("safety.max_depth_mm", ValueKind::number, "mm", "300",
                       "The run stops safely when the tip z or stage travel exceeds this.");
   k.push_back(atLeast(depth, 0.0, true));
-  KeySpec deadline = key("safety.controller_deadline_s", ValueKind::number, "s", "",
-                         "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; "
-                         "0 = none.");
+  KeySpec deadline =
+      key("safety.controller_deadline_s", ValueKind::number, "s", "",
+          "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; "
+          "0 = none.");
   k.push_back(atLeast(deadline, 0.0));
 
-  k.push_back(key("outputs.plots", ValueKind::boolean, "", "true", "Write PNG plots (gnuplot) beside the log."));
+  k.push_back(
+      key("outputs.plots", ValueKind::boolean, "", "true", "Write PNG plots (gnuplot) beside the log."));
 
-  KeySpec pf = key("paper.final_error_mm", ValueKind::number, "mm", "", "The paper's published final error, for display.");
+  KeySpec pf = key("paper.final_error_mm", ValueKind::number, "mm", "",
+                   "The paper's published final error, for display.");
   k.push_back(atLeast(pf, 0.0));
-  KeySpec pm = key("paper.max_error_mm", ValueKind::number, "mm", "", "The paper's published max error, for display.");
+  KeySpec pm =
+      key("paper.max_error_mm", ValueKind::number, "mm", "", "The paper's published max error, for display.");
   k.push_back(atLeast(pm, 0.0));
   k.push_back(key("paper.figure", ValueKind::text, "", "", "Where the paper shows it, e.g. \"Fig. 7(a)\"."));
   return k;
@@ -245,8 +279,10 @@ std::vector<std::string> sectionKeys(const std::string& section) {
 
 std::string describeExpected(const KeySpec& spec) {
   std::string range;
-  if (std::isfinite(spec.minimum)) range += (spec.minimum_exclusive ? " > " : " >= ") + formatNumber(spec.minimum);
-  if (std::isfinite(spec.maximum)) range += (range.empty() ? " <= " : " and <= ") + formatNumber(spec.maximum);
+  if (std::isfinite(spec.minimum))
+    range += (spec.minimum_exclusive ? " > " : " >= ") + formatNumber(spec.minimum);
+  if (std::isfinite(spec.maximum))
+    range += (range.empty() ? " <= " : " and <= ") + formatNumber(spec.maximum);
   std::string text;
   switch (spec.kind) {
     case ValueKind::number:
@@ -292,11 +328,13 @@ std::string scenarioSchemaMarkdown() {
   for (const KeySpec& spec : scenarioSchema()) {
     std::string type = describeExpected(spec);
     if (!spec.unit.empty()) type = type.substr(0, type.rfind(" ("));
-    std::string default_text = spec.required ? "required" : (spec.default_yaml.empty() ? "none" : spec.default_yaml);
+    std::string default_text =
+        spec.required ? "required" : (spec.default_yaml.empty() ? "none" : spec.default_yaml);
     std::string doc = spec.doc;
     if (!spec.only_when_key.empty()) {
       doc += " Only with " + spec.only_when_key + ":";
-      for (std::size_t i = 0; i < spec.only_when_values.size(); ++i) doc += (i ? ", " : " ") + spec.only_when_values[i];
+      for (std::size_t i = 0; i < spec.only_when_values.size(); ++i)
+        doc += (i ? ", " : " ") + spec.only_when_values[i];
       doc += ".";
     }
     out << "| `" << spec.path << "` | " << type << " | " << (spec.unit.empty() ? "-" : spec.unit) << " | `"

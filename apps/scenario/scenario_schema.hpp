@@ -10,23 +10,23 @@
 namespace stylet {
 
 enum class ValueKind {
-  number,            ///< finite real
+  number,  ///< finite real
   integer,
   text,
   boolean,
-  choice,            ///< one of `choices`
-  vector2,           ///< [a, b]
-  vector3,           ///< [x, y, z]
-  number_or_vector3, ///< one number for all three, or three
-  point_list,        ///< [[x, y, z], ...]
-  file,              ///< a path, relative to the scenario file's folder
+  choice,             ///< one of `choices`
+  vector2,            ///< [a, b]
+  vector3,            ///< [x, y, z]
+  number_or_vector3,  ///< one number for all three, or three
+  point_list,         ///< [[x, y, z], ...]
+  file,               ///< a path, relative to the scenario file's folder
 };
 
 struct KeySpec {
-  std::string path;           ///< dotted, e.g. "controller.horizon"
+  std::string path;  ///< dotted, e.g. "controller.horizon"
   ValueKind kind = ValueKind::number;
-  std::string unit;           ///< "mm", "s", "1/(mm N)", or "" for none
-  std::string default_yaml;   ///< YAML text of the default; empty with required = false: none
+  std::string unit;          ///< "mm", "s", "1/(mm N)", or "" for none
+  std::string default_yaml;  ///< YAML text of the default; empty with required = false: none
   std::string doc;
   bool required = false;
   double minimum = -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and vector entries

@@ -52,7 +52,8 @@ void* create(const char* config_text, char* error, size_t capacity) {
   return guardedCreate<MpcInstance>(error, capacity, [&] {
     try {
       const YAML::Node config = parseConfigText(config_text);
-      const MpcSettings settings = readMpcSettings(config);  // read in key order, so errors come in that order
+      const MpcSettings settings =
+          readMpcSettings(config);  // read in key order, so errors come in that order
       return new MpcInstance(settings, readTensionMapping(config["mapping"], "controller.mapping"));
     } catch (const std::invalid_argument& e) {
       throw ConfigError(std::string("controller: ") + e.what());
@@ -74,8 +75,9 @@ stylet_status reset(void* instance) {
   });
 }
 
-stylet_status update(void* instance, const stylet_measurement* measurement, const double* reference_preview_mm,
-                     uint32_t preview_count, stylet_command* command, stylet_controller_report* report) {
+stylet_status update(void* instance, const stylet_measurement* measurement,
+                     const double* reference_preview_mm, uint32_t preview_count, stylet_command* command,
+                     stylet_controller_report* report) {
   auto* self = static_cast<MpcInstance*>(instance);
   return guardedCall(self->last_error, STYLET_INTERNAL_ERROR, [&] {
     *command = stylet_command{};
@@ -83,7 +85,8 @@ stylet_status update(void* instance, const stylet_measurement* measurement, cons
     for (double& v : report->planned_tip_position_mm) v = std::nan("");
     if (measurement == nullptr || reference_preview_mm == nullptr ||
         preview_count != static_cast<uint32_t>(self->mpc.previewLength())) {
-      self->last_error = "update: reference preview must have " + std::to_string(self->mpc.previewLength()) + " points";
+      self->last_error =
+          "update: reference preview must have " + std::to_string(self->mpc.previewLength()) + " points";
       return STYLET_INVALID_INPUT;
     }
     const uint32_t needed = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
@@ -111,7 +114,8 @@ stylet_status update(void* instance, const stylet_measurement* measurement, cons
     command->bend_rate_rad_per_s[1] = result.virtual_input(2);
     for (int j = 0; j < 3; ++j) {
       command->tendon_tension_N[j] = result.tensions.tensions_N(j);
-      if (result.tensions.saturated[static_cast<std::size_t>(j)]) report->flags |= STYLET_REPORT_TENSION_SATURATED;
+      if (result.tensions.saturated[static_cast<std::size_t>(j)])
+        report->flags |= STYLET_REPORT_TENSION_SATURATED;
     }
     if (!result.tensions.reachable) report->flags |= STYLET_REPORT_TENSIONS_UNREACHABLE;
     return STYLET_OK;
@@ -123,7 +127,9 @@ const char* statusName(uint32_t status) {
   return mpcStatusName(static_cast<MpcStatus>(status)).data();
 }
 
-const char* lastError(const void* instance) { return static_cast<const MpcInstance*>(instance)->last_error.c_str(); }
+const char* lastError(const void* instance) {
+  return static_cast<const MpcInstance*>(instance)->last_error.c_str();
+}
 
 const stylet_controller_api kApi = {
     STYLET_PLUGIN_ABI_VERSION,

@@ -15,8 +15,8 @@ std::unique_ptr<PlantDriver> makeGeometricPlant(const YAML::Node& config) {
   const auto input = parsePlantInput(readString(config, "input", p));
   if (!input) throw ConfigError(p + ".input: expected virtual or tensions");
   settings.input = *input;
-  settings.initial_state =
-      makeTipState(readVector3(config, "initial_position_mm", p), readVector3(config, "initial_direction", p));
+  settings.initial_state = makeTipState(readVector3(config, "initial_position_mm", p),
+                                        readVector3(config, "initial_direction", p));
   settings.substeps = readInteger(config, "substeps", p);
   settings.mapping = readTensionMapping(config["mapping"], p + ".mapping");
   return std::make_unique<GeometricPlant>(settings);
@@ -24,7 +24,8 @@ std::unique_ptr<PlantDriver> makeGeometricPlant(const YAML::Node& config) {
 
 stylet_driver_api makeApi() {
   stylet_driver_api api{};
-  fillDriverApi(api, "geometric", "The paper's geometric bilinear model (eqs. 1-7) as a plant", &makeGeometricPlant);
+  fillDriverApi(api, "geometric", "The paper's geometric bilinear model (eqs. 1-7) as a plant",
+                &makeGeometricPlant);
   return api;
 }
 

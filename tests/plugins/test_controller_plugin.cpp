@@ -1,4 +1,5 @@
-// Deliberately broken controller plugins for the loader and safety tests; STYLET_TEST_VARIANT picks the fault.
+// Deliberately broken controller plugins for the loader and safety tests; STYLET_TEST_VARIANT picks the
+// fault.
 
 #include <cmath>
 
@@ -35,8 +36,17 @@ const char* statusName(uint32_t) { return "test"; }
 const char* lastError(const void*) { return ""; }
 
 stylet_controller_api makeApi() {
-  stylet_controller_api api{STYLET_PLUGIN_ABI_VERSION, sizeof(stylet_controller_api), "test", "test plugin",
-                            &create, &destroy, &previewLength, &reset, &update, &statusName, &lastError};
+  stylet_controller_api api{STYLET_PLUGIN_ABI_VERSION,
+                            sizeof(stylet_controller_api),
+                            "test",
+                            "test plugin",
+                            &create,
+                            &destroy,
+                            &previewLength,
+                            &reset,
+                            &update,
+                            &statusName,
+                            &lastError};
 #if STYLET_TEST_VARIANT == 2
   api.abi_version = 99;
 #elif STYLET_TEST_VARIANT == 3
