@@ -25,7 +25,7 @@ stylet_status forward(void* instance, Body&& body) {
 }
 
 void* create(const char* config_text, char* error, size_t capacity) {
-  return guardedCreate<DriverInstance>(error, capacity, [&] {
+  return guardedCreate(error, capacity, [&] {
     try {
       return new DriverInstance{g_factory(parseConfigText(config_text)), {}};
     } catch (const std::invalid_argument& e) {

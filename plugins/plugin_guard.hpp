@@ -32,7 +32,7 @@ stylet_status guardedCall(std::string& last_error, stylet_status failure, Body&&
 }
 
 /// Wraps create(): any exception becomes a NULL instance and a one-line reason.
-template <typename Instance, typename Make>
+template <typename Make>
 void* guardedCreate(char* error, std::size_t capacity, Make&& make) noexcept {
   try {
     return static_cast<void*>(make());

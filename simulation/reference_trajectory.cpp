@@ -64,13 +64,13 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
     case ReferenceType::polyline: {
       if (spec_.waypoints_mm.size() < 2) throw std::invalid_argument("polyline needs at least 2 waypoints");
       if (!(spec_.speed_mm_per_s > 0.0)) throw std::invalid_argument("polyline speed must be > 0 mm/s");
-      cumulative_length_mm_.assign(1, 0.0);
+      std::vector<double> cumulative_length_mm{0.0};  // arc length at each waypoint
       for (std::size_t i = 1; i < spec_.waypoints_mm.size(); ++i) {
         const double length = (spec_.waypoints_mm[i] - spec_.waypoints_mm[i - 1]).norm();
         if (length <= 0.0) throw std::invalid_argument("polyline waypoints must be distinct");
-        cumulative_length_mm_.push_back(cumulative_length_mm_.back() + length);
+        cumulative_length_mm.push_back(cumulative_length_mm.back() + length);
       }
-      path_ = [lengths = cumulative_length_mm_, points = spec_.waypoints_mm,
+      path_ = [lengths = std::move(cumulative_length_mm), points = spec_.waypoints_mm,
                speed = spec_.speed_mm_per_s](double t) { return interpolate(lengths, points, speed * t); };
       break;
     }

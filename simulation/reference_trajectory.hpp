@@ -45,7 +45,6 @@ class ReferenceTrajectory final {
  private:
   ReferenceSpec spec_;
   std::function<Eigen::Vector3d(double)> path_;
-  std::vector<double> cumulative_length_mm_;  // polyline arc length at each waypoint
 };
 
 /// Reads "time_s,x_mm,y_mm,z_mm" rows (one header line allowed). Throws std::runtime_error naming the file

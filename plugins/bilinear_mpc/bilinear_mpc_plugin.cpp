@@ -49,7 +49,7 @@ struct MpcInstance {
 };
 
 void* create(const char* config_text, char* error, size_t capacity) {
-  return guardedCreate<MpcInstance>(error, capacity, [&] {
+  return guardedCreate(error, capacity, [&] {
     try {
       const YAML::Node config = parseConfigText(config_text);
       const MpcSettings settings =
