@@ -11,7 +11,7 @@ target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader y
 add_executable(stylet stylet_main.cpp)
 target_link_libraries(stylet PRIVATE stylet_app CLI11::CLI11 stylet_warnings)
 # The plugins are runtime dependencies: build them with the command.
-add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric)
+add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)

@@ -22,3 +22,5 @@ stylet_add_plugin(controller bilinear_mpc SOURCES bilinear_mpc/bilinear_mpc_plug
                   LIBS stylet_plugin_support stylet_controller)
 stylet_add_plugin(driver geometric SOURCES geometric_driver/geometric_driver_plugin.cpp
                   LIBS stylet_plugin_support stylet_simulation)
+stylet_add_plugin(driver multibody SOURCES multibody_driver/multibody_driver_plugin.cpp
+                  LIBS stylet_plugin_support stylet_multibody)

@@ -1,5 +1,7 @@
 #include "plugins/driver_adapter.hpp"
 
+#include <algorithm>
+
 #include "plugins/plugin_guard.hpp"
 
 namespace stylet {
@@ -70,6 +72,17 @@ uint32_t centerline(void* instance, double* points_mm, uint32_t capacity) {
   }
 }
 
+uint32_t articulatedTwist(void* instance, double* twist_rad, uint32_t capacity) {
+  try {
+    const std::vector<double> twist = self(instance)->plant->articulatedTwist();
+    const std::size_t n = std::min<std::size_t>(twist.size(), capacity);
+    std::copy_n(twist.begin(), n, twist_rad);
+    return static_cast<uint32_t>(n);
+  } catch (...) {
+    return 0;
+  }
+}
+
 const char* lastError(const void* instance) {
   return static_cast<const DriverInstance*>(instance)->last_error.c_str();
 }
@@ -90,7 +103,8 @@ void fillDriverApi(stylet_driver_api& api, const char* name, const char* descrip
                           &advance,
                           &release,
                           &centerline,
-                          &lastError};
+                          &lastError,
+                          &articulatedTwist};
 }
 
 stylet_measurement toAbi(const Measurement& m) {

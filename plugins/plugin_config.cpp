@@ -78,6 +78,13 @@ Eigen::Vector3d readVector3(const YAML::Node& parent, const std::string& key, co
   return {values[0], values[1], values[2]};
 }
 
+Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key, const std::string& path) {
+  const YAML::Node node = child(parent, key, path);
+  const std::string where = path + "." + key;
+  if (!node.IsSequence()) return Eigen::Vector3d::Constant(asFiniteNumber(node, where));
+  return readVector3(parent, key, path);
+}
+
 TensionMappingParameters readTensionMapping(const YAML::Node& mapping, const std::string& path) {
   TensionMappingParameters parameters;
   parameters.tendon_angle_offset_rad = readNumber(mapping, "tendon_angle_offset_rad", path);
@@ -87,15 +94,10 @@ TensionMappingParameters readTensionMapping(const YAML::Node& mapping, const std
     parameters.tendon_curves = readCalibrationFile(calibration);
     return parameters;
   }
-  const YAML::Node coefficient = child(mapping, "curvature_per_tension_per_mm_N", path);
   const std::string where = path + ".curvature_per_tension_per_mm_N";
-  std::vector<double> values = coefficient.IsSequence()
-                                   ? asNumberList(coefficient, where)
-                                   : std::vector<double>{asFiniteNumber(coefficient, where)};
-  if (values.size() == 1) values.assign(3, values[0]);
-  if (values.size() != 3) throw ConfigError(where + ": expected one number or three");
+  const Eigen::Vector3d values = readNumberOrVector3(mapping, "curvature_per_tension_per_mm_N", path);
   try {
-    for (std::size_t j = 0; j < 3; ++j) parameters.tendon_curves[j] = TendonCurvatureCurve::linear(values[j]);
+    for (std::size_t j = 0; j < 3; ++j) parameters.tendon_curves[j] = TendonCurvatureCurve::linear(values(static_cast<Eigen::Index>(j)));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(where + ": " + e.what());
   }

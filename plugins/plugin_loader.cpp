@@ -159,6 +159,12 @@ class DriverPlugin final : public PlantDriver {
     for (uint32_t i = 0; i < n; ++i) points[i] = Eigen::Vector3d(buffer_.data() + 3 * i);
     return points;
   }
+  std::vector<double> articulatedTwist() override {
+    if (api_->articulated_twist == nullptr) return {};
+    buffer_.resize(4096);
+    const uint32_t n = api_->articulated_twist(instance_, buffer_.data(), 4096);
+    return {buffer_.begin(), buffer_.begin() + n};
+  }
 
  private:
   std::string name() const { return library_.file().filename().string(); }

@@ -16,7 +16,7 @@
 extern "C" {
 #endif
 
-#define STYLET_PLUGIN_ABI_VERSION 1u
+#define STYLET_PLUGIN_ABI_VERSION 2u /* 2: stylet_driver_api.articulated_twist */
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 typedef enum stylet_status {
@@ -104,6 +104,9 @@ typedef struct stylet_driver_api {
   /* Optional (may be NULL): writes up to capacity centerline points (3 doubles each), returns the count. */
   uint32_t (*centerline)(void* instance, double* points_mm, uint32_t capacity);
   const char* (*last_error)(const void* instance);
+  /* Optional (may be NULL): twist of each articulated link about its axis relative to the shaft [rad],
+   * proximal first; writes up to capacity values, returns the count. */
+  uint32_t (*articulated_twist)(void* instance, double* twist_rad, uint32_t capacity);
 } stylet_driver_api;
 
 typedef const stylet_controller_api* (*stylet_controller_entry_fn)(void);

@@ -4,10 +4,13 @@ add_library(stylet_simulation STATIC
   reference_trajectory.cpp
   sensor_model.cpp
   safety_limiter.cpp
-  closed_loop_run.cpp)
+  closed_loop_run.cpp
+  open_loop_profile.cpp)
 target_link_libraries(stylet_simulation PUBLIC stylet_controller PRIVATE stylet_warnings)
 
 stylet_add_test(reference_trajectory_test reference_trajectory_test.cpp stylet_simulation)
 stylet_add_test(safety_limiter_test safety_limiter_test.cpp stylet_simulation)
 stylet_add_test(geometric_plant_test geometric_plant_test.cpp stylet_simulation)
 stylet_add_test(sensor_model_test sensor_model_test.cpp stylet_simulation)
+
+add_subdirectory(multibody)

@@ -30,6 +30,8 @@ class PlantDriver {
   virtual void release() noexcept = 0;
   /// The stylet's centerline, tip last, if the plant knows it (empty otherwise).
   virtual std::vector<Eigen::Vector3d> centerline() { return {}; }
+  /// Twist [rad] of each link of the articulated section about its axis, relative to the shaft, if known.
+  virtual std::vector<double> articulatedTwist() { return {}; }
 };
 
 }  // namespace stylet

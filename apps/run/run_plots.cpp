@@ -5,7 +5,8 @@
 
 namespace stylet {
 
-std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title) {
+std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title, bool has_reference,
+                          bool has_shape) {
   std::string title = raw_title;
   for (char& c : title) {
     if (c == '\'' || c == '\\' || c == '\n') c = ' ';  // keep gnuplot's quoting intact
@@ -23,18 +24,24 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
      << title
      << " - tip path'\n"
         "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]' rotate\nset view 60,30\n"
-        "splot log u 3:4:5 every ::1 w l lw 2 t 'tip', log u 9:10:11 every ::1 w l dt 2 lw 2 t 'reference'\n"
+     << "ref = " << (has_reference ? 1 : 0)
+     << "\n"
+        "if (ref) { splot log u 3:4:5 every ::1 w l lw 2 t 'tip', log u 9:10:11 every ::1 w l dt 2 lw 2 t "
+        "'reference' } else { splot log u 3:4:5 every ::1 w l lw 2 t 'tip' }\n"
         "set xlabel 'z [mm]'\nset ylabel 'x [mm]'\n"
-        "plot log u 5:3 every ::1 w l lw 2 t 'tip', log u 11:9 every ::1 w l dt 2 lw 2 t 'reference'\n"
+        "if (ref) { plot log u 5:3 every ::1 w l lw 2 t 'tip', log u 11:9 every ::1 w l dt 2 lw 2 t "
+        "'reference' } else { plot log u 5:3 every ::1 w l lw 2 t 'tip' }\n"
         "set ylabel 'y [mm]'\n"
-        "plot log u 5:4 every ::1 w l lw 2 t 'tip', log u 11:10 every ::1 w l dt 2 lw 2 t 'reference'\n"
+        "if (ref) { plot log u 5:4 every ::1 w l lw 2 t 'tip', log u 11:10 every ::1 w l dt 2 lw 2 t "
+        "'reference' } else { plot log u 5:4 every ::1 w l lw 2 t 'tip' }\n"
         "unset multiplot\n"
-        "set terminal pngcairo size 900,420 font 'Sans,10' noenhanced\n"
-        "set output 'error.png'\nset title '"
-     << title
-     << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_ref| [mm]'\nset logscale y\n"
-        "plot log u 2:($12>0?$12:1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n"
-        "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '"
+        "set terminal pngcairo size 900,420 font 'Sans,10' noenhanced\n";
+  if (has_reference) {
+    gp << "set output 'error.png'\nset title '" << title
+       << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_ref| [mm]'\nset logscale y\n"
+          "plot log u 2:($12>0?$12:1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n";
+  }
+  gp << "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '"
      << title
      << " - virtual inputs'\nunset title\n"
         "set ylabel 'u_s [mm/s]'\nplot log u 2:16 every ::1 w steps lw 2 t 'u_s'\n"
@@ -47,6 +54,18 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
         "plot log u 2:19 every ::1 w steps lw 2 t 'tendon 1', log u 2:20 every ::1 w steps lw 2 t 'tendon "
         "2', "
         "log u 2:21 every ::1 w steps lw 2 t 'tendon 3'\n";
+  if (has_shape) {
+    // centerline.csv columns: 1 step, 3 index, 4-6 x y z; twist.csv: 1 step, 2 time, 3 link, 4 twist.
+    gp << "set output 'shape.png'\nset multiplot layout 1,2 title '" << title
+       << " - stylet centerline (saved steps)'\nunset title\nset key off\n"
+          "set xlabel 'z [mm]'\nset ylabel 'x [mm]'\nplot 'centerline.csv' u 6:4 every ::1 w p pt 7 ps 0.3 lc rgb '#4060a0'\n"
+          "set ylabel 'y [mm]'\nplot 'centerline.csv' u 6:5 every ::1 w p pt 7 ps 0.3 lc rgb '#4060a0'\nunset multiplot\n"
+          "set output 'twist.png'\nset key top left\nset title '"
+       << title
+       << " - twist of the tip link relative to the shaft'\nset xlabel 't [s]'\nset ylabel 'twist [deg]'\n"
+          "stats 'twist.csv' u 3 every ::1 nooutput\nlast = STATS_max\n"
+          "plot 'twist.csv' u 2:($3==last ? $4*180/pi : 1/0) every ::1 w l lw 2 t 'tip link'\n";
+  }
   gp.close();
   const std::string command = "cd '" + run_dir.string() + "' && gnuplot plots.gp > plots.log 2>&1";
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)

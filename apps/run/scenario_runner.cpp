@@ -42,6 +42,51 @@ class ProgressObserver final : public StepObserver {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
+// Writes the plant's shape as the run goes: the centerline every few steps and the articulated twist every
+// step, when the plant knows them.
+class ShapeTrace final : public StepObserver {
+ public:
+  ShapeTrace(StepObserver& inner, PlantDriver& plant, const std::filesystem::path& dir, int every_steps)
+      : inner_(inner), plant_(plant), every_steps_(every_steps) {
+    if (plant_.centerline().empty()) return;
+    centerline_.open(dir / "centerline.csv");
+    centerline_ << "step,time_s,index,x_mm,y_mm,z_mm\n";
+    centerline_.precision(10);
+    if (!plant_.articulatedTwist().empty()) {
+      twist_.open(dir / "twist.csv");
+      twist_ << "step,time_s,link,twist_rad\n";
+      twist_.precision(10);
+    }
+  }
+  void onStep(const StepRecord& record) override {
+    inner_.onStep(record);
+    const double t = record.truth.time_s;
+    if (centerline_.is_open() && (record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0))) {
+      const auto points = plant_.centerline();
+      for (std::size_t i = 0; i < points.size(); ++i)
+        centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y() << ','
+                    << points[i].z() << '\n';
+      centerline_.flush();
+    }
+    if (twist_.is_open()) {
+      const auto twist = plant_.articulatedTwist();
+      for (std::size_t i = 0; i < twist.size(); ++i)
+        twist_ << record.step << ',' << t << ',' << i << ',' << twist[i] << '\n';
+      twist_.flush();
+      if (!twist.empty()) final_tip_twist_rad_ = twist.back();
+    }
+  }
+  bool hasTwist() const { return twist_.is_open(); }
+  double finalTipTwist() const { return final_tip_twist_rad_; }
+
+ private:
+  StepObserver& inner_;
+  PlantDriver& plant_;
+  int every_steps_;
+  std::ofstream centerline_, twist_;
+  double final_tip_twist_rad_ = 0.0;
+};
+
 void writeSummary(const std::filesystem::path& file, const Scenario& s, const LoadedPlugins& plugins,
                   const RunReport& r) {
   using nlohmann::json;
@@ -52,9 +97,10 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"steps", st.rows > 0 ? st.rows - 1 : 0},
       {"steps_planned", s.steps},
       {"sample_time_s", s.sample_time_s},
-      {"final_error_mm", st.final_error_mm},
-      {"max_error_mm", st.max_error_mm},
-      {"rms_error_mm", st.rms_error_mm},
+      {"mode", s.open_loop ? "open_loop" : "closed_loop"},
+      {"final_error_mm", s.open_loop ? json() : json(st.final_error_mm)},
+      {"max_error_mm", s.open_loop ? json() : json(st.max_error_mm)},
+      {"rms_error_mm", s.open_loop ? json() : json(st.rms_error_mm)},
       {"final_position_mm", {st.final_position_mm.x(), st.final_position_mm.y(), st.final_position_mm.z()}},
       {"max_tension_N", st.max_tension_N},
       {"solve_time_us",
@@ -73,6 +119,7 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"simulated_time_s", st.simulated_time_s},
       {"real_time_factor", r.wall_time_s > 0 ? st.simulated_time_s / r.wall_time_s : 0.0},
   };
+  if (r.has_twist) summary["final_tip_twist_rad"] = r.final_tip_twist_rad;
   json paper = json::object();
   if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
@@ -85,9 +132,14 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
 
 LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
   LoadedPlugins plugins;
-  plugins.controller_file = locatePlugin(PluginKind::controller, scenario.controller_plugin).string();
+  if (scenario.open_loop) {
+    plugins.controller_file = "(open_loop.profile)";
+    plugins.controller = std::make_unique<OpenLoopController>(OpenLoopProfile(scenario.open_loop_profile));
+  } else {
+    plugins.controller_file = locatePlugin(PluginKind::controller, scenario.controller_plugin).string();
+    plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config_yaml);
+  }
   plugins.plant_file = locatePlugin(PluginKind::driver, scenario.plant_driver).string();
-  plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config_yaml);
   plugins.plant = loadDriverPlugin(plugins.plant_file, scenario.plant_config_yaml);
   return plugins;
 }
@@ -105,16 +157,20 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const st
   StepLog log((out_dir / "log.csv").string());
   const auto start = std::chrono::steady_clock::now();
   {
-    ProgressObserver progress(log, scenario.name, scenario.steps, show_progress);
+    ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps);
+    ProgressObserver progress(shape, scenario.name, scenario.steps, show_progress);
     report.outcome = runClosedLoop(*plugins.plant, *plugins.controller, reference, sensor, limiter,
                                    {scenario.sample_time_s, scenario.steps}, progress);
+    report.has_twist = shape.hasTwist();
+    report.final_tip_twist_rad = shape.finalTipTwist();
   }
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.statistics = log.statistics();
   report.median_solve_us = percentile(report.statistics.solve_times_us, 0.5);
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
   writeSummary(out_dir / "summary.json", scenario, plugins, report);
-  if (scenario.plots) report.plot_problem = writeRunPlots(out_dir, scenario.name);
+  if (scenario.plots)
+    report.plot_problem = writeRunPlots(out_dir, scenario.name, !scenario.open_loop, report.has_twist);
   return report;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "simulation/open_loop_profile.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
 #include "simulation/sensor_model.hpp"
@@ -30,6 +31,8 @@ struct Scenario {
   std::string name, description;
   double sample_time_s = 0.05;
   int steps = 210;
+  bool open_loop = false;                      ///< mode: open_loop (no controller, reference or sensor)
+  std::vector<OpenLoopSample> open_loop_profile;  ///< with open_loop
   std::string plant_driver;
   std::string plant_config_yaml;  ///< the resolved `plant` section, given to the driver plugin
   std::string controller_plugin;
@@ -39,6 +42,7 @@ struct Scenario {
   SensorSettings sensor;
   SafetyLimits safety;
   bool plots = true;
+  int shape_every_steps = 10;
   std::optional<double> paper_final_error_mm, paper_max_error_mm;
   std::string paper_figure;
   YAML::Node resolved;  ///< the whole resolved scenario, saved beside the results

@@ -89,10 +89,12 @@ class Validator {
         if (!node.IsSequence() || node.size() == 0) return false;
         KeySpec any = spec;
         for (std::size_t i = 0; i < node.size(); ++i) {
-          if (!numberList(node[i], any, 3)) return false;
+          if (!numberList(node[i], any, static_cast<std::size_t>(spec.row_width))) return false;
         }
         return true;
       }
+      case ValueKind::number_list:
+        return node.IsSequence() && node.size() > 0 && numberList(node, spec, node.size());
       case ValueKind::file:
         return node.IsScalar();
     }
@@ -279,8 +281,9 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
   const double ts = resolved["sample_time_s"].as<double>();
+  const bool open_loop = resolved["mode"].as<std::string>() == "open_loop";
   if (!resolved["name"]) resolved["name"] = std::filesystem::path(file).stem().string();
-  if (!resolved["controller"]["sample_time_s"]) resolved["controller"]["sample_time_s"] = ts;
+  if (!open_loop && !resolved["controller"]["sample_time_s"]) resolved["controller"]["sample_time_s"] = ts;
   if (!resolved["safety"]["controller_deadline_s"]) resolved["safety"]["controller_deadline_s"] = ts;
   if (lookup(root, "duration_s")) {
     if (lookup(root, "steps"))
@@ -291,29 +294,46 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
     resolved["steps"] = static_cast<long long>(steps);
   }
   for (const std::string section : {"controller", "safety"}) {
+    if (open_loop && section == "controller") continue;
     const std::string lo = section + ".min_insertion_speed_mm_per_s",
                       hi = section + ".max_insertion_speed_mm_per_s";
     if (!(lookup(resolved, lo).as<double>() < lookup(resolved, hi).as<double>())) {
       v.fail(lookup(root, lo) ? lookup(root, lo) : lookup(root, hi), lo, "must be below " + hi);
     }
   }
-  if (vector3(resolved["plant"]["initial_direction"]).norm() < 1e-9) {
+  if (resolved["plant"]["initial_direction"] && vector3(resolved["plant"]["initial_direction"]).norm() < 1e-9) {
     v.fail(lookup(root, "plant.initial_direction"), "plant.initial_direction", "must not be the zero vector");
   }
   for (const std::string path :
-       {"plant.mapping.calibration_file", "controller.mapping.calibration_file", "reference.file"}) {
+       {"plant.mapping.calibration_file", "controller.mapping.calibration_file", "compare.mapping.calibration_file",
+        "reference.file"}) {
     if (YAML::Node node = lookup(resolved, path)) v.resolveFile(node, path);
   }
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
   Scenario s;
   s.source_file = file;
-  try {
-    s.reference = referenceSpec(resolved["reference"]);
-    ReferenceTrajectory check(s.reference);  // polyline and table consistency
-  } catch (const std::exception& e) {
-    v.fail(lookup(root, "reference"), "reference", e.what());
-    throw ScenarioError(v.problems);
+  s.open_loop = open_loop;
+  if (open_loop) {
+    for (const auto& row : resolved["open_loop"]["profile"]) {
+      s.open_loop_profile.push_back({row[0].as<double>(), row[1].as<double>(),
+                                     Eigen::Vector3d(row[2].as<double>(), row[3].as<double>(), row[4].as<double>())});
+    }
+    try {
+      OpenLoopProfile check(s.open_loop_profile);
+    } catch (const std::exception& e) {
+      v.fail(lookup(root, "open_loop.profile"), "open_loop.profile", e.what());
+      throw ScenarioError(v.problems);
+    }
+    s.reference.type = ReferenceType::fixed;  // unused: open-loop runs report no tracking error
+  } else {
+    try {
+      s.reference = referenceSpec(resolved["reference"]);
+      ReferenceTrajectory check(s.reference);  // polyline and table consistency
+    } catch (const std::exception& e) {
+      v.fail(lookup(root, "reference"), "reference", e.what());
+      throw ScenarioError(v.problems);
+    }
   }
   s.name = resolved["name"].as<std::string>();
   s.description = resolved["description"].as<std::string>();
@@ -321,12 +341,14 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.steps = resolved["steps"].as<int>();
   s.plant_driver = resolved["plant"]["driver"].as<std::string>();
   s.plant_config_yaml = emitYaml(resolved["plant"]);
-  s.controller_plugin = resolved["controller"]["plugin"].as<std::string>();
-  s.controller_config_yaml = emitYaml(resolved["controller"]);
-  s.input_space = resolved["controller"]["input_space"].as<std::string>();
-  s.reference_mode = resolved["controller"]["reference_mode"].as<std::string>();
+  if (!open_loop) {
+    s.controller_plugin = resolved["controller"]["plugin"].as<std::string>();
+    s.controller_config_yaml = emitYaml(resolved["controller"]);
+    s.input_space = resolved["controller"]["input_space"].as<std::string>();
+    s.reference_mode = resolved["controller"]["reference_mode"].as<std::string>();
+  }
   const YAML::Node sensor = resolved["sensor"];
-  if (sensor["type"].as<std::string>() == "gaussian") {
+  if (!open_loop && sensor["type"].as<std::string>() == "gaussian") {
     s.sensor.position_noise_std_mm = sensor["position_noise_std_mm"].as<double>();
     s.sensor.direction_noise_std_rad = sensor["direction_noise_std_rad"].as<double>();
     s.sensor.seed = sensor["seed"].as<std::uint64_t>();
@@ -338,6 +360,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.safety.max_depth_mm = safety["max_depth_mm"].as<double>();
   s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
   s.plots = resolved["outputs"]["plots"].as<bool>();
+  s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
   if (resolved["paper"]) {
     if (resolved["paper"]["final_error_mm"])
       s.paper_final_error_mm = resolved["paper"]["final_error_mm"].as<double>();

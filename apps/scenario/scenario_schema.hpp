@@ -18,7 +18,8 @@ enum class ValueKind {
   vector2,            ///< [a, b]
   vector3,            ///< [x, y, z]
   number_or_vector3,  ///< one number for all three, or three
-  point_list,         ///< [[x, y, z], ...]
+  point_list,         ///< [[x, y, z], ...], or rows of row_width numbers
+  number_list,        ///< [a, b, ...], at least one
   file,               ///< a path, relative to the scenario file's folder
 };
 
@@ -34,6 +35,8 @@ struct KeySpec {
   bool minimum_exclusive = false;
   bool allow_infinity = false;
   std::vector<std::string> choices;
+  int row_width = 3;  ///< numbers per row of a point_list
+  std::string row_meaning = "[x, y, z] points";
   /// The key applies only when the key `only_when_key` has one of `only_when_values`.
   std::string only_when_key;
   std::vector<std::string> only_when_values;

@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// Physical and numerical parameters of the multibody stylet in tissue. Units: mm, N, s, rad.
+/// The defaults and where they come from are documented with the scenario keys (scenarios/README.md).
+
+#include <Eigen/Core>
+
+namespace stylet {
+
+/// The articulated stylet: a proximal shaft of rigid links and a distal articulated section, joined by
+/// spherical joints with bending and torsion stiffness, and three tendons.
+struct StyletGeometry {
+  int shaft_link_count = 24;
+  double shaft_link_length_mm = 10.0;
+  double shaft_bending_stiffness_N_mm2 = 9000.0;  ///< EI of nitinol tube + plastic needle
+  double shaft_torsion_stiffness_N_mm2 = 6800.0;  ///< GJ
+  double shaft_tendon_radius_mm = 0.0;            ///< tendons run in the tube's lumen
+
+  int articulated_link_count = 8;
+  double articulated_pitch_mm = 5.0;  ///< joint to joint; the tip link has the same length
+  double articulated_bending_stiffness_N_mm2 = 980.0;
+  double articulated_torsion_stiffness_N_mm2 = 740.0;
+  /// Distance of the two routing holes of a link from its joints, as a fraction of the link length.
+  double via_point_setback_fraction = 0.2;
+
+  /// Tendon j's channel radius in the articulated section and its capstan friction coefficient.
+  Eigen::Vector3d tendon_radius_mm = Eigen::Vector3d::Constant(0.6);
+  Eigen::Vector3d tendon_friction_coefficient = Eigen::Vector3d::Zero();
+  /// theta_e: tendon j bends the tip like the mapping's tendon j, direction 2 pi j / 3 - theta_e in the
+  /// (kappa_x, kappa_y) plane, i.e. its channel lies at that angle + pi / 2 about the stylet axis.
+  double tendon_angle_offset_rad = 0.0;
+
+  double totalLengthMm() const {
+    return shaft_link_count * shaft_link_length_mm + articulated_link_count * articulated_pitch_mm;
+  }
+  int linkCount() const { return shaft_link_count + articulated_link_count; }
+};
+
+/// The tissue block behind the template, and the guide that holds the stylet straight before it.
+struct TissueParameters {
+  double young_modulus_N_mm2 = 0.19;  ///< SimuGel, E ~ 0.19 MPa
+  /// Lateral spring per unit length k = factor * E [N/mm per mm].
+  double lateral_stiffness_factor = 1.3;
+  double lateral_damping_N_s_per_mm2 = 0.0;  ///< viscous part of the lateral springs, per unit length
+  double tip_lateral_stiffness_N_per_mm = 200.0;  ///< uncut tissue against sideways motion of the tip
+  double guide_stiffness_N_per_mm2 = 20.0;        ///< template and needle guide, per unit length
+  double axial_friction_N_per_mm = 0.005;         ///< along the inserted length
+  double cutting_force_N = 0.3;                   ///< at the tip
+  /// Stylet length already in tissue at t = 0, in a straight pre-cut channel along z. The world origin is
+  /// the tip at t = 0, so the tissue surface (template face) lies at z = -pre_inserted_depth_mm.
+  double pre_inserted_depth_mm = 45.0;
+
+  double lateralStiffnessPerLength() const { return lateral_stiffness_factor * young_modulus_N_mm2; }
+};
+
+/// Quasi-static equilibrium per insertion increment, by Newton iterations on the joint angles.
+struct QuasiStaticSettings {
+  double max_increment_mm = 0.5;   ///< stage travel per equilibrium solve
+  int samples_per_link = 2;        ///< tissue spring stations per link
+  double angle_tolerance_rad = 1e-8;  ///< Newton step size (max norm) at convergence
+  int max_iterations = 60;
+};
+
+}  // namespace stylet

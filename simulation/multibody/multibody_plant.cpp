@@ -1,0 +1,52 @@
+#include "simulation/multibody/multibody_plant.hpp"
+
+#include <cmath>
+
+namespace stylet {
+
+MultibodyPlant::MultibodyPlant(const MultibodyPlantSettings& settings)
+    : stylet_(settings.geometry, settings.tissue, settings.solver) {}
+
+void MultibodyPlant::reset() {
+  stylet_.reset();
+  time_s_ = 0.0;
+  insertion_speed_mm_per_s_ = 0.0;
+}
+
+Measurement MultibodyPlant::readMeasurement() {
+  Measurement m;
+  m.time_s = time_s_;
+  m.tip_position_mm = stylet_.tipPosition();
+  m.tip_direction = stylet_.tipDirection();
+  m.stage_position_mm = stylet_.stageTravelMm();
+  m.tendon_tensions_N = stylet_.tensions();
+  m.has_tendon_tensions = true;
+  return m;
+}
+
+void MultibodyPlant::writeCommand(const Command& command) {
+  if (!std::isfinite(command.insertionSpeed()) || !command.tendon_tensions_N.allFinite())
+    throw PlantError("multibody plant: non-finite command");
+  insertion_speed_mm_per_s_ = command.insertionSpeed();
+  stylet_.setTensions(command.tendon_tensions_N.cwiseMax(0.0));  // tendons only pull
+}
+
+void MultibodyPlant::advance(double duration_s) {
+  if (!(std::isfinite(duration_s) && duration_s >= 0.0)) throw PlantError("multibody plant: bad advance duration");
+  try {
+    stylet_.advance(insertion_speed_mm_per_s_ * duration_s, duration_s);
+  } catch (const std::exception& e) {
+    throw PlantError(e.what());
+  }
+  time_s_ += duration_s;
+}
+
+void MultibodyPlant::release() noexcept {
+  insertion_speed_mm_per_s_ = 0.0;
+  try {
+    stylet_.setTensions(Eigen::Vector3d::Zero());
+  } catch (...) {
+  }
+}
+
+}  // namespace stylet

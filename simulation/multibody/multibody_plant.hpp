@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// The multibody stylet as a plant: it applies the physical part of each command (insertion speed and the
+/// three tendon tensions), holds it over the sample period, and measures the tip, the stage and the tensions.
+
+#include <memory>
+
+#include "simulation/multibody/quasi_static_stylet.hpp"
+#include "simulation/plant_driver.hpp"
+
+namespace stylet {
+
+struct MultibodyPlantSettings {
+  StyletGeometry geometry;
+  TissueParameters tissue;
+  QuasiStaticSettings solver;
+};
+
+class MultibodyPlant final : public PlantDriver {
+ public:
+  /// Throws std::invalid_argument on non-physical settings.
+  explicit MultibodyPlant(const MultibodyPlantSettings& settings);
+
+  void reset() override;
+  Measurement readMeasurement() override;
+  void writeCommand(const Command& command) override;
+  void advance(double duration_s) override;
+  void release() noexcept override;
+  std::vector<Eigen::Vector3d> centerline() override { return stylet_.centerline(); }
+  std::vector<double> articulatedTwist() override { return stylet_.articulatedTwist(); }
+
+  const QuasiStaticStylet& stylet() const { return stylet_; }
+
+ private:
+  QuasiStaticStylet stylet_;
+  double time_s_ = 0.0;
+  double insertion_speed_mm_per_s_ = 0.0;
+};
+
+}  // namespace stylet

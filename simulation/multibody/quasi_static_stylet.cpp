@@ -1,0 +1,278 @@
+#include "simulation/multibody/quasi_static_stylet.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace stylet {
+namespace {
+
+void require(bool condition, const char* what) {
+  if (!condition) throw std::invalid_argument(what);
+}
+
+void validate(const StyletGeometry& g, const TissueParameters& t, const QuasiStaticSettings& s) {
+  require(g.shaft_link_count >= 1 && g.articulated_link_count >= 1, "link counts must be >= 1");
+  require(g.shaft_link_length_mm > 0 && g.articulated_pitch_mm > 0, "link lengths must be > 0 mm");
+  require(g.shaft_bending_stiffness_N_mm2 > 0 && g.shaft_torsion_stiffness_N_mm2 > 0 &&
+              g.articulated_bending_stiffness_N_mm2 > 0 && g.articulated_torsion_stiffness_N_mm2 > 0,
+          "bending and torsion stiffnesses must be > 0 N mm^2");
+  require(g.shaft_tendon_radius_mm >= 0 && (g.tendon_radius_mm.array() >= 0).all(),
+          "tendon radii must be >= 0 mm");
+  require((g.tendon_friction_coefficient.array() >= 0).all(), "tendon friction coefficients must be >= 0");
+  require(g.via_point_setback_fraction >= 0 && g.via_point_setback_fraction < 0.5,
+          "via point setback fraction must be in [0, 0.5)");
+  require(std::isfinite(g.tendon_angle_offset_rad), "tendon angle offset must be finite");
+  require(t.young_modulus_N_mm2 > 0 && t.lateral_stiffness_factor > 0, "tissue stiffness must be > 0");
+  require(t.lateral_damping_N_s_per_mm2 >= 0 && t.axial_friction_N_per_mm >= 0 && t.cutting_force_N >= 0,
+          "tissue damping, friction and cutting force must be >= 0");
+  require(t.tip_lateral_stiffness_N_per_mm > 0 && t.guide_stiffness_N_per_mm2 > 0,
+          "tip and guide stiffnesses must be > 0");
+  require(t.pre_inserted_depth_mm >= 0 && t.pre_inserted_depth_mm < g.totalLengthMm(),
+          "pre-inserted depth must be >= 0 mm and shorter than the stylet");
+  require(s.max_increment_mm > 0 && s.samples_per_link >= 1 && s.angle_tolerance_rad > 0 &&
+              s.max_iterations >= 1,
+          "solver settings: increment > 0 mm, samples per link >= 1, tolerance > 0, iterations >= 1");
+}
+
+}  // namespace
+
+QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const TissueParameters& tissue,
+                                     const QuasiStaticSettings& settings)
+    : geometry_((validate(geometry, tissue, settings), geometry)),
+      tissue_(tissue),
+      settings_(settings),
+      chain_(geometry),
+      channel_(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()) {
+  const int links = chain_.linkCount();
+  joint_stiffness_.resize(chain_.angleCount());
+  for (int i = 0; i < links; ++i) {
+    const bool shaft = i < geometry_.shaft_link_count;
+    const double spacing =
+        i == 0 ? chain_.linkLengthMm(0) : 0.5 * (chain_.linkLengthMm(i - 1) + chain_.linkLengthMm(i));
+    const double ei = shaft ? geometry_.shaft_bending_stiffness_N_mm2 : geometry_.articulated_bending_stiffness_N_mm2;
+    const double gj = shaft ? geometry_.shaft_torsion_stiffness_N_mm2 : geometry_.articulated_torsion_stiffness_N_mm2;
+    joint_stiffness_.segment<3>(3 * i) << ei / spacing, ei / spacing, gj / spacing;
+  }
+  const double total = geometry_.totalLengthMm();
+  for (int i = 0; i < links; ++i) {
+    const double length = chain_.linkLengthMm(i);
+    for (int k = 0; k < settings_.samples_per_link; ++k) {
+      const double along = (k + 0.5) * length / settings_.samples_per_link;
+      samples_.push_back({i, Eigen::Vector3d(0, 0, along), total - chain_.linkStartMm(i) - along,
+                          length / settings_.samples_per_link});
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    const double angle = 2.0 * std::numbers::pi * j / 3.0 - geometry_.tendon_angle_offset_rad + std::numbers::pi / 2;
+    const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0.0);
+    tendon_routes_[j].push_back({-1, geometry_.shaft_tendon_radius_mm * radial});
+    for (int i = 0; i < links; ++i) {
+      const double length = chain_.linkLengthMm(i);
+      const double radius =
+          i < geometry_.shaft_link_count ? geometry_.shaft_tendon_radius_mm : geometry_.tendon_radius_mm(j);
+      const double setback = geometry_.via_point_setback_fraction * length;
+      tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, setback)});
+      tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, length - setback)});
+    }
+  }
+  wrenches_.resize(links);
+  reset();
+}
+
+void QuasiStaticStylet::reset() {
+  q_ = Eigen::VectorXd::Zero(chain_.angleCount());
+  stage_travel_mm_ = 0.0;
+  tensions_N_.setZero();
+  statistics_ = {};
+  channel_ = TissueChannel(Eigen::Vector3d(0, 0, -tissue_.pre_inserted_depth_mm), Eigen::Vector3d::Zero());
+  chain_.setConfiguration(baseZ(0.0), q_);
+  previous_sample_positions_.clear();
+  for (const Sample& s : samples_) previous_sample_positions_.push_back(chain_.stationPosition(s.link, s.station));
+}
+
+void QuasiStaticStylet::setTensions(const Eigen::Vector3d& tensions_N) {
+  if (!tensions_N.allFinite() || (tensions_N.array() < 0).any())
+    throw std::invalid_argument("tendon tensions must be finite and >= 0 N");
+  tensions_N_ = tensions_N;
+}
+
+Eigen::Vector3d QuasiStaticStylet::tipPosition() const {
+  const int last = chain_.linkCount() - 1;
+  return chain_.stationPosition(last, Eigen::Vector3d(0, 0, chain_.linkLengthMm(last)));
+}
+
+Eigen::Vector3d QuasiStaticStylet::tipDirection() const {
+  return chain_.linkRotation(chain_.linkCount() - 1).col(2);
+}
+
+std::vector<Eigen::Vector3d> QuasiStaticStylet::centerline() const {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < chain_.linkCount(); ++i) points.push_back(chain_.linkOrigin(i));
+  points.push_back(tipPosition());
+  return points;
+}
+
+std::vector<double> QuasiStaticStylet::articulatedTwist() const {
+  std::vector<double> twist;
+  const Eigen::Matrix3d& shaft_end = chain_.linkRotation(geometry_.shaft_link_count - 1);
+  for (int i = geometry_.shaft_link_count; i < chain_.linkCount(); ++i) {
+    const Eigen::Quaterniond relative(shaft_end.transpose() * chain_.linkRotation(i));
+    // Swing-twist decomposition about the link axis.
+    double angle = 2.0 * std::atan2(relative.z(), relative.w());
+    if (angle > std::numbers::pi) angle -= 2.0 * std::numbers::pi;
+    if (angle < -std::numbers::pi) angle += 2.0 * std::numbers::pi;
+    twist.push_back(angle);
+  }
+  return twist;
+}
+
+double QuasiStaticStylet::insertionForce() const {
+  return tissue_.cutting_force_N + tissue_.axial_friction_N_per_mm * insertedLengthMm();
+}
+
+void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
+  if (!std::isfinite(travel_mm) || !(std::isfinite(duration_s) && duration_s >= 0))
+    throw std::invalid_argument("stage travel and duration must be finite, duration >= 0 s");
+  const double remaining = geometry_.totalLengthMm() - insertedLengthMm() - travel_mm;
+  if (remaining < geometry_.shaft_link_length_mm)  // the base clamp would reach the template
+    throw std::runtime_error("multibody stylet: inserted to its full length (" +
+                             std::to_string(insertedLengthMm() + travel_mm) + " mm of " +
+                             std::to_string(geometry_.totalLengthMm()) + " mm)");
+  if (insertedLengthMm() + travel_mm < 0)
+    throw std::runtime_error("multibody stylet: retracted out of the tissue");
+  const int increments =
+      std::max(1, static_cast<int>(std::ceil(std::abs(travel_mm) / settings_.max_increment_mm - 1e-9)));
+  const double start = stage_travel_mm_;
+  for (int k = 1; k <= increments; ++k) solveIncrement(start + travel_mm * k / increments, duration_s / increments);
+}
+
+void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) {
+  const Eigen::Vector3d start_direction = tipDirection();
+  const double base_z = baseZ(new_travel_mm);
+  const double inserted = tissue_.pre_inserted_depth_mm + new_travel_mm;
+  const double cut = channel_.lengthMm();
+  const bool cutting = inserted > cut + 1e-9;
+  const double motion = new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
+  const double tissue_k = tissue_.lateralStiffnessPerLength();
+  const double damping = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
+  const double window_mm = 5.0 + 2.0 * settings_.max_increment_mm;
+  const int tip_link = chain_.linkCount() - 1;
+  const Eigen::Vector3d tip_station(0, 0, chain_.linkLengthMm(tip_link));
+
+  std::vector<int> jacobian_links;
+  std::vector<Eigen::Vector3d> jacobian_stations;
+  std::vector<Eigen::Matrix3d> stiffness;  // lateral stiffness matrix of each Jacobian station
+  Eigen::LDLT<Eigen::MatrixXd> factorization;
+  double last_step = 0.0;
+  int iteration = 0;
+  for (; iteration < settings_.max_iterations; ++iteration) {
+    chain_.setConfiguration(base_z, q_);
+    wrenches_.clear();
+    const auto add_force = [&](int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
+      if (link < 0) return;  // the base is prescribed; it takes the reaction
+      wrenches_.force_N[link] += force;
+      wrenches_.moment_N_mm[link] += (point - chain_.linkOrigin(link)).cross(force);
+    };
+    for (int j = 0; j < 3; ++j) {
+      const auto& route = tendon_routes_[j];
+      via_world_.resize(route.size());
+      for (std::size_t k = 0; k < route.size(); ++k) {
+        via_world_[k] = route[k].link < 0 ? Eigen::Vector3d(0, 0, base_z) + route[k].station
+                                          : chain_.stationPosition(route[k].link, route[k].station);
+      }
+      computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j), tendon_forces_);
+      for (std::size_t k = 0; k < route.size(); ++k) add_force(route[k].link, via_world_[k], tendon_forces_.force_N[k]);
+    }
+    const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
+    const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
+    const Eigen::Vector3d cut_direction = (start_direction + tip_direction).normalized();
+    // Modified Newton: the matrix of the increment's first iteration, refreshed if convergence is slow.
+    const bool build = iteration % 8 == 0;
+    if (build) jacobian_links.clear(), jacobian_stations.clear(), stiffness.clear();
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const Sample& s = samples_[i];
+      const Eigen::Vector3d p = chain_.stationPosition(s.link, s.station);
+      Eigen::Vector3d closest, tangent;
+      double k = 0.0;
+      if (s.arc_from_tip_mm < inserted) {
+        const double arc = inserted - s.arc_from_tip_mm;
+        if (cutting && arc > cut) {  // in the part cut during this increment
+          closest = channel_.front() + std::max(0.0, (p - channel_.front()).dot(cut_direction)) * cut_direction;
+          tangent = cut_direction;
+        } else {
+          const auto projection = channel_.project(p, arc, window_mm);
+          closest = projection.point_mm;
+          tangent = projection.tangent;
+        }
+        k = tissue_k * s.weight_mm;
+        const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - tangent * tangent.transpose();
+        Eigen::Vector3d force = -k * (lateral * (p - closest));
+        force -= damping * s.weight_mm * (lateral * (p - previous_sample_positions_[i]));
+        force -= motion * tissue_.axial_friction_N_per_mm * s.weight_mm * tangent;
+        add_force(s.link, p, force);
+        if (build) stiffness.push_back((k + damping * s.weight_mm) * lateral);
+      } else {  // behind the tissue surface: template and guide hold it on the z axis
+        k = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm;
+        add_force(s.link, p, -k * Eigen::Vector3d(p.x(), p.y(), 0.0));
+        if (build) stiffness.push_back(k * Eigen::Vector3d(1, 1, 0).asDiagonal().toDenseMatrix());
+      }
+      if (build) {
+        jacobian_links.push_back(s.link);
+        jacobian_stations.push_back(s.station);
+      }
+    }
+    if (cutting) {
+      const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
+      add_force(tip_link, tip, -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
+      add_force(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
+      if (build) {
+        jacobian_links.push_back(tip_link);
+        jacobian_stations.push_back(tip_station);
+        stiffness.push_back(tissue_.tip_lateral_stiffness_N_per_mm * lateral);
+      }
+    }
+    chain_.generalizedForces(wrenches_, generalized_);
+    residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
+    if (build) {
+      chain_.stationJacobians(jacobian_links, jacobian_stations, jacobian_);
+      hessian_ = joint_stiffness_.asDiagonal();
+      for (std::size_t k = 0; k < jacobian_links.size(); ++k) {
+        // A station on link i moves with joints 0..i only.
+        const Eigen::Index columns = 3 * (jacobian_links[k] + 1);
+        const auto block = jacobian_.block(3 * static_cast<Eigen::Index>(k), 0, 3, columns);
+        hessian_.topLeftCorner(columns, columns).noalias() += block.transpose() * stiffness[k] * block;
+      }
+      factorization.compute(hessian_);
+    }
+    const Eigen::VectorXd step = factorization.solve(-residual_);
+    q_ += step;
+    last_step = step.lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(last_step)) break;
+    if (last_step < settings_.angle_tolerance_rad) break;
+  }
+  ++statistics_.increments;
+  statistics_.newton_iterations += iteration + 1;
+  statistics_.max_iterations_in_increment = std::max(statistics_.max_iterations_in_increment, iteration + 1);
+  if (!(last_step < settings_.angle_tolerance_rad) || !q_.allFinite()) {
+    throw std::runtime_error("multibody stylet: no equilibrium at stage travel " + std::to_string(new_travel_mm) +
+                             " mm after " + std::to_string(iteration) + " Newton iterations (last step " +
+                             std::to_string(last_step) + " rad)");
+  }
+  stage_travel_mm_ = new_travel_mm;
+  chain_.setConfiguration(base_z, q_);
+  if (cutting) {
+    // The cut follows the cutting line; the tip's small sideways offset from it is elastic deformation
+    // of uncut tissue, not cut (appending it would let the offset accumulate once per increment).
+    const Eigen::Vector3d cut_direction = (start_direction + tipDirection()).normalized();
+    const Eigen::Vector3d front = channel_.front();
+    channel_.append(front + std::max(0.0, (tipPosition() - front).dot(cut_direction)) * cut_direction);
+  }
+  for (std::size_t i = 0; i < samples_.size(); ++i)
+    previous_sample_positions_[i] = chain_.stationPosition(samples_[i].link, samples_[i].station);
+}
+
+}  // namespace stylet

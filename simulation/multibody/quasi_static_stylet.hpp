@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// The multibody stylet inserted quasi-statically into the tissue spring field.
+///
+/// Insertion at <= 25 mm/s is slow against the stylet's bending modes (~1e5 rad/s), so inertia is neglected:
+/// for each stage increment the joint angles q are the equilibrium of joint stiffness, tendon forces,
+/// lateral tissue springs toward the cut channel (with optional damping, as a backward-Euler term), the
+/// template/guide, axial friction, the cutting force and the uncut tissue that keeps the tip on its
+/// cutting line. The cutting line starts at the cut front along the mean of the tip headings at the start
+/// and end of the increment (the chord of the arc the tip cuts). Each equilibrium is found by Newton
+/// iterations with a Gauss-Newton matrix (exact for the springs, tendon geometric stiffness left out).
+/// Units: mm, N, s, rad. World frame: the tip at t = 0 is the origin, insertion along +z.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "simulation/multibody/multibody_parameters.hpp"
+#include "simulation/multibody/stylet_chain.hpp"
+#include "simulation/multibody/tissue_channel.hpp"
+#include "simulation/multibody/tendon_route.hpp"
+
+namespace stylet {
+
+struct QuasiStaticStatistics {
+  long increments = 0;
+  long newton_iterations = 0;
+  int max_iterations_in_increment = 0;
+};
+
+class QuasiStaticStylet {
+ public:
+  /// Throws std::invalid_argument on non-physical parameters.
+  QuasiStaticStylet(const StyletGeometry& geometry, const TissueParameters& tissue,
+                    const QuasiStaticSettings& settings);
+
+  void reset();
+  /// Tendon tensions [N] from now on (held until changed).
+  void setTensions(const Eigen::Vector3d& tensions_N);
+  /// Moves the stage by travel_mm (negative retracts) over duration_s, in increments of at most
+  /// max_increment_mm, finding the equilibrium after each. With no travel it re-solves once (a tension
+  /// change at rest). Throws std::runtime_error if an equilibrium is not found.
+  void advance(double travel_mm, double duration_s);
+
+  double stageTravelMm() const { return stage_travel_mm_; }
+  const Eigen::Vector3d& tensions() const { return tensions_N_; }
+  Eigen::Vector3d tipPosition() const;
+  Eigen::Vector3d tipDirection() const;
+  /// Joint centres from the base to the tip, then the tip.
+  std::vector<Eigen::Vector3d> centerline() const;
+  /// Twist [rad] of each articulated link about its axis relative to the last shaft link.
+  std::vector<double> articulatedTwist() const;
+  /// Axial force the stage pushes with (friction along the inserted length + cutting) [N].
+  double insertionForce() const;
+  const TissueChannel& channel() const { return channel_; }
+  const QuasiStaticStatistics& statistics() const { return statistics_; }
+  double insertedLengthMm() const { return tissue_.pre_inserted_depth_mm + stage_travel_mm_; }
+
+ private:
+  struct Sample {
+    int link;
+    Eigen::Vector3d station;  ///< in the link frame
+    double arc_from_tip_mm;
+    double weight_mm;  ///< stylet length the spring stands for
+  };
+  struct ViaPoint {
+    int link;  ///< -1: the base
+    Eigen::Vector3d station;
+  };
+  void solveIncrement(double new_travel_mm, double duration_s);
+  double baseZ(double travel_mm) const { return travel_mm - geometry_.totalLengthMm(); }
+
+  StyletGeometry geometry_;
+  TissueParameters tissue_;
+  QuasiStaticSettings settings_;
+  StyletChain chain_;
+  TissueChannel channel_;
+  Eigen::VectorXd q_, joint_stiffness_;
+  Eigen::Vector3d tensions_N_ = Eigen::Vector3d::Zero();
+  double stage_travel_mm_ = 0.0;
+  std::vector<Sample> samples_;
+  std::vector<Eigen::Vector3d> previous_sample_positions_;
+  std::array<std::vector<ViaPoint>, 3> tendon_routes_;
+  QuasiStaticStatistics statistics_;
+  // Workspace reused across increments.
+  LinkWrenches wrenches_;
+  TendonRouteForces tendon_forces_;
+  std::vector<Eigen::Vector3d> via_world_;
+  Eigen::MatrixXd jacobian_, hessian_;
+  Eigen::VectorXd generalized_, residual_;
+};
+
+}  // namespace stylet

@@ -1,0 +1,23 @@
+#pragma once
+/// @file
+/// A tendon as a polyline through via points, pulled at its proximal end with a commanded tension (the
+/// bench's load-cell-controlled tendon units) and anchored at its last point. Friction along the route
+/// follows the capstan law: past a via point that turns the tendon by alpha, the tension drops by
+/// exp(-mu alpha). Units: mm, N, rad.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace stylet {
+
+struct TendonRouteForces {
+  double length_mm = 0.0;
+  double distal_tension_N = 0.0;       ///< what reaches the anchor
+  std::vector<Eigen::Vector3d> force_N;  ///< on each via point; the first is the proximal end's reaction
+};
+
+/// Forces the tendon puts on its via points (world coordinates). Consecutive coincident points are skipped.
+void computeTendonRouteForces(const std::vector<Eigen::Vector3d>& via_points_mm, double proximal_tension_N,
+                              double friction_coefficient, TendonRouteForces& out);
+
+}  // namespace stylet

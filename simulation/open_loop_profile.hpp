@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// An open-loop input profile: insertion speed and three tendon tensions over time, each row held until the
+/// next (zero-order hold, as the bench's tendon units and stage would play it). Units: s, mm/s, N.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "simulation/tip_controller.hpp"
+
+namespace stylet {
+
+struct OpenLoopSample {
+  double time_s = 0.0;
+  double insertion_speed_mm_per_s = 0.0;
+  Eigen::Vector3d tensions_N = Eigen::Vector3d::Zero();
+};
+
+class OpenLoopProfile {
+ public:
+  /// Throws std::invalid_argument unless the first row is at 0 s, times increase, values are finite and
+  /// tensions are >= 0 N.
+  explicit OpenLoopProfile(std::vector<OpenLoopSample> samples);
+  /// The row in force at time_s. Only the physical part is set: u_s and tensions (bend rates are zero).
+  Command commandAt(double time_s) const;
+
+ private:
+  std::vector<OpenLoopSample> samples_;
+};
+
+/// Plays a profile as a controller, so open-loop runs share the host loop (limiter, logs, safe stop).
+class OpenLoopController final : public TipController {
+ public:
+  explicit OpenLoopController(OpenLoopProfile profile) : profile_(std::move(profile)) {}
+  int previewLength() const override { return 1; }
+  void reset() override {}
+  Command update(const Measurement& measurement, const Eigen::Matrix3Xd& reference_preview_mm,
+                 ControllerReport& report) override;
+
+ private:
+  OpenLoopProfile profile_;
+};
+
+}  // namespace stylet
