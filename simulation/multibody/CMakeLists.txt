@@ -16,4 +16,4 @@ set_source_files_properties(stylet_chain.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBU
 
 stylet_add_test(tissue_channel_test tissue_channel_test.cpp stylet_multibody)
 stylet_add_test(tendon_route_test tendon_route_test.cpp stylet_multibody)
-#stylet_add_test(multibody_plant_test multibody_plant_test.cpp stylet_multibody)
+stylet_add_test(multibody_plant_test multibody_plant_test.cpp stylet_multibody)
