@@ -3,9 +3,12 @@ add_library(stylet_app STATIC
   scenario/scenario_schema.cpp
   scenario/scenario_loader.cpp
   run/step_log.cpp
+  run/gnuplot.cpp
   run/run_plots.cpp
+  calibrate/calibration_command.cpp
+  compare/compare_command.cpp
   run/scenario_runner.cpp)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 add_executable(stylet stylet_main.cpp)

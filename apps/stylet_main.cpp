@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/calibrate/calibration_command.hpp"
+#include "apps/compare/compare_command.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/scenario/scenario_schema.hpp"
@@ -49,6 +51,12 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
                   << scenarios[j].source_file << ", " << scenarios[i].source_file << ")\n";
         return kExitBadInput;
       }
+    }
+  }
+  for (const auto& s : scenarios) {
+    if (s.mode == "calibration") {
+      std::cerr << "error: " << s.source_file << ": mode is calibration: run it with `stylet calibrate`\n";
+      return kExitBadInput;
     }
   }
   std::vector<LoadedPlugins> plugins;
@@ -148,12 +156,36 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   validate->add_option("--set", overrides, "Override a scenario key: key.path=value");
 
+  stylet::CalibrateOptions calibrate_options;
+  calibrate_options.out_dir = "results/calibration";
+  auto* calibrate = app.add_subcommand("calibrate", "Fit kappa = c tau per tendon from planar insertions (paper Sec. II-C)");
+  calibrate->add_option("scenario", calibrate_options.scenario_file, "Scenario with mode: calibration")
+      ->required()
+      ->check(CLI::ExistingFile);
+  calibrate->add_option("--trajectories", calibrate_options.trajectories_csv,
+                        "Measured paths instead of the plant: CSV tendon,tension_N,x_mm,y_mm,z_mm (tendon 1-3)")
+      ->check(CLI::ExistingFile);
+  calibrate->add_option("--out", calibrate_options.out_dir, "Output folder")->capture_default_str();
+  calibrate->add_option("--set", calibrate_options.overrides, "Override a scenario key: key.path=value");
+
+  stylet::CompareOptions compare_options;
+  compare_options.out_dir = "results/compare";
+  auto* compare = app.add_subcommand("compare", "Geometric model vs the plant on open-loop profiles (paper Sec. V-B)");
+  compare->add_option("scenarios", compare_options.scenario_files, "Scenarios with mode: open_loop")
+      ->required()
+      ->check(CLI::ExistingFile);
+  compare->add_option("--out", compare_options.out_dir, "Output folder (several: one subfolder each)")
+      ->capture_default_str();
+  compare->add_option("--set", compare_options.overrides, "Override a scenario key: key.path=value");
+
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
   CLI11_PARSE(app, argc, argv);
   if (*run) return stylet::commandRun(run_files, overrides, out_dir);
   if (*validate) return stylet::commandValidate(validate_files, overrides);
+  if (*calibrate) return stylet::runCalibrateCommand(calibrate_options);
+  if (*compare) return stylet::runCompareCommand(compare_options);
   if (app.got_subcommand("plugins")) return stylet::commandPlugins();
   if (app.got_subcommand("schema")) {
     std::cout << stylet::scenarioSchemaMarkdown();

@@ -1,16 +1,14 @@
 #include "apps/run/run_plots.hpp"
 
-#include <cstdlib>
 #include <fstream>
+
+#include "apps/run/gnuplot.hpp"
 
 namespace stylet {
 
 std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title, bool has_reference,
                           bool has_shape) {
-  std::string title = raw_title;
-  for (char& c : title) {
-    if (c == '\'' || c == '\\' || c == '\n') c = ' ';  // keep gnuplot's quoting intact
-  }
+  const std::string title = gnuplotText(raw_title);
   const std::filesystem::path script = run_dir / "plots.gp";
   std::ofstream gp(script);
   if (!gp) return "cannot write " + script.string();
@@ -67,11 +65,7 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
           "plot 'twist.csv' u 2:($3==last ? $4*180/pi : 1/0) every ::1 w l lw 2 t 'tip link'\n";
   }
   gp.close();
-  const std::string command = "cd '" + run_dir.string() + "' && gnuplot plots.gp > plots.log 2>&1";
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-    return "gnuplot not found (apt-get install gnuplot-nox)";
-  if (std::system(command.c_str()) != 0) return "gnuplot failed, see " + (run_dir / "plots.log").string();
-  return {};
+  return runGnuplot(run_dir, "plots.gp");
 }
 
 }  // namespace stylet

@@ -139,9 +139,17 @@ LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
     plugins.controller_file = locatePlugin(PluginKind::controller, scenario.controller_plugin).string();
     plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config_yaml);
   }
-  plugins.plant_file = locatePlugin(PluginKind::driver, scenario.plant_driver).string();
-  plugins.plant = loadDriverPlugin(plugins.plant_file, scenario.plant_config_yaml);
+  LoadedPlant plant = loadScenarioPlant(scenario);
+  plugins.plant = std::move(plant.plant);
+  plugins.plant_file = plant.file;
   return plugins;
+}
+
+LoadedPlant loadScenarioPlant(const Scenario& scenario) {
+  LoadedPlant plant;
+  plant.file = locatePlugin(PluginKind::driver, scenario.plant_driver).string();
+  plant.plant = loadDriverPlugin(plant.file, scenario.plant_config_yaml);
+  return plant;
 }
 
 RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,

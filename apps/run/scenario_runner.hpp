@@ -23,6 +23,13 @@ struct LoadedPlugins {
 };
 LoadedPlugins loadScenarioPlugins(const Scenario& scenario);
 
+/// Only the scenario's plant (for calibration and comparison). Throws PluginLoadError.
+struct LoadedPlant {
+  std::unique_ptr<PlantDriver> plant;
+  std::string file;
+};
+LoadedPlant loadScenarioPlant(const Scenario& scenario);
+
 struct RunReport {
   RunStatistics statistics;
   ClosedLoopOutcome outcome;

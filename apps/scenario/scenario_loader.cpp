@@ -281,9 +281,10 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
   const double ts = resolved["sample_time_s"].as<double>();
-  const bool open_loop = resolved["mode"].as<std::string>() == "open_loop";
+  const std::string mode = resolved["mode"].as<std::string>();
+  const bool open_loop = mode == "open_loop", closed_loop = mode == "closed_loop";
   if (!resolved["name"]) resolved["name"] = std::filesystem::path(file).stem().string();
-  if (!open_loop && !resolved["controller"]["sample_time_s"]) resolved["controller"]["sample_time_s"] = ts;
+  if (closed_loop && !resolved["controller"]["sample_time_s"]) resolved["controller"]["sample_time_s"] = ts;
   if (!resolved["safety"]["controller_deadline_s"]) resolved["safety"]["controller_deadline_s"] = ts;
   if (lookup(root, "duration_s")) {
     if (lookup(root, "steps"))
@@ -294,7 +295,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
     resolved["steps"] = static_cast<long long>(steps);
   }
   for (const std::string section : {"controller", "safety"}) {
-    if (open_loop && section == "controller") continue;
+    if (!closed_loop && section == "controller") continue;
     const std::string lo = section + ".min_insertion_speed_mm_per_s",
                       hi = section + ".max_insertion_speed_mm_per_s";
     if (!(lookup(resolved, lo).as<double>() < lookup(resolved, hi).as<double>())) {
@@ -314,6 +315,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   Scenario s;
   s.source_file = file;
   s.open_loop = open_loop;
+  s.mode = mode;
   if (open_loop) {
     for (const auto& row : resolved["open_loop"]["profile"]) {
       s.open_loop_profile.push_back({row[0].as<double>(), row[1].as<double>(),
@@ -326,7 +328,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
       throw ScenarioError(v.problems);
     }
     s.reference.type = ReferenceType::fixed;  // unused: open-loop runs report no tracking error
-  } else {
+  } else if (closed_loop) {
     try {
       s.reference = referenceSpec(resolved["reference"]);
       ReferenceTrajectory check(s.reference);  // polyline and table consistency
@@ -341,14 +343,14 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.steps = resolved["steps"].as<int>();
   s.plant_driver = resolved["plant"]["driver"].as<std::string>();
   s.plant_config_yaml = emitYaml(resolved["plant"]);
-  if (!open_loop) {
+  if (closed_loop) {
     s.controller_plugin = resolved["controller"]["plugin"].as<std::string>();
     s.controller_config_yaml = emitYaml(resolved["controller"]);
     s.input_space = resolved["controller"]["input_space"].as<std::string>();
     s.reference_mode = resolved["controller"]["reference_mode"].as<std::string>();
   }
   const YAML::Node sensor = resolved["sensor"];
-  if (!open_loop && sensor["type"].as<std::string>() == "gaussian") {
+  if (closed_loop && sensor["type"].as<std::string>() == "gaussian") {
     s.sensor.position_noise_std_mm = sensor["position_noise_std_mm"].as<double>();
     s.sensor.direction_noise_std_rad = sensor["direction_noise_std_rad"].as<double>();
     s.sensor.seed = sensor["seed"].as<std::uint64_t>();

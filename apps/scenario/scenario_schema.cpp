@@ -151,6 +151,7 @@ void addOpenLoopAndCalibration(std::vector<KeySpec>& k) {
   profile.required = true;
   k.push_back(when(profile, "mode", {"open_loop"}));
 
+  const std::size_t calibration_first = k.size();
   const std::string c = "calibration.";
   KeySpec levels = positive(c + "tension_levels_N", ValueKind::number_list, "N", "[1, 2, 3, 4, 5, 6, 7]",
                             "Tensions of the planar calibration insertions, each on one tendon, others slack.");
@@ -171,7 +172,8 @@ void addOpenLoopAndCalibration(std::vector<KeySpec>& k) {
   k.push_back(positive(c + "linearity_tolerance", ValueKind::number, "", "0.05",
                        "A level whose curvature deviates from c tau by more than this fraction is reported "
                        "as outside the linear range."));
-  addMapping(k, "compare.mapping", "geometric model in `stylet compare`");
+  for (std::size_t i = calibration_first; i < k.size(); ++i) k[i] = when(k[i], "mode", {"calibration"});
+  addMapping(k, "compare.mapping", "geometric model in `stylet compare`", "mode", {"open_loop"});
 }
 
 std::vector<KeySpec> buildSchema() {
@@ -188,9 +190,11 @@ std::vector<KeySpec> buildSchema() {
   k.push_back(atLeast(ts, 0.0, true));
   KeySpec steps = key("steps", ValueKind::integer, "", "210", "Control steps; the run lasts steps * Ts.");
   k.push_back(atLeast(steps, 1));
-  k.push_back(choice("mode", {"closed_loop", "open_loop"}, "closed_loop",
+  k.push_back(choice("mode", {"closed_loop", "open_loop", "calibration"}, "closed_loop",
                      "closed_loop: the controller plugin steers the plant toward the reference; open_loop: the "
-                     "plant plays open_loop.profile (no controller, reference or sensor)."));
+                     "plant plays open_loop.profile (no controller, reference or sensor; `stylet run`, "
+                     "`stylet compare`, `stylet convergence`); calibration: the calibration section "
+                     "(`stylet calibrate`)."));
   KeySpec duration = key("duration_s", ValueKind::number, "s", "",
                          "Alternative to steps: steps = round(duration_s / Ts). Give one of the two.");
   k.push_back(atLeast(duration, 0.0, true));

@@ -190,8 +190,9 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
     const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
     const Eigen::Vector3d cut_direction = (start_direction + tip_direction).normalized();
-    // Modified Newton: the matrix of the increment's first iteration, refreshed if convergence is slow.
-    const bool build = iteration % 8 == 0;
+    // Modified Newton: the matrix of the increment's first iteration, refreshed while steps are large (far
+    // from the solution the tendon forces' own stiffness, left out of the matrix, matters) or slow.
+    const bool build = iteration == 0 || last_step > 1e-3 || iteration % 8 == 0;
     if (build) jacobian_links.clear(), jacobian_stations.clear(), stiffness.clear();
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       const Sample& s = samples_[i];
@@ -248,9 +249,11 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       }
       factorization.compute(hessian_);
     }
-    const Eigen::VectorXd step = factorization.solve(-residual_);
-    q_ += step;
+    Eigen::VectorXd step = factorization.solve(-residual_);
     last_step = step.lpNorm<Eigen::Infinity>();
+    constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
+    if (last_step > kMaxStepRad) step *= kMaxStepRad / last_step;
+    q_ += step;
     if (!std::isfinite(last_step)) break;
     if (last_step < settings_.angle_tolerance_rad) break;
   }

@@ -1,0 +1,143 @@
+#include "apps/compare/compare_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/run/gnuplot.hpp"
+#include "apps/run/scenario_runner.hpp"
+#include "apps/scenario/scenario.hpp"
+#include "plugins/plugin_config.hpp"
+#include "simulation/geometric_plant.hpp"
+
+namespace stylet {
+namespace {
+
+constexpr int kExitPlantFailed = 1, kExitBadInput = 2;
+// Below this depth a percentage of the inserted length means little (both tips start together).
+constexpr double kMinimumDepthForPercentMm = 10.0;
+
+struct CompareResult {
+  double inserted_mm = 0, final_error_mm = 0, final_percent = 0, max_error_mm = 0, max_percent = 0;
+};
+
+void writePlots(const std::filesystem::path& dir, const std::string& name) {
+  // compare.csv columns: 2 stage, 3-5 plant tip, 6-8 geometric tip, 9 error mm, 10 error %.
+  std::ofstream gp(dir / "compare.gp");
+  const std::string title = gnuplotText(name);
+  gp << "set datafile separator ','\nset terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\nset grid\n"
+        "set key top left\nf = 'compare.csv'\nset output 'overlay.png'\nset multiplot layout 1,2 title '"
+     << title
+     << " - tip paths: plant vs geometric model'\nset xlabel 'z [mm]'\nset ylabel 'x [mm]'\n"
+        "plot f u 5:3 every ::1 w l lw 2 t 'plant', f u 8:6 every ::1 w l dt 2 lw 2 t 'geometric'\n"
+        "set ylabel 'y [mm]'\n"
+        "plot f u 5:4 every ::1 w l lw 2 t 'plant', f u 8:7 every ::1 w l dt 2 lw 2 t 'geometric'\n"
+        "unset multiplot\nset output 'error.png'\nset multiplot layout 1,2 title '"
+     << title
+     << " - tip distance, geometric model vs plant'\nset xlabel 'insertion depth [mm]'\nset ylabel 'error [mm]'\n"
+        "plot f u 2:9 every ::1 w l lw 2 t 'error'\nset ylabel 'error [% of inserted length]'\n"
+        "plot f u 2:10 every ::1 w l lw 2 t 'error %', 3 w l dt 2 t '3 %'\nunset multiplot\n";
+  gp.close();
+  const std::string problem = runGnuplot(dir, "compare.gp");
+  if (!problem.empty()) std::cerr << "warning: " << name << ": no plots: " << problem << "\n";
+}
+
+CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::filesystem::path& dir) {
+  plant.reset();
+  const Measurement start = plant.readMeasurement();
+  GeometricPlantSettings geometric_settings;
+  geometric_settings.discretization = Discretization::exact;
+  geometric_settings.input = PlantInput::tendon_tensions;
+  geometric_settings.initial_state = start.tipState();
+  geometric_settings.substeps = 4;
+  geometric_settings.mapping = readTensionMapping(s.resolved["compare"]["mapping"], "compare.mapping");
+  GeometricPlant geometric(geometric_settings);
+  const OpenLoopProfile profile(s.open_loop_profile);
+
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "scenario.resolved.yaml") << "# " << s.source_file << " with every default filled in\n"
+                                                 << emitYaml(s.resolved);
+  std::ofstream csv(dir / "compare.csv");
+  csv << "time_s,stage_mm,plant_x_mm,plant_y_mm,plant_z_mm,geometric_x_mm,geometric_y_mm,geometric_z_mm,"
+         "error_mm,error_percent_of_inserted\n";
+  csv.precision(10);
+  CompareResult r;
+  for (int step = 0;; ++step) {
+    const Measurement a = plant.readMeasurement(), b = geometric.readMeasurement();
+    const double depth = a.stage_position_mm;
+    const double error = (a.tip_position_mm - b.tip_position_mm).norm();
+    const double percent = std::abs(depth) > 1e-9 ? 100.0 * error / std::abs(depth) : 0.0;
+    csv << a.time_s << ',' << depth << ',' << a.tip_position_mm.x() << ',' << a.tip_position_mm.y() << ','
+        << a.tip_position_mm.z() << ',' << b.tip_position_mm.x() << ',' << b.tip_position_mm.y() << ','
+        << b.tip_position_mm.z() << ',' << error << ',' << percent << '\n';
+    csv.flush();
+    r.inserted_mm = depth, r.final_error_mm = error, r.final_percent = percent;
+    r.max_error_mm = std::max(r.max_error_mm, error);
+    if (std::abs(depth) >= kMinimumDepthForPercentMm) r.max_percent = std::max(r.max_percent, percent);
+    if (step == s.steps) break;
+    const Command command = profile.commandAt(a.time_s);
+    plant.writeCommand(command);
+    geometric.writeCommand(command);
+    plant.advance(s.sample_time_s);
+    geometric.advance(s.sample_time_s);
+  }
+  plant.release();
+  csv.close();
+  if (s.plots) writePlots(dir, s.name);
+  return r;
+}
+
+}  // namespace
+
+int runCompareCommand(const CompareOptions& options) {
+  std::vector<Scenario> scenarios;
+  bool ok = true;
+  for (const auto& file : options.scenario_files) {
+    try {
+      scenarios.push_back(loadScenario(file, options.overrides));
+      if (scenarios.back().mode != "open_loop") {
+        std::cerr << "error: " << file << ": mode: expected open_loop for `stylet compare`\n";
+        ok = false;
+      }
+    } catch (const ScenarioError& e) {
+      for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
+      ok = false;
+    }
+  }
+  if (!ok) return kExitBadInput;
+  std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm", "final_error_%",
+              "max_error_mm", "max_error_%");
+  for (const Scenario& s : scenarios) {
+    const std::filesystem::path dir = scenarios.size() > 1 ? std::filesystem::path(options.out_dir) / s.name
+                                                           : std::filesystem::path(options.out_dir);
+    LoadedPlant plant;
+    try {
+      plant = loadScenarioPlant(s);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    CompareResult r;
+    try {
+      r = compareOne(s, *plant.plant, dir);
+    } catch (const ConfigError& e) {
+      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      plant.plant->release();
+      std::cerr << "error: " << s.name << ": " << e.what() << " (tensions released, insertion stopped)\n";
+      return kExitPlantFailed;
+    }
+    std::printf("%-30s %11.1f %14.3f %13.2f %12.3f %13.2f\n", s.name.c_str(), r.inserted_mm, r.final_error_mm,
+                r.final_percent, r.max_error_mm, r.max_percent);
+    std::fflush(stdout);
+  }
+  std::cerr << "results in " << options.out_dir << " (max_error_% over depths >= " << kMinimumDepthForPercentMm
+            << " mm)\n";
+  return 0;
+}
+
+}  // namespace stylet
