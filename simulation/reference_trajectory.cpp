@@ -50,6 +50,32 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
       };
       break;
     }
+    case ReferenceType::arc: {
+      // The constant-curvature arc from the start, tangent to start_direction, that ends at the target: the
+      // path a fixed target needs under the paper's constant-curvature assumption. It holds at the target.
+      if (!(spec_.speed_mm_per_s > 0.0) || spec_.start_direction.norm() < 1e-9)
+        throw std::invalid_argument("arc needs speed > 0 mm/s and a non-zero start direction");
+      const Eigen::Vector3d d = spec_.start_direction.normalized(), w = spec_.target_mm - spec_.start_mm;
+      const double axial = w.dot(d);
+      const Eigen::Vector3d lateral_vector = w - axial * d;
+      const double lateral = lateral_vector.norm();
+      if (!(axial > 0.0)) throw std::invalid_argument("arc target must lie ahead of the start");
+      if (lateral < 1e-9) {
+        const double length = axial;
+        path_ = [s = spec_, d, length](double t) -> Eigen::Vector3d {
+          return s.start_mm + std::min(s.speed_mm_per_s * t, length) * d;
+        };
+        break;
+      }
+      const Eigen::Vector3d n = lateral_vector / lateral;
+      const double radius = (axial * axial + lateral * lateral) / (2.0 * lateral);
+      const double length = radius * 2.0 * std::atan2(lateral, axial);
+      path_ = [s = spec_, d, n, radius, length](double t) -> Eigen::Vector3d {
+        const double angle = std::min(s.speed_mm_per_s * t, length) / radius;
+        return s.start_mm + radius * std::sin(angle) * d + radius * (1.0 - std::cos(angle)) * n;
+      };
+      break;
+    }
     case ReferenceType::sinusoid:
       if (!(spec_.wavelength_mm.array() > 0.0).all())
         throw std::invalid_argument("sinusoid wavelengths must be > 0 mm");

@@ -197,6 +197,12 @@ ReferenceSpec referenceSpec(const YAML::Node& r) {
     spec.amplitude_mm = {r["amplitude_mm"][0].as<double>(), r["amplitude_mm"][1].as<double>()};
     spec.wavelength_mm = {r["wavelength_mm"][0].as<double>(), r["wavelength_mm"][1].as<double>()};
     spec.straight_depth_mm = r["straight_depth_mm"].as<double>();
+  } else if (type == "arc") {
+    spec.type = ReferenceType::arc;
+    spec.start_mm = vector3(r["start_mm"]);
+    spec.start_direction = vector3(r["start_direction"]);
+    spec.target_mm = vector3(r["target_mm"]);
+    spec.speed_mm_per_s = r["speed_mm_per_s"].as<double>();
   } else if (type == "polyline") {
     spec.type = ReferenceType::polyline;
     for (const auto& point : r["waypoints_mm"]) spec.waypoints_mm.push_back(vector3(point));

@@ -275,17 +275,21 @@ std::vector<KeySpec> buildSchema() {
       key("controller.solver.max_time_s", ValueKind::number, "s", "0", "Wall time per solve; 0 = none.");
   k.push_back(atLeast(mt, 0.0));
 
-  const std::vector<std::string> types = {"fixed", "line", "helix", "sinusoid", "polyline", "csv"};
+  const std::vector<std::string> types = {"fixed", "line", "helix", "sinusoid", "polyline", "csv", "arc"};
   KeySpec rtype = choice("reference.type", types, "", "Kind of reference path.");
   rtype.required = true;
   k.push_back(rtype);
-  KeySpec target = when(key("reference.target_mm", ValueKind::vector3, "mm", "", "The fixed target."),
-                        "reference.type", {"fixed"});
+  KeySpec target = when(key("reference.target_mm", ValueKind::vector3, "mm", "",
+                            "The fixed target (fixed), or where the arc ends (arc: the constant-curvature arc from "
+                            "start_mm tangent to start_direction, travelled at speed_mm_per_s, then held)."),
+                        "reference.type", {"fixed", "arc"});
   target.required = true;
   k.push_back(target);
   k.push_back(
       when(key("reference.start_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Where the path starts (t = 0)."),
-           "reference.type", {"line", "helix", "sinusoid"}));
+           "reference.type", {"line", "helix", "sinusoid", "arc"}));
+  k.push_back(when(key("reference.start_direction", ValueKind::vector3, "", "[0, 0, 1]", "Tangent at the start."),
+                   "reference.type", {"arc"}));
   k.push_back(when(key("reference.velocity_mm_per_s", ValueKind::vector3, "mm/s", "[0, 0, 20]",
                        "p_ref(t) = start + t velocity."),
                    "reference.type", {"line"}));
@@ -318,7 +322,7 @@ std::vector<KeySpec> buildSchema() {
   wp.required = true;
   k.push_back(wp);
   KeySpec sp = when(key("reference.speed_mm_per_s", ValueKind::number, "mm/s", "20", "Speed along the path."),
-                    "reference.type", {"helix", "polyline"});
+                    "reference.type", {"helix", "polyline", "arc"});
   k.push_back(atLeast(sp, 0.0, true));
   KeySpec file = when(key("reference.file", ValueKind::file, "", "",
                           "CSV of timed waypoints: rows time_s,x_mm,y_mm,z_mm, linearly interpolated."),

@@ -5,7 +5,8 @@
 namespace stylet {
 
 MultibodyPlant::MultibodyPlant(const MultibodyPlantSettings& settings)
-    : stylet_(settings.geometry, settings.tissue, settings.solver) {}
+    : stylet_(settings.geometry, settings.tissue, settings.solver),
+      measure_path_direction_(settings.measured_direction == MeasuredDirection::path) {}
 
 void MultibodyPlant::reset() {
   stylet_.reset();
@@ -17,7 +18,7 @@ Measurement MultibodyPlant::readMeasurement() {
   Measurement m;
   m.time_s = time_s_;
   m.tip_position_mm = stylet_.tipPosition();
-  m.tip_direction = stylet_.tipDirection();
+  m.tip_direction = measure_path_direction_ ? stylet_.pathDirection() : stylet_.tipDirection();
   m.stage_position_mm = stylet_.stageTravelMm();
   m.tendon_tensions_N = stylet_.tensions();
   m.has_tendon_tensions = true;

@@ -10,7 +10,14 @@
 
 namespace stylet {
 
+/// What the plant reports as the tip direction.
+enum class MeasuredDirection {
+  path,      ///< the direction the tip has been cutting along (a tracker's estimate from tip positions)
+  tip_link,  ///< the tip link's axis, which also swings with tension at rest
+};
+
 struct MultibodyPlantSettings {
+  MeasuredDirection measured_direction = MeasuredDirection::path;
   StyletGeometry geometry;
   TissueParameters tissue;
   QuasiStaticSettings solver;
@@ -35,6 +42,7 @@ class MultibodyPlant final : public PlantDriver {
   QuasiStaticStylet stylet_;
   double time_s_ = 0.0;
   double insertion_speed_mm_per_s_ = 0.0;
+  bool measure_path_direction_ = true;
 };
 
 }  // namespace stylet

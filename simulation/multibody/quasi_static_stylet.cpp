@@ -1,6 +1,7 @@
 #include "simulation/multibody/quasi_static_stylet.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
@@ -109,6 +110,12 @@ Eigen::Vector3d QuasiStaticStylet::tipDirection() const {
   return chain_.linkRotation(chain_.linkCount() - 1).col(2);
 }
 
+Eigen::Vector3d QuasiStaticStylet::pathDirection() const {
+  const auto& points = channel_.points();
+  if (points.size() < 2) return tipDirection();
+  return (points[points.size() - 1] - points[points.size() - 2]).normalized();
+}
+
 std::vector<Eigen::Vector3d> QuasiStaticStylet::centerline() const {
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < chain_.linkCount(); ++i) points.push_back(chain_.linkOrigin(i));
@@ -167,9 +174,13 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   std::vector<Eigen::Vector3d> jacobian_stations;
   std::vector<Eigen::Matrix3d> stiffness;  // lateral stiffness matrix of each Jacobian station
   Eigen::LDLT<Eigen::MatrixXd> factorization;
+  Eigen::PartialPivLU<Eigen::MatrixXd> exact_factorization;
+  bool use_exact = false;
   double last_step = 0.0;
   int iteration = 0;
-  for (; iteration < settings_.max_iterations; ++iteration) {
+  // The residual (joint stiffness minus generalized forces) at q_; with build, the stations and stiffnesses
+  // of the Gauss-Newton matrix too.
+  const auto evaluate = [&](bool build) {
     chain_.setConfiguration(base_z, q_);
     wrenches_.clear();
     const auto add_force = [&](int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
@@ -190,9 +201,6 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
     const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
     const Eigen::Vector3d cut_direction = (start_direction + tip_direction).normalized();
-    // Modified Newton: the matrix of the increment's first iteration, refreshed while steps are large (far
-    // from the solution the tendon forces' own stiffness, left out of the matrix, matters) or slow.
-    const bool build = iteration == 0 || last_step > 1e-3 || iteration % 8 == 0;
     if (build) jacobian_links.clear(), jacobian_stations.clear(), stiffness.clear();
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       const Sample& s = samples_[i];
@@ -210,11 +218,16 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
           tangent = projection.tangent;
         }
         k = tissue_k * s.weight_mm;
-        const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - tangent * tangent.transpose();
-        Eigen::Vector3d force = -k * (lateral * (p - closest));
-        force -= damping * s.weight_mm * (lateral * (p - previous_sample_positions_[i]));
-        force -= motion * tissue_.axial_friction_N_per_mm * s.weight_mm * tangent;
+        // -k (p - closest) is minus the gradient of k/2 dist(p, channel)^2, continuous across the channel's
+        // vertices (a projector built from one segment's tangent would jump there and stall Newton).
+        // Damping and friction act across and along the stylet's own axis, which is smooth in q.
+        const Eigen::Vector3d axis = chain_.linkRotation(s.link).col(2);
+        const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
+        Eigen::Vector3d force = -k * (p - closest);
+        force -= damping * s.weight_mm * (across * (p - previous_sample_positions_[i]));
+        force -= motion * tissue_.axial_friction_N_per_mm * s.weight_mm * axis;
         add_force(s.link, p, force);
+        const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - tangent * tangent.transpose();
         if (build) stiffness.push_back((k + damping * s.weight_mm) * lateral);
       } else {  // behind the tissue surface: template and guide hold it on the z axis
         k = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm;
@@ -238,6 +251,29 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     }
     chain_.generalizedForces(wrenches_, generalized_);
     residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
+  };
+  for (; iteration < settings_.max_iterations; ++iteration) {
+    // Modified Newton: the matrix of the increment's first iteration, refreshed while steps are large (far
+    // from the solution the tendon forces' own stiffness, left out of the matrix, matters) or slow. If that
+    // still converges slowly (strong tendon and cutting-direction coupling), exact Newton with a
+    // finite-difference Jacobian of the residual.
+    constexpr int kExactNewtonAfter = 12;
+    const bool build = !use_exact && (iteration == 0 || last_step > 1e-3 || iteration % 8 == 0);
+    evaluate(build);
+    if (iteration == kExactNewtonAfter) {
+      use_exact = true;
+      const Eigen::VectorXd base_residual = residual_;
+      Eigen::MatrixXd jacobian(q_.size(), q_.size());
+      constexpr double kStepRad = 1e-7;
+      for (Eigen::Index j = 0; j < q_.size(); ++j) {
+        q_(j) += kStepRad;
+        evaluate(false);
+        jacobian.col(j) = (residual_ - base_residual) / kStepRad;
+        q_(j) -= kStepRad;
+      }
+      residual_ = base_residual;
+      exact_factorization.compute(jacobian);
+    }
     if (build) {
       chain_.stationJacobians(jacobian_links, jacobian_stations, jacobian_);
       hessian_ = joint_stiffness_.asDiagonal();
@@ -249,7 +285,8 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       }
       factorization.compute(hessian_);
     }
-    Eigen::VectorXd step = factorization.solve(-residual_);
+    Eigen::VectorXd step = use_exact ? Eigen::VectorXd(exact_factorization.solve(-residual_))
+                                     : Eigen::VectorXd(factorization.solve(-residual_));
     last_step = step.lpNorm<Eigen::Infinity>();
     constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
     if (last_step > kMaxStepRad) step *= kMaxStepRad / last_step;

@@ -46,7 +46,11 @@ class QuasiStaticStylet {
   double stageTravelMm() const { return stage_travel_mm_; }
   const Eigen::Vector3d& tensions() const { return tensions_N_; }
   Eigen::Vector3d tipPosition() const;
+  /// The tip link's axis (it swings with tension even at rest).
   Eigen::Vector3d tipDirection() const;
+  /// The direction the tip has been cutting along: the channel's last segment (what a tracker estimates
+  /// from successive tip positions); the tip link's axis before anything is cut.
+  Eigen::Vector3d pathDirection() const;
   /// Joint centres from the base to the tip, then the tip.
   std::vector<Eigen::Vector3d> centerline() const;
   /// Twist [rad] of each articulated link about its axis relative to the last shaft link.

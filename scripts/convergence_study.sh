@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Convergence study of the multibody plant: runs a scenario (default: the default insertion) once as given and
+# once with each numerical setting tightened, and prints how far the final tip moved. Extra arguments are
+# passed to every run (e.g. --set 'open_loop.profile=[[0, 20, 7, 0, 0]]').
+# Usage: scripts/convergence_study.sh [scenario.yaml] [--set key=value ...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scenario=${1:-scenarios/multibody/default_insertion.yaml}
+shift || true
+stylet=build/bin/stylet
+out=$(mktemp -d /tmp/stylet_convergence.XXXXXX)
+trap 'rm -rf "$out"' EXIT
+refinements=(
+  "baseline|"
+  "increment 0.5 -> 0.25 mm|--set plant.solver.max_increment_mm=0.25"
+  "increment 0.5 -> 0.125 mm|--set plant.solver.max_increment_mm=0.125"
+  "tissue stations per link 2 -> 4|--set plant.solver.samples_per_link=4"
+  "Newton tolerance 1e-8 -> 1e-11 rad|--set plant.solver.angle_tolerance_rad=1e-11"
+  "shaft links 24 x 10 mm -> 48 x 5 mm|--set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5"
+  "tip penalty 200 -> 2000 N/mm|--set plant.tissue.tip_lateral_stiffness_N_per_mm=2000"
+  "guide stiffness 20 -> 200 N/mm^2|--set plant.tissue.guide_stiffness_N_per_mm2=200"
+  "all of the above at once|--set plant.solver.max_increment_mm=0.125 --set plant.solver.samples_per_link=4 --set plant.solver.angle_tolerance_rad=1e-11 --set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5 --set plant.tissue.tip_lateral_stiffness_N_per_mm=2000 --set plant.tissue.guide_stiffness_N_per_mm2=200"
+)
+printf '%-40s %32s %12s %10s\n' "setting" "final tip [mm]" "change_mm" "wall_s"
+for i in "${!refinements[@]}"; do
+  name=${refinements[$i]%%|*}
+  read -r -a args <<< "${refinements[$i]#*|}"
+  "$stylet" run "$scenario" --out "$out/$i" --set outputs.plots=false "${args[@]}" "$@" > /dev/null 2>&1
+  python3 - "$out/0/summary.json" "$out/$i/summary.json" "$name" <<'PY'
+import json, math, sys
+base, run = (json.load(open(f)) for f in sys.argv[1:3])
+p, q = base["final_position_mm"], run["final_position_mm"]
+change = math.dist(p, q)
+print(f"{sys.argv[3]:<40} ({q[0]:9.4f}, {q[1]:9.4f}, {q[2]:9.4f}) {change:12.4f} {run['wall_time_s']:10.2f}")
+PY
+done
