@@ -109,7 +109,12 @@ int commandValidate(const std::vector<std::string>& files, const std::vector<std
   if (!loadAll(files, overrides, scenarios)) return kExitBadInput;
   for (const auto& s : scenarios) {
     try {
-      loadScenarioPlugins(s);  // the plugins may reject their configuration too
+      // The plugins may reject their configuration too; calibration scenarios use only the plant.
+      if (s.mode == "calibration") {
+        loadScenarioPlant(s);
+      } else {
+        loadScenarioPlugins(s);
+      }
     } catch (const std::exception& e) {
       std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
       return kExitBadInput;
@@ -158,19 +163,22 @@ int main(int argc, char** argv) {
 
   stylet::CalibrateOptions calibrate_options;
   calibrate_options.out_dir = "results/calibration";
-  auto* calibrate = app.add_subcommand("calibrate", "Fit kappa = c tau per tendon from planar insertions (paper Sec. II-C)");
+  auto* calibrate = app.add_subcommand(
+      "calibrate", "Fit kappa = c tau per tendon from planar insertions (paper Sec. II-C)");
   calibrate->add_option("scenario", calibrate_options.scenario_file, "Scenario with mode: calibration")
       ->required()
       ->check(CLI::ExistingFile);
-  calibrate->add_option("--trajectories", calibrate_options.trajectories_csv,
-                        "Measured paths instead of the plant: CSV tendon,tension_N,x_mm,y_mm,z_mm (tendon 1-3)")
+  calibrate
+      ->add_option("--trajectories", calibrate_options.trajectories_csv,
+                   "Measured paths instead of the plant: CSV tendon,tension_N,x_mm,y_mm,z_mm (tendon 1-3)")
       ->check(CLI::ExistingFile);
   calibrate->add_option("--out", calibrate_options.out_dir, "Output folder")->capture_default_str();
   calibrate->add_option("--set", calibrate_options.overrides, "Override a scenario key: key.path=value");
 
   stylet::CompareOptions compare_options;
   compare_options.out_dir = "results/compare";
-  auto* compare = app.add_subcommand("compare", "Geometric model vs the plant on open-loop profiles (paper Sec. V-B)");
+  auto* compare =
+      app.add_subcommand("compare", "Geometric model vs the plant on open-loop profiles (paper Sec. V-B)");
   compare->add_option("scenarios", compare_options.scenario_files, "Scenarios with mode: open_loop")
       ->required()
       ->check(CLI::ExistingFile);

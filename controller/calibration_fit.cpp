@@ -13,7 +13,8 @@ CircleFit fitCircleInPlane(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : points) mean += p;
   mean /= static_cast<double>(n);
-  for (Eigen::Index i = 0; i < n; ++i) centered.row(i) = (points[static_cast<std::size_t>(i)] - mean).transpose();
+  for (Eigen::Index i = 0; i < n; ++i)
+    centered.row(i) = (points[static_cast<std::size_t>(i)] - mean).transpose();
   const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centered, Eigen::ComputeThinV);
   if (svd.singularValues()(0) < 1e-9) throw std::invalid_argument("the points of a circle fit coincide");
   const Eigen::Vector3d u = svd.matrixV().col(0), v = svd.matrixV().col(1);
@@ -64,7 +65,8 @@ CircleFit fitCircleInPlane(const std::vector<Eigen::Vector3d>& points) {
 }
 
 ProportionalFit fitProportional(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() != y.size() || x.empty()) throw std::invalid_argument("a fit needs equally many x and y values");
+  if (x.size() != y.size() || x.empty())
+    throw std::invalid_argument("a fit needs equally many x and y values");
   double xy = 0.0, xx = 0.0, mean_y = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     xy += x[i] * y[i];
@@ -81,7 +83,8 @@ ProportionalFit fitProportional(const std::vector<double>& x, const std::vector<
     residual_squares += fit.residuals.back() * fit.residuals.back();
     total_squares += (y[i] - mean_y) * (y[i] - mean_y);
   }
-  fit.r_squared = total_squares > 0.0 ? 1.0 - residual_squares / total_squares : (residual_squares == 0.0 ? 1.0 : 0.0);
+  fit.r_squared =
+      total_squares > 0.0 ? 1.0 - residual_squares / total_squares : (residual_squares == 0.0 ? 1.0 : 0.0);
   return fit;
 }
 

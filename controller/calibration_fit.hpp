@@ -21,8 +21,8 @@ struct CircleFit {
 CircleFit fitCircleInPlane(const std::vector<Eigen::Vector3d>& points_mm);
 
 struct ProportionalFit {
-  double slope = 0.0;  ///< c in y = c x
-  double r_squared = 0.0;  ///< 1 - SS_res / SS_tot, SS_tot about the mean of y
+  double slope = 0.0;             ///< c in y = c x
+  double r_squared = 0.0;         ///< 1 - SS_res / SS_tot, SS_tot about the mean of y
   std::vector<double> residuals;  ///< y - c x per point
 };
 

@@ -12,7 +12,8 @@ std::vector<Eigen::Vector3d> arc(double radius, double length, int count, const 
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < count; ++i) {
     const double angle = length / radius * i / (count - 1);
-    points.push_back(radius * (1 - std::cos(angle)) * plane_axis + radius * std::sin(angle) * Eigen::Vector3d::UnitZ());
+    points.push_back(radius * (1 - std::cos(angle)) * plane_axis +
+                     radius * std::sin(angle) * Eigen::Vector3d::UnitZ());
   }
   return points;
 }

@@ -78,7 +78,8 @@ Eigen::Vector3d readVector3(const YAML::Node& parent, const std::string& key, co
   return {values[0], values[1], values[2]};
 }
 
-Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key, const std::string& path) {
+Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key,
+                                    const std::string& path) {
   const YAML::Node node = child(parent, key, path);
   const std::string where = path + "." + key;
   if (!node.IsSequence()) return Eigen::Vector3d::Constant(asFiniteNumber(node, where));
@@ -97,7 +98,8 @@ TensionMappingParameters readTensionMapping(const YAML::Node& mapping, const std
   const std::string where = path + ".curvature_per_tension_per_mm_N";
   const Eigen::Vector3d values = readNumberOrVector3(mapping, "curvature_per_tension_per_mm_N", path);
   try {
-    for (std::size_t j = 0; j < 3; ++j) parameters.tendon_curves[j] = TendonCurvatureCurve::linear(values(static_cast<Eigen::Index>(j)));
+    for (std::size_t j = 0; j < 3; ++j)
+      parameters.tendon_curves[j] = TendonCurvatureCurve::linear(values(static_cast<Eigen::Index>(j)));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(where + ": " + e.what());
   }

@@ -25,7 +25,8 @@ int readInteger(const YAML::Node& parent, const std::string& key, const std::str
 std::string readString(const YAML::Node& parent, const std::string& key, const std::string& path);
 Eigen::Vector3d readVector3(const YAML::Node& parent, const std::string& key, const std::string& path);
 /// One number (for all three) or a list of three.
-Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key, const std::string& path);
+Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key,
+                                    const std::string& path);
 
 /// The `mapping` section: curvature_per_tension_per_mm_N (one number or three), tendon_angle_offset_rad,
 /// max_tension_N, calibration_file (empty for none; its curves replace the coefficients).

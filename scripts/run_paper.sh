@@ -1,8 +1,20 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every paper scenario into results/paper/ (a folder per scenario
-# with log.csv, summary.json, scenario.resolved.yaml and plots), printing the table against the paper.
+# Installs what is missing, builds, and runs the main job into results/ (a folder per run with log.csv,
+# summary.json, scenario.resolved.yaml and plots), printing each table:
+#   results/paper/       the paper's scenarios on the geometric plant, against the paper's figures
+#   results/multibody/   the Simbody plant: default insertion, closed-loop targets and moving target
+#   results/calibration/ stylet calibrate on the default multibody stylet (Sec. II-C, Fig. 5b)
+#   results/compare/     stylet compare on the shipped open-loop profiles (Sec. V-B, Fig. 6)
+#   results/asymmetry/   the directional-asymmetry study (shared vs per-tendon c)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
 bash scripts/build.sh
-build/bin/stylet run scenarios/paper/*.yaml --out results/paper
+stylet=build/bin/stylet
+$stylet run scenarios/paper/*.yaml --out results/paper
+$stylet run scenarios/multibody/default_insertion.yaml scenarios/multibody/closed_loop_*.yaml --out results/multibody
+$stylet calibrate scenarios/multibody/calibration.yaml --out results/calibration
+$stylet compare scenarios/multibody/open_loop_*.yaml --out results/compare
+$stylet calibrate scenarios/multibody/asymmetry/calibration_asymmetric.yaml --out results/asymmetry/calibration
+$stylet compare scenarios/multibody/asymmetry/open_loop_*.yaml --out results/asymmetry/compare
+$stylet run scenarios/multibody/asymmetry/target_*.yaml --out results/asymmetry/closed_loop

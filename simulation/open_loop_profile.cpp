@@ -13,7 +13,8 @@ OpenLoopProfile::OpenLoopProfile(std::vector<OpenLoopSample> samples) : samples_
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     const OpenLoopSample& row = samples_[i];
     const std::string where = "row " + std::to_string(i + 1) + ": ";
-    if (!std::isfinite(row.time_s) || !std::isfinite(row.insertion_speed_mm_per_s) || !row.tensions_N.allFinite())
+    if (!std::isfinite(row.time_s) || !std::isfinite(row.insertion_speed_mm_per_s) ||
+        !row.tensions_N.allFinite())
       throw std::invalid_argument(where + "values must be finite");
     if ((row.tensions_N.array() < 0).any()) throw std::invalid_argument(where + "tensions must be >= 0 N");
     if (i > 0 && !(row.time_s > samples_[i - 1].time_s))

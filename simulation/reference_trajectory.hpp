@@ -15,20 +15,20 @@ enum class ReferenceType { fixed, line, helix, sinusoid, polyline, waypoints_csv
 
 struct ReferenceSpec {
   ReferenceType type = ReferenceType::fixed;
-  Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();          ///< fixed, arc (its end)
-  Eigen::Vector3d start_mm = Eigen::Vector3d::Zero();           ///< line, helix, sinusoid, arc
-  Eigen::Vector3d start_direction = Eigen::Vector3d::UnitZ();   ///< arc: tangent at the start
-  Eigen::Vector3d velocity_mm_per_s{0.0, 0.0, 20.0};            ///< line
-  double axial_speed_mm_per_s = 20.0;                           ///< sinusoid: speed along z
-  double radius_mm = 2.5;                                       ///< helix
-  double pitch_mm = 250.0;                                      ///< helix: advance along its axis per turn
-  Eigen::Vector2d amplitude_mm{2.0, 0.8};                       ///< sinusoid (x, y)
-  Eigen::Vector2d wavelength_mm{240.0, 160.0};                  ///< sinusoid (x, y)
-  double straight_depth_mm = 0.0;                               ///< sinusoid: straight before it starts
-  std::vector<Eigen::Vector3d> waypoints_mm;                    ///< polyline corners
-  double speed_mm_per_s = 20.0;                                 ///< helix, polyline, arc: speed along the path
-  std::vector<double> times_s;                                  ///< waypoints_csv
-  std::vector<Eigen::Vector3d> points_mm;                       ///< waypoints_csv
+  Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();         ///< fixed, arc (its end)
+  Eigen::Vector3d start_mm = Eigen::Vector3d::Zero();          ///< line, helix, sinusoid, arc
+  Eigen::Vector3d start_direction = Eigen::Vector3d::UnitZ();  ///< arc: tangent at the start
+  Eigen::Vector3d velocity_mm_per_s{0.0, 0.0, 20.0};           ///< line
+  double axial_speed_mm_per_s = 20.0;                          ///< sinusoid: speed along z
+  double radius_mm = 2.5;                                      ///< helix
+  double pitch_mm = 250.0;                                     ///< helix: advance along its axis per turn
+  Eigen::Vector2d amplitude_mm{2.0, 0.8};                      ///< sinusoid (x, y)
+  Eigen::Vector2d wavelength_mm{240.0, 160.0};                 ///< sinusoid (x, y)
+  double straight_depth_mm = 0.0;                              ///< sinusoid: straight before it starts
+  std::vector<Eigen::Vector3d> waypoints_mm;                   ///< polyline corners
+  double speed_mm_per_s = 20.0;                                ///< helix, polyline, arc: speed along the path
+  std::vector<double> times_s;                                 ///< waypoints_csv
+  std::vector<Eigen::Vector3d> points_mm;                      ///< waypoints_csv
   double end_time_s = std::numeric_limits<double>::infinity();  ///< hold after this
 };
 

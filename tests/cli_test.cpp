@@ -8,6 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "plugins/stylet_plugin_api.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -89,6 +91,10 @@ TEST(Cli, BrokenScenarioFailsCleanlyWithoutResults) {
 TEST(Cli, EveryShippedScenarioValidates) {
   for (const auto& entry : fs::recursive_directory_iterator("scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
+    // Calibration files written by `stylet calibrate` live beside the scenarios that use them.
+    std::ifstream file(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (text.find("format: stylet-calibration/1") != std::string::npos) continue;
     const Result r = stylet("validate " + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
   }
@@ -99,6 +105,7 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("controller  bilinear_mpc"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("driver  geometric"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("driver  multibody"), std::string::npos) << r.output;
   const Result refused = stylet("plugins");  // the test plugins are on no default path
   EXPECT_EQ(refused.output.find("bad_abi"), std::string::npos);
   const std::string env = "STYLET_PLUGIN_PATH=" STYLET_TEST_PLUGIN_DIR " ";
@@ -107,7 +114,9 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
   char buffer[4096];
   while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
   pclose(pipe);
-  EXPECT_NE(output.find("ABI version 99, host expects 1"), std::string::npos) << output;
+  EXPECT_NE(output.find("ABI version 99, host expects " + std::to_string(STYLET_PLUGIN_ABI_VERSION)),
+            std::string::npos)
+      << output;
   EXPECT_NE(output.find("missing symbol stylet_controller_entry"), std::string::npos) << output;
 }
 
@@ -142,3 +151,29 @@ TEST(Cli, PreviewTracksTighterThanHeld) {
 }
 
 }  // namespace
+
+TEST(Cli, CalibrateWritesAFileThePluginsLoad) {
+  const fs::path out = freshDir("calibrate");
+  const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --out " + out.string() +
+                          " --set calibration.tendons=[0] --set calibration.tension_levels_N=[2,6]"
+                          " --set calibration.insertion_mm=60");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "calibration.yaml"));
+  EXPECT_TRUE(fs::exists(out / "curvature_fits.csv"));
+  // The controller plugin loads what calibrate wrote.
+  const Result v =
+      stylet("validate scenarios/paper/fixed_target_1.yaml --set controller.mapping.calibration_file=" +
+             fs::absolute(out / "calibration.yaml").string());
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+}
+
+TEST(Cli, CompareReportsTheErrorAgainstDepth) {
+  const fs::path out = freshDir("compare");
+  const Result r = stylet("compare scenarios/multibody/open_loop_one_tendon.yaml --out " + out.string() +
+                          " --set duration_s=2 --set outputs.plots=false");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("open_loop_one_tendon"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / "compare.csv"));
+  // Compare needs an open-loop scenario.
+  EXPECT_EQ(stylet("compare scenarios/paper/fixed_target_1.yaml --out " + out.string()).exit_code, 2);
+}

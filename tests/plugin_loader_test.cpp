@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "apps/scenario/scenario.hpp"
+#include "plugins/stylet_plugin_api.h"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
@@ -46,7 +47,8 @@ TEST(PluginLoader, MissingEntrySymbol) {
 
 TEST(PluginLoader, AbiVersionMismatch) {
   const std::string file = kDir + "/libstylet_controller_test_bad_abi.so";
-  EXPECT_EQ(loadError(file), file + ": ABI version 99, host expects 1");
+  EXPECT_EQ(loadError(file),
+            file + ": ABI version 99, host expects " + std::to_string(STYLET_PLUGIN_ABI_VERSION));
 }
 
 TEST(PluginLoader, StructSizeMismatch) {

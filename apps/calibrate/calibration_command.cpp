@@ -58,7 +58,8 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
       command.tendon_tensions_N(tendon) = level;
       CalibrationPath path{tendon, level, {}};
       for (int k = 0; k <= samples; ++k) {
-        if (k * s.spacing_mm >= s.skip_depth_mm - 1e-9) path.points_mm.push_back(plant.readMeasurement().tip_position_mm);
+        if (k * s.spacing_mm >= s.skip_depth_mm - 1e-9)
+          path.points_mm.push_back(plant.readMeasurement().tip_position_mm);
         if (k == samples) break;
         plant.writeCommand(command);
         plant.advance(dt);
@@ -87,14 +88,16 @@ std::vector<CalibrationPath> readPathsCsv(const std::string& file) {
     double values[5];
     char comma = ',';
     bool ok = true;
-    for (int i = 0; i < 5 && ok; ++i) ok = static_cast<bool>(row >> values[i]) && (i == 4 || (row >> comma && comma == ','));
+    for (int i = 0; i < 5 && ok; ++i)
+      ok = static_cast<bool>(row >> values[i]) && (i == 4 || (row >> comma && comma == ','));
     if (!ok || !std::isfinite(values[1]) || !std::isfinite(values[2]) || !std::isfinite(values[3]) ||
         !std::isfinite(values[4]))
       throw std::runtime_error(file + ":" + std::to_string(number) + ": expected 5 finite numbers");
     const int tendon = static_cast<int>(values[0]) - 1;
     if (tendon < 0 || tendon > 2 || values[0] != tendon + 1)
       throw std::runtime_error(file + ":" + std::to_string(number) + ": tendon must be 1, 2 or 3");
-    if (values[1] <= 0) throw std::runtime_error(file + ":" + std::to_string(number) + ": tension must be > 0 N");
+    if (values[1] <= 0)
+      throw std::runtime_error(file + ":" + std::to_string(number) + ": tension must be > 0 N");
     const auto key = std::make_pair(tendon, values[1]);
     if (!by_key.count(key)) order.push_back(key), by_key[key] = {tendon, values[1], {}};
     by_key[key].points_mm.emplace_back(values[2], values[3], values[4]);
@@ -196,21 +199,24 @@ int runCalibrateCommand(const CalibrateOptions& options) {
 
   const std::filesystem::path dir(options.out_dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scenario.resolved.yaml") << "# " << scenario.source_file << " with every default filled in\n"
-                                                 << emitYaml(scenario.resolved);
+  std::ofstream(dir / "scenario.resolved.yaml")
+      << "# " << scenario.source_file << " with every default filled in\n"
+      << emitYaml(scenario.resolved);
   {
     std::ofstream csv(dir / "paths.csv");
     csv << "tendon,tension_N,x_mm,y_mm,z_mm\n";
     csv.precision(10);
     for (const auto& path : paths)
       for (const auto& p : path.points_mm)
-        csv << path.tendon + 1 << ',' << path.tension_N << ',' << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+        csv << path.tendon + 1 << ',' << path.tension_N << ',' << p.x() << ',' << p.y() << ',' << p.z()
+            << '\n';
   }
   std::ofstream fits(dir / "curvature_fits.csv");
   fits << "tendon,tension_N,curvature_per_mm,fitted_per_mm,relative_deviation,circle_rms_mm,in_fit\n";
   fits.precision(10);
   double c_sum = 0.0;
-  std::printf("%-7s %14s %8s %16s  %s\n", "tendon", "c_1/(mm N)", "R^2", "linear_up_to_N", "levels (tension N: curvature 1/mm, deviation)");
+  std::printf("%-7s %14s %8s %16s  %s\n", "tendon", "c_1/(mm N)", "R^2", "linear_up_to_N",
+              "levels (tension N: curvature 1/mm, deviation)");
   for (const auto& r : results) {
     c_sum += r.fit.slope;
     std::string levels;
@@ -226,7 +232,8 @@ int runCalibrateCommand(const CalibrateOptions& options) {
     }
     char linear[32];
     std::snprintf(linear, sizeof(linear), "%.3g%s", r.linear_up_to_N, r.nonlinear_found ? "" : " (all)");
-    std::printf("%-7d %14.4e %8.5f %16s  %s\n", r.tendon + 1, r.fit.slope, r.fit.r_squared, linear, levels.c_str());
+    std::printf("%-7d %14.4e %8.5f %16s  %s\n", r.tendon + 1, r.fit.slope, r.fit.r_squared, linear,
+                levels.c_str());
   }
   fits.close();
   // The file needs all three tendons; an uncalibrated one takes the mean of the others (and says so).
@@ -235,10 +242,13 @@ int runCalibrateCommand(const CalibrateOptions& options) {
   yaml << "# written by stylet calibrate from " << source << " (scenario " << scenario.source_file << ")\n"
        << "format: stylet-calibration/1\ntendons:\n";
   for (int tendon = 0; tendon < 3; ++tendon) {
-    const auto found = std::find_if(results.begin(), results.end(), [&](auto& r) { return r.tendon == tendon; });
+    const auto found =
+        std::find_if(results.begin(), results.end(), [&](auto& r) { return r.tendon == tendon; });
     if (found == results.end()) {
-      yaml << "  - curvature_per_tension_per_mm_N: " << c_sum / static_cast<double>(results.size()) << "  # not calibrated: mean of the others\n";
-      std::cerr << "note: tendon " << tendon + 1 << " was not calibrated; the file gives it the others' mean c\n";
+      yaml << "  - curvature_per_tension_per_mm_N: " << c_sum / static_cast<double>(results.size())
+           << "  # not calibrated: mean of the others\n";
+      std::cerr << "note: tendon " << tendon + 1
+                << " was not calibrated; the file gives it the others' mean c\n";
     } else {
       yaml << "  - curvature_per_tension_per_mm_N: " << found->fit.slope << "  # R^2 " << found->fit.r_squared
            << ", linear up to " << found->linear_up_to_N << " N\n";
@@ -249,14 +259,16 @@ int runCalibrateCommand(const CalibrateOptions& options) {
   std::ofstream gp(dir / "calibration.gp");
   gp << "set datafile separator ','\nset terminal pngcairo size 900,560 font 'Sans,10' noenhanced\n"
         "set output 'calibration.png'\nset grid\nset key top left\n"
-        "set title '" << gnuplotText(scenario.name) << " - curvature vs tension (circle fits) and kappa = c tau'\n"
+        "set title '"
+     << gnuplotText(scenario.name)
+     << " - curvature vs tension (circle fits) and kappa = c tau'\n"
         "set xlabel 'tension [N]'\nset ylabel 'curvature [1/mm]'\n"
         "plot ";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const int t = results[i].tendon + 1;
-    gp << (i ? ", " : "") << "'curvature_fits.csv' u 2:($1==" << t << " ? $3 : 1/0) every ::1 w p pt 7 ps 1.2 lc "
-       << t << " t 'tendon " << t << "', " << results[i].fit.slope << "*x w l lc " << t << " t 'c = "
-       << results[i].fit.slope << "'";
+    gp << (i ? ", " : "") << "'curvature_fits.csv' u 2:($1==" << t
+       << " ? $3 : 1/0) every ::1 w p pt 7 ps 1.2 lc " << t << " t 'tendon " << t << "', "
+       << results[i].fit.slope << "*x w l lc " << t << " t 'c = " << results[i].fit.slope << "'";
   }
   gp << "\n";
   gp.close();

@@ -28,7 +28,8 @@ void writePlots(const std::filesystem::path& dir, const std::string& name) {
   // compare.csv columns: 2 stage, 3-5 plant tip, 6-8 geometric tip, 9 error mm, 10 error %.
   std::ofstream gp(dir / "compare.gp");
   const std::string title = gnuplotText(name);
-  gp << "set datafile separator ','\nset terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\nset grid\n"
+  gp << "set datafile separator ','\nset terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\nset "
+        "grid\n"
         "set key top left\nf = 'compare.csv'\nset output 'overlay.png'\nset multiplot layout 1,2 title '"
      << title
      << " - tip paths: plant vs geometric model'\nset xlabel 'z [mm]'\nset ylabel 'x [mm]'\n"
@@ -37,7 +38,8 @@ void writePlots(const std::filesystem::path& dir, const std::string& name) {
         "plot f u 5:4 every ::1 w l lw 2 t 'plant', f u 8:7 every ::1 w l dt 2 lw 2 t 'geometric'\n"
         "unset multiplot\nset output 'error.png'\nset multiplot layout 1,2 title '"
      << title
-     << " - tip distance, geometric model vs plant'\nset xlabel 'insertion depth [mm]'\nset ylabel 'error [mm]'\n"
+     << " - tip distance, geometric model vs plant'\nset xlabel 'insertion depth [mm]'\nset ylabel 'error "
+        "[mm]'\n"
         "plot f u 2:9 every ::1 w l lw 2 t 'error'\nset ylabel 'error [% of inserted length]'\n"
         "plot f u 2:10 every ::1 w l lw 2 t 'error %', 3 w l dt 2 t '3 %'\nunset multiplot\n";
   gp.close();
@@ -59,7 +61,7 @@ CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::files
 
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "scenario.resolved.yaml") << "# " << s.source_file << " with every default filled in\n"
-                                                 << emitYaml(s.resolved);
+                                                << emitYaml(s.resolved);
   std::ofstream csv(dir / "compare.csv");
   csv << "time_s,stage_mm,plant_x_mm,plant_y_mm,plant_z_mm,geometric_x_mm,geometric_y_mm,geometric_z_mm,"
          "error_mm,error_percent_of_inserted\n";
@@ -108,8 +110,8 @@ int runCompareCommand(const CompareOptions& options) {
     }
   }
   if (!ok) return kExitBadInput;
-  std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm", "final_error_%",
-              "max_error_mm", "max_error_%");
+  std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm",
+              "final_error_%", "max_error_mm", "max_error_%");
   for (const Scenario& s : scenarios) {
     const std::filesystem::path dir = scenarios.size() > 1 ? std::filesystem::path(options.out_dir) / s.name
                                                            : std::filesystem::path(options.out_dir);
@@ -135,8 +137,8 @@ int runCompareCommand(const CompareOptions& options) {
                 r.final_percent, r.max_error_mm, r.max_percent);
     std::fflush(stdout);
   }
-  std::cerr << "results in " << options.out_dir << " (max_error_% over depths >= " << kMinimumDepthForPercentMm
-            << " mm)\n";
+  std::cerr << "results in " << options.out_dir
+            << " (max_error_% over depths >= " << kMinimumDepthForPercentMm << " mm)\n";
   return 0;
 }
 

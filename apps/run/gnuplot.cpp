@@ -5,7 +5,8 @@
 namespace stylet {
 
 std::string runGnuplot(const std::filesystem::path& dir, const std::string& script) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return "gnuplot not found (apt-get install gnuplot-nox)";
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    return "gnuplot not found (apt-get install gnuplot-nox)";
   const std::string log = script + ".log";
   const std::string command = "cd '" + dir.string() + "' && gnuplot '" + script + "' > '" + log + "' 2>&1";
   if (std::system(command.c_str()) != 0) return "gnuplot failed, see " + (dir / log).string();

@@ -6,8 +6,8 @@
 
 namespace stylet {
 
-std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title, bool has_reference,
-                          bool has_shape) {
+std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title,
+                          bool has_reference, bool has_shape) {
   const std::string title = gnuplotText(raw_title);
   const std::filesystem::path script = run_dir / "plots.gp";
   std::ofstream gp(script);
@@ -39,8 +39,7 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
        << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_ref| [mm]'\nset logscale y\n"
           "plot log u 2:($12>0?$12:1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n";
   }
-  gp << "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '"
-     << title
+  gp << "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '" << title
      << " - virtual inputs'\nunset title\n"
         "set ylabel 'u_s [mm/s]'\nplot log u 2:16 every ::1 w steps lw 2 t 'u_s'\n"
         "set ylabel 'bend rate [rad/s]'\n"
@@ -56,8 +55,10 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
     // centerline.csv columns: 1 step, 3 index, 4-6 x y z; twist.csv: 1 step, 2 time, 3 link, 4 twist.
     gp << "set output 'shape.png'\nset multiplot layout 1,2 title '" << title
        << " - stylet centerline (saved steps)'\nunset title\nset key off\n"
-          "set xlabel 'z [mm]'\nset ylabel 'x [mm]'\nplot 'centerline.csv' u 6:4 every ::1 w p pt 7 ps 0.3 lc rgb '#4060a0'\n"
-          "set ylabel 'y [mm]'\nplot 'centerline.csv' u 6:5 every ::1 w p pt 7 ps 0.3 lc rgb '#4060a0'\nunset multiplot\n"
+          "set xlabel 'z [mm]'\nset ylabel 'x [mm]'\nplot 'centerline.csv' u 6:4 every ::1 w p pt 7 ps 0.3 "
+          "lc rgb '#4060a0'\n"
+          "set ylabel 'y [mm]'\nplot 'centerline.csv' u 6:5 every ::1 w p pt 7 ps 0.3 lc rgb "
+          "'#4060a0'\nunset multiplot\n"
           "set output 'twist.png'\nset key top left\nset title '"
        << title
        << " - twist of the tip link relative to the shaft'\nset xlabel 't [s]'\nset ylabel 'twist [deg]'\n"

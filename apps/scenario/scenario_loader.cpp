@@ -308,12 +308,12 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
       v.fail(lookup(root, lo) ? lookup(root, lo) : lookup(root, hi), lo, "must be below " + hi);
     }
   }
-  if (resolved["plant"]["initial_direction"] && vector3(resolved["plant"]["initial_direction"]).norm() < 1e-9) {
+  if (resolved["plant"]["initial_direction"] &&
+      vector3(resolved["plant"]["initial_direction"]).norm() < 1e-9) {
     v.fail(lookup(root, "plant.initial_direction"), "plant.initial_direction", "must not be the zero vector");
   }
-  for (const std::string path :
-       {"plant.mapping.calibration_file", "controller.mapping.calibration_file", "compare.mapping.calibration_file",
-        "reference.file"}) {
+  for (const std::string path : {"plant.mapping.calibration_file", "controller.mapping.calibration_file",
+                                 "compare.mapping.calibration_file", "reference.file"}) {
     if (YAML::Node node = lookup(resolved, path)) v.resolveFile(node, path);
   }
   if (!v.problems.empty()) throw ScenarioError(v.problems);
@@ -324,8 +324,9 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.mode = mode;
   if (open_loop) {
     for (const auto& row : resolved["open_loop"]["profile"]) {
-      s.open_loop_profile.push_back({row[0].as<double>(), row[1].as<double>(),
-                                     Eigen::Vector3d(row[2].as<double>(), row[3].as<double>(), row[4].as<double>())});
+      s.open_loop_profile.push_back(
+          {row[0].as<double>(), row[1].as<double>(),
+           Eigen::Vector3d(row[2].as<double>(), row[3].as<double>(), row[4].as<double>())});
     }
     try {
       OpenLoopProfile check(s.open_loop_profile);

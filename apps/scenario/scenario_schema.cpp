@@ -58,7 +58,8 @@ void addMapping(std::vector<KeySpec>& keys, const std::string& section, const st
   for (std::size_t i = first; i < keys.size(); ++i) keys[i] = when(keys[i], selector, values);
 }
 
-KeySpec positive(std::string path, ValueKind kind, std::string unit, std::string default_yaml, std::string doc) {
+KeySpec positive(std::string path, ValueKind kind, std::string unit, std::string default_yaml,
+                 std::string doc) {
   KeySpec spec = key(std::move(path), kind, std::move(unit), std::move(default_yaml), std::move(doc));
   return atLeast(spec, 0.0, kind != ValueKind::integer);
 }
@@ -73,63 +74,77 @@ KeySpec nonNegative(std::string path, ValueKind kind, std::string unit, std::str
 void addMultibodyPlant(std::vector<KeySpec>& k) {
   const std::size_t first = k.size();
   const std::string s = "plant.stylet.", t = "plant.tissue.", n = "plant.solver.";
-  KeySpec shaft_links = positive(s + "shaft_link_count", ValueKind::integer, "", "24",
-                                 "Rigid links of the proximal shaft (numerical: refine it in the convergence study).");
+  KeySpec shaft_links =
+      positive(s + "shaft_link_count", ValueKind::integer, "", "24",
+               "Rigid links of the proximal shaft (numerical: refine it in the convergence study).");
   shaft_links.minimum = 1;
   k.push_back(shaft_links);
-  k.push_back(positive(s + "shaft_link_length_mm", ValueKind::number, "mm", "10",
-                       "Length of each shaft link; 24 x 10 mm + the articulated section = 280 mm of stylet."));
+  k.push_back(
+      positive(s + "shaft_link_length_mm", ValueKind::number, "mm", "10",
+               "Length of each shaft link; 24 x 10 mm + the articulated section = 280 mm of stylet."));
   k.push_back(positive(s + "shaft_bending_stiffness_N_mm2", ValueKind::number, "N mm^2", "9000",
                        "EI of the shaft: nitinol tube (E 75 GPa, 1.3/0.9 mm: 8100) plus the 15-gauge plastic "
                        "needle (~900)."));
   k.push_back(positive(s + "shaft_torsion_stiffness_N_mm2", ValueKind::number, "N mm^2", "6800",
                        "GJ of the shaft: EI / (1 + nu) with nu = 0.33."));
-  k.push_back(nonNegative(s + "shaft_tendon_radius_mm", ValueKind::number, "mm", "0",
-                          "Tendon distance from the axis in the shaft; 0: they run free in the tube's lumen."));
-  KeySpec art_links = positive(s + "articulated_link_count", ValueKind::integer, "", "8",
-                               "Links of the distal articulated section (a physical count: 8 ceramic joints).");
+  k.push_back(
+      nonNegative(s + "shaft_tendon_radius_mm", ValueKind::number, "mm", "0",
+                  "Tendon distance from the axis in the shaft; 0: they run free in the tube's lumen."));
+  KeySpec art_links =
+      positive(s + "articulated_link_count", ValueKind::integer, "", "8",
+               "Links of the distal articulated section (a physical count: 8 ceramic joints).");
   art_links.minimum = 1;
   k.push_back(art_links);
   k.push_back(positive(s + "articulated_pitch_mm", ValueKind::number, "mm", "5",
                        "Joint-to-joint pitch of the articulated section (40 mm long with 8 links)."));
-  k.push_back(positive(s + "articulated_bending_stiffness_N_mm2", ValueKind::number, "N mm^2", "980",
-                       "Equivalent EI of the articulated section (its elastic core); with the tissue defaults it "
-                       "puts the calibrated c near the paper's 3.7e-4 1/(mm N)."));
+  k.push_back(
+      positive(s + "articulated_bending_stiffness_N_mm2", ValueKind::number, "N mm^2", "980",
+               "Equivalent EI of the articulated section (its elastic core); with the tissue defaults it "
+               "puts the calibrated c near the paper's 3.7e-4 1/(mm N)."));
   k.push_back(positive(s + "articulated_torsion_stiffness_N_mm2", ValueKind::number, "N mm^2", "740",
                        "Equivalent GJ of the articulated section: EI / (1 + nu)."));
   KeySpec setback = nonNegative(s + "via_point_setback_fraction", ValueKind::number, "", "0.2",
                                 "Routing holes sit this fraction of a link's length from its joints.");
   setback.maximum = 0.49;
   k.push_back(setback);
-  k.push_back(nonNegative(s + "tendon_radius_mm", ValueKind::number_or_vector3, "mm", "0.6",
-                          "Channel radius of each tendon in the articulated section (routing-disk holes); give "
-                          "three to model a channel offset."));
+  k.push_back(
+      nonNegative(s + "tendon_radius_mm", ValueKind::number_or_vector3, "mm", "0.6",
+                  "Channel radius of each tendon in the articulated section (routing-disk holes); give "
+                  "three to model a channel offset."));
   k.push_back(nonNegative(s + "tendon_friction_coefficient", ValueKind::number_or_vector3, "", "0",
                           "Capstan friction per tendon along its route (tension drops by exp(-mu alpha) past "
                           "each turn alpha)."));
-  k.push_back(key(s + "tendon_angle_offset_rad", ValueKind::number, "rad", "0",
-                  "theta_e: tendon j bends the tip like the mapping's tendon j (direction 2 pi j / 3 - theta_e "
-                  "in the curvature plane)."));
-  k.push_back(positive(t + "young_modulus_N_mm2", ValueKind::number, "N/mm^2", "0.19", "SimuGel, E ~ 0.19 MPa."));
-  k.push_back(positive(t + "lateral_stiffness_factor", ValueKind::number, "", "1.3",
-                       "Lateral spring per unit length k = factor E: a Winkler modulus of order E for a thin rod "
-                       "in an elastic medium; 1.3 gives k = 0.25 N/mm^2."));
-  k.push_back(nonNegative(t + "lateral_damping_N_s_per_mm2", ValueKind::number, "N s/mm^2", "0",
-                          "Viscous part of the lateral springs per unit length (backward Euler per increment)."));
-  k.push_back(positive(t + "tip_lateral_stiffness_N_per_mm", ValueKind::number, "N/mm", "200",
-                       "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its "
-                       "cutting line (numerical: raise it in the convergence study)."));
-  k.push_back(positive(t + "guide_stiffness_N_per_mm2", ValueKind::number, "N/mm^2", "20",
-                       "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface."));
+  k.push_back(
+      key(s + "tendon_angle_offset_rad", ValueKind::number, "rad", "0",
+          "theta_e: tendon j bends the tip like the mapping's tendon j (direction 2 pi j / 3 - theta_e "
+          "in the curvature plane)."));
+  k.push_back(
+      positive(t + "young_modulus_N_mm2", ValueKind::number, "N/mm^2", "0.19", "SimuGel, E ~ 0.19 MPa."));
+  k.push_back(
+      positive(t + "lateral_stiffness_factor", ValueKind::number, "", "1.3",
+               "Lateral spring per unit length k = factor E: a Winkler modulus of order E for a thin rod "
+               "in an elastic medium; 1.3 gives k = 0.25 N/mm^2."));
+  k.push_back(
+      nonNegative(t + "lateral_damping_N_s_per_mm2", ValueKind::number, "N s/mm^2", "0",
+                  "Viscous part of the lateral springs per unit length (backward Euler per increment)."));
+  k.push_back(
+      positive(t + "tip_lateral_stiffness_N_per_mm", ValueKind::number, "N/mm", "200",
+               "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its "
+               "cutting line (numerical: raise it in the convergence study)."));
+  k.push_back(positive(
+      t + "guide_stiffness_N_per_mm2", ValueKind::number, "N/mm^2", "20",
+      "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface."));
   k.push_back(nonNegative(t + "axial_friction_N_per_mm", ValueKind::number, "N/mm", "0.005",
                           "Axial friction along the inserted length (about 1 N at 200 mm in gel)."));
   k.push_back(nonNegative(t + "cutting_force_N", ValueKind::number, "N", "0.3", "Cutting force at the tip."));
-  k.push_back(nonNegative(t + "pre_inserted_depth_mm", ValueKind::number, "mm", "45",
-                          "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at "
-                          "t = 0 is the origin, the tissue surface lies at z = -this."));
+  k.push_back(
+      nonNegative(t + "pre_inserted_depth_mm", ValueKind::number, "mm", "45",
+                  "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at "
+                  "t = 0 is the origin, the tissue surface lies at z = -this."));
   k.push_back(positive(n + "max_increment_mm", ValueKind::number, "mm", "0.5",
                        "Stage travel per quasi-static equilibrium."));
-  KeySpec samples = positive(n + "samples_per_link", ValueKind::integer, "", "2", "Tissue spring stations per link.");
+  KeySpec samples =
+      positive(n + "samples_per_link", ValueKind::integer, "", "2", "Tissue spring stations per link.");
   samples.minimum = 1;
   k.push_back(samples);
   k.push_back(positive(n + "angle_tolerance_rad", ValueKind::number, "rad", "1e-8",
@@ -143,9 +158,10 @@ void addMultibodyPlant(std::vector<KeySpec>& k) {
 
 // Open-loop runs, calibration and the geometric-vs-multibody comparison.
 void addOpenLoopAndCalibration(std::vector<KeySpec>& k) {
-  KeySpec profile = key("open_loop.profile", ValueKind::point_list, "s, mm/s, N", "",
-                        "Rows [time_s, insertion_speed_mm_per_s, tau_1_N, tau_2_N, tau_3_N], each held until the "
-                        "next row's time; the first row at 0 s, times increasing.");
+  KeySpec profile =
+      key("open_loop.profile", ValueKind::point_list, "s, mm/s, N", "",
+          "Rows [time_s, insertion_speed_mm_per_s, tau_1_N, tau_2_N, tau_3_N], each held until the "
+          "next row's time; the first row at 0 s, times increasing.");
   profile.row_width = 5;
   profile.row_meaning = "[time_s, speed_mm_per_s, tau1_N, tau2_N, tau3_N] rows";
   profile.required = true;
@@ -153,13 +169,16 @@ void addOpenLoopAndCalibration(std::vector<KeySpec>& k) {
 
   const std::size_t calibration_first = k.size();
   const std::string c = "calibration.";
-  KeySpec levels = positive(c + "tension_levels_N", ValueKind::number_list, "N", "[1, 2, 3, 4, 5, 6, 7]",
-                            "Tensions of the planar calibration insertions, each on one tendon, others slack.");
+  KeySpec levels =
+      positive(c + "tension_levels_N", ValueKind::number_list, "N", "[1, 2, 3, 4, 5, 6, 7]",
+               "Tensions of the planar calibration insertions, each on one tendon, others slack.");
   k.push_back(levels);
-  KeySpec tendons = nonNegative(c + "tendons", ValueKind::number_list, "", "[0, 1, 2]", "Tendons to calibrate.");
+  KeySpec tendons =
+      nonNegative(c + "tendons", ValueKind::number_list, "", "[0, 1, 2]", "Tendons to calibrate.");
   tendons.maximum = 2;
   k.push_back(tendons);
-  k.push_back(positive(c + "insertion_mm", ValueKind::number, "mm", "150", "Stage travel of each insertion."));
+  k.push_back(
+      positive(c + "insertion_mm", ValueKind::number, "mm", "150", "Stage travel of each insertion."));
   k.push_back(positive(c + "insertion_speed_mm_per_s", ValueKind::number, "mm/s", "20", "Insertion speed."));
   k.push_back(positive(c + "sample_spacing_mm", ValueKind::number, "mm", "5",
                        "Tip positions are sampled every this much stage travel (as a camera would)."));
@@ -190,11 +209,12 @@ std::vector<KeySpec> buildSchema() {
   k.push_back(atLeast(ts, 0.0, true));
   KeySpec steps = key("steps", ValueKind::integer, "", "210", "Control steps; the run lasts steps * Ts.");
   k.push_back(atLeast(steps, 1));
-  k.push_back(choice("mode", {"closed_loop", "open_loop", "calibration"}, "closed_loop",
-                     "closed_loop: the controller plugin steers the plant toward the reference; open_loop: the "
-                     "plant plays open_loop.profile (no controller, reference or sensor; `stylet run`, "
-                     "`stylet compare`, `stylet convergence`); calibration: the calibration section "
-                     "(`stylet calibrate`)."));
+  k.push_back(
+      choice("mode", {"closed_loop", "open_loop", "calibration"}, "closed_loop",
+             "closed_loop: the controller plugin steers the plant toward the reference; open_loop: the "
+             "plant plays open_loop.profile (no controller, reference or sensor; `stylet run`, "
+             "`stylet compare`, `stylet convergence`); calibration: the calibration section "
+             "(`stylet calibrate`)."));
   KeySpec duration = key("duration_s", ValueKind::number, "s", "",
                          "Alternative to steps: steps = round(duration_s / Ts). Give one of the two.");
   k.push_back(atLeast(duration, 0.0, true));
@@ -279,17 +299,19 @@ std::vector<KeySpec> buildSchema() {
   KeySpec rtype = choice("reference.type", types, "", "Kind of reference path.");
   rtype.required = true;
   k.push_back(rtype);
-  KeySpec target = when(key("reference.target_mm", ValueKind::vector3, "mm", "",
-                            "The fixed target (fixed), or where the arc ends (arc: the constant-curvature arc from "
-                            "start_mm tangent to start_direction, travelled at speed_mm_per_s, then held)."),
-                        "reference.type", {"fixed", "arc"});
+  KeySpec target =
+      when(key("reference.target_mm", ValueKind::vector3, "mm", "",
+               "The fixed target (fixed), or where the arc ends (arc: the constant-curvature arc from "
+               "start_mm tangent to start_direction, travelled at speed_mm_per_s, then held)."),
+           "reference.type", {"fixed", "arc"});
   target.required = true;
   k.push_back(target);
   k.push_back(
       when(key("reference.start_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Where the path starts (t = 0)."),
            "reference.type", {"line", "helix", "sinusoid", "arc"}));
-  k.push_back(when(key("reference.start_direction", ValueKind::vector3, "", "[0, 0, 1]", "Tangent at the start."),
-                   "reference.type", {"arc"}));
+  k.push_back(
+      when(key("reference.start_direction", ValueKind::vector3, "", "[0, 0, 1]", "Tangent at the start."),
+           "reference.type", {"arc"}));
   k.push_back(when(key("reference.velocity_mm_per_s", ValueKind::vector3, "mm/s", "[0, 0, 20]",
                        "p_ref(t) = start + t velocity."),
                    "reference.type", {"line"}));
@@ -368,9 +390,10 @@ std::vector<KeySpec> buildSchema() {
   addOpenLoopAndCalibration(k);
   k.push_back(
       key("outputs.plots", ValueKind::boolean, "", "true", "Write PNG plots (gnuplot) beside the log."));
-  k.push_back(nonNegative("outputs.shape_every_steps", ValueKind::integer, "", "10",
-                          "centerline.csv gets the plant's whole centerline every this many steps and at the end "
-                          "(0: only at the end); twist.csv gets the articulated twist every step."));
+  k.push_back(
+      nonNegative("outputs.shape_every_steps", ValueKind::integer, "", "10",
+                  "centerline.csv gets the plant's whole centerline every this many steps and at the end "
+                  "(0: only at the end); twist.csv gets the articulated twist every step."));
 
   KeySpec pf = key("paper.final_error_mm", ValueKind::number, "mm", "",
                    "The paper's published final error, for display.");

@@ -60,9 +60,10 @@ std::unique_ptr<PlantDriver> makeMultibodyPlant(const YAML::Node& config) {
 
 stylet_driver_api makeApi() {
   stylet_driver_api api{};
-  fillDriverApi(api, "multibody",
-                "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static",
-                &makeMultibodyPlant);
+  fillDriverApi(
+      api, "multibody",
+      "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static",
+      &makeMultibodyPlant);
   return api;
 }
 

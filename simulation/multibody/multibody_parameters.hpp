@@ -41,7 +41,7 @@ struct TissueParameters {
   double young_modulus_N_mm2 = 0.19;  ///< SimuGel, E ~ 0.19 MPa
   /// Lateral spring per unit length k = factor * E [N/mm per mm].
   double lateral_stiffness_factor = 1.3;
-  double lateral_damping_N_s_per_mm2 = 0.0;  ///< viscous part of the lateral springs, per unit length
+  double lateral_damping_N_s_per_mm2 = 0.0;       ///< viscous part of the lateral springs, per unit length
   double tip_lateral_stiffness_N_per_mm = 200.0;  ///< uncut tissue against sideways motion of the tip
   double guide_stiffness_N_per_mm2 = 20.0;        ///< template and needle guide, per unit length
   double axial_friction_N_per_mm = 0.005;         ///< along the inserted length
@@ -55,8 +55,8 @@ struct TissueParameters {
 
 /// Quasi-static equilibrium per insertion increment, by Newton iterations on the joint angles.
 struct QuasiStaticSettings {
-  double max_increment_mm = 0.5;   ///< stage travel per equilibrium solve
-  int samples_per_link = 2;        ///< tissue spring stations per link
+  double max_increment_mm = 0.5;      ///< stage travel per equilibrium solve
+  int samples_per_link = 2;           ///< tissue spring stations per link
   double angle_tolerance_rad = 1e-8;  ///< Newton step size (max norm) at convergence
   int max_iterations = 60;
 };

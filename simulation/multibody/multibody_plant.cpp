@@ -33,7 +33,8 @@ void MultibodyPlant::writeCommand(const Command& command) {
 }
 
 void MultibodyPlant::advance(double duration_s) {
-  if (!(std::isfinite(duration_s) && duration_s >= 0.0)) throw PlantError("multibody plant: bad advance duration");
+  if (!(std::isfinite(duration_s) && duration_s >= 0.0))
+    throw PlantError("multibody plant: bad advance duration");
   try {
     stylet_.advance(insertion_speed_mm_per_s_ * duration_s, duration_s);
   } catch (const std::exception& e) {

@@ -61,7 +61,8 @@ constexpr double kAnisotropyToleranceMm = 1e-3;
 TEST(MultibodyPlant, RotatingTheTendonPatternBy120DegreesRotatesThePath) {
   const auto on_tendon_0 = insert(Eigen::Vector3d(5.0, 0, 0), 80.0);
   const auto on_tendon_1 = insert(Eigen::Vector3d(0, 5.0, 0), 80.0);
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(2.0 * std::numbers::pi / 3.0, Eigen::Vector3d::UnitZ()).matrix();
+  const Eigen::Matrix3d rotation =
+      Eigen::AngleAxisd(2.0 * std::numbers::pi / 3.0, Eigen::Vector3d::UnitZ()).matrix();
   for (std::size_t i = 0; i < on_tendon_0.size(); ++i)
     EXPECT_NEAR((rotation * on_tendon_0[i] - on_tendon_1[i]).norm(), 0.0, kAnisotropyToleranceMm) << i;
 }

@@ -1,8 +1,8 @@
 #include "simulation/multibody/quasi_static_stylet.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -34,9 +34,9 @@ void validate(const StyletGeometry& g, const TissueParameters& t, const QuasiSta
           "tip and guide stiffnesses must be > 0");
   require(t.pre_inserted_depth_mm >= 0 && t.pre_inserted_depth_mm < g.totalLengthMm(),
           "pre-inserted depth must be >= 0 mm and shorter than the stylet");
-  require(s.max_increment_mm > 0 && s.samples_per_link >= 1 && s.angle_tolerance_rad > 0 &&
-              s.max_iterations >= 1,
-          "solver settings: increment > 0 mm, samples per link >= 1, tolerance > 0, iterations >= 1");
+  require(
+      s.max_increment_mm > 0 && s.samples_per_link >= 1 && s.angle_tolerance_rad > 0 && s.max_iterations >= 1,
+      "solver settings: increment > 0 mm, samples per link >= 1, tolerance > 0, iterations >= 1");
 }
 
 }  // namespace
@@ -54,8 +54,10 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
     const bool shaft = i < geometry_.shaft_link_count;
     const double spacing =
         i == 0 ? chain_.linkLengthMm(0) : 0.5 * (chain_.linkLengthMm(i - 1) + chain_.linkLengthMm(i));
-    const double ei = shaft ? geometry_.shaft_bending_stiffness_N_mm2 : geometry_.articulated_bending_stiffness_N_mm2;
-    const double gj = shaft ? geometry_.shaft_torsion_stiffness_N_mm2 : geometry_.articulated_torsion_stiffness_N_mm2;
+    const double ei =
+        shaft ? geometry_.shaft_bending_stiffness_N_mm2 : geometry_.articulated_bending_stiffness_N_mm2;
+    const double gj =
+        shaft ? geometry_.shaft_torsion_stiffness_N_mm2 : geometry_.articulated_torsion_stiffness_N_mm2;
     joint_stiffness_.segment<3>(3 * i) << ei / spacing, ei / spacing, gj / spacing;
   }
   const double total = geometry_.totalLengthMm();
@@ -68,7 +70,8 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
     }
   }
   for (int j = 0; j < 3; ++j) {
-    const double angle = 2.0 * std::numbers::pi * j / 3.0 - geometry_.tendon_angle_offset_rad + std::numbers::pi / 2;
+    const double angle =
+        2.0 * std::numbers::pi * j / 3.0 - geometry_.tendon_angle_offset_rad + std::numbers::pi / 2;
     const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0.0);
     tendon_routes_[j].push_back({-1, geometry_.shaft_tendon_radius_mm * radial});
     for (int i = 0; i < links; ++i) {
@@ -92,7 +95,8 @@ void QuasiStaticStylet::reset() {
   channel_ = TissueChannel(Eigen::Vector3d(0, 0, -tissue_.pre_inserted_depth_mm), Eigen::Vector3d::Zero());
   chain_.setConfiguration(baseZ(0.0), q_);
   previous_sample_positions_.clear();
-  for (const Sample& s : samples_) previous_sample_positions_.push_back(chain_.stationPosition(s.link, s.station));
+  for (const Sample& s : samples_)
+    previous_sample_positions_.push_back(chain_.stationPosition(s.link, s.station));
 }
 
 void QuasiStaticStylet::setTensions(const Eigen::Vector3d& tensions_N) {
@@ -154,7 +158,8 @@ void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
   const int increments =
       std::max(1, static_cast<int>(std::ceil(std::abs(travel_mm) / settings_.max_increment_mm - 1e-9)));
   const double start = stage_travel_mm_;
-  for (int k = 1; k <= increments; ++k) solveIncrement(start + travel_mm * k / increments, duration_s / increments);
+  for (int k = 1; k <= increments; ++k)
+    solveIncrement(start + travel_mm * k / increments, duration_s / increments);
 }
 
 void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) {
@@ -163,7 +168,8 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   const double inserted = tissue_.pre_inserted_depth_mm + new_travel_mm;
   const double cut = channel_.lengthMm();
   const bool cutting = inserted > cut + 1e-9;
-  const double motion = new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
+  const double motion =
+      new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
   const double tissue_k = tissue_.lateralStiffnessPerLength();
   const double damping = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
   const double window_mm = 5.0 + 2.0 * settings_.max_increment_mm;
@@ -195,8 +201,10 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
         via_world_[k] = route[k].link < 0 ? Eigen::Vector3d(0, 0, base_z) + route[k].station
                                           : chain_.stationPosition(route[k].link, route[k].station);
       }
-      computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j), tendon_forces_);
-      for (std::size_t k = 0; k < route.size(); ++k) add_force(route[k].link, via_world_[k], tendon_forces_.force_N[k]);
+      computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j),
+                               tendon_forces_);
+      for (std::size_t k = 0; k < route.size(); ++k)
+        add_force(route[k].link, via_world_[k], tendon_forces_.force_N[k]);
     }
     const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
     const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
@@ -210,7 +218,8 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       if (s.arc_from_tip_mm < inserted) {
         const double arc = inserted - s.arc_from_tip_mm;
         if (cutting && arc > cut) {  // in the part cut during this increment
-          closest = channel_.front() + std::max(0.0, (p - channel_.front()).dot(cut_direction)) * cut_direction;
+          closest =
+              channel_.front() + std::max(0.0, (p - channel_.front()).dot(cut_direction)) * cut_direction;
           tangent = cut_direction;
         } else {
           const auto projection = channel_.project(p, arc, window_mm);
@@ -241,7 +250,8 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     }
     if (cutting) {
       const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
-      add_force(tip_link, tip, -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
+      add_force(tip_link, tip,
+                -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
       add_force(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
       if (build) {
         jacobian_links.push_back(tip_link);
@@ -298,9 +308,9 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   statistics_.newton_iterations += iteration + 1;
   statistics_.max_iterations_in_increment = std::max(statistics_.max_iterations_in_increment, iteration + 1);
   if (!(last_step < settings_.angle_tolerance_rad) || !q_.allFinite()) {
-    throw std::runtime_error("multibody stylet: no equilibrium at stage travel " + std::to_string(new_travel_mm) +
-                             " mm after " + std::to_string(iteration) + " Newton iterations (last step " +
-                             std::to_string(last_step) + " rad)");
+    throw std::runtime_error("multibody stylet: no equilibrium at stage travel " +
+                             std::to_string(new_travel_mm) + " mm after " + std::to_string(iteration) +
+                             " Newton iterations (last step " + std::to_string(last_step) + " rad)");
   }
   stage_travel_mm_ = new_travel_mm;
   chain_.setConfiguration(base_z, q_);

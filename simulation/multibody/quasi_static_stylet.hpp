@@ -18,8 +18,8 @@
 
 #include "simulation/multibody/multibody_parameters.hpp"
 #include "simulation/multibody/stylet_chain.hpp"
-#include "simulation/multibody/tissue_channel.hpp"
 #include "simulation/multibody/tendon_route.hpp"
+#include "simulation/multibody/tissue_channel.hpp"
 
 namespace stylet {
 

@@ -37,7 +37,8 @@ SimTK::Body::Rigid linkBody(double length_mm, double radius_mm) {
   const double mass = kDensity_kg_per_mm3 * M_PI * radius_mm * radius_mm * length_mm;
   const SimTK::Vec3 center(0, 0, length_mm / 2);
   const SimTK::UnitInertia about_center = SimTK::UnitInertia::cylinderAlongZ(radius_mm, length_mm / 2);
-  return SimTK::Body::Rigid(SimTK::MassProperties(mass, center, mass * about_center.shiftFromCentroid(-center)));
+  return SimTK::Body::Rigid(
+      SimTK::MassProperties(mass, center, mass * about_center.shiftFromCentroid(-center)));
 }
 
 Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
@@ -97,7 +98,8 @@ void StyletChain::setConfiguration(double base_z_mm, const Eigen::VectorXd& q) {
   }
 }
 
-void StyletChain::stationJacobians(const std::vector<int>& links, const std::vector<Eigen::Vector3d>& stations,
+void StyletChain::stationJacobians(const std::vector<int>& links,
+                                   const std::vector<Eigen::Vector3d>& stations,
                                    Eigen::MatrixXd& jacobian) const {
   const Simbody& s = *simbody_;
   SimTK::Array_<SimTK::MobilizedBodyIndex> bodies;

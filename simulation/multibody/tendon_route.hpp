@@ -12,7 +12,7 @@ namespace stylet {
 
 struct TendonRouteForces {
   double length_mm = 0.0;
-  double distal_tension_N = 0.0;       ///< what reaches the anchor
+  double distal_tension_N = 0.0;         ///< what reaches the anchor
   std::vector<Eigen::Vector3d> force_N;  ///< on each via point; the first is the proximal end's reaction
 };
 

@@ -25,7 +25,8 @@ TissueChannel::Projection TissueChannel::project(const Eigen::Vector3d& p, doubl
   const auto lower = std::lower_bound(arc_mm_.begin(), arc_mm_.end(), expected_arc_mm - window_mm);
   const auto upper = std::upper_bound(arc_mm_.begin(), arc_mm_.end(), expected_arc_mm + window_mm);
   std::size_t first = static_cast<std::size_t>(std::max<std::ptrdiff_t>(lower - arc_mm_.begin() - 1, 0));
-  std::size_t last = std::min<std::size_t>(static_cast<std::size_t>(upper - arc_mm_.begin()), points_.size() - 1);
+  std::size_t last =
+      std::min<std::size_t>(static_cast<std::size_t>(upper - arc_mm_.begin()), points_.size() - 1);
   if (last <= first) last = std::min(first + 1, points_.size() - 1), first = last - 1;
   Projection best{points_[first], Eigen::Vector3d::UnitZ()};
   double best_distance = std::numeric_limits<double>::infinity();
