@@ -17,9 +17,9 @@ refinements=(
   "tissue stations per link 2 -> 4|--set plant.solver.samples_per_link=4"
   "Newton tolerance 1e-8 -> 1e-11 rad|--set plant.solver.angle_tolerance_rad=1e-11"
   "shaft links 24 x 10 mm -> 48 x 5 mm|--set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5"
-  "tip penalty 200 -> 2000 N/mm|--set plant.tissue.tip_lateral_stiffness_N_per_mm=2000"
+  "tip penalty 2000 -> 20000 N/mm|--set plant.tissue.tip_lateral_stiffness_N_per_mm=20000"
   "guide stiffness 20 -> 200 N/mm^2|--set plant.tissue.guide_stiffness_N_per_mm2=200"
-  "all of the above at once|--set plant.solver.max_increment_mm=0.125 --set plant.solver.samples_per_link=4 --set plant.solver.angle_tolerance_rad=1e-11 --set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5 --set plant.tissue.tip_lateral_stiffness_N_per_mm=2000 --set plant.tissue.guide_stiffness_N_per_mm2=200"
+  "all of the above at once|--set plant.solver.max_increment_mm=0.125 --set plant.solver.samples_per_link=4 --set plant.solver.angle_tolerance_rad=1e-11 --set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5 --set plant.tissue.tip_lateral_stiffness_N_per_mm=20000 --set plant.tissue.guide_stiffness_N_per_mm2=200"
 )
 printf '%-40s %32s %12s %10s\n' "setting" "final tip [mm]" "change_mm" "wall_s"
 for i in "${!refinements[@]}"; do

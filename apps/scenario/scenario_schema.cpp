@@ -104,7 +104,8 @@ void addMultibodyPlant(std::vector<KeySpec>& k) {
   k.push_back(positive(s + "articulated_torsion_stiffness_N_mm2", ValueKind::number, "N mm^2", "740",
                        "Equivalent GJ of the articulated section: EI / (1 + nu)."));
   KeySpec setback = nonNegative(s + "via_point_setback_fraction", ValueKind::number, "", "0.2",
-                                "Routing holes sit this fraction of a link's length from its joints.");
+                                "Routing holes of the articulated links sit this fraction of the pitch from the joints (1 mm: "
+                                "disk thickness); in the shaft the tendons pass at the joints.");
   setback.maximum = 0.49;
   k.push_back(setback);
   k.push_back(
@@ -128,7 +129,7 @@ void addMultibodyPlant(std::vector<KeySpec>& k) {
       nonNegative(t + "lateral_damping_N_s_per_mm2", ValueKind::number, "N s/mm^2", "0",
                   "Viscous part of the lateral springs per unit length (backward Euler per increment)."));
   k.push_back(
-      positive(t + "tip_lateral_stiffness_N_per_mm", ValueKind::number, "N/mm", "200",
+      positive(t + "tip_lateral_stiffness_N_per_mm", ValueKind::number, "N/mm", "2000",
                "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its "
                "cutting line (numerical: raise it in the convergence study)."));
   k.push_back(positive(

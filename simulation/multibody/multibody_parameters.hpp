@@ -20,7 +20,8 @@ struct StyletGeometry {
   double articulated_pitch_mm = 5.0;  ///< joint to joint; the tip link has the same length
   double articulated_bending_stiffness_N_mm2 = 980.0;
   double articulated_torsion_stiffness_N_mm2 = 740.0;
-  /// Distance of the two routing holes of a link from its joints, as a fraction of the link length.
+  /// Distance of an articulated link's two routing holes from its joints, as a fraction of the pitch (shaft
+  /// tendons pass at the shaft joints).
   double via_point_setback_fraction = 0.2;
 
   /// Tendon j's channel radius in the articulated section and its capstan friction coefficient.
@@ -41,11 +42,11 @@ struct TissueParameters {
   double young_modulus_N_mm2 = 0.19;  ///< SimuGel, E ~ 0.19 MPa
   /// Lateral spring per unit length k = factor * E [N/mm per mm].
   double lateral_stiffness_factor = 1.3;
-  double lateral_damping_N_s_per_mm2 = 0.0;       ///< viscous part of the lateral springs, per unit length
-  double tip_lateral_stiffness_N_per_mm = 200.0;  ///< uncut tissue against sideways motion of the tip
-  double guide_stiffness_N_per_mm2 = 20.0;        ///< template and needle guide, per unit length
-  double axial_friction_N_per_mm = 0.005;         ///< along the inserted length
-  double cutting_force_N = 0.3;                   ///< at the tip
+  double lateral_damping_N_s_per_mm2 = 0.0;        ///< viscous part of the lateral springs, per unit length
+  double tip_lateral_stiffness_N_per_mm = 2000.0;  ///< uncut tissue against sideways motion of the tip
+  double guide_stiffness_N_per_mm2 = 20.0;         ///< template and needle guide, per unit length
+  double axial_friction_N_per_mm = 0.005;          ///< along the inserted length
+  double cutting_force_N = 0.3;                    ///< at the tip
   /// Stylet length already in tissue at t = 0, in a straight pre-cut channel along z. The world origin is
   /// the tip at t = 0, so the tissue surface (template face) lies at z = -pre_inserted_depth_mm.
   double pre_inserted_depth_mm = 45.0;

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -52,8 +53,9 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
   joint_stiffness_.resize(chain_.angleCount());
   for (int i = 0; i < links; ++i) {
     const bool shaft = i < geometry_.shaft_link_count;
-    const double spacing =
-        i == 0 ? chain_.linkLengthMm(0) : 0.5 * (chain_.linkLengthMm(i - 1) + chain_.linkLengthMm(i));
+    // A joint stands for the beam between link centres; the first articulated joint is a ceramic joint of
+    // the articulated section, so its stiffness must not depend on how finely the shaft is cut.
+    const double spacing = shaft ? geometry_.shaft_link_length_mm : geometry_.articulated_pitch_mm;
     const double ei =
         shaft ? geometry_.shaft_bending_stiffness_N_mm2 : geometry_.articulated_bending_stiffness_N_mm2;
     const double gj =
@@ -78,7 +80,11 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
       const double length = chain_.linkLengthMm(i);
       const double radius =
           i < geometry_.shaft_link_count ? geometry_.shaft_tendon_radius_mm : geometry_.tendon_radius_mm(j);
-      const double setback = geometry_.via_point_setback_fraction * length;
+      // Shaft tendons run in a continuous channel: via points at the joints, so the polyline follows the
+      // shaft's bend without cutting corners (a setback there would add a link-length-dependent stiffness).
+      // The articulated section's routing holes sit on disks either side of each ceramic joint.
+      const double setback =
+          i < geometry_.shaft_link_count ? 0.0 : geometry_.via_point_setback_fraction * length;
       tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, setback)});
       tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, length - setback)});
     }
@@ -91,6 +97,7 @@ void QuasiStaticStylet::reset() {
   q_ = Eigen::VectorXd::Zero(chain_.angleCount());
   stage_travel_mm_ = 0.0;
   tensions_N_.setZero();
+  equilibrium_tensions_N_.setZero();
   statistics_ = {};
   channel_ = TissueChannel(Eigen::Vector3d(0, 0, -tissue_.pre_inserted_depth_mm), Eigen::Vector3d::Zero());
   chain_.setConfiguration(baseZ(0.0), q_);
@@ -158,8 +165,34 @@ void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
   const int increments =
       std::max(1, static_cast<int>(std::ceil(std::abs(travel_mm) / settings_.max_increment_mm - 1e-9)));
   const double start = stage_travel_mm_;
-  for (int k = 1; k <= increments; ++k)
-    solveIncrement(start + travel_mm * k / increments, duration_s / increments);
+  for (int k = 1; k <= increments; ++k) {
+    solveWithTensionSteps(start + travel_mm * k / increments, duration_s / increments,
+                          equilibrium_tensions_N_, tensions_N_, 0);
+  }
+}
+
+void QuasiStaticStylet::solveWithTensionSteps(double new_travel_mm, double duration_s,
+                                              const Eigen::Vector3d& from_N, const Eigen::Vector3d& to_N,
+                                              int depth) {
+  const Eigen::VectorXd q_start = q_;
+  const Eigen::Vector3d commanded = tensions_N_;
+  tensions_N_ = to_N;
+  try {
+    solveIncrement(new_travel_mm, duration_s);
+    equilibrium_tensions_N_ = to_N;
+    tensions_N_ = commanded;
+    return;
+  } catch (const std::runtime_error&) {
+    q_ = q_start;
+    tensions_N_ = commanded;
+    // A large tension step from rest can leave Newton's basin: apply it in halves (load stepping), the
+    // first half without stage travel. Nothing else has changed: the channel grows only on success.
+    constexpr int kMaxHalvings = 6;
+    if (depth >= kMaxHalvings || (to_N - from_N).lpNorm<Eigen::Infinity>() < 1e-6) throw;
+  }
+  const Eigen::Vector3d middle = 0.5 * (from_N + to_N);
+  solveWithTensionSteps(stage_travel_mm_, 0.0, from_N, middle, depth + 1);
+  solveWithTensionSteps(new_travel_mm, duration_s, middle, to_N, depth + 1);
 }
 
 void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) {
@@ -262,16 +295,36 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     chain_.generalizedForces(wrenches_, generalized_);
     residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
   };
+  // Modified Newton: the Gauss-Newton matrix of the increment's first iteration, refreshed while steps are
+  // large (far from the solution the tendon forces' own stiffness, left out of it, matters) or slow. A step
+  // that makes the residual worse is halved (backtracking). If that fails, or convergence stays slow (strong
+  // tendon and cutting-direction coupling), exact Newton with a finite-difference Jacobian of the residual.
+  constexpr int kExactNewtonAfter = 12;
+  constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
+  Eigen::VectorXd q_before = q_, direction = Eigen::VectorXd::Zero(q_.size());
+  double norm_before = std::numeric_limits<double>::infinity(), alpha = 1.0;
+  bool need_matrix = true, refresh_exact = false;
   for (; iteration < settings_.max_iterations; ++iteration) {
-    // Modified Newton: the matrix of the increment's first iteration, refreshed while steps are large (far
-    // from the solution the tendon forces' own stiffness, left out of the matrix, matters) or slow. If that
-    // still converges slowly (strong tendon and cutting-direction coupling), exact Newton with a
-    // finite-difference Jacobian of the residual.
-    constexpr int kExactNewtonAfter = 12;
-    const bool build = !use_exact && (iteration == 0 || last_step > 1e-3 || iteration % 8 == 0);
+    const bool build = !use_exact && (need_matrix || last_step > 1e-3 || iteration % 8 == 0);
     evaluate(build);
-    if (iteration == kExactNewtonAfter) {
+    double norm = residual_.norm();
+    if (norm > norm_before) {
+      if (alpha > 1.0 / 256) {
+        alpha *= 0.5;
+        q_ = q_before + alpha * direction;
+        need_matrix = need_matrix || build;
+        continue;
+      }
+      // Backtracking failed: the matrix is too poor. Back to the best point, with the exact Jacobian.
+      q_ = q_before;
+      evaluate(false);
+      norm = norm_before;
+      refresh_exact = true;
+    }
+    if (iteration == kExactNewtonAfter && !use_exact) refresh_exact = true;
+    if (refresh_exact) {
       use_exact = true;
+      refresh_exact = false;
       const Eigen::VectorXd base_residual = residual_;
       Eigen::MatrixXd jacobian(q_.size(), q_.size());
       constexpr double kStepRad = 1e-7;
@@ -283,8 +336,7 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       }
       residual_ = base_residual;
       exact_factorization.compute(jacobian);
-    }
-    if (build) {
+    } else if (build) {
       chain_.stationJacobians(jacobian_links, jacobian_stations, jacobian_);
       hessian_ = joint_stiffness_.asDiagonal();
       for (std::size_t k = 0; k < jacobian_links.size(); ++k) {
@@ -295,13 +347,16 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       }
       factorization.compute(hessian_);
     }
-    Eigen::VectorXd step = use_exact ? Eigen::VectorXd(exact_factorization.solve(-residual_))
-                                     : Eigen::VectorXd(factorization.solve(-residual_));
-    last_step = step.lpNorm<Eigen::Infinity>();
-    constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
-    if (last_step > kMaxStepRad) step *= kMaxStepRad / last_step;
-    q_ += step;
+    need_matrix = false;
+    direction = use_exact ? Eigen::VectorXd(exact_factorization.solve(-residual_))
+                          : Eigen::VectorXd(factorization.solve(-residual_));
+    last_step = direction.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(last_step)) break;
+    if (last_step > kMaxStepRad) direction *= kMaxStepRad / last_step;
+    q_before = q_;
+    norm_before = norm;
+    alpha = 1.0;
+    q_ += direction;
     if (last_step < settings_.angle_tolerance_rad) break;
   }
   ++statistics_.increments;

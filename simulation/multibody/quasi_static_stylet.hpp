@@ -73,6 +73,9 @@ class QuasiStaticStylet {
     Eigen::Vector3d station;
   };
   void solveIncrement(double new_travel_mm, double duration_s);
+  /// solveIncrement with the tensions going from_N -> to_N, halving the tension step on failure.
+  void solveWithTensionSteps(double new_travel_mm, double duration_s, const Eigen::Vector3d& from_N,
+                             const Eigen::Vector3d& to_N, int depth);
   double baseZ(double travel_mm) const { return travel_mm - geometry_.totalLengthMm(); }
 
   StyletGeometry geometry_;
@@ -82,6 +85,8 @@ class QuasiStaticStylet {
   TissueChannel channel_;
   Eigen::VectorXd q_, joint_stiffness_;
   Eigen::Vector3d tensions_N_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d equilibrium_tensions_N_ =
+      Eigen::Vector3d::Zero();  ///< the tensions q_ is in equilibrium with
   double stage_travel_mm_ = 0.0;
   std::vector<Sample> samples_;
   std::vector<Eigen::Vector3d> previous_sample_positions_;
