@@ -142,6 +142,10 @@ void addMultibodyPlant(std::vector<KeySpec>& k) {
       nonNegative(t + "pre_inserted_depth_mm", ValueKind::number, "mm", "45",
                   "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at "
                   "t = 0 is the origin, the tissue surface lies at z = -this."));
+  k.push_back(choice("plant.measured_direction", {"path", "tip_link"}, "path",
+                     "What the plant reports as the tip direction: path, the direction of the last cut segment "
+                     "(a tracker's estimate from successive tip positions); tip_link, the tip link's axis, which "
+                     "also swings with tension at rest."));
   k.push_back(positive(n + "max_increment_mm", ValueKind::number, "mm", "0.5",
                        "Stage travel per quasi-static equilibrium."));
   KeySpec samples =

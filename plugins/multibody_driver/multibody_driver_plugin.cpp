@@ -51,6 +51,10 @@ std::unique_ptr<PlantDriver> makeMultibodyPlant(const YAML::Node& config) {
   settings.geometry = readGeometry(config["stylet"], "plant.stylet");
   settings.tissue = readTissue(config["tissue"], "plant.tissue");
   settings.solver = readSolver(config["solver"], "plant.solver");
+  const std::string direction = readString(config, "measured_direction", "plant");
+  if (direction != "path" && direction != "tip_link")
+    throw ConfigError("plant.measured_direction: expected path or tip_link");
+  settings.measured_direction = direction == "path" ? MeasuredDirection::path : MeasuredDirection::tip_link;
   try {
     return std::make_unique<MultibodyPlant>(settings);
   } catch (const std::invalid_argument& e) {
