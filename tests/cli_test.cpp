@@ -160,6 +160,28 @@ TEST(Cli, CalibrateWritesAFileThePluginsLoad) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "calibration.yaml"));
   EXPECT_TRUE(fs::exists(out / "curvature_fits.csv"));
+  // Measured paths (here the ones just written) give the same fit without running the plant.
+  const fs::path again = freshDir("calibrate_csv");
+  const Result csv =
+      stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " + (out / "paths.csv").string() +
+             " --out " + again.string() + " --set calibration.tendons=[0]");
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  const auto firstLine = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line))
+      if (line.find("curvature_per_tension_per_mm_N") != std::string::npos) return line;
+    return std::string();
+  };
+  EXPECT_EQ(firstLine(again / "calibration.yaml"), firstLine(out / "calibration.yaml"));
+  EXPECT_FALSE(firstLine(out / "calibration.yaml").empty());
+  // A broken trajectories file names its line.
+  std::ofstream(again / "broken.csv") << "tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0\n";
+  const Result broken = stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                               (again / "broken.csv").string() + " --out " + again.string());
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.output.find("broken.csv:2: expected 5 finite numbers"), std::string::npos)
+      << broken.output;
   // The controller plugin loads what calibrate wrote.
   const Result v =
       stylet("validate scenarios/paper/fixed_target_1.yaml --set controller.mapping.calibration_file=" +

@@ -33,6 +33,17 @@ TEST(MultibodyPlant, NoTensionInsertsStraight) {
   EXPECT_NEAR(path.back().z(), 80.0, 1e-6);
 }
 
+TEST(MultibodyPlant, TissueForceVanishesAlongAStraightChannel) {
+  // With nothing bending it, every station sits on its straight channel: no spring pulls, nothing bends.
+  MultibodyPlant plant(MultibodyPlantSettings{});
+  Command command;
+  command.virtual_input << 20.0, 0.0, 0.0;
+  plant.writeCommand(command);
+  plant.advance(2.0);
+  for (const auto& point : plant.centerline()) EXPECT_LT(std::hypot(point.x(), point.y()), 1e-12);
+  EXPECT_NEAR((plant.readMeasurement().tip_direction - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+}
+
 TEST(MultibodyPlant, EqualTensionsInsertStraight) {
   const auto path = insert(Eigen::Vector3d::Constant(4.0), 80.0);
   EXPECT_LT(lateral(path.back()), 1e-6);
