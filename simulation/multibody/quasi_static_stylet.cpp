@@ -195,106 +195,131 @@ void QuasiStaticStylet::solveWithTensionSteps(double new_travel_mm, double durat
   solveWithTensionSteps(new_travel_mm, duration_s, middle, to_N, depth + 1);
 }
 
-void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) {
-  const Eigen::Vector3d start_direction = tipDirection();
-  const double base_z = baseZ(new_travel_mm);
-  const double inserted = tissue_.pre_inserted_depth_mm + new_travel_mm;
-  const double cut = channel_.lengthMm();
-  const bool cutting = inserted > cut + 1e-9;
-  const double motion =
-      new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
-  const double tissue_k = tissue_.lateralStiffnessPerLength();
-  const double damping = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
-  const double window_mm = 5.0 + 2.0 * settings_.max_increment_mm;
+QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_travel_mm,
+                                                                 double duration_s) const {
+  Increment inc;
+  inc.start_direction = tipDirection();
+  inc.base_z = baseZ(new_travel_mm);
+  inc.inserted_mm = tissue_.pre_inserted_depth_mm + new_travel_mm;
+  inc.cut_mm = channel_.lengthMm();
+  inc.cutting = inc.inserted_mm > inc.cut_mm + 1e-9;
+  inc.motion = new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
+  inc.damping_per_length = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
+  return inc;
+}
+
+void QuasiStaticStylet::addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
+  if (link < 0) return;  // the base is prescribed; it takes the reaction
+  wrenches_.force_N[link] += force;
+  wrenches_.moment_N_mm[link] += (point - chain_.linkOrigin(link)).cross(force);
+}
+
+void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stations) {
+  chain_.setConfiguration(inc.base_z, q_);
+  wrenches_.clear();
+  for (int j = 0; j < 3; ++j) {
+    const auto& route = tendon_routes_[j];
+    via_world_.resize(route.size());
+    for (std::size_t k = 0; k < route.size(); ++k) {
+      via_world_[k] = route[k].link < 0 ? Eigen::Vector3d(0, 0, inc.base_z) + route[k].station
+                                        : chain_.stationPosition(route[k].link, route[k].station);
+    }
+    computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j),
+                             tendon_forces_);
+    for (std::size_t k = 0; k < route.size(); ++k)
+      addForce(route[k].link, via_world_[k], tendon_forces_.force_N[k]);
+  }
   const int tip_link = chain_.linkCount() - 1;
   const Eigen::Vector3d tip_station(0, 0, chain_.linkLengthMm(tip_link));
+  const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
+  const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
+  const Eigen::Vector3d cut_direction = (inc.start_direction + tip_direction).normalized();
+  const double tissue_k = tissue_.lateralStiffnessPerLength();
+  const double window_mm = 5.0 + 2.0 * settings_.max_increment_mm;
+  if (collect_stations) station_links_.clear(), station_points_.clear(), station_stiffness_.clear();
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    const Sample& s = samples_[i];
+    const Eigen::Vector3d p = chain_.stationPosition(s.link, s.station);
+    Eigen::Matrix3d stiffness;
+    if (s.arc_from_tip_mm < inc.inserted_mm) {
+      const double arc = inc.inserted_mm - s.arc_from_tip_mm;
+      Eigen::Vector3d closest, tangent;
+      if (inc.cutting && arc > inc.cut_mm) {  // in the part cut during this increment
+        closest = channel_.front() + std::max(0.0, (p - channel_.front()).dot(cut_direction)) * cut_direction;
+        tangent = cut_direction;
+      } else {
+        const auto projection = channel_.project(p, arc, window_mm);
+        closest = projection.point_mm;
+        tangent = projection.tangent;
+      }
+      const double k = tissue_k * s.weight_mm;
+      // -k (p - closest) is minus the gradient of k/2 dist(p, channel)^2, continuous across the channel's
+      // vertices (a projector built from one segment's tangent would jump there and stall Newton).
+      // Damping and friction act across and along the stylet's own axis, which is smooth in q.
+      const Eigen::Vector3d axis = chain_.linkRotation(s.link).col(2);
+      const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
+      Eigen::Vector3d force = -k * (p - closest);
+      force -= inc.damping_per_length * s.weight_mm * (across * (p - previous_sample_positions_[i]));
+      force -= inc.motion * tissue_.axial_friction_N_per_mm * s.weight_mm * axis;
+      addForce(s.link, p, force);
+      stiffness = (k + inc.damping_per_length * s.weight_mm) *
+                  (Eigen::Matrix3d::Identity() - tangent * tangent.transpose());
+    } else {  // behind the tissue surface: template and guide hold it on the z axis
+      const double k = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm;
+      addForce(s.link, p, -k * Eigen::Vector3d(p.x(), p.y(), 0.0));
+      stiffness = k * Eigen::Vector3d(1, 1, 0).asDiagonal().toDenseMatrix();
+    }
+    if (collect_stations) {
+      station_links_.push_back(s.link);
+      station_points_.push_back(s.station);
+      station_stiffness_.push_back(stiffness);
+    }
+  }
+  if (inc.cutting) {
+    const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
+    addForce(tip_link, tip, -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
+    addForce(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
+    if (collect_stations) {
+      station_links_.push_back(tip_link);
+      station_points_.push_back(tip_station);
+      station_stiffness_.push_back(tissue_.tip_lateral_stiffness_N_per_mm * lateral);
+    }
+  }
+  chain_.generalizedForces(wrenches_, generalized_);
+  residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
+}
 
-  std::vector<int> jacobian_links;
-  std::vector<Eigen::Vector3d> jacobian_stations;
-  std::vector<Eigen::Matrix3d> stiffness;  // lateral stiffness matrix of each Jacobian station
-  Eigen::LDLT<Eigen::MatrixXd> factorization;
-  Eigen::PartialPivLU<Eigen::MatrixXd> exact_factorization;
+void QuasiStaticStylet::factorGaussNewtonMatrix() {
+  chain_.stationJacobians(station_links_, station_points_, jacobian_);
+  hessian_ = joint_stiffness_.asDiagonal();
+  for (std::size_t k = 0; k < station_links_.size(); ++k) {
+    // A station on link i moves with joints 0..i only.
+    const Eigen::Index columns = 3 * (station_links_[k] + 1);
+    const auto block = jacobian_.block(3 * static_cast<Eigen::Index>(k), 0, 3, columns);
+    hessian_.topLeftCorner(columns, columns).noalias() += block.transpose() * station_stiffness_[k] * block;
+  }
+  gauss_newton_.compute(hessian_);
+}
+
+void QuasiStaticStylet::factorFiniteDifferenceJacobian(const Increment& inc) {
+  const Eigen::VectorXd base_residual = residual_;
+  Eigen::MatrixXd jacobian(q_.size(), q_.size());
+  constexpr double kStepRad = 1e-7;
+  for (Eigen::Index j = 0; j < q_.size(); ++j) {
+    q_(j) += kStepRad;
+    evaluateResidual(inc, false);
+    jacobian.col(j) = (residual_ - base_residual) / kStepRad;
+    q_(j) -= kStepRad;
+  }
+  residual_ = base_residual;
+  exact_newton_.compute(jacobian);
+}
+
+void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) {
+  const Increment inc = prepareIncrement(new_travel_mm, duration_s);
   bool use_exact = false;
   double last_step = 0.0;
   int iteration = 0;
-  // The residual (joint stiffness minus generalized forces) at q_; with build, the stations and stiffnesses
-  // of the Gauss-Newton matrix too.
-  const auto evaluate = [&](bool build) {
-    chain_.setConfiguration(base_z, q_);
-    wrenches_.clear();
-    const auto add_force = [&](int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
-      if (link < 0) return;  // the base is prescribed; it takes the reaction
-      wrenches_.force_N[link] += force;
-      wrenches_.moment_N_mm[link] += (point - chain_.linkOrigin(link)).cross(force);
-    };
-    for (int j = 0; j < 3; ++j) {
-      const auto& route = tendon_routes_[j];
-      via_world_.resize(route.size());
-      for (std::size_t k = 0; k < route.size(); ++k) {
-        via_world_[k] = route[k].link < 0 ? Eigen::Vector3d(0, 0, base_z) + route[k].station
-                                          : chain_.stationPosition(route[k].link, route[k].station);
-      }
-      computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j),
-                               tendon_forces_);
-      for (std::size_t k = 0; k < route.size(); ++k)
-        add_force(route[k].link, via_world_[k], tendon_forces_.force_N[k]);
-    }
-    const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
-    const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
-    const Eigen::Vector3d cut_direction = (start_direction + tip_direction).normalized();
-    if (build) jacobian_links.clear(), jacobian_stations.clear(), stiffness.clear();
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      const Sample& s = samples_[i];
-      const Eigen::Vector3d p = chain_.stationPosition(s.link, s.station);
-      Eigen::Vector3d closest, tangent;
-      double k = 0.0;
-      if (s.arc_from_tip_mm < inserted) {
-        const double arc = inserted - s.arc_from_tip_mm;
-        if (cutting && arc > cut) {  // in the part cut during this increment
-          closest =
-              channel_.front() + std::max(0.0, (p - channel_.front()).dot(cut_direction)) * cut_direction;
-          tangent = cut_direction;
-        } else {
-          const auto projection = channel_.project(p, arc, window_mm);
-          closest = projection.point_mm;
-          tangent = projection.tangent;
-        }
-        k = tissue_k * s.weight_mm;
-        // -k (p - closest) is minus the gradient of k/2 dist(p, channel)^2, continuous across the channel's
-        // vertices (a projector built from one segment's tangent would jump there and stall Newton).
-        // Damping and friction act across and along the stylet's own axis, which is smooth in q.
-        const Eigen::Vector3d axis = chain_.linkRotation(s.link).col(2);
-        const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
-        Eigen::Vector3d force = -k * (p - closest);
-        force -= damping * s.weight_mm * (across * (p - previous_sample_positions_[i]));
-        force -= motion * tissue_.axial_friction_N_per_mm * s.weight_mm * axis;
-        add_force(s.link, p, force);
-        const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - tangent * tangent.transpose();
-        if (build) stiffness.push_back((k + damping * s.weight_mm) * lateral);
-      } else {  // behind the tissue surface: template and guide hold it on the z axis
-        k = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm;
-        add_force(s.link, p, -k * Eigen::Vector3d(p.x(), p.y(), 0.0));
-        if (build) stiffness.push_back(k * Eigen::Vector3d(1, 1, 0).asDiagonal().toDenseMatrix());
-      }
-      if (build) {
-        jacobian_links.push_back(s.link);
-        jacobian_stations.push_back(s.station);
-      }
-    }
-    if (cutting) {
-      const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
-      add_force(tip_link, tip,
-                -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
-      add_force(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
-      if (build) {
-        jacobian_links.push_back(tip_link);
-        jacobian_stations.push_back(tip_station);
-        stiffness.push_back(tissue_.tip_lateral_stiffness_N_per_mm * lateral);
-      }
-    }
-    chain_.generalizedForces(wrenches_, generalized_);
-    residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
-  };
   // Modified Newton: the Gauss-Newton matrix of the increment's first iteration, refreshed while steps are
   // large (far from the solution the tendon forces' own stiffness, left out of it, matters) or slow. A step
   // that makes the residual worse is halved (backtracking). If that fails, or convergence stays slow (strong
@@ -306,7 +331,7 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   bool need_matrix = true, refresh_exact = false;
   for (; iteration < settings_.max_iterations; ++iteration) {
     const bool build = !use_exact && (need_matrix || last_step > 1e-3 || iteration % 8 == 0);
-    evaluate(build);
+    evaluateResidual(inc, build);
     double norm = residual_.norm();
     if (norm > norm_before) {
       if (alpha > 1.0 / 256) {
@@ -317,7 +342,7 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       }
       // Backtracking failed: the matrix is too poor. Back to the best point, with the exact Jacobian.
       q_ = q_before;
-      evaluate(false);
+      evaluateResidual(inc, false);
       norm = norm_before;
       refresh_exact = true;
     }
@@ -325,31 +350,13 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     if (refresh_exact) {
       use_exact = true;
       refresh_exact = false;
-      const Eigen::VectorXd base_residual = residual_;
-      Eigen::MatrixXd jacobian(q_.size(), q_.size());
-      constexpr double kStepRad = 1e-7;
-      for (Eigen::Index j = 0; j < q_.size(); ++j) {
-        q_(j) += kStepRad;
-        evaluate(false);
-        jacobian.col(j) = (residual_ - base_residual) / kStepRad;
-        q_(j) -= kStepRad;
-      }
-      residual_ = base_residual;
-      exact_factorization.compute(jacobian);
+      factorFiniteDifferenceJacobian(inc);
     } else if (build) {
-      chain_.stationJacobians(jacobian_links, jacobian_stations, jacobian_);
-      hessian_ = joint_stiffness_.asDiagonal();
-      for (std::size_t k = 0; k < jacobian_links.size(); ++k) {
-        // A station on link i moves with joints 0..i only.
-        const Eigen::Index columns = 3 * (jacobian_links[k] + 1);
-        const auto block = jacobian_.block(3 * static_cast<Eigen::Index>(k), 0, 3, columns);
-        hessian_.topLeftCorner(columns, columns).noalias() += block.transpose() * stiffness[k] * block;
-      }
-      factorization.compute(hessian_);
+      factorGaussNewtonMatrix();
     }
     need_matrix = false;
-    direction = use_exact ? Eigen::VectorXd(exact_factorization.solve(-residual_))
-                          : Eigen::VectorXd(factorization.solve(-residual_));
+    direction = use_exact ? Eigen::VectorXd(exact_newton_.solve(-residual_))
+                          : Eigen::VectorXd(gauss_newton_.solve(-residual_));
     last_step = direction.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(last_step)) break;
     if (last_step > kMaxStepRad) direction *= kMaxStepRad / last_step;
@@ -368,11 +375,11 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
                              " Newton iterations (last step " + std::to_string(last_step) + " rad)");
   }
   stage_travel_mm_ = new_travel_mm;
-  chain_.setConfiguration(base_z, q_);
-  if (cutting) {
+  chain_.setConfiguration(inc.base_z, q_);
+  if (inc.cutting) {
     // The cut follows the cutting line; the tip's small sideways offset from it is elastic deformation
     // of uncut tissue, not cut (appending it would let the offset accumulate once per increment).
-    const Eigen::Vector3d cut_direction = (start_direction + tipDirection()).normalized();
+    const Eigen::Vector3d cut_direction = (inc.start_direction + tipDirection()).normalized();
     const Eigen::Vector3d front = channel_.front();
     channel_.append(front + std::max(0.0, (tipPosition() - front).dot(cut_direction)) * cut_direction);
   }

@@ -11,7 +11,9 @@
 /// iterations with a Gauss-Newton matrix (exact for the springs, tendon geometric stiffness left out).
 /// Units: mm, N, s, rad. World frame: the tip at t = 0 is the origin, insertion along +z.
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <array>
 #include <memory>
 #include <vector>
@@ -72,6 +74,21 @@ class QuasiStaticStylet {
     int link;  ///< -1: the base
     Eigen::Vector3d station;
   };
+  /// What stays fixed during one increment's Newton iterations.
+  struct Increment {
+    Eigen::Vector3d start_direction;  ///< tip heading at the start
+    double base_z = 0, inserted_mm = 0, cut_mm = 0;
+    bool cutting = false;
+    double motion = 0;  ///< sign of the stage travel
+    double damping_per_length = 0;
+  };
+  Increment prepareIncrement(double new_travel_mm, double duration_s) const;
+  void addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
+  /// residual_ = K q - J^T F at q_; with collect_stations also the spring stations of the Gauss-Newton
+  /// matrix.
+  void evaluateResidual(const Increment& increment, bool collect_stations);
+  void factorGaussNewtonMatrix();
+  void factorFiniteDifferenceJacobian(const Increment& increment);
   void solveIncrement(double new_travel_mm, double duration_s);
   /// solveIncrement with the tensions going from_N -> to_N, halving the tension step on failure.
   void solveWithTensionSteps(double new_travel_mm, double duration_s, const Eigen::Vector3d& from_N,
@@ -97,6 +114,11 @@ class QuasiStaticStylet {
   TendonRouteForces tendon_forces_;
   std::vector<Eigen::Vector3d> via_world_;
   Eigen::MatrixXd jacobian_, hessian_;
+  std::vector<int> station_links_;
+  std::vector<Eigen::Vector3d> station_points_;
+  std::vector<Eigen::Matrix3d> station_stiffness_;  ///< lateral stiffness of each Gauss-Newton station
+  Eigen::LDLT<Eigen::MatrixXd> gauss_newton_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> exact_newton_;
   Eigen::VectorXd generalized_, residual_;
 };
 
