@@ -44,6 +44,17 @@ TEST(MultibodyPlant, TissueForceVanishesAlongAStraightChannel) {
   EXPECT_NEAR((plant.readMeasurement().tip_direction - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
 }
 
+TEST(MultibodyPlant, InsertionForceIsFrictionAlongTheInsertedLengthPlusCutting) {
+  MultibodyPlantSettings settings;
+  MultibodyPlant plant(settings);
+  Command command;
+  command.virtual_input << 20.0, 0.0, 0.0;
+  plant.writeCommand(command);
+  plant.advance(2.0);  // 40 mm: 85 mm inserted with the pre-inserted 45 mm
+  const double expected = settings.tissue.cutting_force_N + settings.tissue.axial_friction_N_per_mm * 85.0;
+  EXPECT_NEAR(plant.stylet().insertionForce(), expected, 1e-3 * expected);
+}
+
 TEST(MultibodyPlant, EqualTensionsInsertStraight) {
   const auto path = insert(Eigen::Vector3d::Constant(4.0), 80.0);
   EXPECT_LT(lateral(path.back()), 1e-6);

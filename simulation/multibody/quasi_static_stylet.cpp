@@ -148,9 +148,7 @@ std::vector<double> QuasiStaticStylet::articulatedTwist() const {
   return twist;
 }
 
-double QuasiStaticStylet::insertionForce() const {
-  return tissue_.cutting_force_N + tissue_.axial_friction_N_per_mm * insertedLengthMm();
-}
+double QuasiStaticStylet::insertionForce() const { return -tissue_force_N_.z(); }
 
 void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
   if (!std::isfinite(travel_mm) || !(std::isfinite(duration_s) && duration_s >= 0))
@@ -208,6 +206,11 @@ QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_trav
   return inc;
 }
 
+void QuasiStaticStylet::addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
+  tissue_force_N_ += force;
+  addForce(link, point, force);
+}
+
 void QuasiStaticStylet::addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
   if (link < 0) return;  // the base is prescribed; it takes the reaction
   wrenches_.force_N[link] += force;
@@ -217,6 +220,7 @@ void QuasiStaticStylet::addForce(int link, const Eigen::Vector3d& point, const E
 void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stations) {
   chain_.setConfiguration(inc.base_z, q_);
   wrenches_.clear();
+  tissue_force_N_.setZero();
   for (int j = 0; j < 3; ++j) {
     const auto& route = tendon_routes_[j];
     via_world_.resize(route.size());
@@ -261,12 +265,12 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stat
       Eigen::Vector3d force = -k * (p - closest);
       force -= inc.damping_per_length * s.weight_mm * (across * (p - previous_sample_positions_[i]));
       force -= inc.motion * tissue_.axial_friction_N_per_mm * s.weight_mm * axis;
-      addForce(s.link, p, force);
+      addTissueForce(s.link, p, force);
       stiffness = (k + inc.damping_per_length * s.weight_mm) *
                   (Eigen::Matrix3d::Identity() - tangent * tangent.transpose());
     } else {  // behind the tissue surface: template and guide hold it on the z axis
       const double k = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm;
-      addForce(s.link, p, -k * Eigen::Vector3d(p.x(), p.y(), 0.0));
+      addTissueForce(s.link, p, -k * Eigen::Vector3d(p.x(), p.y(), 0.0));
       stiffness = k * Eigen::Vector3d(1, 1, 0).asDiagonal().toDenseMatrix();
     }
     if (collect_stations) {
@@ -277,8 +281,8 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stat
   }
   if (inc.cutting) {
     const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
-    addForce(tip_link, tip, -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
-    addForce(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
+    addTissueForce(tip_link, tip, -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
+    addTissueForce(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
     if (collect_stations) {
       station_links_.push_back(tip_link);
       station_points_.push_back(tip_station);

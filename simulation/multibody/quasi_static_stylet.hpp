@@ -57,7 +57,8 @@ class QuasiStaticStylet {
   std::vector<Eigen::Vector3d> centerline() const;
   /// Twist [rad] of each articulated link about its axis relative to the last shaft link.
   std::vector<double> articulatedTwist() const;
-  /// Axial force the stage pushes with (friction along the inserted length + cutting) [N].
+  /// Axial force [N] the stage pushes with at the last equilibrium: minus the z part of every tissue, guide,
+  /// friction and cutting force on the stylet (tendon forces are internal to stylet and stage).
   double insertionForce() const;
   const TissueChannel& channel() const { return channel_; }
   const QuasiStaticStatistics& statistics() const { return statistics_; }
@@ -84,6 +85,8 @@ class QuasiStaticStylet {
   };
   Increment prepareIncrement(double new_travel_mm, double duration_s) const;
   void addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
+  /// addForce for forces from outside the stylet (tissue, guide, friction, cutting), summed for insertionForce.
+  void addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
   /// residual_ = K q - J^T F at q_; with collect_stations also the spring stations of the Gauss-Newton
   /// matrix.
   void evaluateResidual(const Increment& increment, bool collect_stations);
@@ -102,6 +105,7 @@ class QuasiStaticStylet {
   TissueChannel channel_;
   Eigen::VectorXd q_, joint_stiffness_;
   Eigen::Vector3d tensions_N_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tissue_force_N_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d equilibrium_tensions_N_ =
       Eigen::Vector3d::Zero();  ///< the tensions q_ is in equilibrium with
   double stage_travel_mm_ = 0.0;
