@@ -1,7 +1,8 @@
-# Closed loop on the multibody plant, as the paper's bench experiments: a planar target that needs tendons 2 and 3 together (-y).
+# Closed loop on the multibody plant, virtual-input MPC (the paper's) steered along the constant-curvature
+# arc to a planar target that bends toward tendon 1 alone (+y).
 # Insertion speed <= 20 mm/s, tensions saturated at 7 N, ideal tip measurement; the controller maps virtual
 # inputs to tensions with the calibrated c (calibrated/default_calibration.yaml, from stylet calibrate).
-description: Fixed target at y = -25 mm, z = 180 mm on the multibody plant
+description: Fixed target at y = 25 mm, z = 180 mm on the multibody plant
 sample_time_s: 0.05
 duration_s: 14
 plant:
@@ -19,4 +20,4 @@ safety:
 reference:
   type: arc
   speed_mm_per_s: 20
-  target_mm: [0, -25, 180]
+  target_mm: [0, 25, 180]
