@@ -281,13 +281,29 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stat
   }
   if (inc.cutting) {
     const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
-    addTissueForce(tip_link, tip, -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
+    addTissueForce(tip_link, tip,
+                   -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
     addTissueForce(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
     if (collect_stations) {
       station_links_.push_back(tip_link);
       station_points_.push_back(tip_station);
       station_stiffness_.push_back(tissue_.tip_lateral_stiffness_N_per_mm * lateral);
+      // The cutting line turns with the tip: d(cut direction)/dq = P (J_tip - J_tip_link_start) / (|n| l),
+      // n = start heading + tip heading. Its effect on the penalty force couples strongly (k times the lever
+      // of the articulated section), so the matrix carries it (the last two stations, see
+      // factorGaussNewtonMatrix).
+      station_links_.push_back(tip_link);
+      station_points_.push_back(Eigen::Vector3d::Zero());
+      station_stiffness_.push_back(Eigen::Matrix3d::Zero());
+      const Eigen::Vector3d r = tip - channel_.front();
+      const double n = (inc.start_direction + tip_direction).norm();
+      cutting_line_coupling_ =
+          tissue_.tip_lateral_stiffness_N_per_mm / (n * chain_.linkLengthMm(tip_link)) *
+          (cut_direction.dot(r) * Eigen::Matrix3d::Identity() + cut_direction * r.transpose()) * lateral;
+      has_cutting_line_coupling_ = true;
     }
+  } else if (collect_stations) {
+    has_cutting_line_coupling_ = false;
   }
   chain_.generalizedForces(wrenches_, generalized_);
   residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
@@ -301,6 +317,14 @@ void QuasiStaticStylet::factorGaussNewtonMatrix() {
     const Eigen::Index columns = 3 * (station_links_[k] + 1);
     const auto block = jacobian_.block(3 * static_cast<Eigen::Index>(k), 0, 3, columns);
     hessian_.topLeftCorner(columns, columns).noalias() += block.transpose() * station_stiffness_[k] * block;
+  }
+  if (has_cutting_line_coupling_) {
+    // Stations: ..., tip, start of the tip link. d(penalty force)/dq gains C (J_tip - J_start); the
+    // residual's matrix gains -J_tip^T C (J_tip - J_start). Not symmetric: the cutting line is not a
+    // potential.
+    const Eigen::Index rows = jacobian_.rows();
+    const Eigen::MatrixXd tip = jacobian_.middleRows(rows - 6, 3), start = jacobian_.bottomRows(3);
+    hessian_.noalias() -= tip.transpose() * cutting_line_coupling_ * (tip - start);
   }
   gauss_newton_.compute(hessian_);
 }

@@ -85,7 +85,8 @@ class QuasiStaticStylet {
   };
   Increment prepareIncrement(double new_travel_mm, double duration_s) const;
   void addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
-  /// addForce for forces from outside the stylet (tissue, guide, friction, cutting), summed for insertionForce.
+  /// addForce for forces from outside the stylet (tissue, guide, friction, cutting), summed for
+  /// insertionForce.
   void addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
   /// residual_ = K q - J^T F at q_; with collect_stations also the spring stations of the Gauss-Newton
   /// matrix.
@@ -121,7 +122,9 @@ class QuasiStaticStylet {
   std::vector<int> station_links_;
   std::vector<Eigen::Vector3d> station_points_;
   std::vector<Eigen::Matrix3d> station_stiffness_;  ///< lateral stiffness of each Gauss-Newton station
-  Eigen::LDLT<Eigen::MatrixXd> gauss_newton_;
+  Eigen::Matrix3d cutting_line_coupling_ = Eigen::Matrix3d::Zero();
+  bool has_cutting_line_coupling_ = false;
+  Eigen::PartialPivLU<Eigen::MatrixXd> gauss_newton_;
   Eigen::PartialPivLU<Eigen::MatrixXd> exact_newton_;
   Eigen::VectorXd generalized_, residual_;
 };
