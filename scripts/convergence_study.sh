@@ -25,10 +25,13 @@ printf '%-40s %32s %12s %10s\n' "setting" "final tip [mm]" "change_mm" "wall_s"
 for i in "${!refinements[@]}"; do
   name=${refinements[$i]%%|*}
   read -r -a args <<< "${refinements[$i]#*|}"
-  "$stylet" run "$scenario" --out "$out/$i" --set outputs.plots=false "${args[@]}" "$@" > /dev/null 2>&1
+  "$stylet" run "$scenario" --out "$out/$i" --set outputs.plots=false "${args[@]}" "$@" > /dev/null 2>&1 || true
   python3 - "$out/0/summary.json" "$out/$i/summary.json" "$name" <<'PY'
 import json, math, sys
 base, run = (json.load(open(f)) for f in sys.argv[1:3])
+if run["stopped_early"]:
+    print(f"{sys.argv[3]:<40} FAILED: {run['stop_reason']}")
+    sys.exit(0)
 p, q = base["final_position_mm"], run["final_position_mm"]
 change = math.dist(p, q)
 print(f"{sys.argv[3]:<40} ({q[0]:9.4f}, {q[1]:9.4f}, {q[2]:9.4f}) {change:12.4f} {run['wall_time_s']:10.2f}")

@@ -40,6 +40,30 @@ void validate(const StyletGeometry& g, const TissueParameters& t, const QuasiSta
       "solver settings: increment > 0 mm, samples per link >= 1, tolerance > 0, iterations >= 1");
 }
 
+// Gauss-Legendre nodes and weights on [-1, 1]. The tissue springs integrate k/2 dist^2 along each rigid link;
+// dist is about quadratic along a link in a curved channel, which this rule integrates to O(h^(2n)).
+std::vector<std::pair<double, double>> gaussLegendreRule(int n) {
+  std::vector<std::pair<double, double>> rule;
+  for (int i = 0; i < n; ++i) {
+    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));  // then Newton on P_n
+    double derivative = 1.0;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      double p0 = 1.0, p1 = x;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+        p0 = p1, p1 = p2;
+      }
+      const double pn = n == 0 ? 1.0 : p1, pn_1 = n == 1 ? 1.0 : p0;
+      derivative = n * (x * pn - pn_1) / (x * x - 1.0);
+      const double step = pn / derivative;
+      x -= step;
+      if (std::abs(step) < 1e-15) break;
+    }
+    rule.emplace_back(x, 2.0 / ((1.0 - x * x) * derivative * derivative));
+  }
+  return rule;
+}
+
 }  // namespace
 
 QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const TissueParameters& tissue,
@@ -65,10 +89,10 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
   const double total = geometry_.totalLengthMm();
   for (int i = 0; i < links; ++i) {
     const double length = chain_.linkLengthMm(i);
-    for (int k = 0; k < settings_.samples_per_link; ++k) {
-      const double along = (k + 0.5) * length / settings_.samples_per_link;
-      samples_.push_back({i, Eigen::Vector3d(0, 0, along), total - chain_.linkStartMm(i) - along,
-                          length / settings_.samples_per_link});
+    for (const auto& [node, weight] : gaussLegendreRule(settings_.samples_per_link)) {
+      const double along = 0.5 * (node + 1.0) * length;
+      samples_.push_back(
+          {i, Eigen::Vector3d(0, 0, along), total - chain_.linkStartMm(i) - along, 0.5 * weight * length});
     }
   }
   for (int j = 0; j < 3; ++j) {
@@ -164,16 +188,17 @@ void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
       std::max(1, static_cast<int>(std::ceil(std::abs(travel_mm) / settings_.max_increment_mm - 1e-9)));
   const double start = stage_travel_mm_;
   for (int k = 1; k <= increments; ++k) {
-    solveWithTensionSteps(start + travel_mm * k / increments, duration_s / increments,
-                          equilibrium_tensions_N_, tensions_N_, 0);
+    solveSubdividing(start + travel_mm * k / increments, duration_s / increments, equilibrium_tensions_N_,
+                     tensions_N_, 0);
   }
 }
 
-void QuasiStaticStylet::solveWithTensionSteps(double new_travel_mm, double duration_s,
-                                              const Eigen::Vector3d& from_N, const Eigen::Vector3d& to_N,
-                                              int depth) {
+void QuasiStaticStylet::solveSubdividing(double new_travel_mm, double duration_s,
+                                         const Eigen::Vector3d& from_N, const Eigen::Vector3d& to_N,
+                                         int depth) {
   const Eigen::VectorXd q_start = q_;
   const Eigen::Vector3d commanded = tensions_N_;
+  const double start_travel_mm = stage_travel_mm_;
   tensions_N_ = to_N;
   try {
     solveIncrement(new_travel_mm, duration_s);
@@ -183,14 +208,15 @@ void QuasiStaticStylet::solveWithTensionSteps(double new_travel_mm, double durat
   } catch (const std::runtime_error&) {
     q_ = q_start;
     tensions_N_ = commanded;
-    // A large tension step from rest can leave Newton's basin: apply it in halves (load stepping), the
-    // first half without stage travel. Nothing else has changed: the channel grows only on success.
+    // Out of Newton's reach (a large tension step from rest, a tight turn): take the step in halves, both the
+    // stage travel and the tension change. Nothing else has changed: the channel grows only on success.
     constexpr int kMaxHalvings = 6;
-    if (depth >= kMaxHalvings || (to_N - from_N).lpNorm<Eigen::Infinity>() < 1e-6) throw;
+    if (depth >= kMaxHalvings) throw;
   }
-  const Eigen::Vector3d middle = 0.5 * (from_N + to_N);
-  solveWithTensionSteps(stage_travel_mm_, 0.0, from_N, middle, depth + 1);
-  solveWithTensionSteps(new_travel_mm, duration_s, middle, to_N, depth + 1);
+  const double middle_travel_mm = 0.5 * (start_travel_mm + new_travel_mm);
+  const Eigen::Vector3d middle_N = 0.5 * (from_N + to_N);
+  solveSubdividing(middle_travel_mm, 0.5 * duration_s, from_N, middle_N, depth + 1);
+  solveSubdividing(new_travel_mm, 0.5 * duration_s, middle_N, to_N, depth + 1);
 }
 
 QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_travel_mm,
@@ -355,12 +381,13 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   constexpr int kExactNewtonAfter = 12;
   constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
   Eigen::VectorXd q_before = q_, direction = Eigen::VectorXd::Zero(q_.size());
-  double norm_before = std::numeric_limits<double>::infinity(), alpha = 1.0;
+  double norm_before = std::numeric_limits<double>::infinity(), alpha = 1.0, first_norm = 0.0;
   bool need_matrix = true, refresh_exact = false;
   for (; iteration < settings_.max_iterations; ++iteration) {
     const bool build = !use_exact && (need_matrix || last_step > 1e-3 || iteration % 8 == 0);
     evaluateResidual(inc, build);
     double norm = residual_.norm();
+    if (iteration == 0) first_norm = norm;
     if (norm > norm_before) {
       if (alpha > 1.0 / 256) {
         alpha *= 0.5;
@@ -398,9 +425,10 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   statistics_.newton_iterations += iteration + 1;
   statistics_.max_iterations_in_increment = std::max(statistics_.max_iterations_in_increment, iteration + 1);
   if (!(last_step < settings_.angle_tolerance_rad) || !q_.allFinite()) {
-    throw std::runtime_error("multibody stylet: no equilibrium at stage travel " +
-                             std::to_string(new_travel_mm) + " mm after " + std::to_string(iteration) +
-                             " Newton iterations (last step " + std::to_string(last_step) + " rad)");
+    throw std::runtime_error(
+        "multibody stylet: no equilibrium at stage travel " + std::to_string(new_travel_mm) + " mm after " +
+        std::to_string(iteration) + " Newton iterations (last step " + std::to_string(last_step) +
+        " rad, residual " + std::to_string(norm_before) + " of " + std::to_string(first_norm) + " N mm)");
   }
   stage_travel_mm_ = new_travel_mm;
   chain_.setConfiguration(inc.base_z, q_);

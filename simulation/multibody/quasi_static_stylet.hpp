@@ -94,9 +94,10 @@ class QuasiStaticStylet {
   void factorGaussNewtonMatrix();
   void factorFiniteDifferenceJacobian(const Increment& increment);
   void solveIncrement(double new_travel_mm, double duration_s);
-  /// solveIncrement with the tensions going from_N -> to_N, halving the tension step on failure.
-  void solveWithTensionSteps(double new_travel_mm, double duration_s, const Eigen::Vector3d& from_N,
-                             const Eigen::Vector3d& to_N, int depth);
+  /// solveIncrement with the tensions going from_N -> to_N; on failure the step (travel and tension change)
+  /// is taken in halves, up to 6 times.
+  void solveSubdividing(double new_travel_mm, double duration_s, const Eigen::Vector3d& from_N,
+                        const Eigen::Vector3d& to_N, int depth);
   double baseZ(double travel_mm) const { return travel_mm - geometry_.totalLengthMm(); }
 
   StyletGeometry geometry_;
