@@ -155,7 +155,7 @@ TEST(Cli, PreviewTracksTighterThanHeld) {
 TEST(Cli, CalibrateWritesAFileThePluginsLoad) {
   const fs::path out = freshDir("calibrate");
   const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --out " + out.string() +
-                          " --set calibration.tendons=[0] --set calibration.tension_levels_N=[2,6]"
+                          " --set calibration.tendons=[1] --set calibration.tension_levels_N=[2,6]"
                           " --set calibration.insertion_mm=60");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "calibration.yaml"));
@@ -164,7 +164,7 @@ TEST(Cli, CalibrateWritesAFileThePluginsLoad) {
   const fs::path again = freshDir("calibrate_csv");
   const Result csv =
       stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " + (out / "paths.csv").string() +
-             " --out " + again.string() + " --set calibration.tendons=[0]");
+             " --out " + again.string() + " --set calibration.tendons=[1]");
   ASSERT_EQ(csv.exit_code, 0) << csv.output;
   const auto firstLine = [](const fs::path& file) {
     std::ifstream in(file);

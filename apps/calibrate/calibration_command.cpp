@@ -1,5 +1,6 @@
 #include "apps/calibrate/calibration_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "apps/run/gnuplot.hpp"
 #include "apps/run/scenario_runner.hpp"
@@ -34,7 +36,13 @@ struct CalibrationSettings {
 CalibrationSettings readSettings(const YAML::Node& c) {
   CalibrationSettings s;
   for (const auto& v : c["tension_levels_N"]) s.levels_N.push_back(v.as<double>());
-  for (const auto& v : c["tendons"]) s.tendons.push_back(static_cast<int>(std::lround(v.as<double>())));
+  for (const auto& v : c["tendons"]) {
+    const double number = v.as<double>();
+    const int tendon = static_cast<int>(std::lround(number)) - 1;
+    if (number != tendon + 1.0 || std::find(s.tendons.begin(), s.tendons.end(), tendon) != s.tendons.end())
+      throw std::invalid_argument("calibration.tendons: expected distinct whole numbers 1, 2 or 3");
+    s.tendons.push_back(tendon);
+  }
   s.insertion_mm = c["insertion_mm"].as<double>();
   s.speed_mm_per_s = c["insertion_speed_mm_per_s"].as<double>();
   s.spacing_mm = c["sample_spacing_mm"].as<double>();
@@ -134,7 +142,13 @@ int runCalibrateCommand(const CalibrateOptions& options) {
     std::cerr << "error: " << scenario.source_file << ": mode: expected calibration for `stylet calibrate`\n";
     return kExitBadInput;
   }
-  const CalibrationSettings settings = readSettings(scenario.resolved["calibration"]);
+  CalibrationSettings settings;
+  try {
+    settings = readSettings(scenario.resolved["calibration"]);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << scenario.source_file << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
   std::vector<CalibrationPath> paths;
   std::string source;
   try {

@@ -103,9 +103,10 @@ void addMultibodyPlant(std::vector<KeySpec>& k) {
                "puts the calibrated c near the paper's 3.7e-4 1/(mm N)."));
   k.push_back(positive(s + "articulated_torsion_stiffness_N_mm2", ValueKind::number, "N mm^2", "740",
                        "Equivalent GJ of the articulated section: EI / (1 + nu)."));
-  KeySpec setback = nonNegative(s + "via_point_setback_fraction", ValueKind::number, "", "0.2",
-                                "Routing holes of the articulated links sit this fraction of the pitch from the joints (1 mm: "
-                                "disk thickness); in the shaft the tendons pass at the joints.");
+  KeySpec setback = nonNegative(
+      s + "via_point_setback_fraction", ValueKind::number, "", "0.2",
+      "Routing holes of the articulated links sit this fraction of the pitch from the joints (1 mm: "
+      "disk thickness); in the shaft the tendons pass at the joints.");
   setback.maximum = 0.49;
   k.push_back(setback);
   k.push_back(
@@ -142,10 +143,11 @@ void addMultibodyPlant(std::vector<KeySpec>& k) {
       nonNegative(t + "pre_inserted_depth_mm", ValueKind::number, "mm", "45",
                   "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at "
                   "t = 0 is the origin, the tissue surface lies at z = -this."));
-  k.push_back(choice("plant.measured_direction", {"path", "tip_link"}, "path",
-                     "What the plant reports as the tip direction: path, the direction of the last cut segment "
-                     "(a tracker's estimate from successive tip positions); tip_link, the tip link's axis, which "
-                     "also swings with tension at rest."));
+  k.push_back(
+      choice("plant.measured_direction", {"path", "tip_link"}, "path",
+             "What the plant reports as the tip direction: path, the direction of the last cut segment "
+             "(a tracker's estimate from successive tip positions); tip_link, the tip link's axis, which "
+             "also swings with tension at rest."));
   k.push_back(positive(n + "max_increment_mm", ValueKind::number, "mm", "0.5",
                        "Stage travel per quasi-static equilibrium."));
   KeySpec samples =
@@ -178,9 +180,11 @@ void addOpenLoopAndCalibration(std::vector<KeySpec>& k) {
       positive(c + "tension_levels_N", ValueKind::number_list, "N", "[1, 2, 3, 4, 5, 6, 7]",
                "Tensions of the planar calibration insertions, each on one tendon, others slack.");
   k.push_back(levels);
-  KeySpec tendons =
-      nonNegative(c + "tendons", ValueKind::number_list, "", "[0, 1, 2]", "Tendons to calibrate.");
-  tendons.maximum = 2;
+  KeySpec tendons = nonNegative(c + "tendons", ValueKind::number_list, "", "[1, 2, 3]",
+                                "Tendons to calibrate, numbered 1-3 as in the outputs (tendon j bends toward "
+                                "2 pi (j - 1) / 3 - theta_e in the curvature plane).");
+  tendons.minimum = 1;
+  tendons.maximum = 3;
   k.push_back(tendons);
   k.push_back(
       positive(c + "insertion_mm", ValueKind::number, "mm", "150", "Stage travel of each insertion."));
