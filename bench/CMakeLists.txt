@@ -1,3 +1,6 @@
 add_executable(stylet_benchmarks mpc_benchmarks.cpp)
 target_link_libraries(stylet_benchmarks PRIVATE stylet_app benchmark::benchmark stylet_warnings)
 add_dependencies(stylet_benchmarks stylet_controller_bilinear_mpc stylet_driver_geometric)
+
+add_executable(stylet_multibody_benchmarks multibody_benchmarks.cpp)
+target_link_libraries(stylet_multibody_benchmarks PRIVATE stylet_multibody benchmark::benchmark stylet_warnings)

@@ -12,5 +12,6 @@ stylet_add_test(reference_trajectory_test reference_trajectory_test.cpp stylet_s
 stylet_add_test(safety_limiter_test safety_limiter_test.cpp stylet_simulation)
 stylet_add_test(geometric_plant_test geometric_plant_test.cpp stylet_simulation)
 stylet_add_test(sensor_model_test sensor_model_test.cpp stylet_simulation)
+stylet_add_test(open_loop_profile_test open_loop_profile_test.cpp stylet_simulation)
 
 add_subdirectory(multibody)

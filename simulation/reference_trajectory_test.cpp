@@ -31,6 +31,24 @@ TEST(ReferenceTrajectory, HelixStartsTangentToZWithConstantCurvature) {
   EXPECT_NEAR((helix.positionAt(1.0) - helix.positionAt(0.0)).norm(), 20.0, 0.01);  // speed along the path
 }
 
+TEST(ReferenceTrajectory, ArcIsTangentAtTheStartHasConstantCurvatureAndEndsAtTheTarget) {
+  ReferenceSpec spec;
+  spec.type = ReferenceType::arc;
+  spec.start_mm = Eigen::Vector3d(1, 2, 3);
+  spec.target_mm = Eigen::Vector3d(1, 27, 183);  // 25 mm sideways, 180 mm ahead
+  spec.speed_mm_per_s = 20.0;
+  const ReferenceTrajectory arc(spec);
+  EXPECT_NEAR((arc.positionAt(0.0) - spec.start_mm).norm(), 0.0, 1e-12);
+  const Eigen::Vector3d tangent = (arc.positionAt(1e-6) - arc.positionAt(0.0)).normalized();
+  EXPECT_NEAR(tangent.z(), 1.0, 1e-6);
+  const double expected = 2 * 25.0 / (25.0 * 25.0 + 180.0 * 180.0);
+  for (double t : {1.0, 4.0, 8.0}) EXPECT_NEAR(curvatureAt(arc, t), expected, 1e-6);
+  EXPECT_NEAR((arc.positionAt(1.0) - arc.positionAt(0.0)).norm(), 20.0, 0.01);
+  EXPECT_NEAR((arc.positionAt(100.0) - spec.target_mm).norm(), 0.0, 1e-9);  // held at the target
+  spec.target_mm = Eigen::Vector3d(1, 2, -10);
+  EXPECT_THROW(ReferenceTrajectory{spec}, std::invalid_argument);  // behind the start
+}
+
 TEST(ReferenceTrajectory, SinusoidStartsStraightAndTangent) {
   ReferenceSpec spec;
   spec.type = ReferenceType::sinusoid;

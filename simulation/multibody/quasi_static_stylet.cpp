@@ -119,6 +119,7 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
 
 void QuasiStaticStylet::reset() {
   q_ = Eigen::VectorXd::Zero(chain_.angleCount());
+  matrix_is_fresh_ = false;
   stage_travel_mm_ = 0.0;
   tensions_N_.setZero();
   equilibrium_tensions_N_.setZero();
@@ -382,9 +383,11 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
   Eigen::VectorXd q_before = q_, direction = Eigen::VectorXd::Zero(q_.size());
   double norm_before = std::numeric_limits<double>::infinity(), alpha = 1.0, first_norm = 0.0;
-  bool need_matrix = true, refresh_exact = false;
+  // The previous increment's matrix is reused while it keeps converging fast (DESIGN.md section 4).
+  bool need_matrix = !matrix_is_fresh_, refresh_exact = false;
   for (; iteration < settings_.max_iterations; ++iteration) {
-    const bool build = !use_exact && (need_matrix || last_step > 1e-3 || iteration % 8 == 0);
+    const bool build =
+        !use_exact && (need_matrix || last_step > 1e-3 || (iteration > 0 && iteration % 8 == 0));
     evaluateResidual(inc, build);
     double norm = residual_.norm();
     if (iteration == 0) first_norm = norm;
@@ -410,6 +413,7 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
       factorGaussNewtonMatrix();
     }
     need_matrix = false;
+    if (build) matrix_is_fresh_ = true;
     direction = use_exact ? Eigen::VectorXd(exact_newton_.solve(-residual_))
                           : Eigen::VectorXd(gauss_newton_.solve(-residual_));
     last_step = direction.lpNorm<Eigen::Infinity>();
@@ -421,6 +425,8 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     q_ += direction;
     if (last_step < settings_.angle_tolerance_rad) break;
   }
+  constexpr int kReuseWhileIterationsAtMost = 3;
+  if (iteration + 1 > kReuseWhileIterationsAtMost || use_exact) matrix_is_fresh_ = false;
   ++statistics_.increments;
   statistics_.newton_iterations += iteration + 1;
   statistics_.max_iterations_in_increment = std::max(statistics_.max_iterations_in_increment, iteration + 1);

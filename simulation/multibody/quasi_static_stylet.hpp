@@ -125,6 +125,7 @@ class QuasiStaticStylet {
   std::vector<Eigen::Matrix3d> station_stiffness_;  ///< lateral stiffness of each Gauss-Newton station
   Eigen::Matrix3d cutting_line_coupling_ = Eigen::Matrix3d::Zero();
   bool has_cutting_line_coupling_ = false;
+  bool matrix_is_fresh_ = false;  ///< gauss_newton_ may serve the next increment
   Eigen::PartialPivLU<Eigen::MatrixXd> gauss_newton_;
   Eigen::PartialPivLU<Eigen::MatrixXd> exact_newton_;
   Eigen::VectorXd generalized_, residual_;
