@@ -55,6 +55,28 @@ TEST(MultibodyPlant, InsertionForceIsFrictionAlongTheInsertedLengthPlusCutting) 
   EXPECT_NEAR(plant.stylet().insertionForce(), expected, 1e-3 * expected);
 }
 
+TEST(MultibodyPlant, TensionedTipStaysPutWhenTheStageStopsOrBacksOff) {
+  // Uncut tissue around the tip end holds it at rest and just behind the front: no jump when the stage stops
+  // (a controller dithering around zero speed would otherwise make the tip chatter).
+  MultibodyPlant plant(MultibodyPlantSettings{});
+  Command command;
+  command.virtual_input << 20.0, 0.0, 0.0;
+  command.tendon_tensions_N << 0.0, 7.0, 7.0;
+  plant.writeCommand(command);
+  plant.advance(3.0);
+  const Eigen::Vector3d moving = plant.readMeasurement().tip_position_mm;
+  command.virtual_input(0) = 0.0;
+  plant.writeCommand(command);
+  plant.advance(0.05);
+  const Eigen::Vector3d stopped = plant.readMeasurement().tip_position_mm;
+  EXPECT_LT((stopped - moving).norm(), 1e-3);
+  command.virtual_input(0) = -0.4;
+  plant.writeCommand(command);
+  plant.advance(0.05);
+  const Eigen::Vector3d backed_off = plant.readMeasurement().tip_position_mm;
+  EXPECT_LT((backed_off - stopped).norm(), 0.05);
+}
+
 TEST(MultibodyPlant, EqualTensionsInsertStraight) {
   const auto path = insert(Eigen::Vector3d::Constant(4.0), 80.0);
   EXPECT_LT(lateral(path.back()), 1e-6);

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -11,6 +12,8 @@
 
 namespace stylet {
 namespace {
+
+constexpr double kTipHoldLengthMm = 1.0;  // about the stylet's diameter
 
 void require(bool condition, const char* what) {
   if (!condition) throw std::invalid_argument(what);
@@ -329,8 +332,26 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stat
           (cut_direction.dot(r) * Eigen::Matrix3d::Identity() + cut_direction * r.transpose()) * lateral;
       has_cutting_line_coupling_ = true;
     }
-  } else if (collect_stations) {
-    has_cutting_line_coupling_ = false;
+  } else {
+    // At rest or retracting the tip sits in its own channel. Within a tip diameter of the front the uncut
+    // tissue around the tip end still holds it, fading to the channel walls' springs further back (a
+    // stiffness that switched off the moment the stage stopped would let a tensioned tip jump sideways).
+    const double behind_front_mm = inc.cut_mm - inc.inserted_mm;
+    const double hold = std::clamp(1.0 - behind_front_mm / kTipHoldLengthMm, 0.0, 1.0);
+    if (hold > 0.0) {
+      // Lateral only, about the channel's last segment continued (within a millimetre of the front the
+      // channel's own bend is negligible, and an axial pull here would fight the stage).
+      const Eigen::Vector3d axis = pathDirection(), front = channel_.front();
+      const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - axis * axis.transpose();
+      const double k = hold * tissue_.tip_lateral_stiffness_N_per_mm;
+      addTissueForce(tip_link, tip, -k * (lateral * (tip - front)));
+      if (collect_stations) {
+        station_links_.push_back(tip_link);
+        station_points_.push_back(tip_station);
+        station_stiffness_.push_back(k * lateral);
+      }
+    }
+    if (collect_stations) has_cutting_line_coupling_ = false;
   }
   chain_.generalizedForces(wrenches_, generalized_);
   residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
