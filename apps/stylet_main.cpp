@@ -1,6 +1,7 @@
 // The `stylet` command: run, validate, list plugins, print the scenario key reference.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -70,8 +71,10 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
   }
   const bool several = scenarios.size() > 1;
   int exit_code = 0;
-  std::printf("%-28s %12s %10s %12s %10s %10s %9s  %s\n", "scenario", "final_err_mm", "paper", "max_err_mm",
-              "paper", "solve_us", "tension_N", "status");
+  int name_width = 28;  // wide enough for the longest name, so the columns line up
+  for (const auto& s : scenarios) name_width = std::max(name_width, static_cast<int>(s.name.size()));
+  std::printf("%-*s %12s %10s %12s %10s %10s %9s  %s\n", name_width, "scenario", "final_err_mm", "paper",
+              "max_err_mm", "paper", "solve_us", "tension_N", "status");
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
     const std::filesystem::path dir =
@@ -85,7 +88,7 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
     }
     const auto& st = r.statistics;
     // Open-loop runs have no reference, so no error to show.
-    std::printf("%-28s %12s %10s %12s %10s %10.1f %9.3f  %s\n", s.name.c_str(),
+    std::printf("%-*s %12s %10s %12s %10s %10.1f %9.3f  %s\n", name_width, s.name.c_str(),
                 s.open_loop ? "-" : formatMm(st.final_error_mm).c_str(),
                 s.paper_final_error_mm ? formatMm(*s.paper_final_error_mm).c_str() : "-",
                 s.open_loop ? "-" : formatMm(st.max_error_mm).c_str(),

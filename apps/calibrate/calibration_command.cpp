@@ -1,5 +1,7 @@
 #include "apps/calibrate/calibration_command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -54,12 +56,13 @@ CalibrationSettings readSettings(const YAML::Node& c) {
 
 // One planar insertion per tendon and level, the tip sampled every spacing_mm of stage travel.
 std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const CalibrationSettings& s) {
+  const bool show_progress = isatty(fileno(stderr)) != 0;  // a log file gets no carriage-return updates
   std::vector<CalibrationPath> paths;
   const double dt = s.spacing_mm / s.speed_mm_per_s;
   const int samples = static_cast<int>(std::floor(s.insertion_mm / s.spacing_mm + 1e-9));
   for (int tendon : s.tendons) {
     for (double level : s.levels_N) {
-      std::fprintf(stderr, "\rcalibrating: tendon %d at %.2f N   ", tendon + 1, level);
+      if (show_progress) std::fprintf(stderr, "\rcalibrating: tendon %d at %.2f N   ", tendon + 1, level);
       plant.reset();
       Command command;
       command.virtual_input(0) = s.speed_mm_per_s;
@@ -76,7 +79,7 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
       paths.push_back(std::move(path));
     }
   }
-  std::fprintf(stderr, "\n");
+  if (show_progress) std::fprintf(stderr, "\n");
   return paths;
 }
 
