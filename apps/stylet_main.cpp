@@ -89,9 +89,9 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
     const auto& st = r.statistics;
     // Open-loop runs have no reference, so no error to show.
     std::printf("%-*s %12s %10s %12s %10s %10.1f %9.3f  %s\n", name_width, s.name.c_str(),
-                s.open_loop ? "-" : formatMm(st.final_error_mm).c_str(),
+                s.openLoop() ? "-" : formatMm(st.final_error_mm).c_str(),
                 s.paper_final_error_mm ? formatMm(*s.paper_final_error_mm).c_str() : "-",
-                s.open_loop ? "-" : formatMm(st.max_error_mm).c_str(),
+                s.openLoop() ? "-" : formatMm(st.max_error_mm).c_str(),
                 s.paper_max_error_mm ? formatMm(*s.paper_max_error_mm).c_str() : "-", r.median_solve_us,
                 st.max_tension_N, r.outcome.stopped_early ? "STOPPED" : "ok");
     std::fflush(stdout);

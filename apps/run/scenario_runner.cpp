@@ -98,10 +98,10 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"steps", st.rows > 0 ? st.rows - 1 : 0},
       {"steps_planned", s.steps},
       {"sample_time_s", s.sample_time_s},
-      {"mode", s.open_loop ? "open_loop" : "closed_loop"},
-      {"final_error_mm", s.open_loop ? json() : json(st.final_error_mm)},
-      {"max_error_mm", s.open_loop ? json() : json(st.max_error_mm)},
-      {"rms_error_mm", s.open_loop ? json() : json(st.rms_error_mm)},
+      {"mode", s.mode},
+      {"final_error_mm", s.openLoop() ? json() : json(st.final_error_mm)},
+      {"max_error_mm", s.openLoop() ? json() : json(st.max_error_mm)},
+      {"rms_error_mm", s.openLoop() ? json() : json(st.rms_error_mm)},
       {"final_position_mm", {st.final_position_mm.x(), st.final_position_mm.y(), st.final_position_mm.z()}},
       {"max_tension_N", st.max_tension_N},
       {"solve_time_us",
@@ -133,7 +133,7 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
 
 LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
   LoadedPlugins plugins;
-  if (scenario.open_loop) {
+  if (scenario.openLoop()) {
     plugins.controller_file = "(open_loop.profile)";
     plugins.controller = std::make_unique<OpenLoopController>(OpenLoopProfile(scenario.open_loop_profile));
   } else {
@@ -179,7 +179,7 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const st
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
   writeSummary(out_dir / "summary.json", scenario, plugins, report);
   if (scenario.plots)
-    report.plot_problem = writeRunPlots(out_dir, scenario.name, !scenario.open_loop, report.has_twist);
+    report.plot_problem = writeRunPlots(out_dir, scenario.name, !scenario.openLoop(), report.has_twist);
   return report;
 }
 

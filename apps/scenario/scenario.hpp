@@ -31,8 +31,8 @@ struct Scenario {
   std::string name, description;
   double sample_time_s = 0.05;
   int steps = 210;
-  std::string mode;                               ///< closed_loop, open_loop or calibration
-  bool open_loop = false;                         ///< mode: open_loop (no controller, reference or sensor)
+  std::string mode;  ///< closed_loop, open_loop (no controller, reference or sensor) or calibration
+  bool openLoop() const { return mode == "open_loop"; }
   std::vector<OpenLoopSample> open_loop_profile;  ///< with open_loop
   std::string plant_driver;
   std::string plant_config_yaml;  ///< the resolved `plant` section, given to the driver plugin

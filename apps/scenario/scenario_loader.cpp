@@ -320,7 +320,6 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
 
   Scenario s;
   s.source_file = file;
-  s.open_loop = open_loop;
   s.mode = mode;
   if (open_loop) {
     for (const auto& row : resolved["open_loop"]["profile"]) {
