@@ -450,7 +450,6 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   if (iteration + 1 > kReuseWhileIterationsAtMost || use_exact) matrix_is_fresh_ = false;
   ++statistics_.increments;
   statistics_.newton_iterations += iteration + 1;
-  statistics_.max_iterations_in_increment = std::max(statistics_.max_iterations_in_increment, iteration + 1);
   if (!(last_step < settings_.angle_tolerance_rad) || !q_.allFinite()) {
     throw std::runtime_error(
         "multibody stylet: no equilibrium at stage travel " + std::to_string(new_travel_mm) + " mm after " +

@@ -28,7 +28,6 @@ namespace stylet {
 struct QuasiStaticStatistics {
   long increments = 0;
   long newton_iterations = 0;
-  int max_iterations_in_increment = 0;
 };
 
 class QuasiStaticStylet {
@@ -60,7 +59,6 @@ class QuasiStaticStylet {
   /// Axial force [N] the stage pushes with at the last equilibrium: minus the z part of every tissue, guide,
   /// friction and cutting force on the stylet (tendon forces are internal to stylet and stage).
   double insertionForce() const;
-  const TissueChannel& channel() const { return channel_; }
   const QuasiStaticStatistics& statistics() const { return statistics_; }
   double insertedLengthMm() const { return tissue_.pre_inserted_depth_mm + stage_travel_mm_; }
 
