@@ -7,6 +7,8 @@ add_library(stylet_app STATIC
   run/run_plots.cpp
   calibrate/calibration_command.cpp
   compare/compare_command.cpp
+  sweep/sweep_grid.cpp
+  sweep/sweep_command.cpp
   run/scenario_runner.cpp)
 target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
@@ -18,3 +20,4 @@ add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric s
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
+stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)

@@ -11,6 +11,7 @@
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/scenario/scenario_schema.hpp"
+#include "apps/sweep/sweep_command.hpp"
 #include "plugins/plugin_loader.hpp"
 
 namespace stylet {
@@ -189,6 +190,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   compare->add_option("--set", compare_options.overrides, "Override a scenario key: key.path=value");
 
+  stylet::SweepOptions sweep_options;
+  sweep_options.out_dir = "results/sweep";
+  auto* sweep = app.add_subcommand("sweep", "Run one scenario over every combination of key values");
+  sweep->add_option("scenario", sweep_options.scenario_file, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep
+      ->add_option("--vary", sweep_options.variations,
+                   "A key and its values as a YAML list: key.path=[v1, v2, ...] (repeat for a grid)")
+      ->required();
+  sweep->add_option("--set", sweep_options.overrides, "Override a scenario key in every run: key.path=value");
+  sweep->add_option("--out", sweep_options.out_dir, "Output folder")->capture_default_str();
+
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
@@ -197,6 +211,7 @@ int main(int argc, char** argv) {
   if (*validate) return stylet::commandValidate(validate_files, overrides);
   if (*calibrate) return stylet::runCalibrateCommand(calibrate_options);
   if (*compare) return stylet::runCompareCommand(compare_options);
+  if (*sweep) return stylet::runSweepCommand(sweep_options);
   if (app.got_subcommand("plugins")) return stylet::commandPlugins();
   if (app.got_subcommand("schema")) {
     std::cout << stylet::scenarioSchemaMarkdown();

@@ -199,3 +199,42 @@ TEST(Cli, CompareReportsTheErrorAgainstDepth) {
   // Compare needs an open-loop scenario.
   EXPECT_EQ(stylet("compare scenarios/paper/fixed_target_1.yaml --out " + out.string()).exit_code, 2);
 }
+
+TEST(Cli, SweepRunsEveryCombinationAndSummarizesEachValue) {
+  const fs::path out = freshDir("sweep");
+  const Result r =
+      stylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+             " --set outputs.plots=false --set steps=60"
+             " --vary 'reference.target_mm=[[0, 5, 50], [0, -5, 50]]' --vary 'controller.horizon=[3, 5]'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* run : {"001", "002", "003", "004"})
+    EXPECT_TRUE(fs::exists(out / "runs" / run / "summary.json"));
+  // Run 003 is the second target with the first horizon (the last axis varies fastest), as its folder says.
+  const auto third = summary(out / "runs" / "003");
+  EXPECT_NEAR(third["final_position_mm"][1].get<double>(), -5.0, 0.5);
+  std::ifstream resolved(out / "runs" / "003" / "scenario.resolved.yaml");
+  const std::string text((std::istreambuf_iterator<char>(resolved)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("horizon: 3"), std::string::npos);
+  // sweep.csv: a header and one row per run, with the run's own figures.
+  std::ifstream csv(out / "sweep.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[3].rfind("003,ok,", 0), 0u) << lines[3];
+  EXPECT_NE(lines[3].find("\"[0, -5, 50]\",3,"), std::string::npos) << lines[3];
+  std::ifstream summary_csv(out / "sweep_summary.csv");
+  std::vector<std::string> summary_lines;
+  for (std::string line; std::getline(summary_csv, line);) summary_lines.push_back(line);
+  ASSERT_EQ(summary_lines.size(), 1u + 1u + 2u + 2u);  // header, all, two targets, two horizons
+  EXPECT_EQ(summary_lines[1].rfind("all,,4,0,", 0), 0u);
+}
+
+TEST(Cli, SweepRejectsABadValueBeforeRunning) {
+  const fs::path out = freshDir("sweep_bad");
+  const Result r = stylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                          " --vary 'controller.horizon=[5, five]'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("controller.horizon: expected an integer"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(stylet("sweep scenarios/paper/fixed_target_1.yaml --vary controller.horizon=5").exit_code, 2);
+}

@@ -1,0 +1,197 @@
+#include "apps/sweep/sweep_command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "apps/run/scenario_runner.hpp"
+#include "apps/scenario/scenario.hpp"
+#include "apps/sweep/sweep_grid.hpp"
+
+namespace stylet {
+namespace {
+
+constexpr int kExitRunStopped = 1, kExitBadInput = 2;
+
+struct RunRow {
+  bool finished = false;   ///< ran to the end without a safety stop
+  bool has_error = false;  ///< closed loop: the error columns mean something
+  double final_error_mm = 0, rms_error_mm = 0, max_error_mm = 0;
+};
+
+// A CSV field, quoted when it holds a separator or a quote (override values such as [0, 10, 120] do).
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string runName(std::size_t index, std::size_t count) {
+  const std::size_t width = std::max<std::size_t>(3, std::to_string(count).size());
+  std::string name = std::to_string(index + 1);
+  return std::string(width - std::min(width, name.size()), '0') + name;
+}
+
+struct SummaryRow {
+  std::string key, value;
+  int runs = 0, stopped = 0, with_error = 0;
+  double final_sum = 0, final_max = 0, rms_sum = 0, max_sum = 0;
+  void add(const RunRow& r) {
+    ++runs;
+    if (!r.finished) ++stopped;
+    if (!r.has_error) return;
+    ++with_error;
+    final_sum += r.final_error_mm, rms_sum += r.rms_error_mm, max_sum += r.max_error_mm;
+    final_max = std::max(final_max, r.final_error_mm);
+  }
+};
+
+// Means over all runs and over the runs of each value of each axis (errors: closed-loop runs only).
+std::vector<SummaryRow> summarize(const SweepGrid& grid, const std::vector<RunRow>& rows) {
+  std::vector<SummaryRow> summary(1);
+  summary[0].key = "all";
+  for (const RunRow& r : rows) summary[0].add(r);
+  for (std::size_t a = 0; a < grid.axes().size(); ++a) {
+    const std::size_t first = summary.size();
+    for (const auto& value : grid.axes()[a].values) summary.push_back({grid.axes()[a].key, value});
+    for (std::size_t i = 0; i < rows.size(); ++i) summary[first + grid.valueIndices(i)[a]].add(rows[i]);
+  }
+  return summary;
+}
+
+void writeSummary(const std::filesystem::path& file, const std::vector<SummaryRow>& summary) {
+  std::ofstream csv(file);
+  csv.precision(8);
+  csv << "key,value,runs,stopped,mean_final_error_mm,max_final_error_mm,mean_rms_error_mm,mean_max_error_"
+         "mm\n";
+  std::printf("\n%-40s %5s %8s %15s %14s %14s  %s\n", "over runs with", "runs", "stopped", "mean_final_mm",
+              "max_final_mm", "mean_rms_mm", "value");
+  for (const SummaryRow& row : summary) {
+    csv << csvField(row.key) << ',' << csvField(row.value) << ',' << row.runs << ',' << row.stopped;
+    std::printf("%-40s %5d %8d", row.key.c_str(), row.runs, row.stopped);
+    if (row.with_error > 0) {
+      const double n = row.with_error;
+      csv << ',' << row.final_sum / n << ',' << row.final_max << ',' << row.rms_sum / n << ','
+          << row.max_sum / n << '\n';
+      std::printf(" %15.4f %14.4f %14.4f", row.final_sum / n, row.final_max, row.rms_sum / n);
+    } else {
+      csv << ",,,,\n";
+      std::printf(" %15s %14s %14s", "-", "-", "-");
+    }
+    std::printf("  %s\n", row.value.c_str());
+  }
+}
+
+std::string formatError(bool has_error, double value_mm) {
+  if (!has_error) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.4f", value_mm);
+  return buffer;
+}
+
+}  // namespace
+
+int runSweepCommand(const SweepOptions& options) {
+  std::unique_ptr<SweepGrid> grid;
+  try {
+    grid = std::make_unique<SweepGrid>(options.variations);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  // Every combination is loaded before anything runs, so a bad value stops the sweep before its first run.
+  std::vector<Scenario> scenarios;
+  for (std::size_t i = 0; i < grid->size(); ++i) {
+    std::vector<std::string> overrides = options.overrides;
+    for (const auto& o : grid->overrides(i)) overrides.push_back(o);
+    try {
+      scenarios.push_back(loadScenario(options.scenario_file, overrides));
+    } catch (const ScenarioError& e) {
+      for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
+      return kExitBadInput;
+    }
+    if (scenarios.back().mode == "calibration") {
+      std::cerr << "error: " << options.scenario_file
+                << ": mode is calibration: run it with `stylet calibrate`\n";
+      return kExitBadInput;
+    }
+  }
+
+  const std::filesystem::path out(options.out_dir);
+  std::filesystem::create_directories(out / "runs");
+  std::ofstream csv(out / "sweep.csv");
+  csv << "run,status,final_error_mm,rms_error_mm,max_error_mm,final_x_mm,final_y_mm,final_z_mm,max_tension_N,"
+         "median_solve_us,wall_time_s";
+  for (const auto& axis : grid->axes()) csv << ',' << csvField(axis.key);
+  csv << ",stop_reason\n";
+  csv.precision(10);
+
+  std::printf("%-6s %-8s %13s %12s %12s", "run", "status", "final_err_mm", "rms_err_mm", "max_err_mm");
+  for (const auto& axis : grid->axes()) std::printf("  %s", axis.key.c_str());
+  std::printf("\n");
+
+  int exit_code = 0;
+  std::vector<RunRow> rows;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
+    const std::string name = runName(i, scenarios.size());
+    LoadedPlugins plugins;
+    try {
+      plugins = loadScenarioPlugins(s);
+    } catch (const std::exception& e) {
+      std::cerr << "error: run " << name << ": " << s.source_file << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    RunReport r;
+    try {
+      r = runScenario(s, plugins, out / "runs" / name, false);
+    } catch (const std::exception& e) {
+      std::cerr << "error: run " << name << ": " << e.what() << "\n";
+      return kExitRunStopped;
+    }
+    const auto& st = r.statistics;
+    RunRow row;
+    row.finished = !r.outcome.stopped_early;
+    row.has_error = !s.openLoop();
+    row.final_error_mm = st.final_error_mm, row.rms_error_mm = st.rms_error_mm,
+    row.max_error_mm = st.max_error_mm;
+    rows.push_back(row);
+    const std::string status = row.finished ? "ok" : "stopped";
+    csv << name << ',' << status << ',';
+    if (row.has_error)
+      csv << st.final_error_mm << ',' << st.rms_error_mm << ',' << st.max_error_mm;
+    else
+      csv << ",,";
+    csv << ',' << st.final_position_mm.x() << ',' << st.final_position_mm.y() << ','
+        << st.final_position_mm.z() << ',' << st.max_tension_N << ',' << r.median_solve_us << ','
+        << r.wall_time_s;
+    const std::vector<std::size_t> indices = grid->valueIndices(i);
+    for (std::size_t a = 0; a < indices.size(); ++a)
+      csv << ',' << csvField(grid->axes()[a].values[indices[a]]);
+    csv << ',' << csvField(r.outcome.stop_reason) << '\n';
+    csv.flush();  // an interrupted sweep keeps the rows it finished
+
+    std::printf("%-6s %-8s %13s %12s %12s", name.c_str(), status.c_str(),
+                formatError(row.has_error, st.final_error_mm).c_str(),
+                formatError(row.has_error, st.rms_error_mm).c_str(),
+                formatError(row.has_error, st.max_error_mm).c_str());
+    for (std::size_t a = 0; a < indices.size(); ++a)
+      std::printf("  %s", grid->axes()[a].values[indices[a]].c_str());
+    std::printf("\n");
+    std::fflush(stdout);
+    if (!row.finished) {
+      std::cerr << "stopped safely: run " << name << ": " << r.outcome.stop_reason
+                << " (tensions released, insertion stopped)\n";
+      exit_code = kExitRunStopped;
+    }
+  }
+  writeSummary(out / "sweep_summary.csv", summarize(*grid, rows));
+  std::cerr << "results in " << options.out_dir << " (sweep.csv, sweep_summary.csv, runs/)\n";
+  return exit_code;
+}
+
+}  // namespace stylet

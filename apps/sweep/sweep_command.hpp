@@ -1,0 +1,21 @@
+#pragma once
+/// @file
+/// `stylet sweep`: one scenario over a grid of key values (every combination of the --vary lists), a run
+/// folder each, a table row per run in sweep.csv as the sweep goes, and per-value means in sweep_summary.csv.
+
+#include <string>
+#include <vector>
+
+namespace stylet {
+
+struct SweepOptions {
+  std::string scenario_file;
+  std::vector<std::string> variations;  ///< "key=[v1, v2, ...]", see SweepGrid
+  std::vector<std::string> overrides;   ///< "key=value", applied to every run
+  std::string out_dir;
+};
+
+/// Returns the exit code (0 every run finished, 1 a run stopped early or failed, 2 bad input).
+int runSweepCommand(const SweepOptions& options);
+
+}  // namespace stylet
