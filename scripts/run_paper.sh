@@ -17,4 +17,6 @@ $stylet calibrate scenarios/multibody/calibration.yaml --out results/calibration
 $stylet compare scenarios/multibody/open_loop_*.yaml --out results/compare
 $stylet calibrate scenarios/multibody/asymmetry/calibration_asymmetric.yaml --out results/asymmetry/calibration
 $stylet compare scenarios/multibody/asymmetry/open_loop_*.yaml --out results/asymmetry/compare
-$stylet run scenarios/multibody/asymmetry/target_*.yaml scenarios/multibody/asymmetry/bench_*.yaml --out results/asymmetry/closed_loop
+$stylet run scenarios/multibody/asymmetry/target_*.yaml scenarios/multibody/asymmetry/bench_*.yaml \
+  scenarios/multibody/asymmetry/tracking_*.yaml --out results/asymmetry/closed_loop
+bash scripts/asymmetry_study.sh --out results/asymmetry/study

@@ -122,6 +122,8 @@ int runSweepCommand(const SweepOptions& options) {
   }
 
   const std::filesystem::path out(options.out_dir);
+  // Run folders of an earlier, larger sweep into the same folder would pass for this one's.
+  std::filesystem::remove_all(out / "runs");
   std::filesystem::create_directories(out / "runs");
   std::ofstream csv(out / "sweep.csv");
   csv << "run,status,final_error_mm,rms_error_mm,max_error_mm,final_x_mm,final_y_mm,final_z_mm,max_tension_N,"

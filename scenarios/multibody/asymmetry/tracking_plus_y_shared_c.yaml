@@ -1,0 +1,28 @@
+# Directional discrepancy where the controller's predictions use c: the tension-aware MPC (its model maps
+# tensions to curvature with the calibration) at the bench's 1 s sampling (20 mm per step), exact zero-order-hold
+# prediction, tracking the planar arc to a target within the weak tendon's 7 N reach (75 % of it toward +y).
+# The stylet's tendon 1 channel sits at 0.40 mm instead of 0.6 mm (c_1 one third lower).
+# Steered toward tendon 1 (+y: the weak tendon alone), with one shared c (the symmetric stylet's calibration, as if the asymmetry were unknown).
+# scripts/asymmetry_study.sh runs this over 20 mirrored target pairs.
+description: Asymmetric stylet, tension-aware MPC at Ts 1 s, arc to y = 10 mm at z = 120 mm, shared c
+sample_time_s: 1.0
+duration_s: 12
+plant:
+  driver: multibody
+  stylet:
+    tendon_radius_mm: [0.40, 0.6, 0.6]
+controller:
+  input_space: tensions
+  horizon: 5
+  prediction_model: exact
+  position_weight: [100, 100, 100]
+  max_insertion_speed_mm_per_s: 20
+  mapping:
+    calibration_file: ../calibrated/default_calibration.yaml
+safety:
+  max_tension_N: 7
+  max_insertion_speed_mm_per_s: 20
+reference:
+  type: arc
+  speed_mm_per_s: 20
+  target_mm: [0, 10, 120]
