@@ -196,10 +196,8 @@ int main(int argc, char** argv) {
   sweep->add_option("scenario", sweep_options.scenario_file, "Scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
-  sweep
-      ->add_option("--vary", sweep_options.variations,
-                   "A key and its values as a YAML list: key.path=[v1, v2, ...] (repeat for a grid)")
-      ->required();
+  sweep->add_option("--vary", sweep_options.variations,
+                    "A key and its values as a YAML list: key.path=[v1, v2, ...] (repeat for a grid)");
   sweep->add_option("--set", sweep_options.overrides, "Override a scenario key in every run: key.path=value");
   sweep->add_option("--out", sweep_options.out_dir, "Output folder")->capture_default_str();
 

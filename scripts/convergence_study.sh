@@ -5,8 +5,8 @@
 # Usage: scripts/convergence_study.sh [scenario.yaml] [--set key=value ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scenario=${1:-scenarios/multibody/default_insertion.yaml}
-shift || true
+scenario=scenarios/multibody/default_insertion.yaml
+if (($#)) && [[ $1 != --* ]]; then scenario=$1; shift; fi
 stylet=build/bin/stylet
 out=$(mktemp -d /tmp/stylet_convergence.XXXXXX)
 trap 'rm -rf "$out"' EXIT
@@ -25,15 +25,13 @@ printf '%-40s %32s %12s %10s\n' "setting" "final tip [mm]" "change_mm" "wall_s"
 for i in "${!refinements[@]}"; do
   name=${refinements[$i]%%|*}
   read -r -a args <<< "${refinements[$i]#*|}"
-  "$stylet" run "$scenario" --out "$out/$i" --set outputs.plots=false "${args[@]}" "$@" > /dev/null 2>&1 || true
-  python3 - "$out/0/summary.json" "$out/$i/summary.json" "$name" <<'PY'
-import json, math, sys
-base, run = (json.load(open(f)) for f in sys.argv[1:3])
-if run["stopped_early"]:
-    print(f"{sys.argv[3]:<40} FAILED: {run['stop_reason']}")
-    sys.exit(0)
-p, q = base["final_position_mm"], run["final_position_mm"]
-change = math.dist(p, q)
-print(f"{sys.argv[3]:<40} ({q[0]:9.4f}, {q[1]:9.4f}, {q[2]:9.4f}) {change:12.4f} {run['wall_time_s']:10.2f}")
-PY
+  # A sweep with no --vary is one run; its sweep.csv row has the final tip (columns 6-8) and wall time (11).
+  "$stylet" sweep "$scenario" --out "$out/$i" --set outputs.plots=false "${args[@]}" "$@" > /dev/null 2>&1 || true
+  if [[ ! -f $out/$i/sweep.csv ]]; then echo "$name: the run did not start (stylet sweep $scenario ${args[*]})"; continue; fi
+  awk -F, -v name="$name" 'NR == FNR { if (FNR == 2) { x = $6; y = $7; z = $8 } next }
+    FNR == 2 {
+      if ($2 != "ok") { printf "%-40s FAILED: %s\n", name, $NF; exit }
+      d = sqrt(($6 - x) ^ 2 + ($7 - y) ^ 2 + ($8 - z) ^ 2)
+      printf "%-40s (%9.4f, %9.4f, %9.4f) %12.4f %10.2f\n", name, $6, $7, $8, d, $11 }' \
+    "$out/0/sweep.csv" "$out/$i/sweep.csv"
 done

@@ -9,16 +9,18 @@ stylet=build/bin/stylet
 base=scenarios/multibody/closed_loop_fixed_target_plus_y.yaml
 out=$(mktemp -d /tmp/stylet_fixed_targets.XXXXXX)
 trap 'rm -rf "$out"' EXIT
-final_error() {
-  python3 -c "import json, sys; print('%.3f' % json.load(open(sys.argv[1]))['final_error_mm'])" "$1/summary.json"
+targets="[[0, 25, 180], [0, -25, 180], [0, 15, 120], [0, -15, 120], [0, 20, 150], [0, -20, 150], [10, -10, 160],
+          [-20, 5, 200], [12, 18, 170]]"
+sweep() {  # $1 = folder, the rest: overrides
+  local dir=$1; shift
+  "$stylet" sweep "$base" --out "$out/$dir" --set outputs.plots=false --vary "reference.target_mm=$targets" "$@" \
+    > /dev/null 2> "$out/$dir.log" || { cat "$out/$dir.log" >&2; exit 1; }
 }
+sweep tension "$@"
+sweep virtual --set controller.input_space=virtual --set controller.horizon=5 \
+  --set "controller.position_weight=[100, 100, 200]" "$@"
+# sweep.csv: column 3 is final_error_mm; the target is the quoted field after wall_time_s.
 printf '%-18s %22s %22s\n' "target [mm]" "tension-aware, N 20" "virtual (paper), N 5"
-for target in "0, 25, 180" "0, -25, 180" "0, 15, 120" "0, -15, 120" "0, 20, 150" "0, -20, 150" "10, -10, 160" \
-              "-20, 5, 200" "12, 18, 170"; do
-  "$stylet" run "$base" --out "$out/a" --set outputs.plots=false --set "reference.target_mm=[$target]" "$@" \
-    > /dev/null 2>&1 || true
-  "$stylet" run "$base" --out "$out/b" --set outputs.plots=false --set "reference.target_mm=[$target]" \
-    --set controller.input_space=virtual --set controller.horizon=5 --set "controller.position_weight=[100, 100, 200]" \
-    "$@" > /dev/null 2>&1 || true
-  printf '%-18s %22s %22s\n' "($target)" "$(final_error "$out/a")" "$(final_error "$out/b")"
-done
+awk -F, 'NR == FNR { if (FNR > 1) tension[FNR] = $3; next }
+  FNR > 1 { match($0, /"\[[^]]*\]"/); target = substr($0, RSTART + 1, RLENGTH - 2)
+            printf "%-18s %22.3f %22.3f\n", target, tension[FNR], $3 }' "$out/tension/sweep.csv" "$out/virtual/sweep.csv"

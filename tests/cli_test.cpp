@@ -236,5 +236,9 @@ TEST(Cli, SweepRejectsABadValueBeforeRunning) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("controller.horizon: expected an integer"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(stylet("sweep scenarios/paper/fixed_target_1.yaml --vary controller.horizon=5").exit_code, 2);
+  EXPECT_EQ(stylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                   " --vary controller.horizon=5")
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(out));
 }
