@@ -122,10 +122,20 @@ int runSweepCommand(const SweepOptions& options) {
   }
 
   const std::filesystem::path out(options.out_dir);
-  // Run folders of an earlier, larger sweep into the same folder would pass for this one's.
-  std::filesystem::remove_all(out / "runs");
-  std::filesystem::create_directories(out / "runs");
-  std::ofstream csv(out / "sweep.csv");
+  std::ofstream csv;
+  try {
+    // Run folders of an earlier, larger sweep into the same folder would pass for this one's.
+    std::filesystem::remove_all(out / "runs");
+    std::filesystem::create_directories(out / "runs");
+    csv.open(out / "sweep.csv");
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "error: cannot prepare the output folder " << out.string() << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!csv) {
+    std::cerr << "error: cannot write " << (out / "sweep.csv").string() << "\n";
+    return kExitBadInput;
+  }
   csv << "run,status,final_error_mm,rms_error_mm,max_error_mm,final_x_mm,final_y_mm,final_z_mm,max_tension_N,"
          "median_solve_us,wall_time_s";
   for (const auto& axis : grid->axes()) csv << ',' << csvField(axis.key);
@@ -156,11 +166,8 @@ int runSweepCommand(const SweepOptions& options) {
       return kExitRunStopped;
     }
     const auto& st = r.statistics;
-    RunRow row;
-    row.finished = !r.outcome.stopped_early;
-    row.has_error = !s.openLoop();
-    row.final_error_mm = st.final_error_mm, row.rms_error_mm = st.rms_error_mm,
-    row.max_error_mm = st.max_error_mm;
+    const RunRow row{!r.outcome.stopped_early, !s.openLoop(), st.final_error_mm, st.rms_error_mm,
+                     st.max_error_mm};
     rows.push_back(row);
     const std::string status = row.finished ? "ok" : "stopped";
     csv << name << ',' << status << ',';
