@@ -242,3 +242,28 @@ TEST(Cli, SweepRejectsABadValueBeforeRunning) {
             2);
   EXPECT_FALSE(fs::exists(out));
 }
+
+// The shipped asymmetry pair (README "Directional asymmetry"; scripts/asymmetry_study.sh has the 20-pair
+// study): with one shared c the controller expects more curvature from the weak tendon 1 than it gives, so
+// the +y run ends short of its target and farther off than its -y mirror; the per-tendon calibration takes
+// that away.
+TEST(Cli, SharedCalibrationUndershootsTowardTheWeakTendonAndPerTendonCalibrationDoesNot) {
+  const fs::path out = freshDir("asymmetry");
+  const Result r = stylet("run scenarios/multibody/asymmetry/tracking_*.yaml --out " + out.string() +
+                          " --set outputs.plots=false");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto final_error = [&](const std::string& name) {
+    return summary(out / name)["final_error_mm"].get<double>();
+  };
+  const double shared_plus = final_error("tracking_plus_y_shared_c");
+  const double shared_minus = final_error("tracking_minus_y_shared_c");
+  const double per_tendon_plus = final_error("tracking_plus_y_per_tendon_c");
+  EXPECT_LT(summary(out / "tracking_plus_y_shared_c")["final_position_mm"][1].get<double>(), 10.0 - 0.05);
+  EXPECT_GT(shared_plus, 2.0 * shared_minus);
+  EXPECT_LT(per_tendon_plus, 0.6 * shared_plus);
+  for (const char* name : {"tracking_plus_y_shared_c", "tracking_minus_y_shared_c",
+                           "tracking_plus_y_per_tendon_c", "tracking_minus_y_per_tendon_c"}) {
+    EXPECT_LE(summary(out / name)["max_tension_N"].get<double>(), 7.0) << name;
+    EXPECT_LT(final_error(name), 1.0) << name;
+  }
+}
