@@ -116,9 +116,11 @@ stylet_measurement toAbi(const Measurement& m) {
     out.tendon_tension_N[i] = m.tendon_tensions_N(i);
   }
   out.stage_position_mm = m.stage_position_mm;
+  out.insertion_force_N = m.insertion_force_N;
   out.valid_fields = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION |
                      STYLET_MEASURED_STAGE_POSITION |
-                     (m.has_tendon_tensions ? static_cast<uint32_t>(STYLET_MEASURED_TENDON_TENSIONS) : 0u);
+                     (m.has_tendon_tensions ? static_cast<uint32_t>(STYLET_MEASURED_TENDON_TENSIONS) : 0u) |
+                     (m.has_insertion_force ? static_cast<uint32_t>(STYLET_MEASURED_INSERTION_FORCE) : 0u);
   return out;
 }
 
@@ -130,6 +132,8 @@ Measurement fromAbi(const stylet_measurement& m) {
   out.tendon_tensions_N = Eigen::Vector3d(m.tendon_tension_N);
   out.stage_position_mm = m.stage_position_mm;
   out.has_tendon_tensions = (m.valid_fields & STYLET_MEASURED_TENDON_TENSIONS) != 0;
+  out.has_insertion_force = (m.valid_fields & STYLET_MEASURED_INSERTION_FORCE) != 0;
+  if (out.has_insertion_force) out.insertion_force_N = m.insertion_force_N;
   return out;
 }
 

@@ -16,7 +16,7 @@
 extern "C" {
 #endif
 
-#define STYLET_PLUGIN_ABI_VERSION 2u /* 2: stylet_driver_api.articulated_twist */
+#define STYLET_PLUGIN_ABI_VERSION 3u /* 2: stylet_driver_api.articulated_twist; 3: insertion_force_N */
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 typedef enum stylet_status {
@@ -33,7 +33,8 @@ enum {
   STYLET_MEASURED_TIP_POSITION = 1u << 0,
   STYLET_MEASURED_TIP_DIRECTION = 1u << 1,
   STYLET_MEASURED_STAGE_POSITION = 1u << 2,
-  STYLET_MEASURED_TENDON_TENSIONS = 1u << 3
+  STYLET_MEASURED_TENDON_TENSIONS = 1u << 3,
+  STYLET_MEASURED_INSERTION_FORCE = 1u << 4
 };
 
 typedef struct stylet_measurement {
@@ -42,7 +43,8 @@ typedef struct stylet_measurement {
   double tip_direction[3];  /* unit vector */
   double stage_position_mm; /* insertion stage travel along z */
   double tendon_tension_N[3];
-  uint32_t valid_fields; /* STYLET_MEASURED_* bits */
+  double insertion_force_N; /* axial force the stage pushes the stylet with (tissue friction + cutting) */
+  uint32_t valid_fields;    /* STYLET_MEASURED_* bits */
   uint32_t reserved;
 } stylet_measurement;
 

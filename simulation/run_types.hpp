@@ -17,6 +17,8 @@ struct Measurement {
   double stage_position_mm = 0.0;
   Eigen::Vector3d tendon_tensions_N = Eigen::Vector3d::Zero();
   bool has_tendon_tensions = false;
+  double insertion_force_N = 0.0;  ///< axial force the stage pushes with, if the plant measures it
+  bool has_insertion_force = false;
 
   TipState tipState() const { return makeTipState(tip_position_mm, tip_direction); }
 };

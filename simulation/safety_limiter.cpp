@@ -9,16 +9,18 @@ namespace stylet {
 SafetyLimiter::SafetyLimiter(const SafetyLimits& limits) : limits_(limits) {
   if (!(limits_.max_tension_N > 0.0) ||
       !(limits_.min_insertion_speed_mm_per_s < limits_.max_insertion_speed_mm_per_s) ||
-      !(limits_.max_depth_mm > 0.0) || !(limits_.controller_deadline_s >= 0.0)) {
+      !(limits_.max_depth_mm > 0.0) || !(limits_.controller_deadline_s >= 0.0) ||
+      !(limits_.max_insertion_force_N > 0.0)) {
     throw std::invalid_argument(
-        "safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0");
+        "safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0, force > 0");
   }
 }
 
 std::optional<std::string> SafetyLimiter::checkMeasurement(const Measurement& m,
                                                            double previous_time_s) const {
   if (!std::isfinite(m.time_s) || !m.tip_position_mm.allFinite() || !m.tip_direction.allFinite() ||
-      !std::isfinite(m.stage_position_mm) || (m.has_tendon_tensions && !m.tendon_tensions_N.allFinite())) {
+      !std::isfinite(m.stage_position_mm) || (m.has_tendon_tensions && !m.tendon_tensions_N.allFinite()) ||
+      (m.has_insertion_force && !std::isfinite(m.insertion_force_N))) {
     return "plant returned a non-finite measurement";
   }
   if (previous_time_s >= 0.0 && !(m.time_s > previous_time_s)) {
@@ -26,6 +28,10 @@ std::optional<std::string> SafetyLimiter::checkMeasurement(const Measurement& m,
   }
   if (m.tip_position_mm.z() > limits_.max_depth_mm || m.stage_position_mm > limits_.max_depth_mm) {
     return "insertion depth limit " + std::to_string(limits_.max_depth_mm) + " mm exceeded";
+  }
+  if (m.has_insertion_force && std::abs(m.insertion_force_N) > limits_.max_insertion_force_N) {
+    return "insertion force " + std::to_string(m.insertion_force_N) + " N exceeds the limit " +
+           std::to_string(limits_.max_insertion_force_N) + " N";
   }
   return std::nullopt;
 }

@@ -2,7 +2,7 @@
 /// @file
 /// Limits the host enforces between the controller and the plant, whatever the controller plugin does.
 /// Tension and speed are clamped; a non-finite command or measurement, a stale measurement, a missed
-/// deadline or too deep an insertion ends the run with a safe stop.
+/// deadline, too deep an insertion or too large an insertion force ends the run with a safe stop.
 
 #include <optional>
 #include <string>
@@ -15,8 +15,9 @@ struct SafetyLimits {
   double max_tension_N = 7.0;
   double max_insertion_speed_mm_per_s = 25.0;
   double min_insertion_speed_mm_per_s = -5.0;
-  double max_depth_mm = 300.0;         ///< tip z and stage travel
-  double controller_deadline_s = 0.0;  ///< wall time allowed per controller update; 0 = none
+  double max_depth_mm = 300.0;          ///< tip z and stage travel
+  double controller_deadline_s = 0.0;   ///< wall time allowed per controller update; 0 = none
+  double max_insertion_force_N = 20.0;  ///< measured axial force, for plants that measure it
 };
 
 struct LimitedCommand {

@@ -33,6 +33,29 @@ TEST(SafetyLimiter, StopsOnBadMeasurements) {
   EXPECT_EQ(*limiter.checkMeasurement(m, 0.95), "plant returned a non-finite measurement");
 }
 
+TEST(SafetyLimiter, StopsOnTooLargeOrNonFiniteInsertionForceWhenMeasured) {
+  SafetyLimits limits;
+  limits.max_insertion_force_N = 5.0;
+  const SafetyLimiter limiter(limits);
+  Measurement m;
+  m.time_s = 1.0;
+  m.insertion_force_N = 50.0;  // not measured: no flag, no check
+  EXPECT_FALSE(limiter.checkMeasurement(m, 0.95).has_value());
+  m.has_insertion_force = true;
+  m.insertion_force_N = 4.9;
+  EXPECT_FALSE(limiter.checkMeasurement(m, 0.95).has_value());
+  m.insertion_force_N = 5.1;
+  const auto reason = limiter.checkMeasurement(m, 0.95);
+  ASSERT_TRUE(reason.has_value());
+  EXPECT_NE(reason->find("insertion force 5.1"), std::string::npos) << *reason;
+  m.insertion_force_N = -5.1;  // pulling back out against the tissue counts too
+  EXPECT_TRUE(limiter.checkMeasurement(m, 0.95).has_value());
+  m.insertion_force_N = std::nan("");
+  EXPECT_EQ(*limiter.checkMeasurement(m, 0.95), "plant returned a non-finite measurement");
+  limits.max_insertion_force_N = 0.0;
+  EXPECT_THROW(SafetyLimiter{limits}, std::invalid_argument);
+}
+
 TEST(SafetyLimiter, StopsOnNonFiniteOrLateCommands) {
   SafetyLimits limits;
   limits.controller_deadline_s = 0.05;

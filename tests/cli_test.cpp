@@ -267,3 +267,31 @@ TEST(Cli, SharedCalibrationUndershootsTowardTheWeakTendonAndPerTendonCalibration
     EXPECT_LT(final_error(name), 1.0) << name;
   }
 }
+
+TEST(Cli, MultibodyRunLogsTheInsertionForceAndStopsSafelyAtItsLimit) {
+  const fs::path out = freshDir("insertion_force");
+  Result r = stylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
+                    " --set outputs.plots=false");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double max_force = summary(out)["max_insertion_force_N"].get<double>();
+  EXPECT_GT(max_force, 1.0);  // 0.3 N cutting + 0.005 N/mm over ~245 mm inserted
+  std::ifstream log(out / "log.csv");
+  std::string header, row;
+  std::getline(log, header);
+  std::getline(log, row);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "insertion_force_N");
+  EXPECT_NE(row.back(), ',') << row;  // the column is filled
+
+  r = stylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
+             " --set outputs.plots=false --set safety.max_insertion_force_N=1.0");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto stopped = summary(out);
+  EXPECT_NE(stopped["stop_reason"].get<std::string>().find("insertion force"), std::string::npos);
+  EXPECT_LT(stopped["final_position_mm"][2].get<double>(), 150.0);  // stopped well before the 200 mm
+
+  // The geometric plant measures no force: no column value, no summary entry, no stop.
+  r = stylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+             " --set outputs.plots=false --set safety.max_insertion_force_N=0.001");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(summary(out).contains("max_insertion_force_N"));
+}

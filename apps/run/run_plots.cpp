@@ -7,12 +7,14 @@
 namespace stylet {
 
 std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title,
-                          bool has_reference, bool has_shape) {
+                          const RunPlotContent& content) {
+  const bool has_reference = content.reference;
   const std::string title = gnuplotText(raw_title);
   const std::filesystem::path script = run_dir / "plots.gp";
   std::ofstream gp(script);
   if (!gp) return "cannot write " + script.string();
-  // Columns of log.csv: 2 time, 3-5 tip, 9-11 reference, 12 error, 16-18 virtual inputs, 19-21 tensions.
+  // Columns of log.csv: 2 time, 3-5 tip, 9-11 reference, 12 error, 16-18 virtual inputs, 19-21 tensions,
+  // 22 stage travel, 29 insertion force.
   gp << "set datafile separator ','\n"
         "set terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\n"
         "set grid\nset key top left\n"
@@ -51,7 +53,12 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
         "plot log u 2:19 every ::1 w steps lw 2 t 'tendon 1', log u 2:20 every ::1 w steps lw 2 t 'tendon "
         "2', "
         "log u 2:21 every ::1 w steps lw 2 t 'tendon 3'\n";
-  if (has_shape) {
+  if (content.insertion_force) {
+    gp << "set output 'insertion_force.png'\nset title '" << title
+       << " - insertion force'\nset xlabel 'stage travel [mm]'\nset ylabel 'force [N]'\n"
+          "plot log u 22:29 every ::1 w l lw 2 t 'insertion force'\n";
+  }
+  if (content.shape) {
     // centerline.csv columns: 1 step, 3 index, 4-6 x y z; twist.csv: 1 step, 2 time, 3 link, 4 twist.
     gp << "set output 'shape.png'\nset multiplot layout 1,2 title '" << title
        << " - stylet centerline (saved steps)'\nunset title\nset key off\n"

@@ -7,10 +7,17 @@
 
 namespace stylet {
 
-/// Writes path_3d.png, error.png, virtual_inputs.png and tensions.png into run_dir from run_dir/log.csv.
+/// What a run's folder holds beyond log.csv, so what to plot.
+struct RunPlotContent {
+  bool reference = true;         ///< plot the reference and the error (closed loop)
+  bool shape = false;            ///< centerline.csv and twist.csv exist
+  bool insertion_force = false;  ///< log.csv's insertion_force_N column is filled
+};
+
+/// Writes path_3d.png, error.png, virtual_inputs.png and tensions.png (and shape.png, twist.png,
+/// insertion_force.png when there are data for them) into run_dir from run_dir/log.csv.
 /// Returns an empty string on success, else why not (e.g. gnuplot missing); the run's data are unaffected.
-/// has_reference: plot the reference and the error; has_shape: centerline.csv and twist.csv exist.
-std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& title, bool has_reference,
-                          bool has_shape);
+std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& title,
+                          const RunPlotContent& content);
 
 }  // namespace stylet

@@ -121,6 +121,7 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"real_time_factor", r.wall_time_s > 0 ? st.simulated_time_s / r.wall_time_s : 0.0},
   };
   if (r.has_twist) summary["final_tip_twist_rad"] = r.final_tip_twist_rad;
+  if (st.max_insertion_force_N) summary["max_insertion_force_N"] = *st.max_insertion_force_N;
   json paper = json::object();
   if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
@@ -179,7 +180,9 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const st
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
   writeSummary(out_dir / "summary.json", scenario, plugins, report);
   if (scenario.plots)
-    report.plot_problem = writeRunPlots(out_dir, scenario.name, !scenario.openLoop(), report.has_twist);
+    report.plot_problem = writeRunPlots(
+        out_dir, scenario.name,
+        {!scenario.openLoop(), report.has_twist, report.statistics.max_insertion_force_N.has_value()});
   return report;
 }
 

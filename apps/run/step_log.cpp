@@ -11,7 +11,7 @@ StepLog::StepLog(const std::string& csv_path) : csv_(csv_path) {
   csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
           "z_mm,"
           "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
-          "solver_iterations,solve_time_us,cost,status,unreachable,clamped\n";
+          "solver_iterations,solve_time_us,cost,status,unreachable,clamped,insertion_force_N\n";
   csv_.precision(10);
 }
 
@@ -27,7 +27,9 @@ void StepLog::onStep(const StepRecord& r) {
        << ',' << c.virtual_input(1) << ',' << c.virtual_input(2) << ',' << c.tendon_tensions_N(0) << ','
        << c.tendon_tensions_N(1) << ',' << c.tendon_tensions_N(2) << ',' << t.stage_position_mm << ','
        << r.report.iterations << ',' << r.solve_time_us << ',' << r.report.cost << ',' << status << ','
-       << int(r.report.tensions_unreachable) << ',' << int(r.clamped) << '\n';
+       << int(r.report.tensions_unreachable) << ',' << int(r.clamped) << ',';
+  if (t.has_insertion_force) csv_ << t.insertion_force_N;  // empty when the plant does not measure it
+  csv_ << '\n';
   csv_.flush();  // an interrupted run keeps its rows
 
   ++stats_.rows;
@@ -37,6 +39,8 @@ void StepLog::onStep(const StepRecord& r) {
   squared_error_sum_ += r.error_mm * r.error_mm;
   stats_.rms_error_mm = std::sqrt(squared_error_sum_ / stats_.rows);
   stats_.simulated_time_s = t.time_s;
+  if (t.has_insertion_force)
+    stats_.max_insertion_force_N = std::max(stats_.max_insertion_force_N.value_or(0.0), t.insertion_force_N);
   if (r.final_row || status.empty()) return;
   stats_.max_tension_N = std::max(stats_.max_tension_N, c.tendon_tensions_N.maxCoeff());
   stats_.solve_times_us.push_back(r.solve_time_us);

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct RunStatistics {
   std::map<std::string, int> solver_status_counts;
   int solver_failures = 0, unreachable_steps = 0, clamped_steps = 0;
   double simulated_time_s = 0.0;
+  std::optional<double> max_insertion_force_N;  ///< when the plant measures it
 };
 
 class StepLog final : public StepObserver {

@@ -367,6 +367,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.safety.min_insertion_speed_mm_per_s = safety["min_insertion_speed_mm_per_s"].as<double>();
   s.safety.max_depth_mm = safety["max_depth_mm"].as<double>();
   s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
+  s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
   s.plots = resolved["outputs"]["plots"].as<bool>();
   s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
   if (resolved["paper"]) {

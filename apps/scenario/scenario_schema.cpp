@@ -390,6 +390,11 @@ std::vector<KeySpec> buildSchema() {
   KeySpec depth = key("safety.max_depth_mm", ValueKind::number, "mm", "300",
                       "The run stops safely when the tip z or stage travel exceeds this.");
   k.push_back(atLeast(depth, 0.0, true));
+  KeySpec force =
+      key("safety.max_insertion_force_N", ValueKind::number, "N", "20",
+          "The run stops safely when the plant's measured insertion force exceeds this (plants that "
+          "measure it, e.g. multibody).");
+  k.push_back(atLeast(force, 0.0, true));
   KeySpec deadline =
       key("safety.controller_deadline_s", ValueKind::number, "s", "",
           "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; "

@@ -22,6 +22,8 @@ Measurement MultibodyPlant::readMeasurement() {
   m.stage_position_mm = stylet_.stageTravelMm();
   m.tendon_tensions_N = stylet_.tensions();
   m.has_tendon_tensions = true;
+  m.insertion_force_N = stylet_.insertionForce();
+  m.has_insertion_force = true;
   return m;
 }
 

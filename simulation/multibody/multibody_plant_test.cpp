@@ -53,6 +53,9 @@ TEST(MultibodyPlant, InsertionForceIsFrictionAlongTheInsertedLengthPlusCutting) 
   plant.advance(2.0);  // 40 mm: 85 mm inserted with the pre-inserted 45 mm
   const double expected = settings.tissue.cutting_force_N + settings.tissue.axial_friction_N_per_mm * 85.0;
   EXPECT_NEAR(plant.stylet().insertionForce(), expected, 1e-3 * expected);
+  const Measurement measured = plant.readMeasurement();  // what a host sees, as a bench load cell would give
+  EXPECT_TRUE(measured.has_insertion_force);
+  EXPECT_DOUBLE_EQ(measured.insertion_force_N, plant.stylet().insertionForce());
 }
 
 TEST(MultibodyPlant, TensionedTipStaysPutWhenTheStageStopsOrBacksOff) {
