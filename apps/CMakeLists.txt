@@ -1,6 +1,17 @@
 # Scenario files, run folders and the `stylet` command. yaml/json/CLI11 headers stay in these few files.
+set(STYLET_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/stylet_version.cpp)
+add_custom_target(stylet_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${STYLET_VERSION_SOURCE}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${STYLET_VERSION_SOURCE}
+  COMMENT "Recording the git commit")
+
 add_library(stylet_app STATIC
   scenario/scenario_schema.cpp
+  scenario/host_scenario_keys.cpp
+  scenario/plugin_keys.cpp
+  scenario/yaml_tree.cpp
+  scenario/scenario_validator.cpp
   scenario/scenario_loader.cpp
   run/step_log.cpp
   run/gnuplot.cpp
@@ -9,7 +20,9 @@ add_library(stylet_app STATIC
   compare/compare_command.cpp
   sweep/sweep_grid.cpp
   sweep/sweep_command.cpp
-  run/scenario_runner.cpp)
+  run/scenario_runner.cpp
+  ${STYLET_VERSION_SOURCE})
+add_dependencies(stylet_app stylet_version_source)
 target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 

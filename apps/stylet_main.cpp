@@ -10,7 +10,9 @@
 #include "apps/compare/compare_command.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
+#include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario_schema.hpp"
+#include "apps/stylet_version.hpp"
 #include "apps/sweep/sweep_command.hpp"
 #include "plugins/plugin_loader.hpp"
 
@@ -97,8 +99,8 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
                 st.max_tension_N, r.outcome.stopped_early ? "STOPPED" : "ok");
     std::fflush(stdout);
     if (r.outcome.stopped_early) {
-      std::cerr << "stopped safely: " << s.name << ": " << r.outcome.stop_reason
-                << " (tensions released, insertion stopped)\n";
+      std::cerr << "stopped safely: " << s.name << ": " << r.outcome.stop_reason << " ("
+                << r.outcome.safeStateText() << ")\n";
       exit_code = kExitRunStopped;
     }
     if (!r.plot_problem.empty())
@@ -128,16 +130,37 @@ int commandValidate(const std::vector<std::string>& files, const std::vector<std
   return 0;
 }
 
+std::string capabilityText(uint32_t c) {
+  std::string text;
+  const auto add = [&](uint32_t bit, const char* name) {
+    if (c & bit) text += std::string(text.empty() ? "" : ", ") + name;
+  };
+  add(STYLET_DRIVER_SIMULATED, "simulated");
+  add(STYLET_DRIVER_HARDWARE, "hardware");
+  add(STYLET_DRIVER_CAN_RESET, "resets itself");
+  add(STYLET_DRIVER_NEEDS_HOMING, "needs homing by a person");
+  return text.empty() ? "none declared" : text;
+}
+
 int commandPlugins() {
   std::cout << "search path:";
   for (const auto& dir : pluginSearchDirectories()) std::cout << " " << dir.string();
   std::cout << "\n";
   for (const auto& p : discoverPlugins()) {
-    if (p.usable) {
-      std::cout << pluginKindName(p.kind) << "  " << p.name << "  " << p.file.string() << "\n    "
-                << p.description << "\n";
-    } else {
-      std::cout << "refused  " << p.file.string() << "\n    " << p.refusal << "\n";
+    if (!p.usable) {
+      std::cout << "refused  " << p.info.file.string() << "\n    " << p.refusal << "\n";
+      continue;
+    }
+    const PluginInfo& info = p.info;
+    const bool driver = info.kind == PluginKind::driver;
+    std::cout << pluginKindName(info.kind) << "  " << info.name << " " << info.version << "  " << info.file.string()
+              << "\n    " << info.description << "\n";
+    if (driver) std::cout << "    capabilities: " << capabilityText(info.capabilities) << "\n";
+    std::cout << "    keys (" << (driver ? "plant." : "controller.") << "*):\n";
+    for (const KeySpec& k : keySpecsOf(info.keys, driver ? "plant" : "controller")) {
+      std::cout << "      " << k.path << ": " << describeExpected(k) << ", default "
+                << (k.required ? "required" : k.default_yaml.empty() ? "none" : k.default_yaml) << "\n        "
+                << k.doc << "\n";
     }
   }
   return 0;
@@ -148,7 +171,9 @@ int commandPlugins() {
 
 int main(int argc, char** argv) {
   CLI::App app{"stylet: simulation testbed and bilinear MPC for the OncoReach steerable stylet"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "Print the version and the git commit, then exit");
 
   std::vector<std::string> run_files, overrides;
   std::string out_dir = "results";
@@ -205,6 +230,15 @@ int main(int argc, char** argv) {
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
   CLI11_PARSE(app, argc, argv);
+  if (show_version) {
+    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit << ", plugin ABI "
+              << STYLET_PLUGIN_ABI_VERSION << ")\n";
+    return 0;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << app.help();
+    return stylet::kExitBadInput;
+  }
   if (*run) return stylet::commandRun(run_files, overrides, out_dir);
   if (*validate) return stylet::commandValidate(validate_files, overrides);
   if (*calibrate) return stylet::runCalibrateCommand(calibrate_options);
@@ -212,7 +246,7 @@ int main(int argc, char** argv) {
   if (*sweep) return stylet::runSweepCommand(sweep_options);
   if (app.got_subcommand("plugins")) return stylet::commandPlugins();
   if (app.got_subcommand("schema")) {
-    std::cout << stylet::scenarioSchemaMarkdown();
+    std::cout << stylet::schemaMarkdown(stylet::documentedScenarioKeys());
     return 0;
   }
   return 0;

@@ -69,11 +69,11 @@ class NullObserver final : public StepObserver {
 // The whole host loop through both plugins, as `stylet run` does it, without file output.
 void fullPaperScenario(benchmark::State& state) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config_yaml);
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config_yaml);
+  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
   const ReferenceTrajectory reference(s.reference);
   const SafetyLimiter limiter(s.safety);
-  SensorModel sensor(s.sensor);
+  IdealTipSensor sensor;
   NullObserver observer;
   for (auto _ : state) {
     const ClosedLoopOutcome outcome =

@@ -1,13 +1,22 @@
-# The plugin ABI, the loader, and the plugin targets. Plugins export only their entry function.
-add_library(stylet_plugin_support STATIC plugin_config.cpp driver_adapter.cpp)
-target_link_libraries(stylet_plugin_support PUBLIC stylet_simulation yaml-cpp::yaml-cpp PRIVATE stylet_warnings)
+# The plugin ABI and SDK (include/stylet), the loader, and the plugin targets. Plugins export only their entry
+# function.
+add_library(stylet_plugin_sdk INTERFACE)
+target_include_directories(stylet_plugin_sdk INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(stylet::plugin_sdk ALIAS stylet_plugin_sdk)
+install(TARGETS stylet_plugin_sdk EXPORT styletTargets)
+install(DIRECTORY include/stylet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_library(stylet_plugin_loader STATIC plugin_loader.cpp)
-target_link_libraries(stylet_plugin_loader PUBLIC stylet_simulation PRIVATE stylet_plugin_support stylet_warnings ${CMAKE_DL_LIBS})
+add_library(stylet_plugin_support STATIC plugin_config.cpp abi_conversion.cpp plant_driver_plugin.cpp)
+target_link_libraries(stylet_plugin_support PUBLIC stylet_simulation stylet_plugin_sdk PRIVATE yaml-cpp::yaml-cpp stylet_warnings)
+
+add_library(stylet_plugin_loader STATIC plugin_loader.cpp plugin_configuration.cpp)
+target_link_libraries(stylet_plugin_loader PUBLIC stylet_simulation stylet_plugin_sdk PRIVATE stylet_plugin_support stylet_warnings ${CMAKE_DL_LIBS})
 target_compile_definitions(stylet_plugin_loader PRIVATE
-  STYLET_BUILD_PLUGIN_DIR="${STYLET_OUTPUT_DIR}" STYLET_INSTALL_PLUGIN_DIR="${STYLET_INSTALL_PLUGIN_DIR}")
+  STYLET_BUILD_PLUGIN_DIR="${STYLET_OUTPUT_DIR}" STYLET_INSTALL_PLUGIN_DIR="${STYLET_INSTALL_PLUGIN_DIR}"
+  STYLET_RELATIVE_PLUGIN_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
 
-# stylet_add_plugin(<target> <kind> <name> sources... LIBS libs...)
+# stylet_add_plugin(<kind> <name> SOURCES sources... LIBS libs...)
 function(stylet_add_plugin kind name)
   cmake_parse_arguments(PLUGIN "" "" "SOURCES;LIBS" ${ARGN})
   set(target stylet_${kind}_${name})

@@ -1,5 +1,7 @@
 #include "plugins/plugin_config.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 
 namespace stylet {
@@ -44,64 +46,40 @@ TendonCurvatureCurve calibrationCurve(const YAML::Node& tendon, const std::strin
 
 }  // namespace
 
-YAML::Node parseConfigText(const char* text) {
-  if (text == nullptr) throw ConfigError("no configuration text");
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(std::string("configuration is not valid YAML: ") + e.what());
-  }
+void declareMappingKeys(sdk::KeyTable& keys, const std::string& prefix, const std::string& whose) {
+  const TensionMappingParameters defaults;
+  keys.numberOrVector3(prefix + "curvature_per_tension_per_mm_N", "1/(mm N)",
+                       sdk::yamlNumber(TendonCurvatureCurve::kPaperCurvaturePerTension),
+                       "c in kappa_j = c tau_j (eq. 12), one number or one per tendon; the " + whose + "'s own.")
+      .above(0.0);
+  keys.number(prefix + "tendon_angle_offset_rad", "rad", sdk::yamlNumber(defaults.tendon_angle_offset_rad),
+              "theta_e of eq. 11: tendon j lies at 2 pi j / 3 - theta_e.");
+  keys.number(prefix + "max_tension_N", "N", sdk::yamlNumber(defaults.max_tension_N),
+              "Tendons pull with 0 <= tau <= this.")
+      .above(0.0);
+  keys.file(prefix + "calibration_file", "\"\"",
+            "A calibration file (stylet-calibration/1) whose per-tendon curves replace the coefficient; "
+            "empty for none.");
 }
 
-double readNumber(const YAML::Node& parent, const std::string& key, const std::string& path) {
-  return asFiniteNumber(child(parent, key, path), path + "." + key);
-}
+Eigen::Vector3d toVector3(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
 
-int readInteger(const YAML::Node& parent, const std::string& key, const std::string& path) {
-  const YAML::Node node = child(parent, key, path);
-  int value = 0;
-  if (!node.IsScalar() || !YAML::convert<int>::decode(node, value)) {
-    throw ConfigError(path + "." + key + ": expected an integer");
-  }
-  return value;
-}
-
-std::string readString(const YAML::Node& parent, const std::string& key, const std::string& path) {
-  const YAML::Node node = child(parent, key, path);
-  if (!node.IsScalar()) throw ConfigError(path + "." + key + ": expected a string");
-  return node.as<std::string>();
-}
-
-Eigen::Vector3d readVector3(const YAML::Node& parent, const std::string& key, const std::string& path) {
-  const std::vector<double> values = asNumberList(child(parent, key, path), path + "." + key);
-  if (values.size() != 3) throw ConfigError(path + "." + key + ": expected 3 numbers");
-  return {values[0], values[1], values[2]};
-}
-
-Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key,
-                                    const std::string& path) {
-  const YAML::Node node = child(parent, key, path);
-  const std::string where = path + "." + key;
-  if (!node.IsSequence()) return Eigen::Vector3d::Constant(asFiniteNumber(node, where));
-  return readVector3(parent, key, path);
-}
-
-TensionMappingParameters readTensionMapping(const YAML::Node& mapping, const std::string& path) {
+TensionMappingParameters readTensionMapping(const sdk::Config& config, const std::string& prefix,
+                                            const std::string& section) {
   TensionMappingParameters parameters;
-  parameters.tendon_angle_offset_rad = readNumber(mapping, "tendon_angle_offset_rad", path);
-  parameters.max_tension_N = readNumber(mapping, "max_tension_N", path);
-  const std::string calibration = readString(mapping, "calibration_file", path);
+  parameters.tendon_angle_offset_rad = config.number(prefix + "tendon_angle_offset_rad");
+  parameters.max_tension_N = config.number(prefix + "max_tension_N");
+  const std::string calibration = config.text(prefix + "calibration_file");
   if (!calibration.empty()) {
     parameters.tendon_curves = readCalibrationFile(calibration);
     return parameters;
   }
-  const std::string where = path + ".curvature_per_tension_per_mm_N";
-  const Eigen::Vector3d values = readNumberOrVector3(mapping, "curvature_per_tension_per_mm_N", path);
+  const Eigen::Vector3d values = toVector3(config.vector3(prefix + "curvature_per_tension_per_mm_N"));
   try {
     for (std::size_t j = 0; j < 3; ++j)
       parameters.tendon_curves[j] = TendonCurvatureCurve::linear(values(static_cast<Eigen::Index>(j)));
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(where + ": " + e.what());
+    throw ConfigError(section + ".curvature_per_tension_per_mm_N: " + e.what());
   }
   return parameters;
 }

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// Reading a plugin's YAML configuration text (what create() receives) and calibration files.
-/// Every reader throws ConfigError naming the key path and what was expected.
+/// Configuration pieces the shipped plugins share: the tension-mapping keys (declared once, read from the
+/// resolved configuration) and calibration files. Errors name the key path or the file.
 
-#include <yaml-cpp/yaml.h>
+#include <stylet/plugin_sdk.hpp>
 
 #include <Eigen/Core>
 #include <stdexcept>
@@ -18,21 +18,17 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-YAML::Node parseConfigText(const char* text);
+/// Declares the mapping keys below `prefix` ("mapping."): c per tendon, theta_e, the tension limit and
+/// an optional calibration file. `whose` names the model in the docs.
+void declareMappingKeys(sdk::KeyTable& keys, const std::string& prefix, const std::string& whose);
 
-double readNumber(const YAML::Node& parent, const std::string& key, const std::string& path);
-int readInteger(const YAML::Node& parent, const std::string& key, const std::string& path);
-std::string readString(const YAML::Node& parent, const std::string& key, const std::string& path);
-Eigen::Vector3d readVector3(const YAML::Node& parent, const std::string& key, const std::string& path);
-/// One number (for all three) or a list of three.
-Eigen::Vector3d readNumberOrVector3(const YAML::Node& parent, const std::string& key,
-                                    const std::string& path);
-
-/// The `mapping` section: curvature_per_tension_per_mm_N (one number or three), tendon_angle_offset_rad,
-/// max_tension_N, calibration_file (empty for none; its curves replace the coefficients).
-TensionMappingParameters readTensionMapping(const YAML::Node& mapping, const std::string& path);
+/// Reads the keys declareMappingKeys declared; `section` names them in errors ("controller.mapping").
+TensionMappingParameters readTensionMapping(const sdk::Config& config, const std::string& prefix,
+                                            const std::string& section);
 
 /// A calibration file (format: stylet-calibration/1). Throws ConfigError naming the file.
 std::array<TendonCurvatureCurve, 3> readCalibrationFile(const std::string& file);
+
+Eigen::Vector3d toVector3(const std::array<double, 3>& v);
 
 }  // namespace stylet

@@ -2,22 +2,25 @@
 
 #include <dlfcn.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <set>
 #include <sstream>
 
-#include "plugins/driver_adapter.hpp"
-#include "plugins/stylet_plugin_api.h"
+#include "plugins/abi_conversion.hpp"
 
 namespace stylet {
 namespace {
 
-// Owns a dlopen handle; closing it last, after the plugin's instance is destroyed.
+// Owns a dlopen handle; it closes last, after the plugin's instance is destroyed.
 class SharedLibrary final {
  public:
   explicit SharedLibrary(const std::filesystem::path& file) : file_(file) {
-    if (!std::filesystem::exists(file)) throw PluginLoadError(file.string() + ": no such file");
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) throw PluginLoadError(file.string() + ": no such file");
+    if (!std::filesystem::is_regular_file(file, ec)) throw PluginLoadError(file.string() + ": not a regular file");
     handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle_ == nullptr) {
       const char* reason = dlerror();
@@ -43,73 +46,109 @@ class SharedLibrary final {
   void* handle_ = nullptr;
 };
 
+// The compatibility policy of plugin_api.h, rules 1 and 3: same major version, at least the 4.0 members;
+// the table is copied into the host's layout, so members the plugin lacks read as NULL.
 template <typename Api>
-const Api* checkedApi(const SharedLibrary& library, const Api* api) {
+Api checkedApi(const SharedLibrary& library, const Api* api, std::size_t minimum_size) {
   const std::string file = library.file().string();
   if (api == nullptr) throw PluginLoadError(file + ": entry function returned no API");
   if (api->abi_version != STYLET_PLUGIN_ABI_VERSION) {
-    throw PluginLoadError(file + ": ABI version " + std::to_string(api->abi_version) + ", host expects " +
-                          std::to_string(STYLET_PLUGIN_ABI_VERSION));
+    throw PluginLoadError(file + ": ABI version " + std::to_string(api->abi_version) + ", host speaks " +
+                          std::to_string(STYLET_PLUGIN_ABI_VERSION) + " (rebuild the plugin against this SDK)");
   }
-  if (api->struct_size != sizeof(Api)) {
-    throw PluginLoadError(file + ": API struct size " + std::to_string(api->struct_size) + ", host expects " +
-                          std::to_string(sizeof(Api)));
+  if (api->struct_size < minimum_size) {
+    throw PluginLoadError(file + ": API struct size " + std::to_string(api->struct_size) + ", below the " +
+                          std::to_string(minimum_size) + " bytes every ABI " +
+                          std::to_string(STYLET_PLUGIN_ABI_VERSION) + " plugin has");
   }
-  return api;
+  Api copy{};
+  std::memcpy(&copy, api, std::min<std::size_t>(api->struct_size, sizeof(Api)));
+  return copy;
 }
 
-const stylet_controller_api* controllerApi(const SharedLibrary& library) {
+std::string orEmpty(const char* s) { return s ? s : ""; }
+
+stylet_controller_api controllerApi(const SharedLibrary& library) {
   auto entry = reinterpret_cast<stylet_controller_entry_fn>(library.symbol(STYLET_CONTROLLER_ENTRY));
-  const stylet_controller_api* api = checkedApi(library, entry());
-  if (!api->create || !api->destroy || !api->preview_length || !api->reset || !api->update ||
-      !api->status_name || !api->last_error) {
+  const stylet_controller_api api = checkedApi(library, entry(), STYLET_CONTROLLER_API_MIN_SIZE);
+  if (!api.create || !api.destroy || !api.timing || !api.reset || !api.update || !api.status_name ||
+      !api.last_error) {
     throw PluginLoadError(library.file().string() + ": controller API has a null function");
   }
   return api;
 }
 
-const stylet_driver_api* driverApi(const SharedLibrary& library) {
+stylet_driver_api driverApi(const SharedLibrary& library) {
   auto entry = reinterpret_cast<stylet_driver_entry_fn>(library.symbol(STYLET_DRIVER_ENTRY));
-  const stylet_driver_api* api = checkedApi(library, entry());
-  if (!api->create || !api->destroy || !api->reset || !api->read_measurement || !api->write_command ||
-      !api->advance || !api->release || !api->last_error) {
+  const stylet_driver_api api = checkedApi(library, entry(), STYLET_DRIVER_API_MIN_SIZE);
+  if (!api.create || !api.destroy || !api.configure || !api.activate || !api.deactivate || !api.cleanup ||
+      !api.state || !api.clear_fault || !api.read_measurement || !api.write_command || !api.advance ||
+      !api.release || !api.last_error) {
     throw PluginLoadError(library.file().string() + ": driver API has a null function");
   }
+  if ((api.capabilities & STYLET_DRIVER_CAN_RESET) && api.reset == nullptr)
+    throw PluginLoadError(library.file().string() + ": declares STYLET_DRIVER_CAN_RESET without reset()");
   return api;
 }
 
 template <typename Api>
-void* createInstance(const SharedLibrary& library, const Api* api, const std::string& config_text) {
+void describe(const SharedLibrary& library, const Api& api, PluginInfo& info) {
+  info.file = library.file();
+  info.name = orEmpty(api.name);
+  info.description = orEmpty(api.description);
+  info.version = orEmpty(api.version);
+  info.abi_version = api.abi_version;
+  info.struct_size = api.struct_size;
+  try {
+    info.keys = readKeyTable(api.config_keys, api.config_key_count, api.config_key_size);
+  } catch (const std::invalid_argument& e) {
+    throw PluginLoadError(library.file().string() + ": configuration key table: " + e.what());
+  }
+}
+
+template <typename Api>
+void* createInstance(const SharedLibrary& library, const Api& api, const PluginConfiguration& config) {
   char error[1024] = {0};
-  void* instance = api->create(config_text.c_str(), error, sizeof(error));
+  void* instance = api.create(config.view(), error, sizeof(error));
   if (instance == nullptr) {
-    throw PluginLoadError(library.file().string() + ": rejected its configuration: " +
-                          (error[0] ? std::string(error) : std::string("no reason given")));
+    throw PluginConfigurationRejected(library.file().string(),
+                                      error[0] ? std::string(error) : std::string("no reason given"));
   }
   return instance;
 }
 
+double hostClockS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 class ControllerPlugin final : public TipController {
  public:
-  ControllerPlugin(const std::filesystem::path& file, const std::string& config_text)
-      : library_(file),
-        api_(controllerApi(library_)),
-        instance_(createInstance(library_, api_, config_text)) {
-    preview_length_ = static_cast<int>(api_->preview_length(instance_));
+  ControllerPlugin(const std::filesystem::path& file, const PluginConfiguration& config)
+      : library_(file), api_(controllerApi(library_)), instance_(createInstance(library_, api_, config)) {
+    stylet_controller_timing t{};
+    t.struct_size = sizeof(t);
+    if (api_.timing(instance_, &t) != STYLET_OK) {
+      const std::string reason = api_.last_error(instance_);
+      api_.destroy(instance_);
+      throw PluginLoadError(file.string() + ": timing: " + reason);
+    }
+    timing_ = {static_cast<int>(t.preview_length), t.prediction_step_s};
   }
-  ~ControllerPlugin() override { api_->destroy(instance_); }
+  ~ControllerPlugin() override { api_.destroy(instance_); }
 
-  int previewLength() const override { return preview_length_; }
-  void reset() override { check(api_->reset(instance_), "reset"); }
+  ControllerTiming timing() const override { return timing_; }
+  void reset() override { check(api_.reset(instance_), "reset"); }
   Command update(const Measurement& measurement, const Eigen::Matrix3Xd& preview,
                  ControllerReport& report) override {
     const stylet_measurement m = toAbi(measurement);
     stylet_command command{};
+    command.struct_size = sizeof(command);
     stylet_controller_report r{};
+    r.struct_size = sizeof(r);
     const stylet_status status =
-        api_->update(instance_, &m, preview.data(), static_cast<uint32_t>(preview.cols()), &command, &r);
+        api_.update(instance_, &m, preview.data(), static_cast<uint32_t>(preview.cols()), &command, &r);
     report.solver_status = r.solver_status;
-    report.status_name = api_->status_name(r.solver_status);
+    report.status_name = orEmpty(api_.status_name(r.solver_status));
     report.iterations = r.iterations;
     report.cost = r.cost;
     report.tensions_unreachable = (r.flags & STYLET_REPORT_TENSIONS_UNREACHABLE) != 0;
@@ -122,60 +161,135 @@ class ControllerPlugin final : public TipController {
   void check(stylet_status status, const char* call) const {
     if (status != STYLET_OK) {
       throw ControllerError(library_.file().filename().string() + " " + call + ": " +
-                            api_->last_error(instance_));
+                            orEmpty(api_.last_error(instance_)));
     }
   }
   SharedLibrary library_;
-  const stylet_controller_api* api_;
+  stylet_controller_api api_;
   void* instance_;
-  int preview_length_ = 1;
+  ControllerTiming timing_;
 };
 
 class DriverPlugin final : public PlantDriver {
  public:
-  DriverPlugin(const std::filesystem::path& file, const std::string& config_text)
-      : library_(file), api_(driverApi(library_)), instance_(createInstance(library_, api_, config_text)) {}
-  ~DriverPlugin() override { api_->destroy(instance_); }
+  DriverPlugin(const std::filesystem::path& file, const PluginConfiguration& config)
+      : library_(file), api_(driverApi(library_)), instance_(createInstance(library_, api_, config)) {}
+  ~DriverPlugin() override { api_.destroy(instance_); }
 
-  void reset() override { check(api_->reset(instance_), "reset"); }
+  PlantCapabilities capabilities() const override {
+    const uint32_t c = api_.capabilities;
+    return {(c & STYLET_DRIVER_SIMULATED) != 0, (c & STYLET_DRIVER_HARDWARE) != 0,
+            (c & STYLET_DRIVER_CAN_RESET) != 0, (c & STYLET_DRIVER_NEEDS_HOMING) != 0};
+  }
+  void configure() override { check(api_.configure(instance_), "configure"); }
+  void activate() override { check(api_.activate(instance_), "activate"); }
+  void deactivate() override {
+    if (api_.state(instance_) == STYLET_DRIVER_ACTIVE) check(api_.deactivate(instance_), "deactivate");
+  }
+  void cleanup() override {
+    if (api_.state(instance_) == STYLET_DRIVER_INACTIVE) check(api_.cleanup(instance_), "cleanup");
+  }
+  void reset() override {
+    if (api_.reset == nullptr) throw PlantError(name() + ": cannot reset itself (a person must home it)");
+    check(api_.reset(instance_), "reset");
+  }
   Measurement readMeasurement() override {
     stylet_measurement m{};
-    check(api_->read_measurement(instance_, &m), "read_measurement");
+    m.struct_size = sizeof(m);
+    check(api_.read_measurement(instance_, &m), "read_measurement");
     const uint32_t needed = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
     if ((m.valid_fields & needed) != needed) throw PlantError(name() + ": measurement without tip position");
-    return fromAbi(m);
+    Measurement out = fromAbi(m);
+    if ((m.valid_fields & STYLET_MEASURED_HOST_TIME) == 0) out.host_time_s = hostClockS();
+    return out;
   }
   void writeCommand(const Command& command) override {
-    const stylet_command c = toAbi(command);
-    check(api_->write_command(instance_, &c), "write_command");
+    stylet_command c = toAbi(command);
+    // Callers that drive the plant directly (calibrate, compare) leave numbering to the host.
+    if (c.sequence == 0) c.sequence = last_sequence_ + 1;
+    check(api_.write_command(instance_, &c), "write_command");
+    last_sequence_ = c.sequence;
   }
-  void advance(double duration_s) override { check(api_->advance(instance_, duration_s), "advance"); }
-  void release() noexcept override { api_->release(instance_); }
-  std::vector<Eigen::Vector3d> centerline() override {
-    if (api_->centerline == nullptr) return {};
-    buffer_.resize(3 * 4096);
-    const uint32_t n = api_->centerline(instance_, buffer_.data(), 4096);
-    std::vector<Eigen::Vector3d> points(n);
-    for (uint32_t i = 0; i < n; ++i) points[i] = Eigen::Vector3d(buffer_.data() + 3 * i);
-    return points;
-  }
-  std::vector<double> articulatedTwist() override {
-    if (api_->articulated_twist == nullptr) return {};
-    buffer_.resize(4096);
-    const uint32_t n = api_->articulated_twist(instance_, buffer_.data(), 4096);
-    return {buffer_.begin(), buffer_.begin() + n};
-  }
+  void advance(double duration_s) override { check(api_.advance(instance_, duration_s), "advance"); }
+  void release() override { check(api_.release(instance_), "release"); }
+  bool readShape(PlantShape& shape) override;
+  std::vector<double> articulatedTwist() override;
 
  private:
   std::string name() const { return library_.file().filename().string(); }
   void check(stylet_status status, const char* call) const {
-    if (status != STYLET_OK) throw PlantError(name() + " " + call + ": " + api_->last_error(instance_));
+    if (status != STYLET_OK) throw PlantError(name() + " " + call + ": " + orEmpty(api_.last_error(instance_)));
   }
   SharedLibrary library_;
-  const stylet_driver_api* api_;
+  stylet_driver_api api_;
   void* instance_;
-  std::vector<double> buffer_;
+  uint64_t last_sequence_ = 0;
+  // Reused between calls; grown when the plant reports more than they hold.
+  std::vector<double> centerline_, tendon_points_, twist_;
+  std::vector<stylet_shape_body> bodies_;
+  std::vector<uint32_t> tendon_counts_;
 };
+
+bool DriverPlugin::readShape(PlantShape& shape) {
+  shape.clear();
+  if (api_.shape == nullptr) return false;
+  stylet_shape s{};
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    s = stylet_shape{};
+    s.struct_size = sizeof(s);
+    s.body_size = sizeof(stylet_shape_body);
+    s.centerline_mm = centerline_.data();
+    s.centerline_capacity = static_cast<uint32_t>(centerline_.size() / 3);
+    s.bodies = bodies_.data();
+    s.body_capacity = static_cast<uint32_t>(bodies_.size());
+    s.tendon_point_counts = tendon_counts_.data();
+    s.tendon_capacity = static_cast<uint32_t>(tendon_counts_.size());
+    s.tendon_points_mm = tendon_points_.data();
+    s.tendon_point_capacity = static_cast<uint32_t>(tendon_points_.size() / 3);
+    const stylet_status status = api_.shape(instance_, &s);
+    if (status == STYLET_NOT_SUPPORTED) return false;
+    if (status == STYLET_OK) break;
+    if (status != STYLET_BUFFER_TOO_SMALL) check(status, "shape");
+    centerline_.resize(3 * static_cast<std::size_t>(s.centerline_count));
+    bodies_.resize(s.body_count);
+    tendon_counts_.resize(s.tendon_count);
+    tendon_points_.resize(3 * static_cast<std::size_t>(s.tendon_point_total));
+    if (attempt == 2) throw PlantError(name() + " shape: the required sizes keep changing");
+  }
+  for (uint32_t i = 0; i < s.centerline_count; ++i) shape.centerline_mm.emplace_back(centerline_.data() + 3 * i);
+  shape.centerline_radius_mm = s.centerline_radius_mm;
+  for (uint32_t i = 0; i < s.body_count; ++i) {
+    const stylet_shape_body& b = bodies_[i];
+    ShapeBody body;
+    body.position_mm = Eigen::Vector3d(b.position_mm);
+    body.orientation = Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]);
+    body.length_mm = b.length_mm;
+    body.radius_mm = b.radius_mm;
+    body.kind = b.kind == STYLET_BODY_DISK ? ShapeBody::Kind::disk : ShapeBody::Kind::link;
+    shape.bodies.push_back(body);
+  }
+  std::size_t next = 0;
+  for (uint32_t t = 0; t < s.tendon_count; ++t) {
+    auto& route = shape.tendons_mm.emplace_back();
+    for (uint32_t k = 0; k < tendon_counts_[t] && next < s.tendon_point_total; ++k, ++next)
+      route.emplace_back(tendon_points_.data() + 3 * next);
+  }
+  return true;
+}
+
+std::vector<double> DriverPlugin::articulatedTwist() {
+  if (api_.articulated_twist == nullptr) return {};
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    uint32_t count = 0;
+    const stylet_status status =
+        api_.articulated_twist(instance_, twist_.data(), static_cast<uint32_t>(twist_.size()), &count);
+    if (status == STYLET_NOT_SUPPORTED) return {};
+    if (status == STYLET_OK) return {twist_.begin(), twist_.begin() + count};
+    if (status != STYLET_BUFFER_TOO_SMALL) check(status, "articulated_twist");
+    twist_.resize(count);
+  }
+  throw PlantError(name() + " articulated_twist: the required size keeps changing");
+}
 
 bool looksLikePath(const std::string& s) {
   return s.find('/') != std::string::npos || (s.size() > 3 && s.compare(s.size() - 3, 3, ".so") == 0);
@@ -185,6 +299,19 @@ std::filesystem::path executableDirectory() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::path() : exe.parent_path();
+}
+
+PluginInfo inspect(const SharedLibrary& library, PluginKind kind) {
+  PluginInfo info;
+  info.kind = kind;
+  if (kind == PluginKind::controller) {
+    describe(library, controllerApi(library), info);
+  } else {
+    const stylet_driver_api api = driverApi(library);
+    describe(library, api, info);
+    info.capabilities = api.capabilities;
+  }
+  return info;
 }
 
 }  // namespace
@@ -206,10 +333,13 @@ std::vector<std::filesystem::path> pluginSearchDirectories() {
       if (!dir.empty()) dirs.emplace_back(dir);
     }
   }
+  const std::filesystem::path exe = executableDirectory();
   for (const std::filesystem::path& dir :
-       {executableDirectory(), std::filesystem::path(STYLET_BUILD_PLUGIN_DIR),
-        std::filesystem::path(STYLET_INSTALL_PLUGIN_DIR)}) {
-    if (!dir.empty()) dirs.push_back(dir);
+       {exe, exe.empty() ? std::filesystem::path() : (exe / STYLET_RELATIVE_PLUGIN_DIR).lexically_normal(),
+        std::filesystem::path(STYLET_BUILD_PLUGIN_DIR), std::filesystem::path(STYLET_INSTALL_PLUGIN_DIR)}) {
+    bool seen = false;
+    for (const auto& d : dirs) seen = seen || d == dir;
+    if (!dir.empty() && !seen) dirs.push_back(dir);
   }
   return dirs;
 }
@@ -219,20 +349,25 @@ std::filesystem::path locatePlugin(PluginKind kind, const std::string& name_or_p
   const std::string file = pluginFileName(kind, name_or_path);
   std::string searched;
   for (const auto& dir : pluginSearchDirectories()) {
-    if (std::filesystem::exists(dir / file)) return dir / file;
+    std::error_code ec;
+    if (std::filesystem::exists(dir / file, ec)) return dir / file;
     searched += (searched.empty() ? "" : ", ") + dir.string();
   }
   throw PluginLoadError(file + ": not found in " + searched + " (set STYLET_PLUGIN_PATH)");
 }
 
-std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
-                                                    const std::string& config_text) {
-  return std::make_unique<ControllerPlugin>(locatePlugin(PluginKind::controller, name_or_path), config_text);
+PluginInfo inspectPlugin(PluginKind kind, const std::string& name_or_path) {
+  const SharedLibrary library(locatePlugin(kind, name_or_path));
+  return inspect(library, kind);
 }
 
-std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path,
-                                              const std::string& config_text) {
-  return std::make_unique<DriverPlugin>(locatePlugin(PluginKind::driver, name_or_path), config_text);
+std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
+                                                    const PluginConfiguration& config) {
+  return std::make_unique<ControllerPlugin>(locatePlugin(PluginKind::controller, name_or_path), config);
+}
+
+std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path, const PluginConfiguration& config) {
+  return std::make_unique<DriverPlugin>(locatePlugin(PluginKind::driver, name_or_path), config);
 }
 
 std::vector<PluginListing> discoverPlugins() {
@@ -240,24 +375,17 @@ std::vector<PluginListing> discoverPlugins() {
   std::set<std::string> seen;  // a file name found earlier in the search order shadows later ones
   for (const auto& dir : pluginSearchDirectories()) {
     std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-      const std::string file = entry.path().filename().string();
-      if (file.rfind("libstylet_", 0) != 0 || entry.path().extension() != ".so" || !seen.insert(file).second)
+    for (auto it = std::filesystem::directory_iterator(dir, ec); !ec && it != std::filesystem::directory_iterator();
+         it.increment(ec)) {
+      const std::string file = it->path().filename().string();
+      if (file.rfind("libstylet_", 0) != 0 || it->path().extension() != ".so" || !seen.insert(file).second)
         continue;
       PluginListing listing;
-      listing.file = entry.path();
-      listing.kind = file.rfind("libstylet_driver_", 0) == 0 ? PluginKind::driver : PluginKind::controller;
+      listing.info.file = it->path();
+      listing.info.kind = file.rfind("libstylet_driver_", 0) == 0 ? PluginKind::driver : PluginKind::controller;
       try {
-        SharedLibrary library(entry.path());
-        if (listing.kind == PluginKind::controller) {
-          const auto* api = controllerApi(library);
-          listing.name = api->name;
-          listing.description = api->description;
-        } else {
-          const auto* api = driverApi(library);
-          listing.name = api->name;
-          listing.description = api->description;
-        }
+        const SharedLibrary library(it->path());
+        listing.info = inspect(library, listing.info.kind);
         listing.usable = true;
       } catch (const PluginLoadError& e) {
         listing.refusal = e.what();

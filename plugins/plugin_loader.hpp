@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// Finds and loads controller and driver plugins with dlopen, checks their ABI, and wraps them as the host's
-/// TipController and PlantDriver. Search order for a plugin given by name: the folders in
-/// $STYLET_PLUGIN_PATH (':'-separated), the folder of the running executable, the build folder, the install
-/// folder. A name containing '/' or ending in ".so" is a path.
+/// Finds and loads controller and driver plugins with dlopen, checks their ABI by the policy written in
+/// stylet/plugin_api.h, and wraps them as the host's TipController and PlantDriver. Search order for a plugin
+/// given by name: the folders in $STYLET_PLUGIN_PATH (':'-separated), the folder of the running executable,
+/// <executable>/../lib/stylet (an installed tree), the build folder, the install folder. A name containing '/'
+/// or ending in ".so" is a path.
 
 #include <filesystem>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "plugins/plugin_configuration.hpp"
 #include "simulation/plant_driver.hpp"
 #include "simulation/tip_controller.hpp"
 
@@ -25,23 +27,43 @@ class PluginLoadError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// create() returned no instance: reason() is the plugin's own one-line text.
+class PluginConfigurationRejected : public PluginLoadError {
+ public:
+  PluginConfigurationRejected(const std::string& file, const std::string& reason)
+      : PluginLoadError(file + ": rejected its configuration: " + reason), reason_(reason) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
+};
+
 /// "libstylet_<kind>_<name>.so"
 std::string pluginFileName(PluginKind kind, const std::string& name);
 std::vector<std::filesystem::path> pluginSearchDirectories();
 /// Throws PluginLoadError listing the folders searched.
 std::filesystem::path locatePlugin(PluginKind kind, const std::string& name_or_path);
 
-/// Loads a controller plugin and creates an instance from config_text (YAML).
-std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
-                                                    const std::string& config_text);
-/// Loads a driver plugin and creates an instance from config_text (YAML).
-std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path,
-                                              const std::string& config_text);
-
-struct PluginListing {
+/// What a plugin says of itself, read without creating an instance.
+struct PluginInfo {
   std::filesystem::path file;
   PluginKind kind = PluginKind::controller;
-  std::string name, description;
+  std::string name, description, version;
+  uint32_t abi_version = 0, struct_size = 0;
+  uint32_t capabilities = 0;  ///< drivers: STYLET_DRIVER_* bits
+  std::vector<PluginKey> keys;
+};
+/// Throws PluginLoadError.
+PluginInfo inspectPlugin(PluginKind kind, const std::string& name_or_path);
+
+/// Loads a controller plugin and creates an instance from its resolved configuration.
+std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
+                                                    const PluginConfiguration& config);
+/// Loads a driver plugin and creates an instance (unconfigured) from its resolved configuration.
+std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path, const PluginConfiguration& config);
+
+struct PluginListing {
+  PluginInfo info;
   bool usable = false;
   std::string refusal;  ///< why it is not usable
 };

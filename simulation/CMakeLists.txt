@@ -2,7 +2,7 @@
 add_library(stylet_simulation STATIC
   geometric_plant.cpp
   reference_trajectory.cpp
-  sensor_model.cpp
+  gaussian_tip_sensor.cpp
   safety_limiter.cpp
   closed_loop_run.cpp
   open_loop_profile.cpp)
@@ -11,7 +11,7 @@ target_link_libraries(stylet_simulation PUBLIC stylet_controller PRIVATE stylet_
 stylet_add_test(reference_trajectory_test reference_trajectory_test.cpp stylet_simulation)
 stylet_add_test(safety_limiter_test safety_limiter_test.cpp stylet_simulation)
 stylet_add_test(geometric_plant_test geometric_plant_test.cpp stylet_simulation)
-stylet_add_test(sensor_model_test sensor_model_test.cpp stylet_simulation)
+stylet_add_test(gaussian_tip_sensor_test gaussian_tip_sensor_test.cpp stylet_simulation)
 stylet_add_test(open_loop_profile_test open_loop_profile_test.cpp stylet_simulation)
 
 add_subdirectory(multibody)

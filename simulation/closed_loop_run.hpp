@@ -1,16 +1,19 @@
 #pragma once
 /// @file
-/// The host's run loop: measure, sense, control, limit, command, advance; one sample period per step.
-/// It never asks which plant or controller it has. Any failure ends the run with a safe stop
-/// (tensions released, insertion stopped) and a reason.
+/// The host's run loop: measure, sense, control, limit, command, advance; one loop period per step.
+/// It never asks which plant, controller or sensor it has. It takes the plant through its lifecycle
+/// (configure, reset if the plant can reset itself, activate; deactivate and cleanup at the end) and never
+/// resets hardware. Any failure ends the run with a safe stop (tensions released, insertion stopped) and a
+/// reason; a failed release is part of the reason.
 
+#include <optional>
 #include <string>
 
 #include "simulation/plant_driver.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
-#include "simulation/sensor_model.hpp"
 #include "simulation/tip_controller.hpp"
+#include "simulation/tip_sensor.hpp"
 
 namespace stylet {
 
@@ -18,6 +21,7 @@ struct StepRecord {
   int step = 0;
   Measurement truth;     ///< what the plant reports
   Measurement measured;  ///< what the controller saw
+  bool sensor_valid = true;  ///< false: the sensor had no reading; measured is the last valid one
   Eigen::Vector3d reference_mm = Eigen::Vector3d::Zero();
   double error_mm = 0.0;  ///< |truth tip - reference|
   Command command;        ///< as sent to the plant, after the limiter
@@ -34,18 +38,34 @@ class StepObserver {
 };
 
 struct ClosedLoopSettings {
-  double sample_time_s = 0.05;
+  double sample_time_s = 0.05;  ///< the loop period
   int steps = 210;
 };
+
+/// A command stays valid this many loop periods past the measurement it answers: a plant never holds a
+/// command after the host has missed one whole period beyond the expected one.
+constexpr double kCommandLifetimePeriods = 2.0;
 
 struct ClosedLoopOutcome {
   int steps_completed = 0;
   bool stopped_early = false;
   std::string stop_reason;  ///< empty when the run completed
+  bool safe_state_reached = true;  ///< false: release, deactivate or cleanup failed (said in stop_reason)
+  /// How the run left the plant, for messages.
+  const char* safeStateText() const {
+    return safe_state_reached ? "tensions released, insertion stopped" : "the plant may NOT be in its safe state";
+  }
 };
 
+/// Why a controller planning with `timing` cannot be called every loop_period_s, if it cannot: its
+/// prediction step must be a whole multiple of the loop period (the preview is sampled at that step).
+std::optional<std::string> timingProblem(const ControllerTiming& timing, double loop_period_s);
+
+/// The step the reference preview is sampled at.
+double previewStepS(const ControllerTiming& timing, double loop_period_s);
+
 ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
-                                const ReferenceTrajectory& reference, SensorModel& sensor,
+                                const ReferenceTrajectory& reference, TipSensor& sensor,
                                 const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
                                 StepObserver& observer);
 

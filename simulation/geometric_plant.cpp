@@ -18,6 +18,7 @@ GeometricPlant::GeometricPlant(const GeometricPlantSettings& settings)
     throw std::invalid_argument("initial state must be finite with a non-zero direction");
   }
   if (settings_.substeps < 1) throw std::invalid_argument("substeps must be >= 1");
+  if (!(settings_.tube_radius_mm >= 0.0)) throw std::invalid_argument("tube radius must be >= 0 mm");
   settings_.initial_state.tail<3>().normalize();
   reset();
 }
@@ -68,7 +69,14 @@ void GeometricPlant::advance(double duration_s) {
   path_mm_.push_back(tipPosition(state_));
 }
 
-void GeometricPlant::release() noexcept {
+bool GeometricPlant::readShape(PlantShape& shape) {
+  shape.clear();
+  shape.centerline_mm = path_mm_;
+  shape.centerline_radius_mm = settings_.tube_radius_mm;
+  return true;
+}
+
+void GeometricPlant::release() {
   applied_input_.setZero();
   applied_tensions_N_.setZero();
 }

@@ -25,6 +25,8 @@ struct GeometricPlantSettings {
   TensionMappingParameters mapping{};
   /// Substeps per advance() call, for integrating finer than the control period.
   int substeps = 1;
+  /// Radius of the tube drawn along the traced path: the 15-gauge needle's outer radius.
+  double tube_radius_mm = 0.915;
 };
 
 class GeometricPlant final : public PlantDriver {
@@ -36,8 +38,9 @@ class GeometricPlant final : public PlantDriver {
   Measurement readMeasurement() override;
   void writeCommand(const Command& command) override;
   void advance(double duration_s) override;
-  void release() noexcept override;
-  std::vector<Eigen::Vector3d> centerline() override { return path_mm_; }
+  void release() override;
+  /// The traced tip path as a tube.
+  bool readShape(PlantShape& shape) override;
 
   const TipState& state() const { return state_; }
 

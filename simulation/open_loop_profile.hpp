@@ -32,7 +32,7 @@ class OpenLoopProfile {
 class OpenLoopController final : public TipController {
  public:
   explicit OpenLoopController(OpenLoopProfile profile) : profile_(std::move(profile)) {}
-  int previewLength() const override { return 1; }
+  ControllerTiming timing() const override { return {}; }
   void reset() override {}
   Command update(const Measurement& measurement, const Eigen::Matrix3Xd& reference_preview_mm,
                  ControllerReport& report) override;

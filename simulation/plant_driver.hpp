@@ -1,13 +1,16 @@
 #pragma once
 /// @file
-/// A plant, seen from the host: reset, read a measurement, write a command, advance the plant's clock.
-/// The geometric model, the multibody model and the bench hardware all stand behind this interface.
-/// Every call throws PlantError when the plant fails; release() must not throw.
+/// A plant, seen from the host: a lifecycle (configure, activate, deactivate, cleanup, as ros2_control's
+/// hardware components), then read a measurement, write a command, advance the plant's clock. The geometric
+/// model, the multibody model and the bench hardware all stand behind this interface. Every call throws
+/// PlantError when the plant fails, release() included: a failed safe stop is reported, never ignored.
 
 #include <Eigen/Core>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "simulation/plant_shape.hpp"
 #include "simulation/run_types.hpp"
 
 namespace stylet {
@@ -17,21 +20,61 @@ class PlantError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct PlantCapabilities {
+  bool simulated = true;
+  bool hardware = false;
+  bool can_reset = true;      ///< reset() returns it to its initial state by itself
+  bool needs_homing = false;  ///< a person must home it; the host never does
+};
+
 class PlantDriver {
  public:
   virtual ~PlantDriver() = default;
-  /// Back to the initial state; the plant's clock restarts at 0 s.
+  virtual PlantCapabilities capabilities() const { return {}; }
+  /// Opens the device and checks it (unconfigured -> inactive).
+  virtual void configure() {}
+  /// Starts accepting commands (inactive -> active).
+  virtual void activate() {}
+  /// Stops accepting commands, in the safe state (active -> inactive).
+  virtual void deactivate() { release(); }
+  /// Closes the device (inactive -> unconfigured).
+  virtual void cleanup() {}
+  /// Back to the initial state; the plant's clock restarts at 0 s. Only when capabilities().can_reset.
   virtual void reset() = 0;
   virtual Measurement readMeasurement() = 0;
   virtual void writeCommand(const Command& command) = 0;
   /// Simulators integrate duration_s; hardware waits until its clock has advanced by duration_s.
   virtual void advance(double duration_s) = 0;
   /// Safe stop: tensions released, insertion stopped.
-  virtual void release() noexcept = 0;
-  /// The stylet's centerline, tip last, if the plant knows it (empty otherwise).
-  virtual std::vector<Eigen::Vector3d> centerline() { return {}; }
+  virtual void release() = 0;
+  /// Fills shape (reusing its storage) and returns true if the plant knows its shape.
+  virtual bool readShape(PlantShape& shape) {
+    shape.clear();
+    return false;
+  }
   /// Twist [rad] of each link of the articulated section about its axis, relative to the shaft, if known.
   virtual std::vector<double> articulatedTwist() { return {}; }
 };
+
+/// Takes a plant from creation to accepting commands: configure, reset (only a plant that can reset itself;
+/// the host never resets hardware), activate.
+inline void startPlant(PlantDriver& plant) {
+  plant.configure();
+  if (plant.capabilities().can_reset) plant.reset();
+  plant.activate();
+}
+
+/// For error paths: releases the plant and says what happened, "tensions released, insertion stopped" or why
+/// the release failed. Never throws.
+inline std::string releaseAndDescribe(PlantDriver& plant) noexcept {
+  try {
+    plant.release();
+    return "tensions released, insertion stopped";
+  } catch (const std::exception& e) {
+    return std::string("release failed: ") + e.what() + "; the plant may not be in its safe state";
+  } catch (...) {
+    return "release failed; the plant may not be in its safe state";
+  }
+}
 
 }  // namespace stylet

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "controller/geometric_model.hpp"
@@ -11,7 +12,10 @@
 namespace stylet {
 
 struct Measurement {
-  double time_s = 0.0;  ///< the plant's clock
+  double time_s = 0.0;       ///< the plant's (device's) clock when acquired
+  double host_time_s = 0.0;  ///< the host's monotonic clock when received
+  std::uint64_t sequence = 0;                  ///< counts measurements from 1
+  std::uint64_t applied_command_sequence = 0;  ///< the last command the plant applied
   Eigen::Vector3d tip_position_mm = Eigen::Vector3d::Zero();
   Eigen::Vector3d tip_direction = Eigen::Vector3d::UnitZ();
   double stage_position_mm = 0.0;
@@ -26,6 +30,8 @@ struct Measurement {
 /// Both representations of one command: the virtual inputs (u_s, u_x, u_y) and the physical ones
 /// (insertion speed u_s and three tendon tensions).
 struct Command {
+  std::uint64_t sequence = 0;  ///< strictly increasing from 1, set by the host
+  double valid_until_s = std::numeric_limits<double>::infinity();  ///< plant clock; refused after it
   VirtualInput virtual_input = VirtualInput::Zero();
   Eigen::Vector3d tendon_tensions_N = Eigen::Vector3d::Zero();
 

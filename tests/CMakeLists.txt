@@ -1,19 +1,43 @@
-# Deliberately broken plugins, kept out of the real plugin folder.
+# Deliberately broken plugins and plugins built against other headers, kept out of the real plugin folder.
 set(STYLET_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
-foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;bad_abi" "3;bad_size" "4;nan_after_3")
+foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;abi3" "3;bad_size" "4;nan_after_3")
   list(GET variant_name 0 variant)
   list(GET variant_name 1 name)
   add_library(stylet_controller_test_${name} MODULE plugins/test_controller_plugin.cpp)
-  target_include_directories(stylet_controller_test_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(stylet_controller_test_${name} PRIVATE stylet_plugin_sdk)
   target_compile_definitions(stylet_controller_test_${name} PRIVATE STYLET_TEST_VARIANT=${variant})
   set_target_properties(stylet_controller_test_${name} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${STYLET_TEST_PLUGIN_DIR})
   list(APPEND STYLET_TEST_PLUGINS stylet_controller_test_${name})
 endforeach()
 
+# An older and a newer ABI 4 header, derived from the real one: the older lacks the driver's optional
+# members (the 4.0 minimum), the newer appends members to the driver table, the measurement and the command.
+file(READ ${PROJECT_SOURCE_DIR}/plugins/include/stylet/plugin_api.h api_header)
+string(REGEX REPLACE "  /\\* Optional: the plant's shape[^}]*} stylet_driver_api;" "} stylet_driver_api;"
+       older_header "${api_header}")
+string(REPLACE "} stylet_driver_api;" "  stylet_status (*future_call)(void* instance);\n} stylet_driver_api;"
+       newer_header "${api_header}")
+string(REPLACE "} stylet_measurement;" "  double future_quality;\n} stylet_measurement;" newer_header "${newer_header}")
+string(REPLACE "} stylet_command;" "  double future_limit;\n} stylet_command;" newer_header "${newer_header}")
+if(older_header STREQUAL api_header OR newer_header STREQUAL api_header)
+  message(FATAL_ERROR "tests/CMakeLists.txt: could not derive the older/newer ABI headers")
+endif()
+foreach(age IN ITEMS older newer)
+  file(WRITE ${CMAKE_BINARY_DIR}/abi_headers/${age}/stylet/plugin_api.h "${${age}_header}")
+  add_library(stylet_driver_test_${age} MODULE plugins/test_driver_plugin.c)
+  target_include_directories(stylet_driver_test_${age} BEFORE PRIVATE ${CMAKE_BINARY_DIR}/abi_headers/${age})
+  set_target_properties(stylet_driver_test_${age} PROPERTIES PREFIX "lib" C_STANDARD 99 C_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${STYLET_TEST_PLUGIN_DIR})
+  target_link_libraries(stylet_driver_test_${age} PRIVATE m)
+  list(APPEND STYLET_TEST_PLUGINS stylet_driver_test_${age})
+endforeach()
+target_compile_definitions(stylet_driver_test_newer PRIVATE STYLET_TEST_NEWER_HEADER)
+
 stylet_add_test(plugin_loader_test plugin_loader_test.cpp stylet_app)
 target_compile_definitions(plugin_loader_test PRIVATE STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
-add_dependencies(plugin_loader_test ${STYLET_TEST_PLUGINS} stylet_controller_bilinear_mpc stylet_driver_geometric)
+add_dependencies(plugin_loader_test ${STYLET_TEST_PLUGINS} stylet_controller_bilinear_mpc stylet_driver_geometric
+                 stylet_driver_multibody)
 
 stylet_add_test(cli_test cli_test.cpp stylet_app)
 target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"

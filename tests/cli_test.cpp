@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "plugins/stylet_plugin_api.h"
+#include <stylet/plugin_api.h>
 
 namespace {
 
@@ -107,14 +107,14 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
   EXPECT_NE(r.output.find("driver  geometric"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("driver  multibody"), std::string::npos) << r.output;
   const Result refused = stylet("plugins");  // the test plugins are on no default path
-  EXPECT_EQ(refused.output.find("bad_abi"), std::string::npos);
+  EXPECT_EQ(refused.output.find("test_abi3"), std::string::npos);
   const std::string env = "STYLET_PLUGIN_PATH=" STYLET_TEST_PLUGIN_DIR " ";
   FILE* pipe = popen((env + STYLET_BINARY + " plugins 2>&1").c_str(), "r");
   std::string output;
   char buffer[4096];
   while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
   pclose(pipe);
-  EXPECT_NE(output.find("ABI version 99, host expects " + std::to_string(STYLET_PLUGIN_ABI_VERSION)),
+  EXPECT_NE(output.find("ABI version 3, host speaks " + std::to_string(STYLET_PLUGIN_ABI_VERSION)),
             std::string::npos)
       << output;
   EXPECT_NE(output.find("missing symbol stylet_controller_entry"), std::string::npos) << output;
@@ -122,9 +122,13 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
 
 TEST(Cli, ControllerNanStopsTheRunSafely) {
   const fs::path out = freshDir("nan");
-  const Result r = stylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
-                          " --set outputs.plots=false --set controller.plugin=" STYLET_TEST_PLUGIN_DIR
-                          "/libstylet_controller_test_nan_after_3.so");
+  // The test plugin declares no keys, so the scenario gives none of the MPC's.
+  fs::create_directories(out);
+  std::ofstream(out / "fixed_target_1.yaml")
+      << "reference: {type: fixed, target_mm: [5, -15, 150]}\ncontroller: {plugin: " STYLET_TEST_PLUGIN_DIR
+         "/libstylet_controller_test_nan_after_3.so}\n";
+  const Result r = stylet("run " + (out / "fixed_target_1.yaml").string() + " --out " + out.string() +
+                          " --set outputs.plots=false");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("stopped safely: fixed_target_1: controller returned a non-finite command"),
             std::string::npos)

@@ -5,7 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "apps/scenario/scenario.hpp"
-#include "plugins/stylet_plugin_api.h"
+#include <stylet/plugin_api.h>
+
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
@@ -13,9 +14,16 @@ namespace {
 
 const std::string kDir = STYLET_TEST_PLUGIN_DIR;
 
+PluginConfiguration yamlOnly(const std::string& yaml) {
+  PluginConfiguration c;
+  c.yaml = yaml;
+  c.loop_period_s = 0.05;
+  return c;
+}
+
 std::string loadError(const std::string& file, const std::string& config = "a: 1") {
   try {
-    loadControllerPlugin(file, config);
+    loadControllerPlugin(file, yamlOnly(config));
   } catch (const PluginLoadError& e) {
     return e.what();
   }
@@ -45,32 +53,36 @@ TEST(PluginLoader, MissingEntrySymbol) {
   EXPECT_EQ(loadError(file), file + ": missing symbol stylet_controller_entry");
 }
 
-TEST(PluginLoader, AbiVersionMismatch) {
-  const std::string file = kDir + "/libstylet_controller_test_bad_abi.so";
-  EXPECT_EQ(loadError(file),
-            file + ": ABI version 99, host expects " + std::to_string(STYLET_PLUGIN_ABI_VERSION));
+TEST(PluginLoader, APluginOfTheOlderMajorVersionIsRefusedWithTheReason) {
+  const std::string file = kDir + "/libstylet_controller_test_abi3.so";
+  EXPECT_EQ(loadError(file), file + ": ABI version 3, host speaks 4 (rebuild the plugin against this SDK)");
 }
 
-TEST(PluginLoader, StructSizeMismatch) {
+TEST(PluginLoader, AnApiTableBelowTheMinimumSizeIsRefused) {
   const std::string file = kDir + "/libstylet_controller_test_bad_size.so";
-  EXPECT_NE(loadError(file).find(file + ": API struct size 8, host expects"), std::string::npos);
+  EXPECT_NE(loadError(file).find(file + ": API struct size 8, below the"), std::string::npos) << loadError(file);
 }
 
 TEST(PluginLoader, RejectedConfiguration) {
   const std::string file = kDir + "/libstylet_controller_test_valid.so";
   EXPECT_EQ(loadError(file, "x"), file + ": rejected its configuration: config starts with x");
-  // The real MPC plugin names the key it rejects.
+  // The real MPC plugin names the key it misses (the host normally passes every declared key).
   const std::string mpc = loadError("bilinear_mpc", "horizon: 5\n");
-  EXPECT_NE(mpc.find("rejected its configuration: controller.sample_time_s: missing"), std::string::npos)
-      << mpc;
+  EXPECT_NE(mpc.find("rejected its configuration: horizon: missing"), std::string::npos) << mpc;
 }
 
 TEST(PluginLoader, FindsTheShippedPluginsByName) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  EXPECT_NO_THROW(loadControllerPlugin(s.controller_plugin, s.controller_config_yaml));
-  EXPECT_NO_THROW(loadDriverPlugin(s.plant_driver, s.plant_config_yaml));
+  EXPECT_NO_THROW(loadControllerPlugin(s.controller_plugin, s.controller_config));
+  EXPECT_NO_THROW(loadDriverPlugin(s.plant_driver, s.plant_config));
   bool listed = false;
-  for (const auto& p : discoverPlugins()) listed = listed || (p.usable && p.name == "bilinear_mpc");
+  for (const auto& p : discoverPlugins()) {
+    if (!p.usable || p.info.name != "bilinear_mpc") continue;
+    listed = true;
+    bool has_horizon = false;
+    for (const auto& key : p.info.keys) has_horizon = has_horizon || key.path == "horizon";
+    EXPECT_TRUE(has_horizon) << "the plugin declares its own keys";
+  }
   EXPECT_TRUE(listed);
 }
 
@@ -82,9 +94,9 @@ class RecordingObserver final : public StepObserver {
 
 TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  auto controller = loadControllerPlugin(kDir + "/libstylet_controller_test_nan_after_3.so", "a: 1");
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config_yaml);
-  SensorModel sensor(SensorSettings{});
+  auto controller = loadControllerPlugin(kDir + "/libstylet_controller_test_nan_after_3.so", yamlOnly("a: 1"));
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  IdealTipSensor sensor;
   RecordingObserver observer;
   const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
                                                   sensor, SafetyLimiter(s.safety), {0.05, 50}, observer);
@@ -94,7 +106,10 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   ASSERT_GE(observer.records.size(), 3u);
   EXPECT_TRUE(observer.records[0].clamped);
   EXPECT_DOUBLE_EQ(observer.records[0].command.tendon_tensions_N(0), 7.0);
-  // After the stop the plant holds still: nothing was commanded and release() zeroed the input.
+  // After the stop the plant holds still: nothing was commanded and release() zeroed the input. The run left
+  // it unconfigured; bring it back without a reset.
+  plant->configure();
+  plant->activate();
   const Measurement before = plant->readMeasurement();
   plant->advance(1.0);
   EXPECT_LT((plant->readMeasurement().tip_position_mm - before.tip_position_mm).norm(), 1e-12);
@@ -102,9 +117,9 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
 
 TEST(HostSafety, MissedDeadlineStopsSafely) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config_yaml);
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config_yaml);
-  SensorModel sensor(SensorSettings{});
+  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  IdealTipSensor sensor;
   SafetyLimits limits = s.safety;
   limits.controller_deadline_s = 1e-9;  // no solve is that fast
   RecordingObserver observer;

@@ -58,6 +58,10 @@ CalibrationSettings readSettings(const YAML::Node& c) {
 std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const CalibrationSettings& s) {
   const bool show_progress = isatty(fileno(stderr)) != 0;  // a log file gets no carriage-return updates
   std::vector<CalibrationPath> paths;
+  if (!plant.capabilities().can_reset)
+    throw std::runtime_error("calibration insertions need a plant that resets itself between them; record the "
+                             "paths on the bench and give them with --trajectories");
+  startPlant(plant);
   const double dt = s.spacing_mm / s.speed_mm_per_s;
   const int samples = static_cast<int>(std::floor(s.insertion_mm / s.spacing_mm + 1e-9));
   for (int tendon : s.tendons) {
@@ -75,7 +79,7 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
         plant.writeCommand(command);
         plant.advance(dt);
       }
-      plant.release();
+      plant.release();  // a failure here throws: the caller reports it
       paths.push_back(std::move(path));
     }
   }
@@ -164,9 +168,8 @@ int runCalibrateCommand(const CalibrateOptions& options) {
       try {
         paths = runInsertions(*plant.plant, settings);
       } catch (const std::exception& e) {
-        plant.plant->release();
-        std::cerr << "error: " << scenario.name << ": the plant failed: " << e.what()
-                  << " (tensions released, insertion stopped)\n";
+        std::cerr << "error: " << scenario.name << ": the plant failed: " << e.what() << " ("
+                  << releaseAndDescribe(*plant.plant) << ")\n";
         return kExitPlantFailed;
       }
     }

@@ -10,6 +10,7 @@
 #include "apps/run/gnuplot.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
+#include "apps/scenario/plugin_keys.hpp"
 #include "plugins/plugin_config.hpp"
 #include "simulation/geometric_plant.hpp"
 
@@ -48,14 +49,16 @@ void writePlots(const std::filesystem::path& dir, const std::string& name) {
 }
 
 CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::filesystem::path& dir) {
-  plant.reset();
+  startPlant(plant);
   const Measurement start = plant.readMeasurement();
   GeometricPlantSettings geometric_settings;
   geometric_settings.discretization = Discretization::exact;
   geometric_settings.input = PlantInput::tendon_tensions;
   geometric_settings.initial_state = start.tipState();
   geometric_settings.substeps = 4;
-  geometric_settings.mapping = readTensionMapping(s.resolved["compare"]["mapping"], "compare.mapping");
+  const PluginConfiguration mapping =
+      configurationOf(s.resolved["compare"]["mapping"], compareMappingKeys(), s.sample_time_s);
+  geometric_settings.mapping = readTensionMapping(sdk::Config(mapping.view()), "", "compare.mapping");
   GeometricPlant geometric(geometric_settings);
   const OpenLoopProfile profile(s.open_loop_profile);
 
@@ -129,8 +132,7 @@ int runCompareCommand(const CompareOptions& options) {
       std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
-      plant.plant->release();
-      std::cerr << "error: " << s.name << ": " << e.what() << " (tensions released, insertion stopped)\n";
+      std::cerr << "error: " << s.name << ": " << e.what() << " (" << releaseAndDescribe(*plant.plant) << ")\n";
       return kExitPlantFailed;
     }
     std::printf("%-30s %11.1f %14.3f %13.2f %12.3f %13.2f\n", s.name.c_str(), r.inserted_mm, r.final_error_mm,

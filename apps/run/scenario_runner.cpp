@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run/run_plots.hpp"
+#include "apps/stylet_version.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "simulation/gaussian_tip_sensor.hpp"
 
 namespace stylet {
 namespace {
@@ -48,7 +50,7 @@ class ShapeTrace final : public StepObserver {
  public:
   ShapeTrace(StepObserver& inner, PlantDriver& plant, const std::filesystem::path& dir, int every_steps)
       : inner_(inner), plant_(plant), every_steps_(every_steps) {
-    if (plant_.centerline().empty()) return;
+    if (!plant_.readShape(shape_) || shape_.centerline_mm.empty()) return;
     centerline_.open(dir / "centerline.csv");
     centerline_ << "step,time_s,index,x_mm,y_mm,z_mm\n";
     centerline_.precision(10);
@@ -61,12 +63,12 @@ class ShapeTrace final : public StepObserver {
   void onStep(const StepRecord& record) override {
     inner_.onStep(record);
     const double t = record.truth.time_s;
-    if (centerline_.is_open() &&
-        (record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0))) {
-      const auto points = plant_.centerline();
+    if (centerline_.is_open() && (record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0))) {
+      plant_.readShape(shape_);
+      const auto& points = shape_.centerline_mm;
       for (std::size_t i = 0; i < points.size(); ++i)
-        centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y()
-                    << ',' << points[i].z() << '\n';
+        centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y() << ','
+                    << points[i].z() << '\n';
       centerline_.flush();
     }
     if (twist_.is_open()) {
@@ -84,9 +86,15 @@ class ShapeTrace final : public StepObserver {
   StepObserver& inner_;
   PlantDriver& plant_;
   int every_steps_;
+  PlantShape shape_;
   std::ofstream centerline_, twist_;
   double final_tip_twist_rad_ = 0.0;
 };
+
+std::unique_ptr<TipSensor> makeTipSensor(const Scenario& s) {
+  if (s.sensor_type == "gaussian") return std::make_unique<GaussianTipSensor>(s.gaussian_sensor);
+  return std::make_unique<IdealTipSensor>();
+}
 
 void writeSummary(const std::filesystem::path& file, const Scenario& s, const LoadedPlugins& plugins,
                   const RunReport& r) {
@@ -114,6 +122,9 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"input_space", s.input_space},
       {"controller_plugin", plugins.controller_file},
       {"plant_driver", plugins.plant_file},
+      {"controller_prediction_step_s", r.prediction_step_s},
+      {"stylet_version", kStyletVersion},
+      {"stylet_git_commit", kStyletGitCommit},
       {"stopped_early", r.outcome.stopped_early},
       {"stop_reason", r.outcome.stop_reason},
       {"wall_time_s", r.wall_time_s},
@@ -139,7 +150,7 @@ LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
     plugins.controller = std::make_unique<OpenLoopController>(OpenLoopProfile(scenario.open_loop_profile));
   } else {
     plugins.controller_file = locatePlugin(PluginKind::controller, scenario.controller_plugin).string();
-    plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config_yaml);
+    plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config);
   }
   LoadedPlant plant = loadScenarioPlant(scenario);
   plugins.plant = std::move(plant.plant);
@@ -150,7 +161,7 @@ LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
 LoadedPlant loadScenarioPlant(const Scenario& scenario) {
   LoadedPlant plant;
   plant.file = locatePlugin(PluginKind::driver, scenario.plant_driver).string();
-  plant.plant = loadDriverPlugin(plant.file, scenario.plant_config_yaml);
+  plant.plant = loadDriverPlugin(plant.file, scenario.plant_config);
   return plant;
 }
 
@@ -162,14 +173,15 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const st
       << emitYaml(scenario.resolved);
   RunReport report;
   const ReferenceTrajectory reference(scenario.reference);
-  SensorModel sensor(scenario.sensor);
+  const std::unique_ptr<TipSensor> sensor = makeTipSensor(scenario);
+  report.prediction_step_s = previewStepS(plugins.controller->timing(), scenario.sample_time_s);
   const SafetyLimiter limiter(scenario.safety);
   StepLog log((out_dir / "log.csv").string());
   const auto start = std::chrono::steady_clock::now();
   {
     ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps);
     ProgressObserver progress(shape, scenario.name, scenario.steps, show_progress);
-    report.outcome = runClosedLoop(*plugins.plant, *plugins.controller, reference, sensor, limiter,
+    report.outcome = runClosedLoop(*plugins.plant, *plugins.controller, reference, *sensor, limiter,
                                    {scenario.sample_time_s, scenario.steps}, progress);
     report.has_twist = shape.hasTwist();
     report.final_tip_twist_rad = shape.finalTipTwist();

@@ -12,7 +12,8 @@
 #include "simulation/open_loop_profile.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
-#include "simulation/sensor_model.hpp"
+#include "plugins/plugin_configuration.hpp"
+#include "simulation/gaussian_tip_sensor.hpp"
 
 namespace stylet {
 
@@ -35,12 +36,13 @@ struct Scenario {
   bool openLoop() const { return mode == "open_loop"; }
   std::vector<OpenLoopSample> open_loop_profile;  ///< with open_loop
   std::string plant_driver;
-  std::string plant_config_yaml;  ///< the resolved `plant` section, given to the driver plugin
+  PluginConfiguration plant_config;  ///< the resolved `plant` section, given to the driver plugin
   std::string controller_plugin;
-  std::string controller_config_yaml;  ///< the resolved `controller` section, given to the controller plugin
+  PluginConfiguration controller_config;  ///< the resolved `controller` section, given to the controller
   std::string input_space, reference_mode;
   ReferenceSpec reference;
-  SensorSettings sensor;
+  std::string sensor_type = "ideal";  ///< ideal or gaussian
+  GaussianSensorSettings gaussian_sensor;
   SafetyLimits safety;
   bool plots = true;
   int shape_every_steps = 10;

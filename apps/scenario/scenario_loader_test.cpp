@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "apps/scenario/host_scenario_keys.hpp"
+#include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario.hpp"
-#include "apps/scenario/scenario_schema.hpp"
+#include "plugins/plugin_loader.hpp"
 
 namespace stylet {
 namespace {
@@ -39,10 +41,14 @@ TEST(ScenarioLoader, ShippedScenariosLoadAndResolveEveryDefault) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
   EXPECT_EQ(s.name, "fixed_target_1");
   EXPECT_EQ(s.steps, 210);
-  EXPECT_DOUBLE_EQ(s.resolved["controller"]["sample_time_s"].as<double>(), 0.05);
+  EXPECT_FALSE(s.resolved["controller"]["sample_time_s"]) << "no default: the MPC predicts at the loop period";
   EXPECT_EQ(s.resolved["controller"]["solver"]["algorithm"].as<std::string>(), "LD_MMA");
   EXPECT_DOUBLE_EQ(s.safety.controller_deadline_s, 0.05);
-  for (const KeySpec& spec : scenarioSchema()) {
+  std::vector<KeySpec> keys = hostScenarioKeys();
+  for (const auto& spec : keySpecsOf(inspectPlugin(PluginKind::driver, "geometric").keys, "plant")) keys.push_back(spec);
+  for (const auto& spec : keySpecsOf(inspectPlugin(PluginKind::controller, "bilinear_mpc").keys, "controller"))
+    keys.push_back(spec);
+  for (const KeySpec& spec : keys) {
     if (spec.default_yaml.empty() || !spec.only_when_key.empty()) continue;
     YAML::Node node = YAML::Clone(s.resolved);
     std::stringstream parts(spec.path);
@@ -68,6 +74,40 @@ TEST(ScenarioLoader, OverridesApplyAndAreValidated) {
   EXPECT_THROW(loadScenario("scenarios/paper/fixed_target_1.yaml", {"controller.nope=1"}), ScenarioError);
 }
 
+TEST(ScenarioLoader, APluginGivenByPathWorksAsOneGivenByName) {
+  const std::string driver = locatePlugin(PluginKind::driver, "multibody").string();
+  const std::string controller = locatePlugin(PluginKind::controller, "bilinear_mpc").string();
+  const Scenario by_name = loadScenario("scenarios/multibody/closed_loop_moving_target.yaml");
+  const Scenario by_path = loadScenario("scenarios/multibody/closed_loop_moving_target.yaml",
+                                        {"plant.driver=" + driver, "controller.plugin=" + controller});
+  EXPECT_EQ(emitYaml(by_name.resolved["plant"]["stylet"]), emitYaml(by_path.resolved["plant"]["stylet"]));
+  EXPECT_EQ(by_name.plant_config.values.size(), by_path.plant_config.values.size());
+  EXPECT_EQ(by_path.plant_driver, driver);
+  // The plugin's own keys are validated with the file's line as before.
+  try {
+    loadScenario("scenarios/multibody/default_insertion.yaml",
+                 {"plant.driver=" + driver, "plant.tissue.young_modulus_N_mm2=-1"});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.tissue.young_modulus_N_mm2: expected a finite number > 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ScenarioLoader, AControllerStepThatIsNoMultipleOfTheLoopPeriodIsRejected) {
+  EXPECT_NO_THROW(loadScenario("scenarios/paper/tracking_helix.yaml", {"controller.sample_time_s=0.2"}));
+  try {
+    loadScenario("scenarios/paper/tracking_helix.yaml", {"controller.sample_time_s=0.07"});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("predicts in steps of 0.07 s but is called every 0.05 s"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(loadScenario("scenarios/paper/tracking_helix.yaml", {"controller.sample_time_s=0.02"}), ScenarioError);
+}
+
 TEST(ScenarioLoader, DurationGivesSteps) {
   const fs::path file = fs::temp_directory_path() / "stylet_duration_test.yaml";
   std::ofstream(file)
@@ -84,9 +124,10 @@ TEST(ScenarioLoader, MissingFileIsAnError) {
 TEST(ScenarioSchema, ReadmeDocumentsEveryKey) {
   std::ifstream in("scenarios/README.md");
   const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(readme.find(scenarioSchemaMarkdown()), std::string::npos)
-      << "regenerate the table: stylet schema > the key table in scenarios/README.md";
-  for (const KeySpec& spec : scenarioSchema()) {
+  const std::vector<KeySpec> keys = documentedScenarioKeys();
+  EXPECT_NE(readme.find(schemaMarkdown(keys)), std::string::npos)
+      << "regenerate the table: scripts/update_scenario_docs.sh";
+  for (const KeySpec& spec : keys) {
     EXPECT_FALSE(spec.doc.empty()) << spec.path;
   }
 }

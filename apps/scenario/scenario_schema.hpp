@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Every key a scenario file may hold: its type, unit, default, range and meaning. The loader validates
-/// against this table and fills defaults from it; scenarios/README.md is generated from it.
+/// What a scenario key may hold: its type, unit, default, range and meaning (KeySpec), and the set of keys one
+/// scenario is checked against (ScenarioSchema): the host's own keys and those its plugins declare.
 
 #include <limits>
 #include <string>
@@ -30,9 +30,10 @@ struct KeySpec {
   std::string default_yaml;  ///< YAML text of the default; empty with required = false: none
   std::string doc;
   bool required = false;
-  double minimum = -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and vector entries
+  double minimum = -std::numeric_limits<double>::infinity();  ///< for numbers and list entries
   double maximum = std::numeric_limits<double>::infinity();
   bool minimum_exclusive = false;
+  bool maximum_exclusive = false;
   bool allow_infinity = false;
   std::vector<std::string> choices;
   int row_width = 3;  ///< numbers per row of a point_list
@@ -42,15 +43,23 @@ struct KeySpec {
   std::vector<std::string> only_when_values;
 };
 
-const std::vector<KeySpec>& scenarioSchema();
-const KeySpec* findKeySpec(const std::string& path);
-/// True when some key lies below `path` (it is a section).
-bool isSchemaSection(const std::string& path);
-/// Keys directly below a section, for "expected one of" messages.
-std::vector<std::string> sectionKeys(const std::string& section);
+class ScenarioSchema final {
+ public:
+  explicit ScenarioSchema(std::vector<KeySpec> keys);
+  const std::vector<KeySpec>& keys() const { return keys_; }
+  const KeySpec* find(const std::string& path) const;
+  /// True when some key lies below `path` (it is a section).
+  bool isSection(const std::string& path) const;
+  /// Keys directly below a section, for "expected one of" messages.
+  std::vector<std::string> sectionKeys(const std::string& section) const;
+
+ private:
+  std::vector<KeySpec> keys_;
+};
+
 /// Human text for what a key expects, e.g. "a number > 0 (s)".
 std::string describeExpected(const KeySpec& spec);
-/// The scenario key reference as Markdown.
-std::string scenarioSchemaMarkdown();
+/// A key reference as a Markdown table.
+std::string schemaMarkdown(const std::vector<KeySpec>& keys);
 
 }  // namespace stylet

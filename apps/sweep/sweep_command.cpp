@@ -193,8 +193,8 @@ int runSweepCommand(const SweepOptions& options) {
     std::printf("\n");
     std::fflush(stdout);
     if (!row.finished) {
-      std::cerr << "stopped safely: run " << name << ": " << r.outcome.stop_reason
-                << " (tensions released, insertion stopped)\n";
+      std::cerr << "stopped safely: run " << name << ": " << r.outcome.stop_reason << " ("
+                << r.outcome.safeStateText() << ")\n";
       exit_code = kExitRunStopped;
     }
   }

@@ -5,147 +5,151 @@
 
 #include "controller/bilinear_mpc.hpp"
 #include "plugins/plugin_config.hpp"
-#include "plugins/plugin_guard.hpp"
 
 namespace stylet {
 namespace {
 
-MpcSettings readMpcSettings(const YAML::Node& config) {
-  const std::string p = "controller";
+MpcSettings readMpcSettings(const sdk::Config& config) {
   MpcSettings s;
-  s.horizon = readInteger(config, "horizon", p);
-  s.sample_time_s = readNumber(config, "sample_time_s", p);
-  const std::string model = readString(config, "prediction_model", p);
-  const auto discretization = parseDiscretization(model);
-  if (!discretization) throw ConfigError(p + ".prediction_model: expected euler, euler_normalized or exact");
-  s.prediction_model = *discretization;
-  const auto mode = parseReferenceMode(readString(config, "reference_mode", p));
-  if (!mode) throw ConfigError(p + ".reference_mode: expected preview or held");
-  s.reference_mode = *mode;
-  const auto space = parseInputSpace(readString(config, "input_space", p));
-  if (!space) throw ConfigError(p + ".input_space: expected virtual or tensions");
-  s.input_space = *space;
-  s.position_weight = readVector3(config, "position_weight", p);
-  s.virtual_input_weight = readVector3(config, "virtual_input_weight", p);
-  s.tension_space_speed_weight = readNumber(config, "tension_space_speed_weight", p);
-  s.tension_space_tension_weight = readNumber(config, "tension_space_tension_weight", p);
-  s.min_insertion_speed_mm_per_s = readNumber(config, "min_insertion_speed_mm_per_s", p);
-  s.max_insertion_speed_mm_per_s = readNumber(config, "max_insertion_speed_mm_per_s", p);
-  s.max_bend_rate_rad_per_s = readNumber(config, "max_bend_rate_rad_per_s", p);
-  const YAML::Node solver = config["solver"];
-  s.solver.algorithm = readString(solver, "algorithm", p + ".solver");
-  s.solver.relative_x_tolerance = readNumber(solver, "relative_x_tolerance", p + ".solver");
-  s.solver.relative_cost_tolerance = readNumber(solver, "relative_cost_tolerance", p + ".solver");
-  s.solver.max_evaluations = readInteger(solver, "max_evaluations", p + ".solver");
-  s.solver.max_time_s = readNumber(solver, "max_time_s", p + ".solver");
+  s.horizon = static_cast<int>(config.integer("horizon"));
+  // Without its own step the MPC predicts at the host's loop period.
+  s.sample_time_s = config.has("sample_time_s") ? config.number("sample_time_s") : config.loopPeriodS();
+  s.prediction_model = *parseDiscretization(config.text("prediction_model"));
+  s.reference_mode = *parseReferenceMode(config.text("reference_mode"));
+  s.input_space = *parseInputSpace(config.text("input_space"));
+  s.position_weight = toVector3(config.vector3("position_weight"));
+  s.virtual_input_weight = toVector3(config.vector3("virtual_input_weight"));
+  s.tension_space_speed_weight = config.number("tension_space_speed_weight");
+  s.tension_space_tension_weight = config.number("tension_space_tension_weight");
+  s.min_insertion_speed_mm_per_s = config.number("min_insertion_speed_mm_per_s");
+  s.max_insertion_speed_mm_per_s = config.number("max_insertion_speed_mm_per_s");
+  if (!(s.min_insertion_speed_mm_per_s < s.max_insertion_speed_mm_per_s))
+    throw ConfigError("min_insertion_speed_mm_per_s: must be below max_insertion_speed_mm_per_s");
+  s.max_bend_rate_rad_per_s = config.number("max_bend_rate_rad_per_s");
+  s.solver.algorithm = config.text("solver.algorithm");
+  s.solver.relative_x_tolerance = config.number("solver.relative_x_tolerance");
+  s.solver.relative_cost_tolerance = config.number("solver.relative_cost_tolerance");
+  s.solver.max_evaluations = static_cast<int>(config.integer("solver.max_evaluations"));
+  s.solver.max_time_s = config.number("solver.max_time_s");
   return s;
 }
 
-struct MpcInstance {
-  MpcInstance(const MpcSettings& settings, const TensionMappingParameters& mapping)
-      : mpc(settings, TensionMapping(mapping)) {}
-  BilinearMpc mpc;
-  std::string last_error;
-};
+class MpcController final : public sdk::Controller {
+ public:
+  explicit MpcController(const sdk::Config& config) : mpc_(makeMpc(config)) {}
 
-void* create(const char* config_text, char* error, size_t capacity) {
-  return guardedCreate(error, capacity, [&] {
+  static void declareKeys(sdk::KeyTable& keys);
+  static const char* statusName(uint32_t status) {
+    if (status > static_cast<uint32_t>(MpcStatus::invalid_input)) return "unknown";
+    return mpcStatusName(static_cast<MpcStatus>(status)).data();
+  }
+
+  sdk::ControllerTiming timing() const override {
+    return {static_cast<uint32_t>(mpc_.previewLength()), mpc_.settings().sample_time_s};
+  }
+  void reset() override { mpc_.reset(); }
+  void update(const stylet_measurement& measurement, const double* preview_mm, uint32_t preview_count,
+              stylet_command& command, stylet_controller_report& report) override;
+
+ private:
+  static BilinearMpc makeMpc(const sdk::Config& config) {
+    const MpcSettings settings = readMpcSettings(config);  // in key order, so errors come in that order
     try {
-      const YAML::Node config = parseConfigText(config_text);
-      const MpcSettings settings =
-          readMpcSettings(config);  // read in key order, so errors come in that order
-      return new MpcInstance(settings, readTensionMapping(config["mapping"], "controller.mapping"));
+      return BilinearMpc(settings, TensionMapping(readTensionMapping(config, "mapping.", "controller.mapping")));
     } catch (const std::invalid_argument& e) {
       throw ConfigError(std::string("controller: ") + e.what());
     }
-  });
-}
-
-void destroy(void* instance) { delete static_cast<MpcInstance*>(instance); }
-
-uint32_t previewLength(const void* instance) {
-  return static_cast<uint32_t>(static_cast<const MpcInstance*>(instance)->mpc.previewLength());
-}
-
-stylet_status reset(void* instance) {
-  auto* self = static_cast<MpcInstance*>(instance);
-  return guardedCall(self->last_error, STYLET_INTERNAL_ERROR, [&] {
-    self->mpc.reset();
-    return STYLET_OK;
-  });
-}
-
-stylet_status update(void* instance, const stylet_measurement* measurement,
-                     const double* reference_preview_mm, uint32_t preview_count, stylet_command* command,
-                     stylet_controller_report* report) {
-  auto* self = static_cast<MpcInstance*>(instance);
-  return guardedCall(self->last_error, STYLET_INTERNAL_ERROR, [&] {
-    *command = stylet_command{};
-    *report = stylet_controller_report{};
-    for (double& v : report->planned_tip_position_mm) v = std::nan("");
-    if (measurement == nullptr || reference_preview_mm == nullptr ||
-        preview_count != static_cast<uint32_t>(self->mpc.previewLength())) {
-      self->last_error =
-          "update: reference preview must have " + std::to_string(self->mpc.previewLength()) + " points";
-      return STYLET_INVALID_INPUT;
-    }
-    const uint32_t needed = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
-    if ((measurement->valid_fields & needed) != needed) {
-      self->last_error = "update: the measurement has no tip position and direction";
-      return STYLET_INVALID_INPUT;
-    }
-    const TipState state = makeTipState(Eigen::Vector3d(measurement->tip_position_mm),
-                                        Eigen::Vector3d(measurement->tip_direction));
-    const Eigen::Map<const Eigen::Matrix3Xd> preview(reference_preview_mm, 3, preview_count);
-    const MpcStepResult result = self->mpc.solve(state, preview);
-    report->solver_status = static_cast<uint32_t>(result.status);
-    report->iterations = static_cast<uint32_t>(result.evaluations);
-    report->cost = result.cost;
-    if (result.status == MpcStatus::invalid_input) {
-      self->last_error = "update: non-finite measurement or reference";
-      return STYLET_INVALID_INPUT;
-    }
-    if (result.status == MpcStatus::solver_failure && !std::isfinite(result.cost)) {
-      self->last_error = "update: the solver found no finite solution";
-      return STYLET_SOLVER_FAILURE;
-    }
-    command->insertion_speed_mm_per_s = result.virtual_input(0);
-    command->bend_rate_rad_per_s[0] = result.virtual_input(1);
-    command->bend_rate_rad_per_s[1] = result.virtual_input(2);
-    for (int j = 0; j < 3; ++j) {
-      command->tendon_tension_N[j] = result.tensions.tensions_N(j);
-      if (result.tensions.saturated[static_cast<std::size_t>(j)])
-        report->flags |= STYLET_REPORT_TENSION_SATURATED;
-    }
-    if (!result.tensions.reachable) report->flags |= STYLET_REPORT_TENSIONS_UNREACHABLE;
-    return STYLET_OK;
-  });
-}
-
-const char* statusName(uint32_t status) {
-  if (status > static_cast<uint32_t>(MpcStatus::invalid_input)) return "unknown";
-  return mpcStatusName(static_cast<MpcStatus>(status)).data();
-}
-
-const char* lastError(const void* instance) {
-  return static_cast<const MpcInstance*>(instance)->last_error.c_str();
-}
-
-const stylet_controller_api kApi = {
-    STYLET_PLUGIN_ABI_VERSION,
-    sizeof(stylet_controller_api),
-    "bilinear_mpc",
-    "Bilinear MPC of the OncoReach stylet (virtual or tension input space), NLopt, with tendon mapping",
-    &create,
-    &destroy,
-    &previewLength,
-    &reset,
-    &update,
-    &statusName,
-    &lastError,
+  }
+  BilinearMpc mpc_;
 };
+
+void MpcController::update(const stylet_measurement& measurement, const double* preview_mm,
+                           uint32_t preview_count, stylet_command& command, stylet_controller_report& report) {
+  if (preview_count != static_cast<uint32_t>(mpc_.previewLength()))
+    throw sdk::Error(STYLET_INVALID_INPUT,
+                     "update: reference preview must have " + std::to_string(mpc_.previewLength()) + " points");
+  const uint32_t needed = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
+  if ((measurement.valid_fields & needed) != needed)
+    throw sdk::Error(STYLET_INVALID_INPUT, "update: the measurement has no tip position and direction");
+  const TipState state =
+      makeTipState(Eigen::Vector3d(measurement.tip_position_mm), Eigen::Vector3d(measurement.tip_direction));
+  const Eigen::Map<const Eigen::Matrix3Xd> preview(preview_mm, 3, preview_count);
+  const MpcStepResult result = mpc_.solve(state, preview);
+  report.solver_status = static_cast<uint32_t>(result.status);
+  report.iterations = static_cast<uint32_t>(result.evaluations);
+  report.cost = result.cost;
+  if (result.status == MpcStatus::invalid_input)
+    throw sdk::Error(STYLET_INVALID_INPUT, "update: non-finite measurement or reference");
+  if (result.status == MpcStatus::solver_failure && !std::isfinite(result.cost))
+    throw sdk::Error(STYLET_SOLVER_FAILURE, "update: the solver found no finite solution");
+  command.insertion_speed_mm_per_s = result.virtual_input(0);
+  command.bend_rate_rad_per_s[0] = result.virtual_input(1);
+  command.bend_rate_rad_per_s[1] = result.virtual_input(2);
+  for (int j = 0; j < 3; ++j) {
+    command.tendon_tension_N[j] = result.tensions.tensions_N(j);
+    if (result.tensions.saturated[static_cast<std::size_t>(j)]) report.flags |= STYLET_REPORT_TENSION_SATURATED;
+  }
+  if (!result.tensions.reachable) report.flags |= STYLET_REPORT_TENSIONS_UNREACHABLE;
+}
+
+std::string yamlList(const Eigen::Vector3d& v) { return sdk::yamlList({v(0), v(1), v(2)}); }
+
+void MpcController::declareKeys(sdk::KeyTable& k) {
+  const MpcSettings d;
+  k.choice("input_space", {"virtual", "tensions"}, std::string(inputSpaceName(d.input_space)),
+           "virtual: the paper's MPC over (u_s, u_x, u_y), tensions mapped afterwards; tensions: the "
+           "tension-aware MPC over (u_s, tau_1..3) with 0 <= tau <= max_tension_N.");
+  k.integer("horizon", std::to_string(d.horizon), "Prediction horizon N (stages).").atLeast(1).atMost(200);
+  k.number("sample_time_s", "s", "",
+           "Prediction step; defaults to the loop period (the scenario's sample_time_s). A whole multiple of "
+           "the loop period: the host samples the reference preview at this step.")
+      .above(0.0)
+      .atMost(3600.0);
+  k.choice("prediction_model", {"euler", "euler_normalized", "exact"}, "euler_normalized",
+           "Discretization the MPC predicts with.");
+  k.choice("reference_mode", {"preview", "held"}, std::string(referenceModeName(d.reference_mode)),
+           "preview: stage i sees p_ref(t_k + i Ts); held: every stage sees p_ref(t_k).");
+  k.vector3("position_weight", "1/mm^2", yamlList(d.position_weight), "diag Q of eq. 8.").atLeast(0.0);
+  k.vector3("virtual_input_weight", "", yamlList(d.virtual_input_weight),
+            "diag R of eq. 8 for (u_s [mm/s], u_x, u_y [rad/s]) (virtual input space).")
+      .atLeast(0.0);
+  k.number("tension_space_speed_weight", "s^2/mm^2", sdk::yamlNumber(d.tension_space_speed_weight),
+           "Weight on u_s^2 (tension input space).")
+      .atLeast(0.0);
+  k.number("tension_space_tension_weight", "1/N^2", sdk::yamlNumber(d.tension_space_tension_weight),
+           "Weight on |tau|^2 (tension input space); picks the least common-mode tension.")
+      .atLeast(0.0);
+  k.number("min_insertion_speed_mm_per_s", "mm/s", sdk::yamlNumber(d.min_insertion_speed_mm_per_s),
+           "Lower bound on u_s.")
+      .atLeast(-1000.0)
+      .atMost(1000.0);
+  k.number("max_insertion_speed_mm_per_s", "mm/s", sdk::yamlNumber(d.max_insertion_speed_mm_per_s),
+           "Upper bound on u_s.")
+      .atLeast(-1000.0)
+      .atMost(1000.0);
+  k.number("max_bend_rate_rad_per_s", "rad/s", sdk::yamlNumber(d.max_bend_rate_rad_per_s),
+           "Bound on |u_x| and |u_y| (virtual input space).")
+      .atLeast(0.0)
+      .atMost(1000.0);
+  declareMappingKeys(k, "mapping.", "controller");
+  // The plugin's solver defaults are the ones the paper's figures were measured with (LD_MMA reports
+  // convergence at every step); the library's own defaults favour speed.
+  k.text("solver.algorithm", "LD_MMA", "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ.");
+  k.number("solver.relative_x_tolerance", "", "1e-8", "NLopt xtol_rel.").atLeast(0.0).atMost(1.0);
+  k.number("solver.relative_cost_tolerance", "", "1e-10", "NLopt ftol_rel.").atLeast(0.0).atMost(1.0);
+  k.integer("solver.max_evaluations", "500",
+            "Objective evaluations per solve; the best point so far is used when reached.")
+      .atLeast(1)
+      .atMost(1e7);
+  k.number("solver.max_time_s", "s", sdk::yamlNumber(d.solver.max_time_s), "Wall time per solve; 0 = none.")
+      .atLeast(0.0)
+      .atMost(3600.0);
+}
 
 }  // namespace
 }  // namespace stylet
 
-extern "C" STYLET_EXPORT const stylet_controller_api* stylet_controller_entry(void) { return &stylet::kApi; }
+STYLET_CONTROLLER_PLUGIN(stylet::MpcController, "bilinear_mpc",
+                         "Bilinear MPC of the OncoReach stylet (virtual or tension input space), NLopt, with "
+                         "tendon mapping",
+                         "4.0.0")

@@ -1,37 +1,57 @@
 // The geometric model of the paper as a driver plugin.
 
-#include "plugins/driver_adapter.hpp"
+#include "plugins/plant_driver_plugin.hpp"
+#include "plugins/plugin_config.hpp"
 #include "simulation/geometric_plant.hpp"
 
 namespace stylet {
 namespace {
 
-std::unique_ptr<PlantDriver> makeGeometricPlant(const YAML::Node& config) {
-  const std::string p = "plant";
+std::unique_ptr<PlantDriver> makeGeometricPlant(const sdk::Config& config) {
   GeometricPlantSettings settings;
-  const auto discretization = parseDiscretization(readString(config, "discretization", p));
-  if (!discretization) throw ConfigError(p + ".discretization: expected euler, euler_normalized or exact");
-  settings.discretization = *discretization;
-  const auto input = parsePlantInput(readString(config, "input", p));
-  if (!input) throw ConfigError(p + ".input: expected virtual or tensions");
-  settings.input = *input;
-  settings.initial_state = makeTipState(readVector3(config, "initial_position_mm", p),
-                                        readVector3(config, "initial_direction", p));
-  settings.substeps = readInteger(config, "substeps", p);
-  settings.mapping = readTensionMapping(config["mapping"], p + ".mapping");
-  return std::make_unique<GeometricPlant>(settings);
+  if (toVector3(config.vector3("initial_direction")).norm() < 1e-9)
+    throw ConfigError("initial_direction: must not be the zero vector");
+  settings.discretization = *parseDiscretization(config.text("discretization"));
+  settings.input = *parsePlantInput(config.text("input"));
+  settings.initial_state = makeTipState(toVector3(config.vector3("initial_position_mm")),
+                                        toVector3(config.vector3("initial_direction")));
+  settings.substeps = static_cast<int>(config.integer("substeps"));
+  settings.tube_radius_mm = config.number("tube_radius_mm");
+  settings.mapping = readTensionMapping(config, "mapping.", "plant.mapping");
+  try {
+    return std::make_unique<GeometricPlant>(settings);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("plant: ") + e.what());
+  }
 }
 
-stylet_driver_api makeApi() {
-  stylet_driver_api api{};
-  fillDriverApi(api, "geometric", "The paper's geometric bilinear model (eqs. 1-7) as a plant",
-                &makeGeometricPlant);
-  return api;
-}
+class GeometricDriver final : public PlantDriverPlugin {
+ public:
+  explicit GeometricDriver(const sdk::Config& config) : PlantDriverPlugin(makeGeometricPlant(config)) {}
 
-const stylet_driver_api kApi = makeApi();
+  static void declareKeys(sdk::KeyTable& keys) {
+    const GeometricPlantSettings d;
+    keys.choice("discretization", {"euler", "euler_normalized", "exact"}, "euler_normalized",
+                "How the plant integrates: eq. 7 as written, eq. 7 then d <- d/|d|, or the exact zero-order-hold "
+                "solution.");
+    keys.choice("input", {"virtual", "tensions"}, "virtual",
+                "virtual: the plant applies (u_s, u_x, u_y) as commanded (the paper's simulation); tensions: it "
+                "applies u_s and its own forward mapping of the commanded tensions.");
+    keys.vector3("initial_position_mm", "mm", "[0, 0, 0]", "Tip position at t = 0.");
+    keys.vector3("initial_direction", "", "[0, 0, 1]", "Tip direction at t = 0 (normalised; must not be zero).");
+    keys.integer("substeps", std::to_string(d.substeps), "Integration substeps per control period.")
+        .atLeast(1)
+        .atMost(1e6);
+    keys.number("tube_radius_mm", "mm", sdk::yamlNumber(d.tube_radius_mm),
+                "Radius of the tube drawn along the traced path (renders, plots): the 15-gauge needle's.")
+        .atLeast(0.0)
+        .atMost(50.0);
+    declareMappingKeys(keys, "mapping.", "plant");
+  }
+};
 
 }  // namespace
 }  // namespace stylet
 
-extern "C" STYLET_EXPORT const stylet_driver_api* stylet_driver_entry(void) { return &stylet::kApi; }
+STYLET_DRIVER_PLUGIN(stylet::GeometricDriver, "geometric", "The paper's geometric bilinear model (eqs. 1-7) as a plant",
+                     "4.0.0", stylet::kSimulatorCapabilities)

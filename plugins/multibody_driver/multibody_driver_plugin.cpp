@@ -1,60 +1,189 @@
-// The Simbody multibody stylet in the tissue spring field as a driver plugin.
+// The Simbody multibody stylet in the tissue spring field as a driver plugin. Every key's default comes from
+// the parameter structs (simulation/multibody/multibody_parameters.hpp), so it is written once.
 
-#include "plugins/driver_adapter.hpp"
+#include "plugins/plant_driver_plugin.hpp"
+#include "plugins/plugin_config.hpp"
 #include "simulation/multibody/multibody_plant.hpp"
 
 namespace stylet {
 namespace {
 
-StyletGeometry readGeometry(const YAML::Node& node, const std::string& p) {
+using sdk::yamlNumber;
+
+std::string yamlVector(const Eigen::Vector3d& v) { return sdk::yamlVector3(v(0), v(1), v(2)); }
+
+void declareGeometryKeys(sdk::KeyTable& k) {
+  const StyletGeometry d;
+  const std::string s = "stylet.";
+  k.integer(s + "shaft_link_count", std::to_string(d.shaft_link_count),
+            "Rigid links of the proximal shaft (numerical: refine it in the convergence study).")
+      .atLeast(1)
+      .atMost(2000);
+  k.number(s + "shaft_link_length_mm", "mm", yamlNumber(d.shaft_link_length_mm),
+           "Length of each shaft link; 24 x 10 mm + the articulated section = 280 mm of stylet.")
+      .above(0.0)
+      .atMost(1000.0);
+  k.number(s + "shaft_bending_stiffness_N_mm2", "N mm^2", yamlNumber(d.shaft_bending_stiffness_N_mm2),
+           "EI of the shaft: nitinol tube (E 75 GPa, 1.3/0.9 mm: 8100) plus the 15-gauge plastic needle (~900).")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(s + "shaft_torsion_stiffness_N_mm2", "N mm^2", yamlNumber(d.shaft_torsion_stiffness_N_mm2),
+           "GJ of the shaft: EI / (1 + nu) with nu = 0.33.")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(s + "shaft_tendon_radius_mm", "mm", yamlNumber(d.shaft_tendon_radius_mm),
+           "Tendon distance from the axis in the shaft; 0: they run free in the tube's lumen.")
+      .atLeast(0.0)
+      .atMost(10.0);
+  k.integer(s + "articulated_link_count", std::to_string(d.articulated_link_count),
+            "Links of the distal articulated section (a physical count: 8 ceramic joints).")
+      .atLeast(1)
+      .atMost(1000);
+  k.number(s + "articulated_pitch_mm", "mm", yamlNumber(d.articulated_pitch_mm),
+           "Joint-to-joint pitch of the articulated section (40 mm long with 8 links).")
+      .above(0.0)
+      .atMost(100.0);
+  k.number(s + "articulated_bending_stiffness_N_mm2", "N mm^2", yamlNumber(d.articulated_bending_stiffness_N_mm2),
+           "Equivalent EI of the articulated section (its elastic core); with the tissue defaults it puts the "
+           "calibrated c near the paper's 3.7e-4 1/(mm N).")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(s + "articulated_torsion_stiffness_N_mm2", "N mm^2", yamlNumber(d.articulated_torsion_stiffness_N_mm2),
+           "Equivalent GJ of the articulated section: EI / (1 + nu).")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(s + "via_point_setback_fraction", "", yamlNumber(d.via_point_setback_fraction),
+           "Routing holes of the articulated links sit this fraction of the pitch from the joints (1 mm: disk "
+           "thickness); in the shaft the tendons pass at the joints.")
+      .atLeast(0.0)
+      .atMost(0.49);
+  k.numberOrVector3(s + "tendon_radius_mm", "mm", yamlVector(d.tendon_radius_mm),
+                    "Channel radius of each tendon in the articulated section (routing-disk holes); give three to "
+                    "model a channel offset.")
+      .atLeast(0.0)
+      .atMost(10.0);
+  k.numberOrVector3(s + "tendon_friction_coefficient", "", yamlVector(d.tendon_friction_coefficient),
+                    "Capstan friction per tendon along its route (tension drops by exp(-mu alpha) past each turn "
+                    "alpha).")
+      .atLeast(0.0)
+      .atMost(10.0);
+  k.number(s + "tendon_angle_offset_rad", "rad", yamlNumber(d.tendon_angle_offset_rad),
+           "theta_e: tendon j bends the tip like the mapping's tendon j (direction 2 pi j / 3 - theta_e in the "
+           "curvature plane).")
+      .atLeast(-100.0)
+      .atMost(100.0);
+  k.number(s + "outer_radius_mm", "mm", yamlNumber(d.outer_radius_mm),
+           "Drawing only (renders, shape): the stylet's outer radius (nitinol tube, 1.3 mm).")
+      .above(0.0)
+      .atMost(10.0);
+  k.number(s + "disk_radius_mm", "mm", yamlNumber(d.disk_radius_mm),
+           "Drawing only: radius of the articulated section's routing disks.")
+      .above(0.0)
+      .atMost(10.0);
+}
+
+void declareTissueKeys(sdk::KeyTable& k) {
+  const TissueParameters d;
+  const std::string t = "tissue.";
+  k.number(t + "young_modulus_N_mm2", "N/mm^2", yamlNumber(d.young_modulus_N_mm2), "SimuGel, E ~ 0.19 MPa.")
+      .above(0.0)
+      .atMost(1e5);
+  k.number(t + "lateral_stiffness_factor", "", yamlNumber(d.lateral_stiffness_factor),
+           "Lateral spring per unit length k = factor E: a Winkler modulus of order E for a thin rod in an "
+           "elastic medium; 1.3 gives k = 0.25 N/mm^2.")
+      .above(0.0)
+      .atMost(1e3);
+  k.number(t + "lateral_damping_N_s_per_mm2", "N s/mm^2", yamlNumber(d.lateral_damping_N_s_per_mm2),
+           "Viscous part of the lateral springs per unit length (backward Euler per increment).")
+      .atLeast(0.0)
+      .atMost(1e6);
+  k.number(t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
+           "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting line "
+           "(numerical: raise it in the convergence study).")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(t + "guide_stiffness_N_per_mm2", "N/mm^2", yamlNumber(d.guide_stiffness_N_per_mm2),
+           "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface.")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(t + "axial_friction_N_per_mm", "N/mm", yamlNumber(d.axial_friction_N_per_mm),
+           "Axial friction along the inserted length (about 1 N at 200 mm in gel).")
+      .atLeast(0.0)
+      .atMost(1e3);
+  k.number(t + "cutting_force_N", "N", yamlNumber(d.cutting_force_N), "Cutting force at the tip.")
+      .atLeast(0.0)
+      .atMost(1e3);
+  k.number(t + "pre_inserted_depth_mm", "mm", yamlNumber(d.pre_inserted_depth_mm),
+           "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at t = 0 is the "
+           "origin, the tissue surface lies at z = -this.")
+      .atLeast(0.0)
+      .atMost(1e4);
+}
+
+void declareSolverKeys(sdk::KeyTable& k) {
+  const QuasiStaticSettings d;
+  const std::string n = "solver.";
+  k.number(n + "max_increment_mm", "mm", yamlNumber(d.max_increment_mm), "Stage travel per quasi-static equilibrium.")
+      .above(0.0)
+      .atMost(100.0);
+  k.integer(n + "samples_per_link", std::to_string(d.samples_per_link), "Tissue spring stations per link.")
+      .atLeast(1)
+      .atMost(64);
+  k.number(n + "angle_tolerance_rad", "rad", yamlNumber(d.angle_tolerance_rad),
+           "Newton iterations stop when no joint angle changes by more.")
+      .above(0.0)
+      .atMost(1.0);
+  k.integer(n + "max_iterations", std::to_string(d.max_iterations),
+            "Newton iterations per increment before the plant reports failure.")
+      .atLeast(1)
+      .atMost(100000);
+}
+
+StyletGeometry readGeometry(const sdk::Config& c) {
   StyletGeometry g;
-  g.shaft_link_count = readInteger(node, "shaft_link_count", p);
-  g.shaft_link_length_mm = readNumber(node, "shaft_link_length_mm", p);
-  g.shaft_bending_stiffness_N_mm2 = readNumber(node, "shaft_bending_stiffness_N_mm2", p);
-  g.shaft_torsion_stiffness_N_mm2 = readNumber(node, "shaft_torsion_stiffness_N_mm2", p);
-  g.shaft_tendon_radius_mm = readNumber(node, "shaft_tendon_radius_mm", p);
-  g.articulated_link_count = readInteger(node, "articulated_link_count", p);
-  g.articulated_pitch_mm = readNumber(node, "articulated_pitch_mm", p);
-  g.articulated_bending_stiffness_N_mm2 = readNumber(node, "articulated_bending_stiffness_N_mm2", p);
-  g.articulated_torsion_stiffness_N_mm2 = readNumber(node, "articulated_torsion_stiffness_N_mm2", p);
-  g.via_point_setback_fraction = readNumber(node, "via_point_setback_fraction", p);
-  g.tendon_radius_mm = readNumberOrVector3(node, "tendon_radius_mm", p);
-  g.tendon_friction_coefficient = readNumberOrVector3(node, "tendon_friction_coefficient", p);
-  g.tendon_angle_offset_rad = readNumber(node, "tendon_angle_offset_rad", p);
+  const std::string s = "stylet.";
+  g.shaft_link_count = static_cast<int>(c.integer(s + "shaft_link_count"));
+  g.shaft_link_length_mm = c.number(s + "shaft_link_length_mm");
+  g.shaft_bending_stiffness_N_mm2 = c.number(s + "shaft_bending_stiffness_N_mm2");
+  g.shaft_torsion_stiffness_N_mm2 = c.number(s + "shaft_torsion_stiffness_N_mm2");
+  g.shaft_tendon_radius_mm = c.number(s + "shaft_tendon_radius_mm");
+  g.articulated_link_count = static_cast<int>(c.integer(s + "articulated_link_count"));
+  g.articulated_pitch_mm = c.number(s + "articulated_pitch_mm");
+  g.articulated_bending_stiffness_N_mm2 = c.number(s + "articulated_bending_stiffness_N_mm2");
+  g.articulated_torsion_stiffness_N_mm2 = c.number(s + "articulated_torsion_stiffness_N_mm2");
+  g.via_point_setback_fraction = c.number(s + "via_point_setback_fraction");
+  g.tendon_radius_mm = toVector3(c.vector3(s + "tendon_radius_mm"));
+  g.tendon_friction_coefficient = toVector3(c.vector3(s + "tendon_friction_coefficient"));
+  g.tendon_angle_offset_rad = c.number(s + "tendon_angle_offset_rad");
+  g.outer_radius_mm = c.number(s + "outer_radius_mm");
+  g.disk_radius_mm = c.number(s + "disk_radius_mm");
   return g;
 }
 
-TissueParameters readTissue(const YAML::Node& node, const std::string& p) {
+TissueParameters readTissue(const sdk::Config& c) {
   TissueParameters t;
-  t.young_modulus_N_mm2 = readNumber(node, "young_modulus_N_mm2", p);
-  t.lateral_stiffness_factor = readNumber(node, "lateral_stiffness_factor", p);
-  t.lateral_damping_N_s_per_mm2 = readNumber(node, "lateral_damping_N_s_per_mm2", p);
-  t.tip_lateral_stiffness_N_per_mm = readNumber(node, "tip_lateral_stiffness_N_per_mm", p);
-  t.guide_stiffness_N_per_mm2 = readNumber(node, "guide_stiffness_N_per_mm2", p);
-  t.axial_friction_N_per_mm = readNumber(node, "axial_friction_N_per_mm", p);
-  t.cutting_force_N = readNumber(node, "cutting_force_N", p);
-  t.pre_inserted_depth_mm = readNumber(node, "pre_inserted_depth_mm", p);
+  const std::string p = "tissue.";
+  t.young_modulus_N_mm2 = c.number(p + "young_modulus_N_mm2");
+  t.lateral_stiffness_factor = c.number(p + "lateral_stiffness_factor");
+  t.lateral_damping_N_s_per_mm2 = c.number(p + "lateral_damping_N_s_per_mm2");
+  t.tip_lateral_stiffness_N_per_mm = c.number(p + "tip_lateral_stiffness_N_per_mm");
+  t.guide_stiffness_N_per_mm2 = c.number(p + "guide_stiffness_N_per_mm2");
+  t.axial_friction_N_per_mm = c.number(p + "axial_friction_N_per_mm");
+  t.cutting_force_N = c.number(p + "cutting_force_N");
+  t.pre_inserted_depth_mm = c.number(p + "pre_inserted_depth_mm");
   return t;
 }
 
-QuasiStaticSettings readSolver(const YAML::Node& node, const std::string& p) {
-  QuasiStaticSettings s;
-  s.max_increment_mm = readNumber(node, "max_increment_mm", p);
-  s.samples_per_link = readInteger(node, "samples_per_link", p);
-  s.angle_tolerance_rad = readNumber(node, "angle_tolerance_rad", p);
-  s.max_iterations = readInteger(node, "max_iterations", p);
-  return s;
-}
-
-std::unique_ptr<PlantDriver> makeMultibodyPlant(const YAML::Node& config) {
+std::unique_ptr<PlantDriver> makeMultibodyPlant(const sdk::Config& config) {
   MultibodyPlantSettings settings;
-  settings.geometry = readGeometry(config["stylet"], "plant.stylet");
-  settings.tissue = readTissue(config["tissue"], "plant.tissue");
-  settings.solver = readSolver(config["solver"], "plant.solver");
-  const std::string direction = readString(config, "measured_direction", "plant");
-  if (direction != "path" && direction != "tip_link")
-    throw ConfigError("plant.measured_direction: expected path or tip_link");
-  settings.measured_direction = direction == "path" ? MeasuredDirection::path : MeasuredDirection::tip_link;
+  settings.geometry = readGeometry(config);
+  settings.tissue = readTissue(config);
+  settings.solver.max_increment_mm = config.number("solver.max_increment_mm");
+  settings.solver.samples_per_link = static_cast<int>(config.integer("solver.samples_per_link"));
+  settings.solver.angle_tolerance_rad = config.number("solver.angle_tolerance_rad");
+  settings.solver.max_iterations = static_cast<int>(config.integer("solver.max_iterations"));
+  settings.measured_direction =
+      config.text("measured_direction") == "path" ? MeasuredDirection::path : MeasuredDirection::tip_link;
   try {
     return std::make_unique<MultibodyPlant>(settings);
   } catch (const std::invalid_argument& e) {
@@ -62,18 +191,24 @@ std::unique_ptr<PlantDriver> makeMultibodyPlant(const YAML::Node& config) {
   }
 }
 
-stylet_driver_api makeApi() {
-  stylet_driver_api api{};
-  fillDriverApi(
-      api, "multibody",
-      "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static",
-      &makeMultibodyPlant);
-  return api;
-}
+class MultibodyDriver final : public PlantDriverPlugin {
+ public:
+  explicit MultibodyDriver(const sdk::Config& config) : PlantDriverPlugin(makeMultibodyPlant(config)) {}
 
-const stylet_driver_api kApi = makeApi();
+  static void declareKeys(sdk::KeyTable& keys) {
+    declareGeometryKeys(keys);
+    declareTissueKeys(keys);
+    keys.choice("measured_direction", {"path", "tip_link"}, "path",
+                "What the plant reports as the tip direction: path, the direction of the last cut segment (a "
+                "tracker's estimate from successive tip positions); tip_link, the tip link's axis, which also "
+                "swings with tension at rest.");
+    declareSolverKeys(keys);
+  }
+};
 
 }  // namespace
 }  // namespace stylet
 
-extern "C" STYLET_EXPORT const stylet_driver_api* stylet_driver_entry(void) { return &stylet::kApi; }
+STYLET_DRIVER_PLUGIN(stylet::MultibodyDriver, "multibody",
+                     "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static",
+                     "4.0.0", stylet::kSimulatorCapabilities)

@@ -31,6 +31,10 @@ struct StyletGeometry {
   /// (kappa_x, kappa_y) plane, i.e. its channel lies at that angle + pi / 2 about the stylet axis.
   double tendon_angle_offset_rad = 0.0;
 
+  /// For drawing only: the stylet's outer radius (nitinol tube, 1.3 mm) and the routing disks' radius.
+  double outer_radius_mm = 0.65;
+  double disk_radius_mm = 0.8;
+
   double totalLengthMm() const {
     return shaft_link_count * shaft_link_length_mm + articulated_link_count * articulated_pitch_mm;
   }

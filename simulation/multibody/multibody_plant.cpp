@@ -1,5 +1,6 @@
 #include "simulation/multibody/multibody_plant.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace stylet {
@@ -45,12 +46,31 @@ void MultibodyPlant::advance(double duration_s) {
   time_s_ += duration_s;
 }
 
-void MultibodyPlant::release() noexcept {
+void MultibodyPlant::release() {
   insertion_speed_mm_per_s_ = 0.0;
-  try {
-    stylet_.setTensions(Eigen::Vector3d::Zero());
-  } catch (...) {
+  stylet_.setTensions(Eigen::Vector3d::Zero());
+}
+
+bool MultibodyPlant::readShape(PlantShape& shape) {
+  const StyletChain& chain = stylet_.chain();
+  const StyletGeometry& g = stylet_.geometry();
+  shape.clear();
+  shape.centerline_mm = stylet_.centerline();
+  shape.centerline_radius_mm = g.outer_radius_mm;
+  const double disk_thickness_mm = 2.0 * g.via_point_setback_fraction * g.articulated_pitch_mm;
+  for (int i = 0; i < chain.linkCount(); ++i) {
+    const Eigen::Quaterniond orientation(chain.linkRotation(i));
+    const double length = chain.linkLengthMm(i);
+    shape.bodies.push_back({chain.linkOrigin(i), orientation, length, g.outer_radius_mm, ShapeBody::Kind::link});
+    if (i < g.shaft_link_count) continue;
+    // A routing disk either side of each joint of the articulated section: the link's two hole rows.
+    for (const double along : {0.0, length - 0.5 * disk_thickness_mm}) {
+      shape.bodies.push_back({chain.stationPosition(i, Eigen::Vector3d(0, 0, along)), orientation,
+                              0.5 * disk_thickness_mm, g.disk_radius_mm, ShapeBody::Kind::disk});
+    }
   }
+  for (int j = 0; j < 3; ++j) shape.tendons_mm.push_back(stylet_.tendonRoute(j));
+  return true;
 }
 
 }  // namespace stylet

@@ -32,8 +32,9 @@ class MultibodyPlant final : public PlantDriver {
   Measurement readMeasurement() override;
   void writeCommand(const Command& command) override;
   void advance(double duration_s) override;
-  void release() noexcept override;
-  std::vector<Eigen::Vector3d> centerline() override { return stylet_.centerline(); }
+  void release() override;
+  /// The links, the routing disks of the articulated section, and the three tendons' routes.
+  bool readShape(PlantShape& shape) override;
   std::vector<double> articulatedTwist() override { return stylet_.articulatedTwist(); }
 
   const QuasiStaticStylet& stylet() const { return stylet_; }

@@ -40,7 +40,9 @@ TEST(MultibodyPlant, TissueForceVanishesAlongAStraightChannel) {
   command.virtual_input << 20.0, 0.0, 0.0;
   plant.writeCommand(command);
   plant.advance(2.0);
-  for (const auto& point : plant.centerline()) EXPECT_LT(std::hypot(point.x(), point.y()), 1e-12);
+  PlantShape shape;
+  ASSERT_TRUE(plant.readShape(shape));
+  for (const auto& point : shape.centerline_mm) EXPECT_LT(std::hypot(point.x(), point.y()), 1e-12);
   EXPECT_NEAR((plant.readMeasurement().tip_direction - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
 }
 
@@ -158,7 +160,37 @@ TEST(MultibodyPlant, MeasuresStageTensionsAndTwist) {
   EXPECT_EQ(m.tendon_tensions_N, Eigen::Vector3d(1.0, 0.0, 3.0));  // tendons only pull
   EXPECT_NEAR(m.tip_direction.norm(), 1.0, 1e-12);
   EXPECT_EQ(plant.articulatedTwist().size(), 8u);
-  EXPECT_EQ(plant.centerline().size(), 33u);
+}
+
+TEST(MultibodyPlant, ShapeHoldsEveryLinkDiskAndTendonRoute) {
+  MultibodyPlant plant(MultibodyPlantSettings{});
+  Command command;
+  command.virtual_input << 20.0, 0.0, 0.0;
+  command.tendon_tensions_N << 5.0, 0.0, 0.0;
+  plant.writeCommand(command);
+  plant.advance(2.0);
+  PlantShape shape;
+  ASSERT_TRUE(plant.readShape(shape));
+  ASSERT_EQ(shape.centerline_mm.size(), 33u);  // 32 joints and the tip
+  EXPECT_LT((shape.centerline_mm.back() - plant.readMeasurement().tip_position_mm).norm(), 1e-9);
+  int links = 0, disks = 0;
+  for (const ShapeBody& body : shape.bodies) (body.kind == ShapeBody::Kind::link ? links : disks)++;
+  EXPECT_EQ(links, 32);
+  EXPECT_EQ(disks, 16);  // two per articulated link
+  // The tip link's frame ends at the tip.
+  const ShapeBody& tip_link = shape.bodies[shape.bodies.size() - 3];
+  ASSERT_EQ(tip_link.kind, ShapeBody::Kind::link);
+  EXPECT_LT((tip_link.position_mm + tip_link.orientation * Eigen::Vector3d(0, 0, tip_link.length_mm) -
+             shape.centerline_mm.back())
+                .norm(),
+            1e-9);
+  ASSERT_EQ(shape.tendons_mm.size(), 3u);
+  for (const auto& route : shape.tendons_mm) {
+    ASSERT_EQ(route.size(), 65u);  // the base and two holes per link
+    // The last routing hole sits at the tendon radius from the tip link's axis.
+    const Eigen::Vector3d local = tip_link.orientation.inverse() * (route.back() - tip_link.position_mm);
+    EXPECT_NEAR(std::hypot(local.x(), local.y()), 0.6, 1e-9);
+  }
 }
 
 TEST(MultibodyPlant, RejectsNonPhysicalParametersAndCommands) {

@@ -162,6 +162,16 @@ std::vector<Eigen::Vector3d> QuasiStaticStylet::centerline() const {
   return points;
 }
 
+std::vector<Eigen::Vector3d> QuasiStaticStylet::tendonRoute(int tendon) const {
+  std::vector<Eigen::Vector3d> points;
+  const double base_z = baseZ(stage_travel_mm_);
+  for (const ViaPoint& via : tendon_routes_.at(static_cast<std::size_t>(tendon))) {
+    points.push_back(via.link < 0 ? Eigen::Vector3d(0, 0, base_z) + via.station
+                                  : chain_.stationPosition(via.link, via.station));
+  }
+  return points;
+}
+
 std::vector<double> QuasiStaticStylet::articulatedTwist() const {
   std::vector<double> twist;
   const Eigen::Matrix3d& shaft_end = chain_.linkRotation(geometry_.shaft_link_count - 1);

@@ -54,6 +54,10 @@ class QuasiStaticStylet {
   Eigen::Vector3d pathDirection() const;
   /// Joint centres from the base to the tip, then the tip.
   std::vector<Eigen::Vector3d> centerline() const;
+  /// Tendon j's via points in the world at the last equilibrium, base first.
+  std::vector<Eigen::Vector3d> tendonRoute(int tendon) const;
+  const StyletChain& chain() const { return chain_; }
+  const StyletGeometry& geometry() const { return geometry_; }
   /// Twist [rad] of each articulated link about its axis relative to the last shaft link.
   std::vector<double> articulatedTwist() const;
   /// Axial force [N] the stage pushes with at the last equilibrium: minus the z part of every tissue, guide,

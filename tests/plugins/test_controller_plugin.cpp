@@ -1,16 +1,16 @@
-// Deliberately broken controller plugins for the loader and safety tests; STYLET_TEST_VARIANT picks the
-// fault.
+// Deliberately broken controller plugins for the loader and safety tests, written against the raw C ABI;
+// STYLET_TEST_VARIANT picks the fault.
+
+#include <stylet/plugin_api.h>
 
 #include <cmath>
-
-#include "plugins/stylet_plugin_api.h"
 
 namespace {
 
 int g_instance = 0;
 
-void* create(const char* config_text, char* error, size_t capacity) {
-  if (config_text != nullptr && config_text[0] == 'x' && error && capacity > 8) {
+void* create(const stylet_config* config, char* error, size_t capacity) {
+  if (config != nullptr && config->yaml != nullptr && config->yaml[0] == 'x' && error && capacity > 24) {
     const char reason[] = "config starts with x";
     for (size_t i = 0; i < sizeof(reason); ++i) error[i] = reason[i];
     return nullptr;
@@ -18,12 +18,14 @@ void* create(const char* config_text, char* error, size_t capacity) {
   return &g_instance;
 }
 void destroy(void*) {}
-uint32_t previewLength(const void*) { return 1; }
+stylet_status timing(const void*, stylet_controller_timing* t) {
+  t->preview_length = 1;
+  t->prediction_step_s = 0.0;
+  return STYLET_OK;
+}
 stylet_status reset(void*) { return STYLET_OK; }
 stylet_status update(void*, const stylet_measurement*, const double*, uint32_t, stylet_command* command,
-                     stylet_controller_report* report) {
-  *report = stylet_controller_report{};
-  *command = stylet_command{};
+                     stylet_controller_report*) {
   command->insertion_speed_mm_per_s = 10.0;
   command->tendon_tension_N[0] = 20.0;  // above every tension limit: the host must clamp it
 #if STYLET_TEST_VARIANT == 4
@@ -36,19 +38,21 @@ const char* statusName(uint32_t) { return "test"; }
 const char* lastError(const void*) { return ""; }
 
 stylet_controller_api makeApi() {
-  stylet_controller_api api{STYLET_PLUGIN_ABI_VERSION,
-                            sizeof(stylet_controller_api),
-                            "test",
-                            "test plugin",
-                            &create,
-                            &destroy,
-                            &previewLength,
-                            &reset,
-                            &update,
-                            &statusName,
-                            &lastError};
+  stylet_controller_api api{};
+  api.abi_version = STYLET_PLUGIN_ABI_VERSION;
+  api.struct_size = sizeof(stylet_controller_api);
+  api.name = "test";
+  api.description = "test plugin";
+  api.version = "0";
+  api.create = &create;
+  api.destroy = &destroy;
+  api.timing = &timing;
+  api.reset = &reset;
+  api.update = &update;
+  api.status_name = &statusName;
+  api.last_error = &lastError;
 #if STYLET_TEST_VARIANT == 2
-  api.abi_version = 99;
+  api.abi_version = 3;  // a plugin of the previous major version
 #elif STYLET_TEST_VARIANT == 3
   api.struct_size = 8;
 #endif

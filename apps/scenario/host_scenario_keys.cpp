@@ -1,0 +1,264 @@
+// The keys the host itself reads: everything but the plugins' own sections.
+
+#include "apps/scenario/host_scenario_keys.hpp"
+
+#include "apps/scenario/plugin_keys.hpp"
+
+namespace stylet {
+namespace {
+
+KeySpec key(std::string path, ValueKind kind, std::string unit, std::string default_yaml, std::string doc) {
+  KeySpec spec;
+  spec.path = std::move(path);
+  spec.kind = kind;
+  spec.unit = std::move(unit);
+  spec.default_yaml = std::move(default_yaml);
+  spec.doc = std::move(doc);
+  return spec;
+}
+
+KeySpec& atLeast(KeySpec& s, double minimum, bool exclusive = false) {
+  s.minimum = minimum;
+  s.minimum_exclusive = exclusive;
+  return s;
+}
+
+KeySpec choice(std::string path, std::vector<std::string> choices, std::string default_yaml,
+               std::string doc) {
+  KeySpec s = key(std::move(path), ValueKind::choice, "", std::move(default_yaml), std::move(doc));
+  s.choices = std::move(choices);
+  return s;
+}
+
+KeySpec when(KeySpec s, std::string selector, std::vector<std::string> values) {
+  s.only_when_key = std::move(selector);
+  s.only_when_values = std::move(values);
+  return s;
+}
+
+KeySpec positive(std::string path, ValueKind kind, std::string unit, std::string default_yaml,
+                 std::string doc) {
+  KeySpec spec = key(std::move(path), kind, std::move(unit), std::move(default_yaml), std::move(doc));
+  return atLeast(spec, 0.0, kind != ValueKind::integer);
+}
+
+KeySpec nonNegative(std::string path, ValueKind kind, std::string unit, std::string default_yaml,
+                    std::string doc) {
+  KeySpec spec = key(std::move(path), kind, std::move(unit), std::move(default_yaml), std::move(doc));
+  return atLeast(spec, 0.0);
+}
+
+// Open-loop runs, calibration and the geometric-vs-multibody comparison.
+void addOpenLoopAndCalibration(std::vector<KeySpec>& k) {
+  KeySpec profile =
+      key("open_loop.profile", ValueKind::point_list, "s, mm/s, N", "",
+          "Rows [time_s, insertion_speed_mm_per_s, tau_1_N, tau_2_N, tau_3_N], each held until the "
+          "next row's time; the first row at 0 s, times increasing.");
+  profile.row_width = 5;
+  profile.row_meaning = "[time_s, speed_mm_per_s, tau1_N, tau2_N, tau3_N] rows";
+  profile.required = true;
+  k.push_back(when(profile, "mode", {"open_loop"}));
+
+  const std::size_t calibration_first = k.size();
+  const std::string c = "calibration.";
+  KeySpec levels =
+      positive(c + "tension_levels_N", ValueKind::number_list, "N", "[1, 2, 3, 4, 5, 6, 7]",
+               "Tensions of the planar calibration insertions, each on one tendon, others slack.");
+  k.push_back(levels);
+  KeySpec tendons = nonNegative(c + "tendons", ValueKind::number_list, "", "[1, 2, 3]",
+                                "Tendons to calibrate, numbered 1-3 as in the outputs (tendon j bends toward "
+                                "2 pi (j - 1) / 3 - theta_e in the curvature plane).");
+  tendons.minimum = 1;
+  tendons.maximum = 3;
+  k.push_back(tendons);
+  k.push_back(
+      positive(c + "insertion_mm", ValueKind::number, "mm", "150", "Stage travel of each insertion."));
+  k.push_back(positive(c + "insertion_speed_mm_per_s", ValueKind::number, "mm/s", "20", "Insertion speed."));
+  k.push_back(positive(c + "sample_spacing_mm", ValueKind::number, "mm", "5",
+                       "Tip positions are sampled every this much stage travel (as a camera would)."));
+  k.push_back(nonNegative(c + "skip_depth_mm", ValueKind::number, "mm", "0",
+                          "Stage travel left out of the circle fit at the start of each path."));
+  KeySpec fit_max = positive(c + "fit_max_tension_N", ValueKind::number, "N", ".inf",
+                             "Only levels up to this enter the fit of c (the linear range).");
+  fit_max.allow_infinity = true;
+  k.push_back(fit_max);
+  k.push_back(positive(c + "linearity_tolerance", ValueKind::number, "", "0.05",
+                       "A level whose curvature deviates from c tau by more than this fraction is reported "
+                       "as outside the linear range."));
+  for (std::size_t i = calibration_first; i < k.size(); ++i) k[i] = when(k[i], "mode", {"calibration"});
+  for (KeySpec& spec : keySpecsOf(compareMappingKeys(), "compare.mapping", "mode", {"open_loop"}))
+    k.push_back(std::move(spec));
+}
+
+// The scenario itself: name, timing, mode and which plugins.
+std::vector<KeySpec> topLevelKeys() {
+  std::vector<KeySpec> k;
+  k.push_back(
+      key("name", ValueKind::text, "", "", "Scenario name; defaults to the file name without .yaml."));
+  k.push_back(key("description", ValueKind::text, "", "\"\"", "Free text."));
+  KeySpec ts = key("sample_time_s", ValueKind::number, "s", "0.05", "Control period Ts.");
+  k.push_back(atLeast(ts, 0.0, true));
+  KeySpec steps = key("steps", ValueKind::integer, "", "210", "Control steps; the run lasts steps * Ts.");
+  steps.maximum = 1e8;
+  k.push_back(atLeast(steps, 1));
+  k.push_back(
+      choice("mode", {"closed_loop", "open_loop", "calibration"}, "closed_loop",
+             "closed_loop: the controller plugin steers the plant toward the reference; open_loop: the "
+             "plant plays open_loop.profile (no controller, reference or sensor; `stylet run`, "
+             "`stylet compare`, `stylet convergence`); calibration: the calibration section "
+             "(`stylet calibrate`)."));
+  KeySpec duration = key("duration_s", ValueKind::number, "s", "",
+                         "Alternative to steps: steps = round(duration_s / Ts). Give one of the two.");
+  k.push_back(atLeast(duration, 0.0, true));
+
+  k.push_back(
+      key("plant.driver", ValueKind::text, "", "geometric",
+          "Driver plugin: a name (libstylet_driver_<name>.so on the plugin path) or a path to a .so."));
+  k.push_back(when(key("controller.plugin", ValueKind::text, "", "bilinear_mpc",
+                       "Controller plugin: a name (libstylet_controller_<name>.so) or a path to a .so."),
+                   "mode", {"closed_loop"}));
+  return k;
+}
+
+// reference: the path the controller is asked to follow.
+void addReferenceKeys(std::vector<KeySpec>& k) {
+  const std::vector<std::string> types = {"fixed", "line", "helix", "sinusoid", "polyline", "csv", "arc"};
+  KeySpec rtype = choice("reference.type", types, "", "Kind of reference path.");
+  rtype.required = true;
+  k.push_back(rtype);
+  KeySpec target =
+      when(key("reference.target_mm", ValueKind::vector3, "mm", "",
+               "The fixed target (fixed), or where the arc ends (arc: the constant-curvature arc from "
+               "start_mm tangent to start_direction, travelled at speed_mm_per_s, then held)."),
+           "reference.type", {"fixed", "arc"});
+  target.required = true;
+  k.push_back(target);
+  k.push_back(
+      when(key("reference.start_mm", ValueKind::vector3, "mm", "[0, 0, 0]", "Where the path starts (t = 0)."),
+           "reference.type", {"line", "helix", "sinusoid", "arc"}));
+  k.push_back(
+      when(key("reference.start_direction", ValueKind::vector3, "", "[0, 0, 1]", "Tangent at the start."),
+           "reference.type", {"arc"}));
+  k.push_back(when(key("reference.velocity_mm_per_s", ValueKind::vector3, "mm/s", "[0, 0, 20]",
+                       "p_ref(t) = start + t velocity."),
+                   "reference.type", {"line"}));
+  k.push_back(when(key("reference.axial_speed_mm_per_s", ValueKind::number, "mm/s", "20", "Speed along z."),
+                   "reference.type", {"sinusoid"}));
+  KeySpec radius = when(key("reference.radius_mm", ValueKind::number, "mm", "2.5",
+                            "Helix radius; curvature r/(r^2 + (pitch/2 pi)^2). The helix axis is tilted by "
+                            "atan(2 pi r / pitch) from z so that the path starts tangent to z."),
+                        "reference.type", {"helix"});
+  k.push_back(atLeast(radius, 0.0));
+  KeySpec pitch =
+      when(key("reference.pitch_mm", ValueKind::number, "mm", "250", "Advance along the axis per turn."),
+           "reference.type", {"helix"});
+  k.push_back(atLeast(pitch, 0.0, true));
+  k.push_back(
+      when(key("reference.amplitude_mm", ValueKind::vector2, "mm", "[2, 0.8]",
+               "x and y amplitudes A of A (1 - cos(2 pi w / wavelength)), w = depth past straight_depth_mm."),
+           "reference.type", {"sinusoid"}));
+  KeySpec wl =
+      when(key("reference.wavelength_mm", ValueKind::vector2, "mm", "[240, 160]", "x and y wavelengths."),
+           "reference.type", {"sinusoid"});
+  k.push_back(atLeast(wl, 0.0, true));
+  KeySpec sd =
+      when(key("reference.straight_depth_mm", ValueKind::number, "mm", "0", "Straight run before the waves."),
+           "reference.type", {"sinusoid"});
+  k.push_back(atLeast(sd, 0.0));
+  KeySpec wp = when(key("reference.waypoints_mm", ValueKind::point_list, "mm", "",
+                        "Corners of the polyline, travelled at speed_mm_per_s from the first."),
+                    "reference.type", {"polyline"});
+  wp.required = true;
+  k.push_back(wp);
+  KeySpec sp = when(key("reference.speed_mm_per_s", ValueKind::number, "mm/s", "20", "Speed along the path."),
+                    "reference.type", {"helix", "polyline", "arc"});
+  k.push_back(atLeast(sp, 0.0, true));
+  KeySpec file = when(key("reference.file", ValueKind::file, "", "",
+                          "CSV of timed waypoints: rows time_s,x_mm,y_mm,z_mm, linearly interpolated."),
+                      "reference.type", {"csv"});
+  file.required = true;
+  k.push_back(file);
+  KeySpec end =
+      key("reference.end_time_s", ValueKind::number, "s", ".inf", "After this the reference holds still.");
+  end.allow_infinity = true;
+  k.push_back(atLeast(end, 0.0));
+
+}
+
+// sensor: what the controller sees of the tip.
+void addSensorKeys(std::vector<KeySpec>& k) {
+  k.push_back(choice("sensor.type", {"ideal", "gaussian"}, "ideal", "What the controller sees of the tip."));
+  KeySpec pn =
+      when(key("sensor.position_noise_std_mm", ValueKind::number, "mm", "0", "Per-axis position noise."),
+           "sensor.type", {"gaussian"});
+  k.push_back(atLeast(pn, 0.0));
+  KeySpec dn =
+      when(key("sensor.direction_noise_std_rad", ValueKind::number, "rad", "0", "Per-axis direction noise."),
+           "sensor.type", {"gaussian"});
+  k.push_back(atLeast(dn, 0.0));
+  KeySpec seed =
+      when(key("sensor.seed", ValueKind::integer, "", "1", "Random seed; equal seeds give equal runs."),
+           "sensor.type", {"gaussian"});
+  k.push_back(atLeast(seed, 0));
+
+}
+
+// safety: the host's limits between controller and plant, for every driver.
+void addSafetyKeys(std::vector<KeySpec>& k) {
+  KeySpec smt =
+      key("safety.max_tension_N", ValueKind::number, "N", "7", "Host clamp on every commanded tension.");
+  k.push_back(atLeast(smt, 0.0, true));
+  k.push_back(
+      key("safety.max_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "25", "Host clamp on u_s."));
+  k.push_back(
+      key("safety.min_insertion_speed_mm_per_s", ValueKind::number, "mm/s", "-5", "Host clamp on u_s."));
+  KeySpec depth = key("safety.max_depth_mm", ValueKind::number, "mm", "300",
+                      "The run stops safely when the tip z or stage travel exceeds this.");
+  k.push_back(atLeast(depth, 0.0, true));
+  KeySpec force =
+      key("safety.max_insertion_force_N", ValueKind::number, "N", "20",
+          "The run stops safely when the plant's measured insertion force exceeds this (plants that "
+          "measure it, e.g. multibody).");
+  k.push_back(atLeast(force, 0.0, true));
+  KeySpec deadline =
+      key("safety.controller_deadline_s", ValueKind::number, "s", "",
+          "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; "
+          "0 = none.");
+  k.push_back(atLeast(deadline, 0.0));
+
+}
+
+void addOutputAndPaperKeys(std::vector<KeySpec>& k) {
+  k.push_back(
+      key("outputs.plots", ValueKind::boolean, "", "true", "Write PNG plots (gnuplot) beside the log."));
+  k.push_back(
+      nonNegative("outputs.shape_every_steps", ValueKind::integer, "", "10",
+                  "centerline.csv gets the plant's whole centerline every this many steps and at the end "
+                  "(0: only at the end); twist.csv gets the articulated twist every step."));
+
+  KeySpec pf = key("paper.final_error_mm", ValueKind::number, "mm", "",
+                   "The paper's published final error, for display.");
+  k.push_back(atLeast(pf, 0.0));
+  KeySpec pm =
+      key("paper.max_error_mm", ValueKind::number, "mm", "", "The paper's published max error, for display.");
+  k.push_back(atLeast(pm, 0.0));
+  k.push_back(key("paper.figure", ValueKind::text, "", "", "Where the paper shows it, e.g. \"Fig. 7(a)\"."));
+}
+
+}  // namespace
+
+std::vector<KeySpec> hostScenarioKeys() {
+  std::vector<KeySpec> k = topLevelKeys();
+  const std::size_t closed_loop_first = k.size();
+  addReferenceKeys(k);
+  addSensorKeys(k);
+  for (std::size_t i = closed_loop_first; i < k.size(); ++i) {
+    if (k[i].only_when_key.empty()) k[i] = when(k[i], "mode", {"closed_loop"});
+  }
+  addSafetyKeys(k);
+  addOpenLoopAndCalibration(k);
+  addOutputAndPaperKeys(k);
+  return k;
+}
+
+}  // namespace stylet

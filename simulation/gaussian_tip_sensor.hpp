@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// A tip sensor that adds Gaussian noise from a fixed seed to the true tip position and direction.
+
+#include <cstdint>
+#include <random>
+
+#include "simulation/tip_sensor.hpp"
+
+namespace stylet {
+
+struct GaussianSensorSettings {
+  double position_noise_std_mm = 0.0;    ///< per axis
+  double direction_noise_std_rad = 0.0;  ///< per axis, direction renormalised afterwards
+  std::uint64_t seed = 1;
+};
+
+class GaussianTipSensor final : public TipSensor {
+ public:
+  /// Throws std::invalid_argument on negative or non-finite standard deviations.
+  explicit GaussianTipSensor(const GaussianSensorSettings& settings);
+  void reset() override { generator_.seed(settings_.seed); }
+  SensorReading observe(const Measurement& truth, const PlantShape& shape, double time_s) override;
+
+ private:
+  GaussianSensorSettings settings_;
+  std::mt19937_64 generator_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace stylet

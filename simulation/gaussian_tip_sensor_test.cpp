@@ -1,0 +1,35 @@
+#include "simulation/gaussian_tip_sensor.hpp"
+
+#include <gtest/gtest.h>
+
+namespace stylet {
+namespace {
+
+TEST(TipSensor, IdealPassesTheTruthThroughWithoutDelay) {
+  IdealTipSensor ideal;
+  Measurement truth;
+  truth.tip_position_mm << 1, 2, 3;
+  const SensorReading r = ideal.observe(truth, PlantShape{}, 0.0);
+  EXPECT_EQ(r.measurement.tip_position_mm, truth.tip_position_mm);
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.latency_s, 0.0);
+  EXPECT_FALSE(ideal.needsShape());
+}
+
+TEST(GaussianTipSensor, NoiseIsSeededAndResettable) {
+  Measurement truth;
+  truth.tip_position_mm << 1, 2, 3;
+  const GaussianSensorSettings noisy{0.5, 0.01, 42};
+  GaussianTipSensor a(noisy), b(noisy);
+  const PlantShape none;
+  const Measurement ma = a.observe(truth, none, 0.0).measurement, mb = b.observe(truth, none, 0.0).measurement;
+  EXPECT_EQ(ma.tip_position_mm, mb.tip_position_mm);
+  EXPECT_NE(ma.tip_position_mm, truth.tip_position_mm);
+  EXPECT_NEAR(ma.tip_direction.norm(), 1.0, 1e-12);
+  a.reset();
+  EXPECT_EQ(a.observe(truth, none, 0.0).measurement.tip_position_mm, ma.tip_position_mm);
+  EXPECT_THROW(GaussianTipSensor(GaussianSensorSettings{-1.0, 0.0, 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace stylet

@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// What the controller sees of the tip. A tip sensor observes the plant's true measurement and, if it asks,
+/// the plant's shape at a time, and returns its reading with the reading's latency and whether it is valid
+/// (a camera may lose the tip). Ideal and Gaussian sensing are the first implementations.
+
+#include "simulation/plant_shape.hpp"
+#include "simulation/run_types.hpp"
+
+namespace stylet {
+
+struct SensorReading {
+  Measurement measurement;  ///< what the controller is given
+  double latency_s = 0.0;   ///< how old the tip in it is at time_s
+  bool valid = true;        ///< false: no usable reading this period (the host holds the last valid one)
+};
+
+class TipSensor {
+ public:
+  virtual ~TipSensor() = default;
+  /// Back to the start of a run (seeds, buffers).
+  virtual void reset() {}
+  /// True if observe() needs the plant's shape; otherwise it gets an empty one.
+  virtual bool needsShape() const { return false; }
+  virtual SensorReading observe(const Measurement& truth, const PlantShape& shape, double time_s) = 0;
+};
+
+/// Passes the truth through, without delay.
+class IdealTipSensor final : public TipSensor {
+ public:
+  SensorReading observe(const Measurement& truth, const PlantShape&, double) override { return {truth, 0.0, true}; }
+};
+
+}  // namespace stylet
