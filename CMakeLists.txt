@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(stylet VERSION 0.1.0 LANGUAGES C CXX)
+project(stylet VERSION 0.4.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,11 +43,15 @@ function(stylet_add_test name source)
                        PROPERTIES ENVIRONMENT "STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}")
 endfunction()
 
+include(cmake/styletPlugin.cmake)
+
 add_subdirectory(controller)
 add_subdirectory(plugins)
 add_subdirectory(simulation)
 add_subdirectory(apps)
+add_subdirectory(examples)
 add_subdirectory(tests)
+include(cmake/install_package.cmake)
 
 find_package(benchmark CONFIG)
 if(benchmark_FOUND)

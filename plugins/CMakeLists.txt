@@ -3,6 +3,7 @@
 add_library(stylet_plugin_sdk INTERFACE)
 target_include_directories(stylet_plugin_sdk INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(stylet_plugin_sdk PROPERTIES EXPORT_NAME plugin_sdk)
 add_library(stylet::plugin_sdk ALIAS stylet_plugin_sdk)
 install(TARGETS stylet_plugin_sdk EXPORT styletTargets)
 install(DIRECTORY include/stylet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -16,15 +17,12 @@ target_compile_definitions(stylet_plugin_loader PRIVATE
   STYLET_BUILD_PLUGIN_DIR="${STYLET_OUTPUT_DIR}" STYLET_INSTALL_PLUGIN_DIR="${STYLET_INSTALL_PLUGIN_DIR}"
   STYLET_RELATIVE_PLUGIN_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
 
-# stylet_add_plugin(<kind> <name> SOURCES sources... LIBS libs...)
+# stylet_add_plugin(<kind> <name> SOURCES sources... LIBS libs...): a shipped plugin, installed.
 function(stylet_add_plugin kind name)
   cmake_parse_arguments(PLUGIN "" "" "SOURCES;LIBS" ${ARGN})
-  set(target stylet_${kind}_${name})
-  add_library(${target} MODULE ${PLUGIN_SOURCES})
-  set_target_properties(${target} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_link_libraries(${target} PRIVATE ${PLUGIN_LIBS} stylet_warnings)
-  target_link_options(${target} PRIVATE -Wl,--no-undefined)
-  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+  stylet_plugin_library(${kind} ${name} SOURCES ${PLUGIN_SOURCES})
+  target_link_libraries(stylet_${kind}_${name} PRIVATE ${PLUGIN_LIBS} stylet_warnings)
+  install(TARGETS stylet_${kind}_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
 endfunction()
 
 stylet_add_plugin(controller bilinear_mpc SOURCES bilinear_mpc/bilinear_mpc_plugin.cpp

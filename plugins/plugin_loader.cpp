@@ -189,6 +189,7 @@ class DriverPlugin final : public PlantDriver {
   void cleanup() override {
     if (api_.state(instance_) == STYLET_DRIVER_INACTIVE) check(api_.cleanup(instance_), "cleanup");
   }
+  void clearFault() override { check(api_.clear_fault(instance_), "clear_fault"); }
   void reset() override {
     if (api_.reset == nullptr) throw PlantError(name() + ": cannot reset itself (a person must home it)");
     check(api_.reset(instance_), "reset");

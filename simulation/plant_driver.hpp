@@ -39,6 +39,8 @@ class PlantDriver {
   virtual void deactivate() { release(); }
   /// Closes the device (inactive -> unconfigured).
   virtual void cleanup() {}
+  /// Leaves a latched fault (fault -> inactive). Only when a person asks for it (a re-arm).
+  virtual void clearFault() {}
   /// Back to the initial state; the plant's clock restarts at 0 s. Only when capabilities().can_reset.
   virtual void reset() = 0;
   virtual Measurement readMeasurement() = 0;

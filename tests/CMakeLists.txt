@@ -43,3 +43,8 @@ stylet_add_test(cli_test cli_test.cpp stylet_app)
 target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
 add_dependencies(cli_test stylet ${STYLET_TEST_PLUGINS})
+
+# The SDK as a plugin author gets it: install, build the examples out of tree, run them (tests/sdk).
+add_test(NAME Sdk.ExamplesBuildOutOfTreeAgainstTheInstalledPackageAndRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_examples_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sdk.ExamplesBuildOutOfTreeAgainstTheInstalledPackageAndRun PROPERTIES TIMEOUT 300)

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "apps/scenario/scenario.hpp"
 #include <stylet/plugin_api.h>
 
@@ -84,6 +87,115 @@ TEST(PluginLoader, FindsTheShippedPluginsByName) {
     EXPECT_TRUE(has_horizon) << "the plugin declares its own keys";
   }
   EXPECT_TRUE(listed);
+}
+
+std::string plantError(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const PlantError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PluginLifecycle, CommandsNeedAnActiveDriverAFreshSequenceAndAnUnexpiredValidity) {
+  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  Command command;
+  command.virtual_input << 10.0, 0.0, 0.0;
+  command.sequence = 1;
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("not allowed while unconfigured"),
+            std::string::npos);
+  plant->configure();
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("not allowed while inactive"), std::string::npos);
+  plant->activate();
+  EXPECT_EQ(plantError([&] { plant->writeCommand(command); }), "");
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("sequence 1 is not after 1"), std::string::npos);
+  command.sequence = 2;
+  command.valid_until_s = 0.1;
+  plant->writeCommand(command);
+  // Holding it past its validity is refused, and the plant is released rather than left moving.
+  EXPECT_NE(plantError([&] { plant->advance(0.5); }).find("past its expiry"), std::string::npos);
+  const double depth = plant->readMeasurement().tip_position_mm.z();
+  plant->advance(0.05);
+  EXPECT_DOUBLE_EQ(plant->readMeasurement().tip_position_mm.z(), depth);
+  command.sequence = 3;
+  command.valid_until_s = -1.0;  // already expired at the plant's clock
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("expired"), std::string::npos);
+}
+
+TEST(PluginLifecycle, APlantFailureLatchesTheFaultUntilClearedByRequest) {
+  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  startPlant(*plant);
+  Command command;
+  command.sequence = 1;
+  command.virtual_input << std::nan(""), 0.0, 0.0;
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("non-finite command"), std::string::npos);
+  const std::string latched = plantError([&] { plant->readMeasurement(); });
+  EXPECT_NE(latched.find("not allowed while fault (geometric plant: non-finite command)"), std::string::npos)
+      << latched;
+  EXPECT_EQ(plantError([&] { plant->release(); }), "") << "release is allowed in every state";
+  plant->clearFault();  // a person's re-arm
+  plant->activate();
+  EXPECT_EQ(plantError([&] { plant->readMeasurement(); }), "");
+}
+
+TEST(PluginShape, AShapeOfMoreThan4096PointsReachesTheHostWhole) {
+  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  startPlant(*plant);
+  Command command;
+  command.virtual_input << 20.0, 0.01, 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    plant->writeCommand(command);
+    plant->advance(0.01);
+  }
+  PlantShape shape;
+  ASSERT_TRUE(plant->readShape(shape));
+  ASSERT_EQ(shape.centerline_mm.size(), 5001u);  // the start and one point per advance
+  EXPECT_LT((shape.centerline_mm.back() - plant->readMeasurement().tip_position_mm).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(shape.centerline_radius_mm, 0.915);
+}
+
+TEST(PluginShape, TheMultibodyPlantsLinksDisksAndTendonsCrossTheAbi) {
+  const Scenario s = loadScenario("scenarios/multibody/default_insertion.yaml");
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  startPlant(*plant);
+  Command command;
+  command.virtual_input << 20.0, 0.0, 0.0;
+  command.tendon_tensions_N << 4.0, 0.0, 0.0;
+  plant->writeCommand(command);
+  plant->advance(1.0);
+  PlantShape shape;
+  ASSERT_TRUE(plant->readShape(shape));
+  EXPECT_EQ(shape.centerline_mm.size(), 33u);
+  EXPECT_EQ(shape.bodies.size(), 48u);  // 32 links and 16 routing disks
+  ASSERT_EQ(shape.tendons_mm.size(), 3u);
+  for (const auto& route : shape.tendons_mm) EXPECT_EQ(route.size(), 65u);
+  EXPECT_LT((shape.centerline_mm.back() - plant->readMeasurement().tip_position_mm).norm(), 1e-9);
+  EXPECT_EQ(plant->articulatedTwist().size(), 8u);
+}
+
+TEST(PluginAbi, DriversBuiltAgainstAnOlderAndANewerHeaderRunTheLoop) {
+  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml", {"steps=40"});
+  for (const std::string age : {"older", "newer"}) {
+    auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
+    auto plant = loadDriverPlugin(kDir + "/libstylet_driver_test_" + age + ".so", PluginConfiguration{});
+    IdealTipSensor sensor;
+    class Last final : public StepObserver {
+     public:
+      void onStep(const StepRecord& r) override { last = r; }
+      StepRecord last;
+    } observer;
+    const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor,
+                                                    SafetyLimiter(s.safety), {0.05, 40}, observer);
+    EXPECT_FALSE(outcome.stopped_early) << age << ": " << outcome.stop_reason;
+    EXPECT_GT(observer.last.truth.tip_position_mm.z(), 20.0) << age;  // it inserted
+    EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u) << age << ": every command applied once, in order";
+    PlantShape shape;
+    EXPECT_FALSE(plant->readShape(shape)) << age << ": neither has a shape function";
+  }
 }
 
 class RecordingObserver final : public StepObserver {
