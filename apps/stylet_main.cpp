@@ -9,8 +9,8 @@
 #include "apps/calibrate/calibration_command.hpp"
 #include "apps/compare/compare_command.hpp"
 #include "apps/run/scenario_runner.hpp"
-#include "apps/scenario/scenario.hpp"
 #include "apps/scenario/plugin_keys.hpp"
+#include "apps/scenario/scenario.hpp"
 #include "apps/scenario/scenario_schema.hpp"
 #include "apps/stylet_version.hpp"
 #include "apps/sweep/sweep_command.hpp"
@@ -153,14 +153,16 @@ int commandPlugins() {
     }
     const PluginInfo& info = p.info;
     const bool driver = info.kind == PluginKind::driver;
-    std::cout << pluginKindName(info.kind) << "  " << info.name << " " << info.version << "  " << info.file.string()
-              << "\n    " << info.description << "\n";
+    std::cout << pluginKindName(info.kind) << "  " << info.name << " " << info.version << "  "
+              << info.file.string() << "\n    " << info.description << "\n";
     if (driver) std::cout << "    capabilities: " << capabilityText(info.capabilities) << "\n";
     std::cout << "    keys (" << (driver ? "plant." : "controller.") << "*):\n";
     for (const KeySpec& k : keySpecsOf(info.keys, driver ? "plant" : "controller")) {
       std::cout << "      " << k.path << ": " << describeExpected(k) << ", default "
-                << (k.required ? "required" : k.default_yaml.empty() ? "none" : k.default_yaml) << "\n        "
-                << k.doc << "\n";
+                << (k.required               ? "required"
+                    : k.default_yaml.empty() ? "none"
+                                             : k.default_yaml)
+                << "\n        " << k.doc << "\n";
     }
   }
   return 0;
@@ -229,10 +231,16 @@ int main(int argc, char** argv) {
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a success; any misuse is bad input (exit 2), not one of CLI11's own codes.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : stylet::kExitBadInput;
+  }
   if (show_version) {
-    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit << ", plugin ABI "
-              << STYLET_PLUGIN_ABI_VERSION << ")\n";
+    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit
+              << ", plugin ABI " << STYLET_PLUGIN_ABI_VERSION << ")\n";
     return 0;
   }
   if (app.get_subcommands().empty()) {

@@ -57,7 +57,7 @@ TEST(BilinearMpc, CostGradientMatchesFiniteDifferences) {
   }
 }
 
-// The paper's Sec. IV-A numbers are reproduced with the Euler step renormalised (DESIGN.md section 3).
+// The paper's Sec. IV-A numbers are reproduced with the Euler step renormalised (docs/paper.md).
 TEST(BilinearMpc, ReachesThePaperTargetsWithThePaperErrors) {
   const MpcSettings paper;
   EXPECT_NEAR(closedLoopFinalError(paper, {5, -15, 150}, Discretization::euler_normalized), 0.144, 0.005);

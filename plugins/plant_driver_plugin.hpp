@@ -3,9 +3,8 @@
 /// A host-side PlantDriver (a simulator of simulation/) as an SDK driver, for the shipped driver plugins:
 /// the SDK glue supplies the lifecycle and checks, this forwards the calls and converts the data.
 
-#include <stylet/plugin_sdk.hpp>
-
 #include <memory>
+#include <stylet/plugin_sdk.hpp>
 
 #include "simulation/plant_driver.hpp"
 

@@ -48,9 +48,10 @@ TendonCurvatureCurve calibrationCurve(const YAML::Node& tendon, const std::strin
 
 void declareMappingKeys(sdk::KeyTable& keys, const std::string& prefix, const std::string& whose) {
   const TensionMappingParameters defaults;
-  keys.numberOrVector3(prefix + "curvature_per_tension_per_mm_N", "1/(mm N)",
-                       sdk::yamlNumber(TendonCurvatureCurve::kPaperCurvaturePerTension),
-                       "c in kappa_j = c tau_j (eq. 12), one number or one per tendon; the " + whose + "'s own.")
+  keys.numberOrVector3(
+          prefix + "curvature_per_tension_per_mm_N", "1/(mm N)",
+          sdk::yamlNumber(TendonCurvatureCurve::kPaperCurvaturePerTension),
+          "c in kappa_j = c tau_j (eq. 12), one number or one per tendon; the " + whose + "'s own.")
       .above(0.0);
   keys.number(prefix + "tendon_angle_offset_rad", "rad", sdk::yamlNumber(defaults.tendon_angle_offset_rad),
               "theta_e of eq. 11: tendon j lies at 2 pi j / 3 - theta_e.");

@@ -3,11 +3,10 @@
 /// Configuration pieces the shipped plugins share: the tension-mapping keys (declared once, read from the
 /// resolved configuration) and calibration files. Errors name the key path or the file.
 
-#include <stylet/plugin_sdk.hpp>
-
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
+#include <stylet/plugin_sdk.hpp>
 
 #include "controller/tension_mapping.hpp"
 

@@ -26,13 +26,15 @@ std::vector<std::string> splitChoices(const std::string& joined) {
 std::vector<PluginKey> readKeyTable(const stylet_config_key* keys, uint32_t count, uint32_t stride) {
   std::vector<PluginKey> out;
   if (count == 0) return out;
-  if (keys == nullptr) throw std::invalid_argument("declares " + std::to_string(count) + " keys but no table");
+  if (keys == nullptr)
+    throw std::invalid_argument("declares " + std::to_string(count) + " keys but no table");
   if (stride < offsetof(stylet_config_key, row_width))
     throw std::invalid_argument("key table stride " + std::to_string(stride) + " is below the 4.0 minimum");
   const auto* bytes = reinterpret_cast<const unsigned char*>(keys);
   for (uint32_t i = 0; i < count; ++i) {
     stylet_config_key key{};
-    std::memcpy(&key, bytes + static_cast<std::size_t>(i) * stride, std::min<std::size_t>(stride, sizeof(key)));
+    std::memcpy(&key, bytes + static_cast<std::size_t>(i) * stride,
+                std::min<std::size_t>(stride, sizeof(key)));
     PluginKey k;
     k.path = text(key.path);
     const std::string where = "key " + std::to_string(i) + (k.path.empty() ? "" : " (" + k.path + ")");

@@ -37,7 +37,7 @@ struct PluginConfigValue {
 class PluginConfiguration {
  public:
   std::vector<PluginConfigValue> values;
-  std::string yaml;           ///< the same section as YAML text
+  std::string yaml;  ///< the same section as YAML text
   double loop_period_s = 0.0;
 
   /// Valid while this object lives and is not changed.

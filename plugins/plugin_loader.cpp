@@ -20,7 +20,8 @@ class SharedLibrary final {
   explicit SharedLibrary(const std::filesystem::path& file) : file_(file) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) throw PluginLoadError(file.string() + ": no such file");
-    if (!std::filesystem::is_regular_file(file, ec)) throw PluginLoadError(file.string() + ": not a regular file");
+    if (!std::filesystem::is_regular_file(file, ec))
+      throw PluginLoadError(file.string() + ": not a regular file");
     handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle_ == nullptr) {
       const char* reason = dlerror();
@@ -54,7 +55,8 @@ Api checkedApi(const SharedLibrary& library, const Api* api, std::size_t minimum
   if (api == nullptr) throw PluginLoadError(file + ": entry function returned no API");
   if (api->abi_version != STYLET_PLUGIN_ABI_VERSION) {
     throw PluginLoadError(file + ": ABI version " + std::to_string(api->abi_version) + ", host speaks " +
-                          std::to_string(STYLET_PLUGIN_ABI_VERSION) + " (rebuild the plugin against this SDK)");
+                          std::to_string(STYLET_PLUGIN_ABI_VERSION) +
+                          " (rebuild the plugin against this SDK)");
   }
   if (api->struct_size < minimum_size) {
     throw PluginLoadError(file + ": API struct size " + std::to_string(api->struct_size) + ", below the " +
@@ -219,7 +221,8 @@ class DriverPlugin final : public PlantDriver {
  private:
   std::string name() const { return library_.file().filename().string(); }
   void check(stylet_status status, const char* call) const {
-    if (status != STYLET_OK) throw PlantError(name() + " " + call + ": " + orEmpty(api_.last_error(instance_)));
+    if (status != STYLET_OK)
+      throw PlantError(name() + " " + call + ": " + orEmpty(api_.last_error(instance_)));
   }
   SharedLibrary library_;
   stylet_driver_api api_;
@@ -257,13 +260,15 @@ bool DriverPlugin::readShape(PlantShape& shape) {
     tendon_points_.resize(3 * static_cast<std::size_t>(s.tendon_point_total));
     if (attempt == 2) throw PlantError(name() + " shape: the required sizes keep changing");
   }
-  for (uint32_t i = 0; i < s.centerline_count; ++i) shape.centerline_mm.emplace_back(centerline_.data() + 3 * i);
+  for (uint32_t i = 0; i < s.centerline_count; ++i)
+    shape.centerline_mm.emplace_back(centerline_.data() + 3 * i);
   shape.centerline_radius_mm = s.centerline_radius_mm;
   for (uint32_t i = 0; i < s.body_count; ++i) {
     const stylet_shape_body& b = bodies_[i];
     ShapeBody body;
     body.position_mm = Eigen::Vector3d(b.position_mm);
-    body.orientation = Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]);
+    body.orientation =
+        Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]);
     body.length_mm = b.length_mm;
     body.radius_mm = b.radius_mm;
     body.kind = b.kind == STYLET_BODY_DISK ? ShapeBody::Kind::disk : ShapeBody::Kind::link;
@@ -367,7 +372,8 @@ std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_p
   return std::make_unique<ControllerPlugin>(locatePlugin(PluginKind::controller, name_or_path), config);
 }
 
-std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path, const PluginConfiguration& config) {
+std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path,
+                                              const PluginConfiguration& config) {
   return std::make_unique<DriverPlugin>(locatePlugin(PluginKind::driver, name_or_path), config);
 }
 
@@ -376,14 +382,15 @@ std::vector<PluginListing> discoverPlugins() {
   std::set<std::string> seen;  // a file name found earlier in the search order shadows later ones
   for (const auto& dir : pluginSearchDirectories()) {
     std::error_code ec;
-    for (auto it = std::filesystem::directory_iterator(dir, ec); !ec && it != std::filesystem::directory_iterator();
-         it.increment(ec)) {
+    for (auto it = std::filesystem::directory_iterator(dir, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
       const std::string file = it->path().filename().string();
       if (file.rfind("libstylet_", 0) != 0 || it->path().extension() != ".so" || !seen.insert(file).second)
         continue;
       PluginListing listing;
       listing.info.file = it->path();
-      listing.info.kind = file.rfind("libstylet_driver_", 0) == 0 ? PluginKind::driver : PluginKind::controller;
+      listing.info.kind =
+          file.rfind("libstylet_driver_", 0) == 0 ? PluginKind::driver : PluginKind::controller;
       try {
         const SharedLibrary library(it->path());
         listing.info = inspect(library, listing.info.kind);

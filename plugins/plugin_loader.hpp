@@ -3,8 +3,8 @@
 /// Finds and loads controller and driver plugins with dlopen, checks their ABI by the policy written in
 /// stylet/plugin_api.h, and wraps them as the host's TipController and PlantDriver. Search order for a plugin
 /// given by name: the folders in $STYLET_PLUGIN_PATH (':'-separated), the folder of the running executable,
-/// <executable>/../lib/stylet (an installed tree), the build folder, the install folder. A name containing '/'
-/// or ending in ".so" is a path.
+/// <executable>/../lib/stylet (an installed tree), the build folder, the install folder. A name containing
+/// '/' or ending in ".so" is a path.
 
 #include <filesystem>
 #include <memory>
@@ -60,7 +60,8 @@ PluginInfo inspectPlugin(PluginKind kind, const std::string& name_or_path);
 std::unique_ptr<TipController> loadControllerPlugin(const std::string& name_or_path,
                                                     const PluginConfiguration& config);
 /// Loads a driver plugin and creates an instance (unconfigured) from its resolved configuration.
-std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path, const PluginConfiguration& config);
+std::unique_ptr<PlantDriver> loadDriverPlugin(const std::string& name_or_path,
+                                              const PluginConfiguration& config);
 
 struct PluginListing {
   PluginInfo info;

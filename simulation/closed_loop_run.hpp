@@ -19,8 +19,8 @@ namespace stylet {
 
 struct StepRecord {
   int step = 0;
-  Measurement truth;     ///< what the plant reports
-  Measurement measured;  ///< what the controller saw
+  Measurement truth;         ///< what the plant reports
+  Measurement measured;      ///< what the controller saw
   bool sensor_valid = true;  ///< false: the sensor had no reading; measured is the last valid one
   Eigen::Vector3d reference_mm = Eigen::Vector3d::Zero();
   double error_mm = 0.0;  ///< |truth tip - reference|
@@ -49,11 +49,12 @@ constexpr double kCommandLifetimePeriods = 2.0;
 struct ClosedLoopOutcome {
   int steps_completed = 0;
   bool stopped_early = false;
-  std::string stop_reason;  ///< empty when the run completed
+  std::string stop_reason;         ///< empty when the run completed
   bool safe_state_reached = true;  ///< false: release, deactivate or cleanup failed (said in stop_reason)
   /// How the run left the plant, for messages.
   const char* safeStateText() const {
-    return safe_state_reached ? "tensions released, insertion stopped" : "the plant may NOT be in its safe state";
+    return safe_state_reached ? "tensions released, insertion stopped"
+                              : "the plant may NOT be in its safe state";
   }
 };
 

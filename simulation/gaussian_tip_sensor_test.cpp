@@ -22,7 +22,8 @@ TEST(GaussianTipSensor, NoiseIsSeededAndResettable) {
   const GaussianSensorSettings noisy{0.5, 0.01, 42};
   GaussianTipSensor a(noisy), b(noisy);
   const PlantShape none;
-  const Measurement ma = a.observe(truth, none, 0.0).measurement, mb = b.observe(truth, none, 0.0).measurement;
+  const Measurement ma = a.observe(truth, none, 0.0).measurement,
+                    mb = b.observe(truth, none, 0.0).measurement;
   EXPECT_EQ(ma.tip_position_mm, mb.tip_position_mm);
   EXPECT_NE(ma.tip_position_mm, truth.tip_position_mm);
   EXPECT_NEAR(ma.tip_direction.norm(), 1.0, 1e-12);

@@ -11,9 +11,9 @@ namespace stylet {
 
 struct ShapeBody {
   enum class Kind { link, disk };
-  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();  ///< the body frame's origin
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();            ///< the body frame's origin
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body to world; the body's axis is z
-  double length_mm = 0.0;  ///< along the body's z from its origin
+  double length_mm = 0.0;                                           ///< along the body's z from its origin
   double radius_mm = 0.0;
   Kind kind = Kind::link;
 };

@@ -12,8 +12,8 @@
 namespace stylet {
 
 struct Measurement {
-  double time_s = 0.0;       ///< the plant's (device's) clock when acquired
-  double host_time_s = 0.0;  ///< the host's monotonic clock when received
+  double time_s = 0.0;                         ///< the plant's (device's) clock when acquired
+  double host_time_s = 0.0;                    ///< the host's monotonic clock when received
   std::uint64_t sequence = 0;                  ///< counts measurements from 1
   std::uint64_t applied_command_sequence = 0;  ///< the last command the plant applied
   Eigen::Vector3d tip_position_mm = Eigen::Vector3d::Zero();

@@ -28,7 +28,9 @@ class TipSensor {
 /// Passes the truth through, without delay.
 class IdealTipSensor final : public TipSensor {
  public:
-  SensorReading observe(const Measurement& truth, const PlantShape&, double) override { return {truth, 0.0, true}; }
+  SensorReading observe(const Measurement& truth, const PlantShape&, double) override {
+    return {truth, 0.0, true};
+  }
 };
 
 }  // namespace stylet

@@ -33,6 +33,12 @@ foreach(age IN ITEMS older newer)
   list(APPEND STYLET_TEST_PLUGINS stylet_driver_test_${age})
 endforeach()
 target_compile_definitions(stylet_driver_test_newer PRIVATE STYLET_TEST_NEWER_HEADER)
+add_library(stylet_driver_test_release_fails MODULE plugins/test_driver_plugin.c)
+target_link_libraries(stylet_driver_test_release_fails PRIVATE stylet_plugin_sdk m)
+target_compile_definitions(stylet_driver_test_release_fails PRIVATE STYLET_TEST_RELEASE_FAILS)
+set_target_properties(stylet_driver_test_release_fails PROPERTIES PREFIX "lib" C_STANDARD 99 C_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${STYLET_TEST_PLUGIN_DIR})
+list(APPEND STYLET_TEST_PLUGINS stylet_driver_test_release_fails)
 
 stylet_add_test(plugin_loader_test plugin_loader_test.cpp stylet_app)
 target_compile_definitions(plugin_loader_test PRIVATE STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")

@@ -1,14 +1,13 @@
 // The `stylet` command end to end, as a user runs it.
 
 #include <gtest/gtest.h>
+#include <stylet/plugin_api.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-
-#include <stylet/plugin_api.h>
 
 namespace {
 
@@ -118,6 +117,27 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
             std::string::npos)
       << output;
   EXPECT_NE(output.find("missing symbol stylet_controller_entry"), std::string::npos) << output;
+}
+
+TEST(Cli, VersionNamesTheCommitAndTheSummaryRecordsIt) {
+  const Result v = stylet("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.output.find("stylet 0.4.0 (commit "), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("plugin ABI 4"), std::string::npos) << v.output;
+  const fs::path out = freshDir("version");
+  ASSERT_EQ(stylet("run scenarios/paper/fixed_target_1.yaml --set steps=3 --set outputs.plots=false --out " +
+                   out.string())
+                .exit_code,
+            0);
+  const auto s = summary(out);
+  EXPECT_EQ(s["stylet_version"], "0.4.0");
+  EXPECT_GE(s["stylet_git_commit"].get<std::string>().size(), 7u);
+  EXPECT_DOUBLE_EQ(s["controller_prediction_step_s"].get<double>(), 0.05);
+  const Result none = stylet("");
+  EXPECT_EQ(none.exit_code, 2) << "no subcommand is a usage error";
+  EXPECT_EQ(stylet("run").exit_code, 2) << "CLI misuse exits 2, not a CLI11 code";
+  EXPECT_EQ(stylet("frobnicate").exit_code, 2);
+  EXPECT_EQ(stylet("--help").exit_code, 0);
 }
 
 TEST(Cli, ControllerNanStopsTheRunSafely) {

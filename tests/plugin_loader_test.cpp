@@ -3,13 +3,12 @@
 #include "plugins/plugin_loader.hpp"
 
 #include <gtest/gtest.h>
+#include <stylet/plugin_api.h>
 
 #include <cmath>
 #include <functional>
 
 #include "apps/scenario/scenario.hpp"
-#include <stylet/plugin_api.h>
-
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
@@ -63,7 +62,8 @@ TEST(PluginLoader, APluginOfTheOlderMajorVersionIsRefusedWithTheReason) {
 
 TEST(PluginLoader, AnApiTableBelowTheMinimumSizeIsRefused) {
   const std::string file = kDir + "/libstylet_controller_test_bad_size.so";
-  EXPECT_NE(loadError(file).find(file + ": API struct size 8, below the"), std::string::npos) << loadError(file);
+  EXPECT_NE(loadError(file).find(file + ": API struct size 8, below the"), std::string::npos)
+      << loadError(file);
 }
 
 TEST(PluginLoader, RejectedConfiguration) {
@@ -107,10 +107,12 @@ TEST(PluginLifecycle, CommandsNeedAnActiveDriverAFreshSequenceAndAnUnexpiredVali
   EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("not allowed while unconfigured"),
             std::string::npos);
   plant->configure();
-  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("not allowed while inactive"), std::string::npos);
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("not allowed while inactive"),
+            std::string::npos);
   plant->activate();
   EXPECT_EQ(plantError([&] { plant->writeCommand(command); }), "");
-  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("sequence 1 is not after 1"), std::string::npos);
+  EXPECT_NE(plantError([&] { plant->writeCommand(command); }).find("sequence 1 is not after 1"),
+            std::string::npos);
   command.sequence = 2;
   command.valid_until_s = 0.1;
   plant->writeCommand(command);
@@ -188,14 +190,35 @@ TEST(PluginAbi, DriversBuiltAgainstAnOlderAndANewerHeaderRunTheLoop) {
       void onStep(const StepRecord& r) override { last = r; }
       StepRecord last;
     } observer;
-    const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor,
-                                                    SafetyLimiter(s.safety), {0.05, 40}, observer);
+    const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
+                                                    sensor, SafetyLimiter(s.safety), {0.05, 40}, observer);
     EXPECT_FALSE(outcome.stopped_early) << age << ": " << outcome.stop_reason;
     EXPECT_GT(observer.last.truth.tip_position_mm.z(), 20.0) << age;  // it inserted
-    EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u) << age << ": every command applied once, in order";
+    EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u)
+        << age << ": every command applied once, in order";
     PlantShape shape;
     EXPECT_FALSE(plant->readShape(shape)) << age << ": neither has a shape function";
   }
+}
+
+TEST(HostSafety, AFailedReleaseIsReportedAndTheRunCountsAsStopped) {
+  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml", {"steps=10"});
+  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
+  auto plant = loadDriverPlugin(kDir + "/libstylet_driver_test_release_fails.so", PluginConfiguration{});
+  IdealTipSensor sensor;
+  class Null final : public StepObserver {
+   public:
+    void onStep(const StepRecord&) override {}
+  } observer;
+  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
+                                                  sensor, SafetyLimiter(s.safety), {0.05, 10}, observer);
+  EXPECT_TRUE(outcome.stopped_early) << "the run reached its end, but the plant is not known to be safe";
+  EXPECT_FALSE(outcome.safe_state_reached);
+  EXPECT_NE(outcome.stop_reason.find(
+                "release failed: libstylet_driver_test_release_fails.so release: tendon motor 2 "
+                "does not respond"),
+            std::string::npos)
+      << outcome.stop_reason;
 }
 
 class RecordingObserver final : public StepObserver {
@@ -206,7 +229,8 @@ class RecordingObserver final : public StepObserver {
 
 TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  auto controller = loadControllerPlugin(kDir + "/libstylet_controller_test_nan_after_3.so", yamlOnly("a: 1"));
+  auto controller =
+      loadControllerPlugin(kDir + "/libstylet_controller_test_nan_after_3.so", yamlOnly("a: 1"));
   auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
   IdealTipSensor sensor;
   RecordingObserver observer;

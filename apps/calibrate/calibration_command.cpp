@@ -59,8 +59,9 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
   const bool show_progress = isatty(fileno(stderr)) != 0;  // a log file gets no carriage-return updates
   std::vector<CalibrationPath> paths;
   if (!plant.capabilities().can_reset)
-    throw std::runtime_error("calibration insertions need a plant that resets itself between them; record the "
-                             "paths on the bench and give them with --trajectories");
+    throw std::runtime_error(
+        "calibration insertions need a plant that resets itself between them; record the "
+        "paths on the bench and give them with --trajectories");
   startPlant(plant);
   const double dt = s.spacing_mm / s.speed_mm_per_s;
   const int samples = static_cast<int>(std::floor(s.insertion_mm / s.spacing_mm + 1e-9));

@@ -9,8 +9,8 @@
 
 #include "apps/run/gnuplot.hpp"
 #include "apps/run/scenario_runner.hpp"
-#include "apps/scenario/scenario.hpp"
 #include "apps/scenario/plugin_keys.hpp"
+#include "apps/scenario/scenario.hpp"
 #include "plugins/plugin_config.hpp"
 #include "simulation/geometric_plant.hpp"
 
@@ -132,7 +132,8 @@ int runCompareCommand(const CompareOptions& options) {
       std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "error: " << s.name << ": " << e.what() << " (" << releaseAndDescribe(*plant.plant) << ")\n";
+      std::cerr << "error: " << s.name << ": " << e.what() << " (" << releaseAndDescribe(*plant.plant)
+                << ")\n";
       return kExitPlantFailed;
     }
     std::printf("%-30s %11.1f %14.3f %13.2f %12.3f %13.2f\n", s.name.c_str(), r.inserted_mm, r.final_error_mm,

@@ -2,9 +2,9 @@
 /// @file
 /// `stylet compare`: the paper's Sec. V-B model validation. One open-loop profile (insertion speed and three
 /// tensions over time) drives both the scenario's plant and the geometric model (with compare.mapping, e.g. a
-/// calibration file; exact zero-order-hold steps, started from the plant's initial tip state); the tip distance
-/// between them is reported against insertion depth (stage travel), in mm and in % of the inserted length,
-/// with overlay and error plots (as the paper's Fig. 6).
+/// calibration file; exact zero-order-hold steps, started from the plant's initial tip state); the tip
+/// distance between them is reported against insertion depth (stage travel), in mm and in % of the inserted
+/// length, with overlay and error plots (as the paper's Fig. 6).
 
 #include <string>
 #include <vector>

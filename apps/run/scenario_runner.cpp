@@ -63,12 +63,13 @@ class ShapeTrace final : public StepObserver {
   void onStep(const StepRecord& record) override {
     inner_.onStep(record);
     const double t = record.truth.time_s;
-    if (centerline_.is_open() && (record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0))) {
+    if (centerline_.is_open() &&
+        (record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0))) {
       plant_.readShape(shape_);
       const auto& points = shape_.centerline_mm;
       for (std::size_t i = 0; i < points.size(); ++i)
-        centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y() << ','
-                    << points[i].z() << '\n';
+        centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y()
+                    << ',' << points[i].z() << '\n';
       centerline_.flush();
     }
     if (twist_.is_open()) {

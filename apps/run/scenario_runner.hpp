@@ -36,7 +36,7 @@ struct RunReport {
   double median_solve_us = 0.0, p99_solve_us = 0.0;
   double wall_time_s = 0.0;
   double prediction_step_s = 0.0;  ///< the step the reference preview was sampled at
-  bool has_twist = false;  ///< the plant reported the articulated twist (twist.csv written)
+  bool has_twist = false;          ///< the plant reported the articulated twist (twist.csv written)
   double final_tip_twist_rad = 0.0;
   std::string plot_problem;  ///< empty when the plots were written
 };

@@ -182,7 +182,6 @@ void addReferenceKeys(std::vector<KeySpec>& k) {
       key("reference.end_time_s", ValueKind::number, "s", ".inf", "After this the reference holds still.");
   end.allow_infinity = true;
   k.push_back(atLeast(end, 0.0));
-
 }
 
 // sensor: what the controller sees of the tip.
@@ -200,7 +199,6 @@ void addSensorKeys(std::vector<KeySpec>& k) {
       when(key("sensor.seed", ValueKind::integer, "", "1", "Random seed; equal seeds give equal runs."),
            "sensor.type", {"gaussian"});
   k.push_back(atLeast(seed, 0));
-
 }
 
 // safety: the host's limits between controller and plant, for every driver.
@@ -225,7 +223,6 @@ void addSafetyKeys(std::vector<KeySpec>& k) {
           "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; "
           "0 = none.");
   k.push_back(atLeast(deadline, 0.0));
-
 }
 
 void addOutputAndPaperKeys(std::vector<KeySpec>& k) {

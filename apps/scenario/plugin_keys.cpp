@@ -1,8 +1,7 @@
 #include "apps/scenario/plugin_keys.hpp"
 
-#include <stylet/plugin_sdk.hpp>
-
 #include <algorithm>
+#include <stylet/plugin_sdk.hpp>
 
 #include "apps/scenario/host_scenario_keys.hpp"
 #include "plugins/plugin_config.hpp"
@@ -77,7 +76,8 @@ std::vector<KeySpec> keySpecsOf(const std::vector<PluginKey>& keys, const std::s
     s.allow_infinity = (k.flags & STYLET_KEY_ALLOW_INFINITY) != 0;
     s.choices = k.choices;
     s.row_width = static_cast<int>(k.row_width);
-    if (s.kind == ValueKind::point_list) s.row_meaning = "rows of " + std::to_string(k.row_width) + " numbers";
+    if (s.kind == ValueKind::point_list)
+      s.row_meaning = "rows of " + std::to_string(k.row_width) + " numbers";
     s.only_when_key = only_when_key;
     s.only_when_values = only_when_values;
     specs.push_back(std::move(s));
@@ -135,8 +135,9 @@ std::vector<KeySpec> documentedScenarioKeys() {
   for (const PluginListing& p : plugins) {
     if (!p.usable) continue;
     const bool driver = p.info.kind == PluginKind::driver;
-    const std::vector<KeySpec> specs = keySpecsOf(p.info.keys, driver ? "plant" : "controller",
-                                                  driver ? "plant.driver" : "controller.plugin", {p.info.name});
+    const std::vector<KeySpec> specs =
+        keySpecsOf(p.info.keys, driver ? "plant" : "controller",
+                   driver ? "plant.driver" : "controller.plugin", {p.info.name});
     keys.insert(keys.end(), specs.begin(), specs.end());
   }
   return keys;

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "plugins/plugin_configuration.hpp"
+#include "simulation/gaussian_tip_sensor.hpp"
 #include "simulation/open_loop_profile.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
-#include "plugins/plugin_configuration.hpp"
-#include "simulation/gaussian_tip_sensor.hpp"
 
 namespace stylet {
 

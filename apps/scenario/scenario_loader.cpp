@@ -34,8 +34,8 @@ YAML::Node parseScenarioFile(const std::string& file) {
   } catch (const YAML::BadFile&) {
     throw ScenarioError({file + ": cannot open scenario file"});
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                         ": not valid YAML: " + e.msg});
+    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                         std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg});
   }
 }
 
@@ -74,7 +74,9 @@ NamedPlugin namedPlugin(const YAML::Node& root, const std::string& path, const s
   const YAML::Node given = lookup(root, path);
   if (given) {
     if (!given.IsScalar() || given.Scalar().empty()) {
-      if (report) v.fail(given, path, "expected a plugin name or a path to a .so, got " + ScenarioValidator::shown(given));
+      if (report)
+        v.fail(given, path,
+               "expected a plugin name or a path to a .so, got " + ScenarioValidator::shown(given));
       return plugin;
     }
     plugin.name = given.Scalar();
@@ -122,7 +124,8 @@ void checkHostConsistency(const YAML::Node& root, YAML::Node resolved, const Sce
   if (!resolved["name"]) resolved["name"] = std::filesystem::path(file).stem().string();
   if (!resolved["safety"]["controller_deadline_s"]) resolved["safety"]["controller_deadline_s"] = ts;
   if (lookup(root, "duration_s")) {
-    if (lookup(root, "steps")) v.fail(lookup(root, "duration_s"), "duration_s", "give steps or duration_s, not both");
+    if (lookup(root, "steps"))
+      v.fail(lookup(root, "duration_s"), "duration_s", "give steps or duration_s, not both");
     const double steps = std::round(resolved["duration_s"].as<double>() / ts);
     if (steps < 1 || steps > 1e8)
       v.fail(lookup(root, "duration_s"), "duration_s", "gives fewer than 1 or more than 1e8 steps");
@@ -208,6 +211,79 @@ ReferenceSpec referenceSpec(const YAML::Node& r) {
   return spec;
 }
 
+// The host's keys plus the keys the scenario's plugins declare, and a note per plugin section.
+ScenarioSchema scenarioSchemaFor(const NamedPlugin& plant, const NamedPlugin& controller,
+                                 std::map<std::string, std::string>& notes) {
+  std::vector<KeySpec> keys = hostScenarioKeys();
+  if (plant.info) {
+    const auto specs = keySpecsOf(plant.info->keys, "plant");
+    keys.insert(keys.end(), specs.begin(), specs.end());
+    notes["plant"] = "plant.driver " + plant.name;
+  }
+  if (controller.info) {
+    const auto specs = keySpecsOf(controller.info->keys, "controller", "mode", {"closed_loop"});
+    keys.insert(keys.end(), specs.begin(), specs.end());
+    notes["controller"] = "controller.plugin " + controller.name;
+  }
+  return ScenarioSchema(std::move(keys));
+}
+
+void readOpenLoopProfile(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v,
+                         Scenario& s) {
+  for (const auto& row : resolved["open_loop"]["profile"]) {
+    s.open_loop_profile.push_back(
+        {row[0].as<double>(), row[1].as<double>(),
+         Eigen::Vector3d(row[2].as<double>(), row[3].as<double>(), row[4].as<double>())});
+  }
+  try {
+    OpenLoopProfile check(s.open_loop_profile);
+  } catch (const std::exception& e) {
+    v.fail(lookup(root, "open_loop.profile"), "open_loop.profile", e.what());
+    throw ScenarioError(v.problems);
+  }
+  s.reference.type = ReferenceType::fixed;  // unused: open-loop runs report no tracking error
+}
+
+void readReference(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
+  try {
+    s.reference = referenceSpec(resolved["reference"]);
+    ReferenceTrajectory check(s.reference);  // polyline and table consistency
+  } catch (const std::exception& e) {
+    v.fail(lookup(root, "reference"), "reference", e.what());
+    throw ScenarioError(v.problems);
+  }
+  // Shown in summaries when the controller has them (the bilinear MPC does).
+  const YAML::Node c = resolved["controller"];
+  if (c["input_space"]) s.input_space = c["input_space"].as<std::string>();
+  if (c["reference_mode"]) s.reference_mode = c["reference_mode"].as<std::string>();
+}
+
+void readSensor(const YAML::Node& sensor, Scenario& s) {
+  s.sensor_type = sensor["type"].as<std::string>();
+  if (s.sensor_type == "gaussian") {
+    s.gaussian_sensor.position_noise_std_mm = sensor["position_noise_std_mm"].as<double>();
+    s.gaussian_sensor.direction_noise_std_rad = sensor["direction_noise_std_rad"].as<double>();
+    s.gaussian_sensor.seed = sensor["seed"].as<std::uint64_t>();
+  }
+}
+
+void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
+  const YAML::Node safety = resolved["safety"];
+  s.safety.max_tension_N = safety["max_tension_N"].as<double>();
+  s.safety.max_insertion_speed_mm_per_s = safety["max_insertion_speed_mm_per_s"].as<double>();
+  s.safety.min_insertion_speed_mm_per_s = safety["min_insertion_speed_mm_per_s"].as<double>();
+  s.safety.max_depth_mm = safety["max_depth_mm"].as<double>();
+  s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
+  s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
+  s.plots = resolved["outputs"]["plots"].as<bool>();
+  s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
+  if (const YAML::Node paper = resolved["paper"]) {
+    if (paper["final_error_mm"]) s.paper_final_error_mm = paper["final_error_mm"].as<double>();
+    if (paper["max_error_mm"]) s.paper_max_error_mm = paper["max_error_mm"].as<double>();
+    if (paper["figure"]) s.paper_figure = paper["figure"].as<std::string>();
+  }
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(std::vector<std::string> problems)
@@ -232,19 +308,8 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   const NamedPlugin controller =
       namedPlugin(root, "controller.plugin", "bilinear_mpc", PluginKind::controller, v, closed_loop_given);
   if (!v.problems.empty()) throw ScenarioError(v.problems);
-  std::vector<KeySpec> keys = hostScenarioKeys();
   std::map<std::string, std::string> notes;
-  if (plant.info) {
-    const auto specs = keySpecsOf(plant.info->keys, "plant");
-    keys.insert(keys.end(), specs.begin(), specs.end());
-    notes["plant"] = "plant.driver " + plant.name;
-  }
-  if (controller.info) {
-    const auto specs = keySpecsOf(controller.info->keys, "controller", "mode", {"closed_loop"});
-    keys.insert(keys.end(), specs.begin(), specs.end());
-    notes["controller"] = "controller.plugin " + controller.name;
-  }
-  const ScenarioSchema schema(std::move(keys));
+  const ScenarioSchema schema = scenarioSchemaFor(plant, controller, notes);
   v.walk(root, "", schema, notes);
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
@@ -273,58 +338,13 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   }
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
-  if (open_loop) {
-    for (const auto& row : resolved["open_loop"]["profile"]) {
-      s.open_loop_profile.push_back(
-          {row[0].as<double>(), row[1].as<double>(),
-           Eigen::Vector3d(row[2].as<double>(), row[3].as<double>(), row[4].as<double>())});
-    }
-    try {
-      OpenLoopProfile check(s.open_loop_profile);
-    } catch (const std::exception& e) {
-      v.fail(lookup(root, "open_loop.profile"), "open_loop.profile", e.what());
-      throw ScenarioError(v.problems);
-    }
-    s.reference.type = ReferenceType::fixed;  // unused: open-loop runs report no tracking error
-  } else if (closed_loop) {
-    try {
-      s.reference = referenceSpec(resolved["reference"]);
-      ReferenceTrajectory check(s.reference);  // polyline and table consistency
-    } catch (const std::exception& e) {
-      v.fail(lookup(root, "reference"), "reference", e.what());
-      throw ScenarioError(v.problems);
-    }
-    // Shown in summaries when the controller has them (the bilinear MPC does).
-    const YAML::Node c = resolved["controller"];
-    if (c["input_space"]) s.input_space = c["input_space"].as<std::string>();
-    if (c["reference_mode"]) s.reference_mode = c["reference_mode"].as<std::string>();
-  }
+  if (open_loop) readOpenLoopProfile(resolved, root, v, s);
+  if (closed_loop) readReference(resolved, root, v, s);
   s.name = resolved["name"].as<std::string>();
   s.description = resolved["description"].as<std::string>();
   s.steps = resolved["steps"].as<int>();
-  const YAML::Node sensor = resolved["sensor"];
-  if (closed_loop) {
-    s.sensor_type = sensor["type"].as<std::string>();
-    if (s.sensor_type == "gaussian") {
-      s.gaussian_sensor.position_noise_std_mm = sensor["position_noise_std_mm"].as<double>();
-      s.gaussian_sensor.direction_noise_std_rad = sensor["direction_noise_std_rad"].as<double>();
-      s.gaussian_sensor.seed = sensor["seed"].as<std::uint64_t>();
-    }
-  }
-  const YAML::Node safety = resolved["safety"];
-  s.safety.max_tension_N = safety["max_tension_N"].as<double>();
-  s.safety.max_insertion_speed_mm_per_s = safety["max_insertion_speed_mm_per_s"].as<double>();
-  s.safety.min_insertion_speed_mm_per_s = safety["min_insertion_speed_mm_per_s"].as<double>();
-  s.safety.max_depth_mm = safety["max_depth_mm"].as<double>();
-  s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
-  s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
-  s.plots = resolved["outputs"]["plots"].as<bool>();
-  s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
-  if (resolved["paper"]) {
-    if (resolved["paper"]["final_error_mm"]) s.paper_final_error_mm = resolved["paper"]["final_error_mm"].as<double>();
-    if (resolved["paper"]["max_error_mm"]) s.paper_max_error_mm = resolved["paper"]["max_error_mm"].as<double>();
-    if (resolved["paper"]["figure"]) s.paper_figure = resolved["paper"]["figure"].as<std::string>();
-  }
+  if (closed_loop) readSensor(resolved["sensor"], s);
+  readSafetyOutputsAndPaper(resolved, s);
   s.resolved = resolved;
   return s;
 }

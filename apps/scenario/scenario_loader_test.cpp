@@ -41,12 +41,15 @@ TEST(ScenarioLoader, ShippedScenariosLoadAndResolveEveryDefault) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
   EXPECT_EQ(s.name, "fixed_target_1");
   EXPECT_EQ(s.steps, 210);
-  EXPECT_FALSE(s.resolved["controller"]["sample_time_s"]) << "no default: the MPC predicts at the loop period";
+  EXPECT_FALSE(s.resolved["controller"]["sample_time_s"])
+      << "no default: the MPC predicts at the loop period";
   EXPECT_EQ(s.resolved["controller"]["solver"]["algorithm"].as<std::string>(), "LD_MMA");
   EXPECT_DOUBLE_EQ(s.safety.controller_deadline_s, 0.05);
   std::vector<KeySpec> keys = hostScenarioKeys();
-  for (const auto& spec : keySpecsOf(inspectPlugin(PluginKind::driver, "geometric").keys, "plant")) keys.push_back(spec);
-  for (const auto& spec : keySpecsOf(inspectPlugin(PluginKind::controller, "bilinear_mpc").keys, "controller"))
+  for (const auto& spec : keySpecsOf(inspectPlugin(PluginKind::driver, "geometric").keys, "plant"))
+    keys.push_back(spec);
+  for (const auto& spec :
+       keySpecsOf(inspectPlugin(PluginKind::controller, "bilinear_mpc").keys, "controller"))
     keys.push_back(spec);
   for (const KeySpec& spec : keys) {
     if (spec.default_yaml.empty() || !spec.only_when_key.empty()) continue;
@@ -105,7 +108,8 @@ TEST(ScenarioLoader, AControllerStepThatIsNoMultipleOfTheLoopPeriodIsRejected) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(loadScenario("scenarios/paper/tracking_helix.yaml", {"controller.sample_time_s=0.02"}), ScenarioError);
+  EXPECT_THROW(loadScenario("scenarios/paper/tracking_helix.yaml", {"controller.sample_time_s=0.02"}),
+               ScenarioError);
 }
 
 TEST(ScenarioLoader, DurationGivesSteps) {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// What a scenario key may hold: its type, unit, default, range and meaning (KeySpec), and the set of keys one
-/// scenario is checked against (ScenarioSchema): the host's own keys and those its plugins declare.
+/// What a scenario key may hold: its type, unit, default, range and meaning (KeySpec), and the set of keys
+/// one scenario is checked against (ScenarioSchema): the host's own keys and those its plugins declare.
 
 #include <limits>
 #include <string>

@@ -1,11 +1,10 @@
 // A minimal controller plugin, written against the installed stylet SDK only: pursuit of the reference point
-// at a constant insertion speed. It turns the tip toward the reference with a rate proportional to the heading
-// error and stops inserting when the reference is no longer ahead.
-
-#include <stylet/plugin_sdk.hpp>
+// at a constant insertion speed. It turns the tip toward the reference with a rate proportional to the
+// heading error and stops inserting when the reference is no longer ahead.
 
 #include <algorithm>
 #include <cmath>
+#include <stylet/plugin_sdk.hpp>
 
 namespace {
 
@@ -15,10 +14,13 @@ class PursuitController final : public stylet::sdk::Controller {
     keys.number("insertion_speed_mm_per_s", "mm/s", "20", "Insertion speed while the reference lies ahead.")
         .above(0.0)
         .atMost(100.0);
-    keys.number("steering_gain_per_s", "1/s", "2", "Turn rate per unit of heading error toward the reference.")
+    keys.number("steering_gain_per_s", "1/s", "2",
+                "Turn rate per unit of heading error toward the reference.")
         .above(0.0)
         .atMost(100.0);
-    keys.number("max_bend_rate_rad_per_s", "rad/s", "0.5", "Bound on |u_x| and |u_y|.").above(0.0).atMost(10.0);
+    keys.number("max_bend_rate_rad_per_s", "rad/s", "0.5", "Bound on |u_x| and |u_y|.")
+        .above(0.0)
+        .atMost(10.0);
   }
 
   explicit PursuitController(const stylet::sdk::Config& config)

@@ -3,10 +3,9 @@
 // the commanded bend rate. The SDK glue supplies the lifecycle, command sequence and expiry checks and turns
 // exceptions into the fault state.
 
-#include <stylet/plugin_sdk.hpp>
-
 #include <array>
 #include <cmath>
+#include <stylet/plugin_sdk.hpp>
 #include <vector>
 
 namespace {
@@ -19,7 +18,8 @@ class UnderactuatedNeedle final : public stylet::sdk::Driver {
     keys.number("actuator_gain", "", "0.8", "Fraction of the commanded bend rate the actuator delivers.")
         .above(0.0)
         .atMost(2.0);
-    keys.vector3("initial_position_mm", "mm", "[0, 0, 0]", "Tip position at t = 0 (the tip points along +z).");
+    keys.vector3("initial_position_mm", "mm", "[0, 0, 0]",
+                 "Tip position at t = 0 (the tip points along +z).");
   }
 
   explicit UnderactuatedNeedle(const stylet::sdk::Config& config)
@@ -86,5 +86,5 @@ class UnderactuatedNeedle final : public stylet::sdk::Driver {
 }  // namespace
 
 STYLET_DRIVER_PLUGIN(UnderactuatedNeedle, "minimal_driver",
-                     "Example: a needle tip whose actuator delivers a fraction of the commanded bend rate", "1.0.0",
-                     STYLET_DRIVER_SIMULATED | STYLET_DRIVER_CAN_RESET)
+                     "Example: a needle tip whose actuator delivers a fraction of the commanded bend rate",
+                     "1.0.0", STYLET_DRIVER_SIMULATED | STYLET_DRIVER_CAN_RESET)

@@ -55,7 +55,8 @@ class MpcController final : public sdk::Controller {
   static BilinearMpc makeMpc(const sdk::Config& config) {
     const MpcSettings settings = readMpcSettings(config);  // in key order, so errors come in that order
     try {
-      return BilinearMpc(settings, TensionMapping(readTensionMapping(config, "mapping.", "controller.mapping")));
+      return BilinearMpc(settings,
+                         TensionMapping(readTensionMapping(config, "mapping.", "controller.mapping")));
     } catch (const std::invalid_argument& e) {
       throw ConfigError(std::string("controller: ") + e.what());
     }
@@ -64,10 +65,11 @@ class MpcController final : public sdk::Controller {
 };
 
 void MpcController::update(const stylet_measurement& measurement, const double* preview_mm,
-                           uint32_t preview_count, stylet_command& command, stylet_controller_report& report) {
+                           uint32_t preview_count, stylet_command& command,
+                           stylet_controller_report& report) {
   if (preview_count != static_cast<uint32_t>(mpc_.previewLength()))
-    throw sdk::Error(STYLET_INVALID_INPUT,
-                     "update: reference preview must have " + std::to_string(mpc_.previewLength()) + " points");
+    throw sdk::Error(STYLET_INVALID_INPUT, "update: reference preview must have " +
+                                               std::to_string(mpc_.previewLength()) + " points");
   const uint32_t needed = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
   if ((measurement.valid_fields & needed) != needed)
     throw sdk::Error(STYLET_INVALID_INPUT, "update: the measurement has no tip position and direction");
@@ -87,7 +89,8 @@ void MpcController::update(const stylet_measurement& measurement, const double* 
   command.bend_rate_rad_per_s[1] = result.virtual_input(2);
   for (int j = 0; j < 3; ++j) {
     command.tendon_tension_N[j] = result.tensions.tensions_N(j);
-    if (result.tensions.saturated[static_cast<std::size_t>(j)]) report.flags |= STYLET_REPORT_TENSION_SATURATED;
+    if (result.tensions.saturated[static_cast<std::size_t>(j)])
+      report.flags |= STYLET_REPORT_TENSION_SATURATED;
   }
   if (!result.tensions.reachable) report.flags |= STYLET_REPORT_TENSIONS_UNREACHABLE;
 }

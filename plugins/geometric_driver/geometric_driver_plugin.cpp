@@ -31,14 +31,17 @@ class GeometricDriver final : public PlantDriverPlugin {
 
   static void declareKeys(sdk::KeyTable& keys) {
     const GeometricPlantSettings d;
-    keys.choice("discretization", {"euler", "euler_normalized", "exact"}, "euler_normalized",
-                "How the plant integrates: eq. 7 as written, eq. 7 then d <- d/|d|, or the exact zero-order-hold "
-                "solution.");
-    keys.choice("input", {"virtual", "tensions"}, "virtual",
-                "virtual: the plant applies (u_s, u_x, u_y) as commanded (the paper's simulation); tensions: it "
-                "applies u_s and its own forward mapping of the commanded tensions.");
+    keys.choice(
+        "discretization", {"euler", "euler_normalized", "exact"}, "euler_normalized",
+        "How the plant integrates: eq. 7 as written, eq. 7 then d <- d/|d|, or the exact zero-order-hold "
+        "solution.");
+    keys.choice(
+        "input", {"virtual", "tensions"}, "virtual",
+        "virtual: the plant applies (u_s, u_x, u_y) as commanded (the paper's simulation); tensions: it "
+        "applies u_s and its own forward mapping of the commanded tensions.");
     keys.vector3("initial_position_mm", "mm", "[0, 0, 0]", "Tip position at t = 0.");
-    keys.vector3("initial_direction", "", "[0, 0, 1]", "Tip direction at t = 0 (normalised; must not be zero).");
+    keys.vector3("initial_direction", "", "[0, 0, 1]",
+                 "Tip direction at t = 0 (normalised; must not be zero).");
     keys.integer("substeps", std::to_string(d.substeps), "Integration substeps per control period.")
         .atLeast(1)
         .atMost(1e6);
@@ -53,5 +56,6 @@ class GeometricDriver final : public PlantDriverPlugin {
 }  // namespace
 }  // namespace stylet
 
-STYLET_DRIVER_PLUGIN(stylet::GeometricDriver, "geometric", "The paper's geometric bilinear model (eqs. 1-7) as a plant",
-                     "4.0.0", stylet::kSimulatorCapabilities)
+STYLET_DRIVER_PLUGIN(stylet::GeometricDriver, "geometric",
+                     "The paper's geometric bilinear model (eqs. 1-7) as a plant", "4.0.0",
+                     stylet::kSimulatorCapabilities)

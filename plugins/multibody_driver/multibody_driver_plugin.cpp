@@ -23,8 +23,9 @@ void declareGeometryKeys(sdk::KeyTable& k) {
            "Length of each shaft link; 24 x 10 mm + the articulated section = 280 mm of stylet.")
       .above(0.0)
       .atMost(1000.0);
-  k.number(s + "shaft_bending_stiffness_N_mm2", "N mm^2", yamlNumber(d.shaft_bending_stiffness_N_mm2),
-           "EI of the shaft: nitinol tube (E 75 GPa, 1.3/0.9 mm: 8100) plus the 15-gauge plastic needle (~900).")
+  k.number(
+       s + "shaft_bending_stiffness_N_mm2", "N mm^2", yamlNumber(d.shaft_bending_stiffness_N_mm2),
+       "EI of the shaft: nitinol tube (E 75 GPa, 1.3/0.9 mm: 8100) plus the 15-gauge plastic needle (~900).")
       .above(0.0)
       .atMost(1e9);
   k.number(s + "shaft_torsion_stiffness_N_mm2", "N mm^2", yamlNumber(d.shaft_torsion_stiffness_N_mm2),
@@ -43,33 +44,39 @@ void declareGeometryKeys(sdk::KeyTable& k) {
            "Joint-to-joint pitch of the articulated section (40 mm long with 8 links).")
       .above(0.0)
       .atMost(100.0);
-  k.number(s + "articulated_bending_stiffness_N_mm2", "N mm^2", yamlNumber(d.articulated_bending_stiffness_N_mm2),
-           "Equivalent EI of the articulated section (its elastic core); with the tissue defaults it puts the "
-           "calibrated c near the paper's 3.7e-4 1/(mm N).")
+  k.number(
+       s + "articulated_bending_stiffness_N_mm2", "N mm^2", yamlNumber(d.articulated_bending_stiffness_N_mm2),
+       "Equivalent EI of the articulated section (its elastic core); with the tissue defaults it puts the "
+       "calibrated c near the paper's 3.7e-4 1/(mm N).")
       .above(0.0)
       .atMost(1e9);
-  k.number(s + "articulated_torsion_stiffness_N_mm2", "N mm^2", yamlNumber(d.articulated_torsion_stiffness_N_mm2),
+  k.number(s + "articulated_torsion_stiffness_N_mm2", "N mm^2",
+           yamlNumber(d.articulated_torsion_stiffness_N_mm2),
            "Equivalent GJ of the articulated section: EI / (1 + nu).")
       .above(0.0)
       .atMost(1e9);
-  k.number(s + "via_point_setback_fraction", "", yamlNumber(d.via_point_setback_fraction),
-           "Routing holes of the articulated links sit this fraction of the pitch from the joints (1 mm: disk "
-           "thickness); in the shaft the tendons pass at the joints.")
+  k.number(
+       s + "via_point_setback_fraction", "", yamlNumber(d.via_point_setback_fraction),
+       "Routing holes of the articulated links sit this fraction of the pitch from the joints (1 mm: disk "
+       "thickness); in the shaft the tendons pass at the joints.")
       .atLeast(0.0)
       .atMost(0.49);
-  k.numberOrVector3(s + "tendon_radius_mm", "mm", yamlVector(d.tendon_radius_mm),
-                    "Channel radius of each tendon in the articulated section (routing-disk holes); give three to "
-                    "model a channel offset.")
+  k.numberOrVector3(
+       s + "tendon_radius_mm", "mm", yamlVector(d.tendon_radius_mm),
+       "Channel radius of each tendon in the articulated section (routing-disk holes); give three to "
+       "model a channel offset.")
       .atLeast(0.0)
       .atMost(10.0);
-  k.numberOrVector3(s + "tendon_friction_coefficient", "", yamlVector(d.tendon_friction_coefficient),
-                    "Capstan friction per tendon along its route (tension drops by exp(-mu alpha) past each turn "
-                    "alpha).")
+  k.numberOrVector3(
+       s + "tendon_friction_coefficient", "", yamlVector(d.tendon_friction_coefficient),
+       "Capstan friction per tendon along its route (tension drops by exp(-mu alpha) past each turn "
+       "alpha).")
       .atLeast(0.0)
       .atMost(10.0);
-  k.number(s + "tendon_angle_offset_rad", "rad", yamlNumber(d.tendon_angle_offset_rad),
-           "theta_e: tendon j bends the tip like the mapping's tendon j (direction 2 pi j / 3 - theta_e in the "
-           "curvature plane).")
+  k.number(
+       s + "tendon_angle_offset_rad", "rad", yamlNumber(d.tendon_angle_offset_rad),
+       "theta_e: tendon j bends the tip like the mapping's tendon j (direction 2 pi j / 3 - theta_e in the "
+       "curvature plane).")
       .atLeast(-100.0)
       .atMost(100.0);
   k.number(s + "outer_radius_mm", "mm", yamlNumber(d.outer_radius_mm),
@@ -97,9 +104,10 @@ void declareTissueKeys(sdk::KeyTable& k) {
            "Viscous part of the lateral springs per unit length (backward Euler per increment).")
       .atLeast(0.0)
       .atMost(1e6);
-  k.number(t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
-           "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting line "
-           "(numerical: raise it in the convergence study).")
+  k.number(
+       t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
+       "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting line "
+       "(numerical: raise it in the convergence study).")
       .above(0.0)
       .atMost(1e9);
   k.number(t + "guide_stiffness_N_per_mm2", "N/mm^2", yamlNumber(d.guide_stiffness_N_per_mm2),
@@ -113,9 +121,10 @@ void declareTissueKeys(sdk::KeyTable& k) {
   k.number(t + "cutting_force_N", "N", yamlNumber(d.cutting_force_N), "Cutting force at the tip.")
       .atLeast(0.0)
       .atMost(1e3);
-  k.number(t + "pre_inserted_depth_mm", "mm", yamlNumber(d.pre_inserted_depth_mm),
-           "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at t = 0 is the "
-           "origin, the tissue surface lies at z = -this.")
+  k.number(
+       t + "pre_inserted_depth_mm", "mm", yamlNumber(d.pre_inserted_depth_mm),
+       "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at t = 0 is the "
+       "origin, the tissue surface lies at z = -this.")
       .atLeast(0.0)
       .atMost(1e4);
 }
@@ -123,7 +132,8 @@ void declareTissueKeys(sdk::KeyTable& k) {
 void declareSolverKeys(sdk::KeyTable& k) {
   const QuasiStaticSettings d;
   const std::string n = "solver.";
-  k.number(n + "max_increment_mm", "mm", yamlNumber(d.max_increment_mm), "Stage travel per quasi-static equilibrium.")
+  k.number(n + "max_increment_mm", "mm", yamlNumber(d.max_increment_mm),
+           "Stage travel per quasi-static equilibrium.")
       .above(0.0)
       .atMost(100.0);
   k.integer(n + "samples_per_link", std::to_string(d.samples_per_link), "Tissue spring stations per link.")
@@ -198,10 +208,11 @@ class MultibodyDriver final : public PlantDriverPlugin {
   static void declareKeys(sdk::KeyTable& keys) {
     declareGeometryKeys(keys);
     declareTissueKeys(keys);
-    keys.choice("measured_direction", {"path", "tip_link"}, "path",
-                "What the plant reports as the tip direction: path, the direction of the last cut segment (a "
-                "tracker's estimate from successive tip positions); tip_link, the tip link's axis, which also "
-                "swings with tension at rest.");
+    keys.choice(
+        "measured_direction", {"path", "tip_link"}, "path",
+        "What the plant reports as the tip direction: path, the direction of the last cut segment (a "
+        "tracker's estimate from successive tip positions); tip_link, the tip link's axis, which also "
+        "swings with tension at rest.");
     declareSolverKeys(keys);
   }
 };
@@ -209,6 +220,7 @@ class MultibodyDriver final : public PlantDriverPlugin {
 }  // namespace
 }  // namespace stylet
 
-STYLET_DRIVER_PLUGIN(stylet::MultibodyDriver, "multibody",
-                     "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static",
-                     "4.0.0", stylet::kSimulatorCapabilities)
+STYLET_DRIVER_PLUGIN(
+    stylet::MultibodyDriver, "multibody",
+    "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static", "4.0.0",
+    stylet::kSimulatorCapabilities)

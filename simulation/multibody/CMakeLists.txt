@@ -6,13 +6,17 @@ add_library(stylet_multibody STATIC
   tendon_route.cpp
   stylet_chain.cpp
   quasi_static_stylet.cpp
+  quasi_static_forces.cpp
+  quasi_static_solver.cpp
   multibody_plant.cpp)
 target_link_libraries(stylet_multibody PUBLIC stylet_simulation PRIVATE SimTKsimbody SimTKmath SimTKcommon
                       stylet_warnings)
 # Debian's SimTKcommon is built without NDEBUG and its State internals change layout with it: a Simbody
 # translation unit compiled with -DNDEBUG crashes in realizeTopology. Keep optimisation, drop NDEBUG.
 # Simbody 3.7's index types make == ambiguous under C++20's rewritten comparisons: this file is C++17.
-set_source_files_properties(stylet_chain.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG;-DEIGEN_NO_DEBUG;-std=c++17")
+# GCC 12 reads Simbody's strided Row::operator[] as out of bounds once sanitizers change the inlining.
+set_source_files_properties(stylet_chain.cpp PROPERTIES COMPILE_OPTIONS
+                            "-UNDEBUG;-DEIGEN_NO_DEBUG;-std=c++17;-Wno-array-bounds")
 
 stylet_add_test(tissue_channel_test tissue_channel_test.cpp stylet_multibody)
 stylet_add_test(tendon_route_test tendon_route_test.cpp stylet_multibody)

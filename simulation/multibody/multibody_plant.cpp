@@ -61,7 +61,8 @@ bool MultibodyPlant::readShape(PlantShape& shape) {
   for (int i = 0; i < chain.linkCount(); ++i) {
     const Eigen::Quaterniond orientation(chain.linkRotation(i));
     const double length = chain.linkLengthMm(i);
-    shape.bodies.push_back({chain.linkOrigin(i), orientation, length, g.outer_radius_mm, ShapeBody::Kind::link});
+    shape.bodies.push_back(
+        {chain.linkOrigin(i), orientation, length, g.outer_radius_mm, ShapeBody::Kind::link});
     if (i < g.shaft_link_count) continue;
     // A routing disk either side of each joint of the articulated section: the link's two hole rows.
     for (const double along : {0.0, length - 0.5 * disk_thickness_mm}) {

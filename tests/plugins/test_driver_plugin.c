@@ -1,6 +1,7 @@
 /* A driver plugin in plain C99 against the raw ABI header, built twice by the tests: against a header older
  * than the host's (the 4.0 minimum: no shape or twist functions) and against a newer one (members appended to
- * the API table, the measurement and the command). The plant: the tip moves along z at the commanded speed. */
+ * the API table, the measurement and the command). The plant: the tip moves along z at the commanded speed.
+ */
 
 #include <math.h>
 #include <stddef.h>
@@ -46,7 +47,8 @@ static stylet_status reset(void* i) {
 }
 static stylet_status readMeasurement(void* i, stylet_measurement* m) {
   const test_plant* p = (const test_plant*)i;
-  m->valid_fields = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION | STYLET_MEASURED_STAGE_POSITION;
+  m->valid_fields =
+      STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION | STYLET_MEASURED_STAGE_POSITION;
   m->time_s = p->time_s;
   m->tip_position_mm[0] = m->tip_position_mm[1] = 0.0;
   m->tip_position_mm[2] = p->depth_mm;
@@ -62,7 +64,8 @@ static stylet_status readMeasurement(void* i, stylet_measurement* m) {
 }
 static stylet_status writeCommand(void* i, const stylet_command* c) {
   test_plant* p = (test_plant*)i;
-  if (p->state != STYLET_DRIVER_ACTIVE || c->sequence <= p->last_command || !isfinite(c->insertion_speed_mm_per_s)) {
+  if (p->state != STYLET_DRIVER_ACTIVE || c->sequence <= p->last_command ||
+      !isfinite(c->insertion_speed_mm_per_s)) {
     p->error = "refused command";
     return STYLET_INVALID_INPUT;
   }
@@ -77,8 +80,13 @@ static stylet_status advance(void* i, double duration_s) {
   return STYLET_OK;
 }
 static stylet_status release(void* i) {
+#ifdef STYLET_TEST_RELEASE_FAILS
+  ((test_plant*)i)->error = "tendon motor 2 does not respond";
+  return STYLET_DEVICE_FAILURE;
+#else
   ((test_plant*)i)->speed_mm_per_s = 0.0;
   return STYLET_OK;
+#endif
 }
 static const char* lastError(const void* i) { return ((const test_plant*)i)->error; }
 #ifdef STYLET_TEST_NEWER_HEADER

@@ -2,19 +2,20 @@
  *
  * Compatibility policy (what a plugin built against another 4.x header can rely on):
  *  1. Every API table starts with `uint32_t abi_version; uint32_t struct_size;`, in every version, forever.
- *     STYLET_PLUGIN_ABI_VERSION is the major version: the host loads only plugins of its own major version. It
- *     changes only when a member changes type, meaning or position; version 3 and older are refused.
+ *     STYLET_PLUGIN_ABI_VERSION is the major version: the host loads only plugins of its own major version.
+ * It changes only when a member changes type, meaning or position; version 3 and older are refused.
  *  2. Within a major version structs only grow: new members are appended at the end, never inserted.
- *  3. API tables: the host refuses a table whose struct_size is below STYLET_*_API_MIN_SIZE (the members every
- *     4.x plugin has), ignores members beyond its own sizeof, and treats members beyond the plugin's
+ *  3. API tables: the host refuses a table whose struct_size is below STYLET_*_API_MIN_SIZE (the members
+ * every 4.x plugin has), ignores members beyond its own sizeof, and treats members beyond the plugin's
  *     struct_size as absent (NULL: not supported). Functions marked optional may also be NULL.
  *  4. Data exchanged per call (measurement, command, report, timing, shape, config) starts with
- *     `uint32_t struct_size`, set by whoever allocates it to the sizeof of its own header's version. The other
- *     side reads and writes only members lying wholly within struct_size (STYLET_HAS_MEMBER) and treats the
+ *     `uint32_t struct_size`, set by whoever allocates it to the sizeof of its own header's version. The
+ * other side reads and writes only members lying wholly within struct_size (STYLET_HAS_MEMBER) and treats the
  *     others as absent. The host zero-fills what it allocates.
  *  5. Key tables are read with the stride config_key_size, and only the members within it.
  *  6. No C++ exception crosses these functions: every entry returns a status or NULL with a reason. Strings a
- *     plugin returns stay valid until the next call on the same instance (static ones for the library's life).
+ *     plugin returns stay valid until the next call on the same instance (static ones for the library's
+ * life).
  *
  * Units: mm, s, rad, N. Time in measurements and commands is the driver's (device) clock.
  */
@@ -37,10 +38,10 @@ extern "C" {
 
 typedef enum stylet_status {
   STYLET_OK = 0,
-  STYLET_INVALID_CONFIG = 1,   /* create() or configure() rejected the configuration */
-  STYLET_INVALID_INPUT = 2,    /* a non-finite, out-of-range or expired argument */
-  STYLET_SOLVER_FAILURE = 3,   /* the controller found no usable command */
-  STYLET_DEVICE_FAILURE = 4,   /* the plant or hardware failed; a driver is then in STYLET_DRIVER_FAULT */
+  STYLET_INVALID_CONFIG = 1, /* create() or configure() rejected the configuration */
+  STYLET_INVALID_INPUT = 2,  /* a non-finite, out-of-range or expired argument */
+  STYLET_SOLVER_FAILURE = 3, /* the controller found no usable command */
+  STYLET_DEVICE_FAILURE = 4, /* the plant or hardware failed; a driver is then in STYLET_DRIVER_FAULT */
   STYLET_INTERNAL_ERROR = 5,
   STYLET_INVALID_STATE = 6,    /* the call is not allowed in the driver's lifecycle state */
   STYLET_BUFFER_TOO_SMALL = 7, /* the required counts were written; call again with larger buffers */
@@ -50,17 +51,17 @@ typedef enum stylet_status {
 /* ---- Configuration: plugins declare their keys; the host validates and passes them resolved. ---- */
 
 typedef enum stylet_key_type {
-  STYLET_KEY_NUMBER = 1,           /* finite real (or +-inf with STYLET_KEY_ALLOW_INFINITY) */
-  STYLET_KEY_INTEGER = 2,          /* whole number within [minimum, maximum], |value| < 2^53 */
-  STYLET_KEY_TEXT = 3,             /* a string */
-  STYLET_KEY_BOOLEAN = 4,          /* true or false; passed as the number 0 or 1 */
-  STYLET_KEY_CHOICE = 5,           /* one of `choices` */
-  STYLET_KEY_VECTOR2 = 6,          /* two numbers */
-  STYLET_KEY_VECTOR3 = 7,          /* three numbers */
+  STYLET_KEY_NUMBER = 1,            /* finite real (or +-inf with STYLET_KEY_ALLOW_INFINITY) */
+  STYLET_KEY_INTEGER = 2,           /* whole number within [minimum, maximum], |value| < 2^53 */
+  STYLET_KEY_TEXT = 3,              /* a string */
+  STYLET_KEY_BOOLEAN = 4,           /* true or false; passed as the number 0 or 1 */
+  STYLET_KEY_CHOICE = 5,            /* one of `choices` */
+  STYLET_KEY_VECTOR2 = 6,           /* two numbers */
+  STYLET_KEY_VECTOR3 = 7,           /* three numbers */
   STYLET_KEY_NUMBER_OR_VECTOR3 = 8, /* one number for all three or three; always passed as three */
-  STYLET_KEY_NUMBER_LIST = 9,      /* one or more numbers */
-  STYLET_KEY_POINT_LIST = 10,      /* rows of row_width numbers, passed row after row */
-  STYLET_KEY_FILE = 11             /* a path relative to the scenario file; passed absolute, checked to exist */
+  STYLET_KEY_NUMBER_LIST = 9,       /* one or more numbers */
+  STYLET_KEY_POINT_LIST = 10,       /* rows of row_width numbers, passed row after row */
+  STYLET_KEY_FILE = 11 /* a path relative to the scenario file; passed absolute, checked to exist */
 } stylet_key_type;
 
 enum {
@@ -129,8 +130,8 @@ typedef struct stylet_measurement {
 typedef struct stylet_command {
   uint32_t struct_size;
   uint32_t reserved;
-  uint64_t sequence;     /* strictly increasing from 1; a driver refuses a repeated or older one */
-  double valid_until_s;  /* device clock; a driver refuses a command past it and must not hold it longer */
+  uint64_t sequence;    /* strictly increasing from 1; a driver refuses a repeated or older one */
+  double valid_until_s; /* device clock; a driver refuses a command past it and must not hold it longer */
   double insertion_speed_mm_per_s; /* u_s */
   double bend_rate_rad_per_s[2];   /* u_x, u_y (virtual inputs) */
   double tendon_tension_N[3];      /* physical inputs */
@@ -172,7 +173,8 @@ typedef struct stylet_controller_api {
   void (*destroy)(void* instance);
   stylet_status (*timing)(const void* instance, stylet_controller_timing* timing);
   stylet_status (*reset)(void* instance);
-  /* reference_preview_mm: preview_count points (3 doubles each) prediction_step_s apart. Allocates nothing. */
+  /* reference_preview_mm: preview_count points (3 doubles each) prediction_step_s apart. Allocates nothing.
+   */
   stylet_status (*update)(void* instance, const stylet_measurement* measurement,
                           const double* reference_preview_mm, uint32_t preview_count, stylet_command* command,
                           stylet_controller_report* report);
@@ -186,10 +188,11 @@ typedef struct stylet_controller_api {
 /* ---- Driver plugins ---- */
 
 /* Lifecycle (as ros2_control's hardware components):
- *   create -> UNCONFIGURED -configure-> INACTIVE -activate-> ACTIVE -deactivate-> INACTIVE -cleanup-> UNCONFIGURED
- * Commands and advance() are accepted only when ACTIVE. A failure puts the driver in FAULT with a reason
- * (last_error); clear_fault() leaves FAULT for INACTIVE and is called only when a person asks. release() is
- * allowed in every state and always tries to reach the safe state (tensions released, stage stopped). */
+ *   create -> UNCONFIGURED -configure-> INACTIVE -activate-> ACTIVE -deactivate-> INACTIVE -cleanup->
+ * UNCONFIGURED Commands and advance() are accepted only when ACTIVE. A failure puts the driver in FAULT with
+ * a reason (last_error); clear_fault() leaves FAULT for INACTIVE and is called only when a person asks.
+ * release() is allowed in every state and always tries to reach the safe state (tensions released, stage
+ * stopped). */
 typedef enum stylet_driver_state {
   STYLET_DRIVER_UNCONFIGURED = 0,
   STYLET_DRIVER_INACTIVE = 1,
@@ -198,18 +201,19 @@ typedef enum stylet_driver_state {
 } stylet_driver_state;
 
 enum {
-  STYLET_DRIVER_SIMULATED = 1u << 0,    /* a simulator: runs as fast as the host calls it */
-  STYLET_DRIVER_HARDWARE = 1u << 1,     /* moves a real device */
-  STYLET_DRIVER_CAN_RESET = 1u << 2,    /* reset() returns it to its initial state by itself (simulators) */
-  STYLET_DRIVER_NEEDS_HOMING = 1u << 3  /* a person must home it; the host never does */
+  STYLET_DRIVER_SIMULATED = 1u << 0,   /* a simulator: runs as fast as the host calls it */
+  STYLET_DRIVER_HARDWARE = 1u << 1,    /* moves a real device */
+  STYLET_DRIVER_CAN_RESET = 1u << 2,   /* reset() returns it to its initial state by itself (simulators) */
+  STYLET_DRIVER_NEEDS_HOMING = 1u << 3 /* a person must home it; the host never does */
 };
 
 typedef enum stylet_body_kind { STYLET_BODY_LINK = 0, STYLET_BODY_DISK = 1 } stylet_body_kind;
 
 typedef struct stylet_shape_body {
   double position_mm[3]; /* the body frame's origin (a link's proximal joint, a disk's centre) */
-  double orientation[4]; /* unit quaternion w, x, y, z from the body frame to the world; the body's axis is z */
-  double length_mm;      /* along the body's z from its origin */
+  double
+      orientation[4]; /* unit quaternion w, x, y, z from the body frame to the world; the body's axis is z */
+  double length_mm;   /* along the body's z from its origin */
   double radius_mm;
   uint32_t kind; /* stylet_body_kind */
   uint32_t reserved;
@@ -219,8 +223,8 @@ typedef struct stylet_shape_body {
  * count exceeds its capacity the driver returns STYLET_BUFFER_TOO_SMALL (counts set, buffers unspecified). */
 typedef struct stylet_shape {
   uint32_t struct_size;
-  uint32_t body_size; /* sizeof(stylet_shape_body) of the caller's array: its stride */
-  double* centerline_mm;       /* 3 doubles per point, base first, tip last */
+  uint32_t body_size;    /* sizeof(stylet_shape_body) of the caller's array: its stride */
+  double* centerline_mm; /* 3 doubles per point, base first, tip last */
   uint32_t centerline_capacity, centerline_count;
   double centerline_radius_mm; /* the tube drawn along the centerline */
   stylet_shape_body* bodies;

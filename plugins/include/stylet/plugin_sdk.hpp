@@ -133,8 +133,8 @@ class KeyTable {
                      const std::string& doc) {
     return add(STYLET_KEY_VECTOR3, path, unit, default_yaml, doc);
   }
-  KeyBuilder numberOrVector3(const std::string& path, const std::string& unit, const std::string& default_yaml,
-                             const std::string& doc) {
+  KeyBuilder numberOrVector3(const std::string& path, const std::string& unit,
+                             const std::string& default_yaml, const std::string& doc) {
     return add(STYLET_KEY_NUMBER_OR_VECTOR3, path, unit, default_yaml, doc);
   }
   KeyBuilder numberList(const std::string& path, const std::string& unit, const std::string& default_yaml,
@@ -301,7 +301,8 @@ class ShapeWriter {
   }
   stylet_status finish() const {
     const bool fits = shape_.centerline_count <= shape_.centerline_capacity &&
-                      shape_.body_count <= shape_.body_capacity && shape_.tendon_count <= shape_.tendon_capacity &&
+                      shape_.body_count <= shape_.body_capacity &&
+                      shape_.tendon_count <= shape_.tendon_capacity &&
                       shape_.tendon_point_total <= shape_.tendon_point_capacity;
     return fits ? STYLET_OK : STYLET_BUFFER_TOO_SMALL;
   }
@@ -400,7 +401,9 @@ struct ControllerGlue {
   static Instance* self(const void* p) { return static_cast<Instance*>(const_cast<void*>(p)); }
 
   static void* create(const stylet_config* config, char* error, size_t capacity) {
-    return guardedCreate(error, capacity, [&] { return new Instance{std::make_unique<T>(Config(config)), {}}; });
+    return guardedCreate(error, capacity, [&] {
+      return new Instance{std::make_unique<T>(Config(config)), {}};
+    });
   }
   static void destroy(void* p) { delete self(p); }
   static stylet_status timing(const void* p, stylet_controller_timing* out) {
@@ -419,7 +422,8 @@ struct ControllerGlue {
     });
   }
   static stylet_status update(void* p, const stylet_measurement* measurement, const double* preview,
-                              uint32_t preview_count, stylet_command* command, stylet_controller_report* report) {
+                              uint32_t preview_count, stylet_command* command,
+                              stylet_controller_report* report) {
     return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
       if (measurement == nullptr || preview == nullptr || command == nullptr || report == nullptr)
         throw Error(STYLET_INVALID_INPUT, "update: null argument");
@@ -659,17 +663,17 @@ stylet_driver_api makeDriverApi(const char* name, const char* description, const
 }  // namespace stylet::sdk
 
 /// Exports a controller plugin: STYLET_CONTROLLER_PLUGIN(MyController, "name", "what it does", "1.0.0")
-#define STYLET_CONTROLLER_PLUGIN(Type, name, description, version)                             \
-  extern "C" STYLET_EXPORT const stylet_controller_api* stylet_controller_entry(void) {        \
-    static const stylet_controller_api api =                                                   \
-        ::stylet::sdk::makeControllerApi<Type>(name, description, version);                    \
-    return &api;                                                                               \
+#define STYLET_CONTROLLER_PLUGIN(Type, name, description, version)                      \
+  extern "C" STYLET_EXPORT const stylet_controller_api* stylet_controller_entry(void) { \
+    static const stylet_controller_api api =                                            \
+        ::stylet::sdk::makeControllerApi<Type>(name, description, version);             \
+    return &api;                                                                        \
   }
 
 /// Exports a driver plugin: STYLET_DRIVER_PLUGIN(MyDriver, "name", "what it is", "1.0.0", capabilities)
-#define STYLET_DRIVER_PLUGIN(Type, name, description, version, capabilities)                   \
-  extern "C" STYLET_EXPORT const stylet_driver_api* stylet_driver_entry(void) {                \
-    static const stylet_driver_api api =                                                       \
-        ::stylet::sdk::makeDriverApi<Type>(name, description, version, capabilities);          \
-    return &api;                                                                               \
+#define STYLET_DRIVER_PLUGIN(Type, name, description, version, capabilities)          \
+  extern "C" STYLET_EXPORT const stylet_driver_api* stylet_driver_entry(void) {       \
+    static const stylet_driver_api api =                                              \
+        ::stylet::sdk::makeDriverApi<Type>(name, description, version, capabilities); \
+    return &api;                                                                      \
   }
