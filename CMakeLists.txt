@@ -19,6 +19,10 @@ endif()
 add_library(stylet_warnings INTERFACE)
 target_compile_options(stylet_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                  -Wno-sign-conversion $<$<BOOL:${STYLET_WERROR}>:-Werror>)
+# GCC 12 warns -Wrestrict inside libstdc++ for "literal" + std::string (GCC bug 105329), a false positive.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(stylet_warnings INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
 
 # All binaries and plugins land in one folder so the host finds plugins beside itself.
 set(STYLET_OUTPUT_DIR ${CMAKE_BINARY_DIR}/bin)

@@ -7,6 +7,10 @@ add_custom_target(stylet_version_source
   COMMENT "Recording the git commit")
 
 add_library(stylet_app STATIC
+  io/interruption.cpp
+  io/helper_program.cpp
+  io/checked_output.cpp
+  io/run_folder.cpp
   scenario/scenario_schema.cpp
   scenario/host_scenario_keys.cpp
   scenario/plugin_keys.cpp

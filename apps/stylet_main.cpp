@@ -8,6 +8,9 @@
 
 #include "apps/calibrate/calibration_command.hpp"
 #include "apps/compare/compare_command.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/io/run_folder.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario.hpp"
@@ -18,9 +21,6 @@
 
 namespace stylet {
 namespace {
-
-constexpr int kExitRunStopped = 1;
-constexpr int kExitBadInput = 2;
 
 // Loads every scenario first, so that one broken file stops everything before anything runs.
 bool loadAll(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
@@ -43,19 +43,28 @@ std::string formatMm(double v) {
   return buffer;
 }
 
+// Claims every run folder before anything runs, so an unusable --out is bad input with nothing written.
+bool claimFolders(const std::vector<Scenario>& scenarios, const std::string& out_dir,
+                  std::vector<RunFolder>& folders) {
+  const bool several = scenarios.size() > 1;
+  try {
+    for (const Scenario& s : scenarios)
+      folders.emplace_back(several ? std::filesystem::path(out_dir) / s.name
+                                   : std::filesystem::path(out_dir));
+  } catch (const RunFolderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 int commandRun(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
                const std::string& out_dir) {
   std::vector<Scenario> scenarios;
   if (!loadAll(files, overrides, scenarios)) return kExitBadInput;
-  // Names must not collide, or one run folder would overwrite another.
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (scenarios[i].name == scenarios[j].name) {
-        std::cerr << "error: two scenarios are named " << scenarios[i].name << " ("
-                  << scenarios[j].source_file << ", " << scenarios[i].source_file << ")\n";
-        return kExitBadInput;
-      }
-    }
+  if (auto problem = duplicateNameProblem(scenarios)) {
+    std::cerr << "error: " << *problem << "\n";
+    return kExitBadInput;
   }
   for (const auto& s : scenarios) {
     if (s.mode == "calibration") {
@@ -72,22 +81,22 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
       return kExitBadInput;
     }
   }
-  const bool several = scenarios.size() > 1;
-  int exit_code = 0;
+  std::vector<RunFolder> folders;
+  if (!claimFolders(scenarios, out_dir, folders)) return kExitBadInput;
+  int exit_code = kExitOk;
   int name_width = 28;  // wide enough for the longest name, so the columns line up
   for (const auto& s : scenarios) name_width = std::max(name_width, static_cast<int>(s.name.size()));
   std::printf("%-*s %12s %10s %12s %10s %10s %9s  %s\n", name_width, "scenario", "final_err_mm", "paper",
               "max_err_mm", "paper", "solve_us", "tension_N", "status");
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
-    const std::filesystem::path dir =
-        several ? std::filesystem::path(out_dir) / s.name : std::filesystem::path(out_dir);
+    if (interruptionRequested()) break;
     RunReport r;
     try {
-      r = runScenario(s, plugins[i], dir, true);
+      r = runScenario(s, plugins[i], folders[i], true);
     } catch (const std::exception& e) {
       std::cerr << "error: " << s.name << ": " << e.what() << "\n";
-      return kExitRunStopped;
+      return interruptionRequested() ? interruptionExitCode() : kExitRunStopped;
     }
     const auto& st = r.statistics;
     // Open-loop runs have no reference, so no error to show.
@@ -96,23 +105,33 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
                 s.paper_final_error_mm ? formatMm(*s.paper_final_error_mm).c_str() : "-",
                 s.openLoop() ? "-" : formatMm(st.max_error_mm).c_str(),
                 s.paper_max_error_mm ? formatMm(*s.paper_max_error_mm).c_str() : "-", r.median_solve_us,
-                st.max_tension_N, r.outcome.stopped_early ? "STOPPED" : "ok");
+                st.max_tension_N,
+                r.state == "finished"  ? "ok"
+                : r.state == "stopped" ? "STOPPED"
+                : r.state == "failed"  ? "FAILED"
+                                       : "INTERRUPTED");
     std::fflush(stdout);
-    if (r.outcome.stopped_early) {
-      std::cerr << "stopped safely: " << s.name << ": " << r.outcome.stop_reason << " ("
-                << r.outcome.safeStateText() << ")\n";
-      exit_code = kExitRunStopped;
+    if (r.state == "stopped" || r.state == "interrupted") {
+      std::cerr << (r.state == "stopped" ? "stopped safely: " : "interrupted: ") << s.name << ": " << r.reason
+                << " (" << r.outcome.safeStateText() << ")\n";
+    } else if (r.state == "failed") {
+      std::cerr << "failed: " << s.name << ": " << r.reason << "\n";
     }
+    if (r.state != "finished" && exit_code == kExitOk) exit_code = kExitRunStopped;
     if (!r.plot_problem.empty())
       std::cerr << "warning: " << s.name << ": no plots: " << r.plot_problem << "\n";
   }
   std::cerr << "results in " << out_dir << "\n";
-  return exit_code;
+  return interruptionRequested() ? interruptionExitCode() : exit_code;
 }
 
 int commandValidate(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
   if (!loadAll(files, overrides, scenarios)) return kExitBadInput;
+  if (auto problem = duplicateNameProblem(scenarios)) {
+    std::cerr << "error: " << *problem << "\n";
+    return kExitBadInput;
+  }
   for (const auto& s : scenarios) {
     try {
       // The plugins may reject their configuration too; calibration scenarios use only the plant.
@@ -227,10 +246,12 @@ int main(int argc, char** argv) {
                     "A key and its values as a YAML list: key.path=[v1, v2, ...] (repeat for a grid)");
   sweep->add_option("--set", sweep_options.overrides, "Override a scenario key in every run: key.path=value");
   sweep->add_option("--out", sweep_options.out_dir, "Output folder")->capture_default_str();
+  sweep->add_flag("--force", sweep_options.force, "Run a sweep of more than 10000 combinations");
 
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
+  stylet::installInterruptionHandlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "plugins/strict_yaml.hpp"
+
 namespace stylet {
 namespace {
 
@@ -88,21 +90,34 @@ TensionMappingParameters readTensionMapping(const sdk::Config& config, const std
 std::array<TendonCurvatureCurve, 3> readCalibrationFile(const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open calibration file");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file + ": not valid YAML: " + e.what());
+    root = loadStrictYamlFile(file);
+  } catch (const StrictYamlError& e) {
+    throw ConfigError(std::string("calibration file ") + e.what());
   }
-  if (!root.IsMap() || !root["format"] || root["format"].as<std::string>("") != "stylet-calibration/1") {
-    throw ConfigError(file + ": expected 'format: stylet-calibration/1'");
+  const auto where = [&](const YAML::Node& node, const std::string& key) {
+    const YAML::Mark mark = node ? node.Mark() : root.Mark();
+    std::string text = file;
+    if (mark.line >= 0) {
+      text += ':';
+      text += std::to_string(mark.line + 1);
+      text += ':';
+      text += std::to_string(mark.column + 1);
+    }
+    text += ": ";
+    text += key;
+    return text;
+  };
+
+  if (!root.IsMap() || !root["format"] || !root["format"].IsScalar() ||
+      root["format"].Scalar() != "stylet-calibration/1") {
+    throw ConfigError(where(root["format"], "format") + ": expected 'format: stylet-calibration/1'");
   }
   const YAML::Node tendons = root["tendons"];
-  if (!tendons.IsSequence() || tendons.size() != 3)
-    throw ConfigError(file + ": tendons: expected a list of 3 entries");
+  if (!tendons || !tendons.IsSequence() || tendons.size() != 3)
+    throw ConfigError(where(tendons, "tendons") + ": expected a list of 3 entries");
   std::array<TendonCurvatureCurve, 3> curves;
   for (std::size_t j = 0; j < 3; ++j)
-    curves[j] = calibrationCurve(tendons[j], file + ": tendons[" + std::to_string(j) + "]");
+    curves[j] = calibrationCurve(tendons[j], where(tendons[j], "tendons[" + std::to_string(j) + "]"));
   return curves;
 }
 

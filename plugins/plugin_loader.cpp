@@ -155,6 +155,7 @@ class ControllerPlugin final : public TipController {
     report.cost = r.cost;
     report.tensions_unreachable = (r.flags & STYLET_REPORT_TENSIONS_UNREACHABLE) != 0;
     report.tension_saturated = (r.flags & STYLET_REPORT_TENSION_SATURATED) != 0;
+    report.solver_failed = (r.flags & STYLET_REPORT_SOLVER_FAILED) != 0;
     check(status, "update");
     return fromAbi(command);
   }

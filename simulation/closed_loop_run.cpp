@@ -75,7 +75,23 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
   } catch (const std::exception& e) {
     return finish(plant, 0, true, std::string("start failed: ") + e.what());
   }
+  // An observer that cannot record a step (a full disk) ends the run: results nobody can read are no results.
+  const auto notify = [&](const StepRecord& record) -> std::optional<std::string> {
+    try {
+      observer.onStep(record);
+      return std::nullopt;
+    } catch (const std::exception& e) {
+      return std::string("recording step ") + std::to_string(record.step) + " failed: " + e.what();
+    }
+  };
   for (int k = 0; k <= settings.steps; ++k) {
+    if (settings.stop_request) {
+      if (auto reason = settings.stop_request()) {
+        ClosedLoopOutcome outcome = finish(plant, k, true, *reason);
+        outcome.interrupted = true;
+        return outcome;
+      }
+    }
     StepRecord record;
     record.step = k;
     try {
@@ -98,7 +114,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     record.measured = *last_valid;
     if (k == settings.steps) {
       record.final_row = true;
-      observer.onStep(record);
+      if (auto problem = notify(record)) return finish(plant, k, true, *problem);
       break;
     }
     reference.sample(t_k, preview_step_s, preview);
@@ -107,13 +123,13 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     try {
       command = controller.update(record.measured, preview, record.report);
     } catch (const std::exception& e) {
-      observer.onStep(record);
+      notify(record);
       return finish(plant, k, true, std::string("controller failed: ") + e.what());
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     record.solve_time_us = wall_s * 1e6;
     if (auto problem = limiter.checkCommand(command, wall_s)) {
-      observer.onStep(record);
+      notify(record);
       return finish(plant, k, true, *problem);
     }
     const LimitedCommand limited = limiter.limit(command);
@@ -121,7 +137,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     record.command.sequence = static_cast<std::uint64_t>(k) + 1;
     record.command.valid_until_s = record.truth.time_s + kCommandLifetimePeriods * settings.sample_time_s;
     record.clamped = limited.clamped;
-    observer.onStep(record);
+    if (auto problem = notify(record)) return finish(plant, k, true, *problem);
     try {
       plant.writeCommand(record.command);
       plant.advance(settings.sample_time_s);

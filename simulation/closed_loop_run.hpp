@@ -6,6 +6,7 @@
 /// resets hardware. Any failure ends the run with a safe stop (tensions released, insertion stopped) and a
 /// reason; a failed release is part of the reason.
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -40,6 +41,8 @@ class StepObserver {
 struct ClosedLoopSettings {
   double sample_time_s = 0.05;  ///< the loop period
   int steps = 210;
+  /// Asked at every step boundary; a reason ends the run there as an interruption (e.g. Ctrl-C).
+  std::function<std::optional<std::string>()> stop_request;
 };
 
 /// A command stays valid this many loop periods past the measurement it answers: a plant never holds a
@@ -51,6 +54,7 @@ struct ClosedLoopOutcome {
   bool stopped_early = false;
   std::string stop_reason;         ///< empty when the run completed
   bool safe_state_reached = true;  ///< false: release, deactivate or cleanup failed (said in stop_reason)
+  bool interrupted = false;        ///< ended by stop_request
   /// How the run left the plant, for messages.
   const char* safeStateText() const {
     return safe_state_reached ? "tensions released, insertion stopped"

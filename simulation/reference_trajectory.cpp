@@ -149,6 +149,8 @@ void readWaypointsCsv(const std::string& path, std::vector<double>& times_s,
     for (double x : v) {
       if (!std::isfinite(x))
         throw std::runtime_error(path + ":" + std::to_string(line_number) + ": non-finite value");
+      if (std::abs(x) > 1e7)
+        throw std::runtime_error(path + ":" + std::to_string(line_number) + ": a value beyond 1e7 (s or mm)");
     }
     if (!times_s.empty() && !(v[0] > times_s.back())) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": time_s must increase");

@@ -45,6 +45,7 @@ struct ControllerReport {
   std::uint32_t iterations = 0;
   bool tensions_unreachable = false;
   bool tension_saturated = false;
+  bool solver_failed = false;  ///< the controller found no converged solution this step
   double cost = 0.0;
 };
 

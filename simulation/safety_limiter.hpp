@@ -18,6 +18,8 @@ struct SafetyLimits {
   double max_depth_mm = 300.0;          ///< tip z and stage travel
   double controller_deadline_s = 0.0;   ///< wall time allowed per controller update; 0 = none
   double max_insertion_force_N = 20.0;  ///< measured axial force, for plants that measure it
+  /// Share of steps without a converged controller solution above which the host calls a run failed.
+  double max_solver_failure_fraction = 0.1;
 };
 
 struct LimitedCommand {

@@ -1,6 +1,6 @@
 # Deliberately broken plugins and plugins built against other headers, kept out of the real plugin folder.
 set(STYLET_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
-foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;abi3" "3;bad_size" "4;nan_after_3")
+foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;abi3" "3;bad_size" "4;nan_after_3" "5;never_converges")
   list(GET variant_name 0 variant)
   list(GET variant_name 1 name)
   add_library(stylet_controller_test_${name} MODULE plugins/test_controller_plugin.cpp)
@@ -46,6 +46,10 @@ add_dependencies(plugin_loader_test ${STYLET_TEST_PLUGINS} stylet_controller_bil
                  stylet_driver_multibody)
 
 stylet_add_test(cli_test cli_test.cpp stylet_app)
+stylet_add_test(robustness_cli_test robustness_cli_test.cpp stylet_app)
+target_compile_definitions(robustness_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+                           STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
+add_dependencies(robustness_cli_test stylet ${STYLET_TEST_PLUGINS})
 target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
 add_dependencies(cli_test stylet ${STYLET_TEST_PLUGINS})

@@ -191,7 +191,7 @@ TEST(PluginAbi, DriversBuiltAgainstAnOlderAndANewerHeaderRunTheLoop) {
       StepRecord last;
     } observer;
     const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                    sensor, SafetyLimiter(s.safety), {0.05, 40}, observer);
+                                                    sensor, SafetyLimiter(s.safety), {0.05, 40, {}}, observer);
     EXPECT_FALSE(outcome.stopped_early) << age << ": " << outcome.stop_reason;
     EXPECT_GT(observer.last.truth.tip_position_mm.z(), 20.0) << age;  // it inserted
     EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u)
@@ -211,7 +211,7 @@ TEST(HostSafety, AFailedReleaseIsReportedAndTheRunCountsAsStopped) {
     void onStep(const StepRecord&) override {}
   } observer;
   const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(s.safety), {0.05, 10}, observer);
+                                                  sensor, SafetyLimiter(s.safety), {0.05, 10, {}}, observer);
   EXPECT_TRUE(outcome.stopped_early) << "the run reached its end, but the plant is not known to be safe";
   EXPECT_FALSE(outcome.safe_state_reached);
   EXPECT_NE(outcome.stop_reason.find(
@@ -235,7 +235,7 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   IdealTipSensor sensor;
   RecordingObserver observer;
   const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(s.safety), {0.05, 50}, observer);
+                                                  sensor, SafetyLimiter(s.safety), {0.05, 50, {}}, observer);
   EXPECT_TRUE(outcome.stopped_early);
   EXPECT_EQ(outcome.steps_completed, 3);
   EXPECT_EQ(outcome.stop_reason, "controller returned a non-finite command");
@@ -260,7 +260,7 @@ TEST(HostSafety, MissedDeadlineStopsSafely) {
   limits.controller_deadline_s = 1e-9;  // no solve is that fast
   RecordingObserver observer;
   const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(limits), {0.05, 10}, observer);
+                                                  sensor, SafetyLimiter(limits), {0.05, 10, {}}, observer);
   EXPECT_TRUE(outcome.stopped_early);
   EXPECT_EQ(outcome.steps_completed, 0);
   EXPECT_NE(outcome.stop_reason.find("missed its deadline"), std::string::npos);

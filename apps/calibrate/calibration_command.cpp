@@ -9,9 +9,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/exit_codes.hpp"
+#include "apps/io/checked_output.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/io/run_folder.hpp"
 #include "apps/run/gnuplot.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
@@ -20,7 +26,9 @@
 namespace stylet {
 namespace {
 
-constexpr int kExitPlantFailed = 1, kExitBadInput = 2;
+// Below this every level's curvature counts as straight (a path radius beyond 1 km).
+constexpr double kStraightCurvaturePerMm = 1e-6;
+constexpr std::size_t kMinimumPathPoints = 4;
 
 struct CalibrationPath {
   int tendon = 0;
@@ -67,6 +75,7 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
   const int samples = static_cast<int>(std::floor(s.insertion_mm / s.spacing_mm + 1e-9));
   for (int tendon : s.tendons) {
     for (double level : s.levels_N) {
+      if (interruptionRequested()) throw std::runtime_error(interruptionText());
       if (show_progress) std::fprintf(stderr, "\rcalibrating: tendon %d at %.2f N   ", tendon + 1, level);
       plant.reset();
       Command command;
@@ -134,7 +143,129 @@ struct TendonResult {
   ProportionalFit fit;
   double linear_up_to_N = 0.0;  ///< the highest level before the first one outside the tolerance
   bool nonlinear_found = false;
+  double direction_rad = 0.0;  ///< mean direction the paths bend toward in the x-y plane
 };
+
+// The direction in the x-y plane the tendon's paths end up displaced toward, averaged over its levels.
+double meanBendingDirection(const std::vector<CalibrationPath>& paths, int tendon) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const auto& path : paths) {
+    if (path.tendon != tendon || path.points_mm.size() < 2) continue;
+    const Eigen::Vector3d lateral = path.points_mm.back() - path.points_mm.front();
+    const Eigen::Vector2d xy(lateral.x(), lateral.y());
+    if (xy.norm() > 0) sum += xy.normalized();
+  }
+  return std::atan2(sum.y(), sum.x());
+}
+
+// The mapping's convention: tendon j bends 120 degrees counterclockwise of tendon j - 1. Paths that break it
+// come from wrongly numbered tendons or mirrored coordinates, and a calibration of them would steer wrongly.
+std::optional<std::string> tendonOrderProblem(const std::vector<TendonResult>& results) {
+  constexpr double kToleranceRad = 30.0 * std::numbers::pi / 180.0;
+  for (std::size_t a = 0; a < results.size(); ++a) {
+    for (std::size_t b = a + 1; b < results.size(); ++b) {
+      const double expected = 2.0 * std::numbers::pi / 3.0 * (results[b].tendon - results[a].tendon);
+      double off = results[b].direction_rad - results[a].direction_rad - expected;
+      off = std::remainder(off, 2.0 * std::numbers::pi);
+      if (std::abs(off) > kToleranceRad) {
+        char text[200];
+        std::snprintf(
+            text, sizeof(text),
+            "tendon %d bends %.0f degrees from tendon %d, expected %.0f (counterclockwise, 120 per "
+            "tendon): the tendons' numbering or the paths' frame is wrong",
+            results[b].tendon + 1,
+            std::remainder(results[b].direction_rad - results[a].direction_rad, 2 * std::numbers::pi) * 180 /
+                std::numbers::pi,
+            results[a].tendon + 1, std::remainder(expected, 2 * std::numbers::pi) * 180 / std::numbers::pi);
+        return std::string(text);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void writeResults(const std::filesystem::path& dir, const Scenario& scenario, const std::string& source,
+                  const std::vector<CalibrationPath>& paths, const std::vector<TendonResult>& results) {
+  writeFileAtomically(
+      dir / "scenario.resolved.yaml",
+      "# " + scenario.source_file + " with every default filled in\n" + emitYaml(scenario.resolved));
+  {
+    CheckedFile csv(dir / "paths.csv");
+    csv << "tendon,tension_N,x_mm,y_mm,z_mm\n";
+    csv.stream().precision(10);
+    for (const auto& path : paths)
+      for (const auto& p : path.points_mm)
+        csv << path.tendon + 1 << ',' << path.tension_N << ',' << p.x() << ',' << p.y() << ',' << p.z()
+            << '\n';
+    csv.close();
+  }
+  CheckedFile fits(dir / "curvature_fits.csv");
+  fits << "tendon,tension_N,curvature_per_mm,fitted_per_mm,relative_deviation,circle_rms_mm,in_fit\n";
+  fits.stream().precision(10);
+  double c_sum = 0.0;
+  std::printf("%-7s %14s %8s %16s  %s\n", "tendon", "c_1/(mm N)", "R^2", "linear_up_to_N",
+              "levels (tension N: curvature 1/mm, deviation)");
+  for (const auto& r : results) {
+    c_sum += r.fit.slope;
+    std::string levels;
+    for (const auto& level : r.levels) {
+      const double fitted = r.fit.slope * level.tension_N;
+      const double deviation = fitted != 0 ? (level.curvature_per_mm - fitted) / fitted : 0.0;
+      fits.stream() << r.tendon + 1 << ',' << level.tension_N << ',' << level.curvature_per_mm << ','
+                    << fitted << ',' << deviation << ',' << level.rms_mm << ',' << int(level.in_fit) << '\n';
+      char text[96];
+      std::snprintf(text, sizeof(text), "%s%.3g: %.4g, %+.1f%%", levels.empty() ? "" : "; ", level.tension_N,
+                    level.curvature_per_mm, 100 * deviation);
+      levels += text;
+    }
+    char linear[32];
+    std::snprintf(linear, sizeof(linear), "%.3g%s", r.linear_up_to_N, r.nonlinear_found ? "" : " (all)");
+    std::printf("%-7d %14.4e %8.5f %16s  %s\n", r.tendon + 1, r.fit.slope, r.fit.r_squared, linear,
+                levels.c_str());
+  }
+  fits.close();
+  // The file needs all three tendons; an uncalibrated one takes the mean of the others (and says so).
+  CheckedFile yaml_file(dir / "calibration.yaml");
+  std::ostream& yaml = yaml_file.stream();
+  yaml.precision(8);
+  yaml << "# written by stylet calibrate from " << source << " (scenario " << scenario.source_file << ")\n"
+       << "format: stylet-calibration/1\ntendons:\n";
+  for (int tendon = 0; tendon < 3; ++tendon) {
+    const auto found =
+        std::find_if(results.begin(), results.end(), [&](auto& r) { return r.tendon == tendon; });
+    if (found == results.end()) {
+      yaml << "  - curvature_per_tension_per_mm_N: " << c_sum / static_cast<double>(results.size())
+           << "  # not calibrated: mean of the others\n";
+      std::cerr << "note: tendon " << tendon + 1
+                << " was not calibrated; the file gives it the others' mean c\n";
+    } else {
+      yaml << "  - curvature_per_tension_per_mm_N: " << found->fit.slope << "  # R^2 " << found->fit.r_squared
+           << ", linear up to " << found->linear_up_to_N << " N\n";
+    }
+  }
+  yaml_file.close();
+
+  CheckedFile gp_file(dir / "calibration.gp");
+  std::ostream& gp = gp_file.stream();
+  gp << "set datafile separator ','\nset terminal pngcairo size 900,560 font 'Sans,10' noenhanced\n"
+        "set output 'calibration.png'\nset grid\nset key top left\n"
+        "set title '"
+     << gnuplotText(scenario.name)
+     << " - curvature vs tension (circle fits) and kappa = c tau'\n"
+        "set xlabel 'tension [N]'\nset ylabel 'curvature [1/mm]'\n"
+        "plot ";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const int t = results[i].tendon + 1;
+    gp << (i ? ", " : "") << "'curvature_fits.csv' u 2:($1==" << t
+       << " ? $3 : 1/0) every ::1 w p pt 7 ps 1.2 lc " << t << " t 'tendon " << t << "', "
+       << results[i].fit.slope << "*x w l lc " << t << " t 'c = " << results[i].fit.slope << "'";
+  }
+  gp << "\n";
+  gp_file.close();
+  const std::string problem = runGnuplot(dir, "calibration.gp");
+  if (!problem.empty()) std::cerr << "warning: no plot: " << problem << "\n";
+  std::cerr << "calibration file: " << (dir / "calibration.yaml").string() << "\n";
+}
 
 }  // namespace
 
@@ -149,6 +280,13 @@ int runCalibrateCommand(const CalibrateOptions& options) {
   if (scenario.mode != "calibration") {
     std::cerr << "error: " << scenario.source_file << ": mode: expected calibration for `stylet calibrate`\n";
     return kExitBadInput;
+  }
+  {
+    std::error_code ec;
+    if (std::filesystem::exists(options.out_dir, ec) && !std::filesystem::is_directory(options.out_dir, ec)) {
+      std::cerr << "error: " << options.out_dir << ": exists and is not a folder\n";
+      return kExitBadInput;
+    }
   }
   CalibrationSettings settings;
   try {
@@ -171,7 +309,7 @@ int runCalibrateCommand(const CalibrateOptions& options) {
       } catch (const std::exception& e) {
         std::cerr << "error: " << scenario.name << ": the plant failed: " << e.what() << " ("
                   << releaseAndDescribe(*plant.plant) << ")\n";
-        return kExitPlantFailed;
+        return interruptionRequested() ? interruptionExitCode() : kExitRunStopped;
       }
     }
   } catch (const std::exception& e) {
@@ -185,6 +323,12 @@ int runCalibrateCommand(const CalibrateOptions& options) {
     std::vector<double> x, y;
     for (const auto& path : paths) {
       if (path.tendon != tendon) continue;
+      if (path.points_mm.size() < kMinimumPathPoints) {
+        std::cerr << "error: tendon " << tendon + 1 << " at " << path.tension_N
+                  << " N: " << path.points_mm.size() << " points; a curvature fit needs at least "
+                  << kMinimumPathPoints << "\n";
+        return kExitBadInput;
+      }
       CircleFit circle;
       try {
         circle = fitCircleInPlane(path.points_mm);
@@ -202,6 +346,14 @@ int runCalibrateCommand(const CalibrateOptions& options) {
       return kExitBadInput;
     }
     r.fit = fitProportional(x, y);
+    if (!(r.fit.slope > 0.0) || !std::isfinite(r.fit.slope) ||
+        *std::max_element(y.begin(), y.end()) < kStraightCurvaturePerMm) {
+      std::cerr << "error: tendon " << tendon + 1
+                << ": the paths do not bend with tension (fitted c = " << r.fit.slope
+                << " 1/(mm N)); nothing written\n";
+      return kExitBadInput;
+    }
+    r.direction_rad = meanBendingDirection(paths, tendon);
     std::sort(r.levels.begin(), r.levels.end(), [](auto& a, auto& b) { return a.tension_N < b.tension_N; });
     for (const auto& level : r.levels) {
       const double predicted = r.fit.slope * level.tension_N;
@@ -217,86 +369,18 @@ int runCalibrateCommand(const CalibrateOptions& options) {
     std::cerr << "error: no calibration paths\n";
     return kExitBadInput;
   }
-
-  const std::filesystem::path dir(options.out_dir);
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scenario.resolved.yaml")
-      << "# " << scenario.source_file << " with every default filled in\n"
-      << emitYaml(scenario.resolved);
-  {
-    std::ofstream csv(dir / "paths.csv");
-    csv << "tendon,tension_N,x_mm,y_mm,z_mm\n";
-    csv.precision(10);
-    for (const auto& path : paths)
-      for (const auto& p : path.points_mm)
-        csv << path.tendon + 1 << ',' << path.tension_N << ',' << p.x() << ',' << p.y() << ',' << p.z()
-            << '\n';
+  if (auto problem = tendonOrderProblem(results)) {
+    std::cerr << "error: " << *problem << "; nothing written\n";
+    return kExitBadInput;
   }
-  std::ofstream fits(dir / "curvature_fits.csv");
-  fits << "tendon,tension_N,curvature_per_mm,fitted_per_mm,relative_deviation,circle_rms_mm,in_fit\n";
-  fits.precision(10);
-  double c_sum = 0.0;
-  std::printf("%-7s %14s %8s %16s  %s\n", "tendon", "c_1/(mm N)", "R^2", "linear_up_to_N",
-              "levels (tension N: curvature 1/mm, deviation)");
-  for (const auto& r : results) {
-    c_sum += r.fit.slope;
-    std::string levels;
-    for (const auto& level : r.levels) {
-      const double fitted = r.fit.slope * level.tension_N;
-      const double deviation = fitted != 0 ? (level.curvature_per_mm - fitted) / fitted : 0.0;
-      fits << r.tendon + 1 << ',' << level.tension_N << ',' << level.curvature_per_mm << ',' << fitted << ','
-           << deviation << ',' << level.rms_mm << ',' << int(level.in_fit) << '\n';
-      char text[96];
-      std::snprintf(text, sizeof(text), "%s%.3g: %.4g, %+.1f%%", levels.empty() ? "" : "; ", level.tension_N,
-                    level.curvature_per_mm, 100 * deviation);
-      levels += text;
-    }
-    char linear[32];
-    std::snprintf(linear, sizeof(linear), "%.3g%s", r.linear_up_to_N, r.nonlinear_found ? "" : " (all)");
-    std::printf("%-7d %14.4e %8.5f %16s  %s\n", r.tendon + 1, r.fit.slope, r.fit.r_squared, linear,
-                levels.c_str());
+  try {
+    const RunFolder folder(options.out_dir);
+    writeResults(folder.path(), scenario, source, paths, results);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return dynamic_cast<const RunFolderError*>(&e) ? kExitBadInput : kExitRunStopped;
   }
-  fits.close();
-  // The file needs all three tendons; an uncalibrated one takes the mean of the others (and says so).
-  std::ofstream yaml(dir / "calibration.yaml");
-  yaml.precision(8);
-  yaml << "# written by stylet calibrate from " << source << " (scenario " << scenario.source_file << ")\n"
-       << "format: stylet-calibration/1\ntendons:\n";
-  for (int tendon = 0; tendon < 3; ++tendon) {
-    const auto found =
-        std::find_if(results.begin(), results.end(), [&](auto& r) { return r.tendon == tendon; });
-    if (found == results.end()) {
-      yaml << "  - curvature_per_tension_per_mm_N: " << c_sum / static_cast<double>(results.size())
-           << "  # not calibrated: mean of the others\n";
-      std::cerr << "note: tendon " << tendon + 1
-                << " was not calibrated; the file gives it the others' mean c\n";
-    } else {
-      yaml << "  - curvature_per_tension_per_mm_N: " << found->fit.slope << "  # R^2 " << found->fit.r_squared
-           << ", linear up to " << found->linear_up_to_N << " N\n";
-    }
-  }
-  yaml.close();
-
-  std::ofstream gp(dir / "calibration.gp");
-  gp << "set datafile separator ','\nset terminal pngcairo size 900,560 font 'Sans,10' noenhanced\n"
-        "set output 'calibration.png'\nset grid\nset key top left\n"
-        "set title '"
-     << gnuplotText(scenario.name)
-     << " - curvature vs tension (circle fits) and kappa = c tau'\n"
-        "set xlabel 'tension [N]'\nset ylabel 'curvature [1/mm]'\n"
-        "plot ";
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const int t = results[i].tendon + 1;
-    gp << (i ? ", " : "") << "'curvature_fits.csv' u 2:($1==" << t
-       << " ? $3 : 1/0) every ::1 w p pt 7 ps 1.2 lc " << t << " t 'tendon " << t << "', "
-       << results[i].fit.slope << "*x w l lc " << t << " t 'c = " << results[i].fit.slope << "'";
-  }
-  gp << "\n";
-  gp.close();
-  const std::string problem = runGnuplot(dir, "calibration.gp");
-  if (!problem.empty()) std::cerr << "warning: no plot: " << problem << "\n";
-  std::cerr << "calibration file: " << (dir / "calibration.yaml").string() << "\n";
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace stylet

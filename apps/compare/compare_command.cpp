@@ -7,6 +7,10 @@
 #include <fstream>
 #include <iostream>
 
+#include "apps/exit_codes.hpp"
+#include "apps/io/checked_output.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/io/run_folder.hpp"
 #include "apps/run/gnuplot.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/plugin_keys.hpp"
@@ -17,7 +21,6 @@
 namespace stylet {
 namespace {
 
-constexpr int kExitPlantFailed = 1, kExitBadInput = 2;
 // Below this depth a percentage of the inserted length means little (both tips start together).
 constexpr double kMinimumDepthForPercentMm = 10.0;
 
@@ -27,7 +30,8 @@ struct CompareResult {
 
 void writePlots(const std::filesystem::path& dir, const std::string& name) {
   // compare.csv columns: 2 stage, 3-5 plant tip, 6-8 geometric tip, 9 error mm, 10 error %.
-  std::ofstream gp(dir / "compare.gp");
+  CheckedFile file(dir / "compare.gp");
+  std::ostream& gp = file.stream();
   const std::string title = gnuplotText(name);
   gp << "set datafile separator ','\nset terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\nset "
         "grid\n"
@@ -43,7 +47,7 @@ void writePlots(const std::filesystem::path& dir, const std::string& name) {
         "[mm]'\n"
         "plot f u 2:9 every ::1 w l lw 2 t 'error'\nset ylabel 'error [% of inserted length]'\n"
         "plot f u 2:10 every ::1 w l lw 2 t 'error %', 3 w l dt 2 t '3 %'\nunset multiplot\n";
-  gp.close();
+  file.close();
   const std::string problem = runGnuplot(dir, "compare.gp");
   if (!problem.empty()) std::cerr << "warning: " << name << ": no plots: " << problem << "\n";
 }
@@ -62,13 +66,12 @@ CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::files
   GeometricPlant geometric(geometric_settings);
   const OpenLoopProfile profile(s.open_loop_profile);
 
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scenario.resolved.yaml") << "# " << s.source_file << " with every default filled in\n"
-                                                << emitYaml(s.resolved);
-  std::ofstream csv(dir / "compare.csv");
+  writeFileAtomically(dir / "scenario.resolved.yaml",
+                      "# " + s.source_file + " with every default filled in\n" + emitYaml(s.resolved));
+  CheckedFile csv(dir / "compare.csv");
   csv << "time_s,stage_mm,plant_x_mm,plant_y_mm,plant_z_mm,geometric_x_mm,geometric_y_mm,geometric_z_mm,"
          "error_mm,error_percent_of_inserted\n";
-  csv.precision(10);
+  csv.stream().precision(10);
   CompareResult r;
   for (int step = 0;; ++step) {
     const Measurement a = plant.readMeasurement(), b = geometric.readMeasurement();
@@ -83,6 +86,7 @@ CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::files
     r.max_error_mm = std::max(r.max_error_mm, error);
     if (std::abs(depth) >= kMinimumDepthForPercentMm) r.max_percent = std::max(r.max_percent, percent);
     if (step == s.steps) break;
+    if (interruptionRequested()) throw std::runtime_error(interruptionText());
     const Command command = profile.commandAt(a.time_s);
     plant.writeCommand(command);
     geometric.writeCommand(command);
@@ -113,11 +117,24 @@ int runCompareCommand(const CompareOptions& options) {
     }
   }
   if (!ok) return kExitBadInput;
+  if (auto problem = duplicateNameProblem(scenarios)) {
+    std::cerr << "error: " << *problem << "\n";
+    return kExitBadInput;
+  }
+  std::vector<RunFolder> folders;
+  try {
+    for (const Scenario& s : scenarios)
+      folders.emplace_back(scenarios.size() > 1 ? std::filesystem::path(options.out_dir) / s.name
+                                                : std::filesystem::path(options.out_dir));
+  } catch (const RunFolderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm",
               "final_error_%", "max_error_mm", "max_error_%");
-  for (const Scenario& s : scenarios) {
-    const std::filesystem::path dir = scenarios.size() > 1 ? std::filesystem::path(options.out_dir) / s.name
-                                                           : std::filesystem::path(options.out_dir);
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
+    const std::filesystem::path& dir = folders[i].path();
     LoadedPlant plant;
     try {
       plant = loadScenarioPlant(s);
@@ -134,7 +151,7 @@ int runCompareCommand(const CompareOptions& options) {
     } catch (const std::exception& e) {
       std::cerr << "error: " << s.name << ": " << e.what() << " (" << releaseAndDescribe(*plant.plant)
                 << ")\n";
-      return kExitPlantFailed;
+      return interruptionRequested() ? interruptionExitCode() : kExitRunStopped;
     }
     std::printf("%-30s %11.1f %14.3f %13.2f %12.3f %13.2f\n", s.name.c_str(), r.inserted_mm, r.final_error_mm,
                 r.final_percent, r.max_error_mm, r.max_percent);

@@ -1,21 +1,18 @@
 #include "apps/run/gnuplot.hpp"
 
-#include <cstdlib>
+#include "apps/io/helper_program.hpp"
 
 namespace stylet {
 
 std::string runGnuplot(const std::filesystem::path& dir, const std::string& script) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-    return "gnuplot not found (apt-get install gnuplot-nox)";
-  const std::string log = script + ".log";
-  const std::string command = "cd '" + dir.string() + "' && gnuplot '" + script + "' > '" + log + "' 2>&1";
-  if (std::system(command.c_str()) != 0) return "gnuplot failed, see " + (dir / log).string();
-  return {};
+  if (findOnPath("gnuplot").empty()) return "gnuplot not found (apt-get install gnuplot-nox)";
+  const HelperResult result = runHelperProgram({"gnuplot", script}, dir, dir / (script + ".log"));
+  return result.ok ? std::string() : result.problem;
 }
 
 std::string gnuplotText(std::string text) {
   for (char& c : text) {
-    if (c == '\'' || c == '\\' || c == '\n') c = ' ';  // keep gnuplot's quoting intact
+    if (c == '\'' || c == '\\' || c == '\n' || c == '\r') c = ' ';  // keep gnuplot's quoting intact
   }
   return text;
 }

@@ -1,7 +1,6 @@
 #include "apps/run/run_plots.hpp"
 
-#include <fstream>
-
+#include "apps/io/checked_output.hpp"
 #include "apps/run/gnuplot.hpp"
 
 namespace stylet {
@@ -11,8 +10,8 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
   const bool has_reference = content.reference;
   const std::string title = gnuplotText(raw_title);
   const std::filesystem::path script = run_dir / "plots.gp";
-  std::ofstream gp(script);
-  if (!gp) return "cannot write " + script.string();
+  CheckedFile file(script);  // a script that cannot be written is a write failure, not a missing plot
+  std::ostream& gp = file.stream();
   // Columns of log.csv: 2 time, 3-5 tip, 9-11 reference, 12 error, 16-18 virtual inputs, 19-21 tensions,
   // 22 stage travel, 29 insertion force.
   gp << "set datafile separator ','\n"
@@ -72,7 +71,7 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
           "stats 'twist.csv' u 3 every ::1 nooutput\nlast = STATS_max\n"
           "plot 'twist.csv' u 2:($3==last ? $4*180/pi : 1/0) every ::1 w l lw 2 t 'tip link'\n";
   }
-  gp.close();
+  file.close();
   return runGnuplot(run_dir, "plots.gp");
 }
 

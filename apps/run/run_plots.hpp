@@ -17,6 +17,7 @@ struct RunPlotContent {
 /// Writes path_3d.png, error.png, virtual_inputs.png and tensions.png (and shape.png, twist.png,
 /// insertion_force.png when there are data for them) into run_dir from run_dir/log.csv.
 /// Returns an empty string on success, else why not (e.g. gnuplot missing); the run's data are unaffected.
+/// Throws OutputError when the script cannot be written.
 std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& title,
                           const RunPlotContent& content);
 

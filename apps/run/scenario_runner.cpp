@@ -1,10 +1,13 @@
 #include "apps/run/scenario_runner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "apps/io/checked_output.hpp"
+#include "apps/io/interruption.hpp"
 #include "apps/run/run_plots.hpp"
 #include "apps/stylet_version.hpp"
 #include "plugins/plugin_loader.hpp"
@@ -44,51 +47,64 @@ class ProgressObserver final : public StepObserver {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-// Writes the plant's shape as the run goes: the centerline every few steps and the articulated twist every
-// step, when the plant knows them.
+// Writes the plant's shape as the run goes: the centerline every few steps (up to a bound on the points, then
+// only the final shape) and the articulated twist every step, when the plant knows them.
 class ShapeTrace final : public StepObserver {
  public:
-  ShapeTrace(StepObserver& inner, PlantDriver& plant, const std::filesystem::path& dir, int every_steps)
-      : inner_(inner), plant_(plant), every_steps_(every_steps) {
+  ShapeTrace(StepObserver& inner, PlantDriver& plant, const std::filesystem::path& dir, int every_steps,
+             long max_points)
+      : inner_(inner), plant_(plant), every_steps_(every_steps), points_left_(max_points) {
     if (!plant_.readShape(shape_) || shape_.centerline_mm.empty()) return;
-    centerline_.open(dir / "centerline.csv");
-    centerline_ << "step,time_s,index,x_mm,y_mm,z_mm\n";
-    centerline_.precision(10);
+    centerline_ = std::make_unique<CheckedFile>(dir / "centerline.csv");
+    *centerline_ << "step,time_s,index,x_mm,y_mm,z_mm\n";
+    centerline_->stream().precision(10);
     if (!plant_.articulatedTwist().empty()) {
-      twist_.open(dir / "twist.csv");
-      twist_ << "step,time_s,link,twist_rad\n";
-      twist_.precision(10);
+      twist_ = std::make_unique<CheckedFile>(dir / "twist.csv");
+      *twist_ << "step,time_s,link,twist_rad\n";
+      twist_->stream().precision(10);
     }
   }
   void onStep(const StepRecord& record) override {
     inner_.onStep(record);
     const double t = record.truth.time_s;
-    if (centerline_.is_open() &&
-        (record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0))) {
+    const bool due = record.final_row || (every_steps_ > 0 && record.step % every_steps_ == 0);
+    if (centerline_ && due) {
       plant_.readShape(shape_);
       const auto& points = shape_.centerline_mm;
-      for (std::size_t i = 0; i < points.size(); ++i)
-        centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y()
-                    << ',' << points[i].z() << '\n';
-      centerline_.flush();
+      if (record.final_row || static_cast<long>(points.size()) <= points_left_) {
+        points_left_ -= static_cast<long>(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i)
+          *centerline_ << record.step << ',' << t << ',' << i << ',' << points[i].x() << ',' << points[i].y()
+                       << ',' << points[i].z() << '\n';
+        centerline_->flush();
+      } else {
+        truncated_ = true;
+      }
     }
-    if (twist_.is_open()) {
+    if (twist_) {
       const auto twist = plant_.articulatedTwist();
       for (std::size_t i = 0; i < twist.size(); ++i)
-        twist_ << record.step << ',' << t << ',' << i << ',' << twist[i] << '\n';
-      twist_.flush();
+        *twist_ << record.step << ',' << t << ',' << i << ',' << twist[i] << '\n';
+      twist_->flush();
       if (!twist.empty()) final_tip_twist_rad_ = twist.back();
     }
   }
-  bool hasTwist() const { return twist_.is_open(); }
+  void close() {
+    if (centerline_) centerline_->close();
+    if (twist_) twist_->close();
+  }
+  bool hasTwist() const { return twist_ != nullptr; }
+  bool truncated() const { return truncated_; }
   double finalTipTwist() const { return final_tip_twist_rad_; }
 
  private:
   StepObserver& inner_;
   PlantDriver& plant_;
   int every_steps_;
+  long points_left_;
+  bool truncated_ = false;
   PlantShape shape_;
-  std::ofstream centerline_, twist_;
+  std::unique_ptr<CheckedFile> centerline_, twist_;
   double final_tip_twist_rad_ = 0.0;
 };
 
@@ -126,20 +142,23 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"controller_prediction_step_s", r.prediction_step_s},
       {"stylet_version", kStyletVersion},
       {"stylet_git_commit", kStyletGitCommit},
-      {"stopped_early", r.outcome.stopped_early},
-      {"stop_reason", r.outcome.stop_reason},
+      {"state", r.state},
+      {"stopped_early", r.state != "finished"},
+      {"stop_reason", r.reason},
+      {"safe_state_reached", r.outcome.safe_state_reached},
       {"wall_time_s", r.wall_time_s},
       {"simulated_time_s", st.simulated_time_s},
       {"real_time_factor", r.wall_time_s > 0 ? st.simulated_time_s / r.wall_time_s : 0.0},
   };
   if (r.has_twist) summary["final_tip_twist_rad"] = r.final_tip_twist_rad;
+  if (r.shape_truncated) summary["centerline_truncated_at_points"] = s.max_shape_points;
   if (st.max_insertion_force_N) summary["max_insertion_force_N"] = *st.max_insertion_force_N;
   json paper = json::object();
   if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
   if (!s.paper_figure.empty()) paper["figure"] = s.paper_figure;
   if (!paper.empty()) summary["paper"] = paper;
-  std::ofstream(file) << summary.dump(2) << "\n";
+  writeFileAtomically(file, summary.dump(2) + "\n");
 }
 
 }  // namespace
@@ -166,33 +185,78 @@ LoadedPlant loadScenarioPlant(const Scenario& scenario) {
   return plant;
 }
 
-RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,
+// Closes an output file; a failure ends an otherwise good run as stopped (it was the last chance to report
+// it).
+template <typename Close>
+void closeOrStop(ClosedLoopOutcome& outcome, Close&& close) {
+  try {
+    close();
+  } catch (const OutputError& e) {
+    if (outcome.stopped_early) return;  // already stopped, most likely by this same file
+    outcome.stopped_early = true;
+    outcome.stop_reason = e.what();
+  }
+}
+
+// What a finished loop amounts to: finished, stopped (a safe stop), interrupted, or failed (the loop ran to
+// the end but its results cannot be trusted).
+void judge(const Scenario& scenario, RunReport& r) {
+  const RunStatistics& st = r.statistics;
+  const int steps = std::max(1, st.rows - 1);
+  if (r.outcome.interrupted) {
+    r.state = "interrupted";
+    r.reason = r.outcome.stop_reason;
+  } else if (r.outcome.stopped_early) {
+    r.state = "stopped";
+    r.reason = r.outcome.stop_reason;
+  } else if (!std::isfinite(st.final_error_mm) || !std::isfinite(st.max_error_mm) ||
+             !st.final_position_mm.allFinite()) {
+    r.state = "failed";
+    r.reason = "the run produced non-finite results";
+  } else if (st.solver_failures > scenario.safety.max_solver_failure_fraction * steps) {
+    r.state = "failed";
+    r.reason = "the controller found no converged solution on " + std::to_string(st.solver_failures) +
+               " of " + std::to_string(steps) + " steps (more than safety.max_solver_failure_fraction)";
+  } else {
+    r.state = "finished";
+  }
+}
+
+RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,
                       bool show_progress) {
-  std::filesystem::create_directories(out_dir);
-  std::ofstream(out_dir / "scenario.resolved.yaml")
-      << "# " << scenario.source_file << " with every default filled in\n"
-      << emitYaml(scenario.resolved);
+  const std::filesystem::path& out_dir = folder.path();
   RunReport report;
+  report.prediction_step_s = previewStepS(plugins.controller->timing(), scenario.sample_time_s);
+  writeSummary(out_dir / "summary.json", scenario, plugins, report);  // state: running
+  writeFileAtomically(
+      out_dir / "scenario.resolved.yaml",
+      "# " + scenario.source_file + " with every default filled in\n" + emitYaml(scenario.resolved));
   const ReferenceTrajectory reference(scenario.reference);
   const std::unique_ptr<TipSensor> sensor = makeTipSensor(scenario);
-  report.prediction_step_s = previewStepS(plugins.controller->timing(), scenario.sample_time_s);
   const SafetyLimiter limiter(scenario.safety);
-  StepLog log((out_dir / "log.csv").string());
+  StepLog log(out_dir / "log.csv");
+  ClosedLoopSettings settings{
+      scenario.sample_time_s, scenario.steps,
+      [] { return interruptionRequested() ? std::optional<std::string>(interruptionText()) : std::nullopt; }};
   const auto start = std::chrono::steady_clock::now();
   {
-    ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps);
+    ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps, scenario.max_shape_points);
     ProgressObserver progress(shape, scenario.name, scenario.steps, show_progress);
-    report.outcome = runClosedLoop(*plugins.plant, *plugins.controller, reference, *sensor, limiter,
-                                   {scenario.sample_time_s, scenario.steps}, progress);
+    report.outcome =
+        runClosedLoop(*plugins.plant, *plugins.controller, reference, *sensor, limiter, settings, progress);
     report.has_twist = shape.hasTwist();
     report.final_tip_twist_rad = shape.finalTipTwist();
+    report.shape_truncated = shape.truncated();
+    closeOrStop(report.outcome, [&] { shape.close(); });
   }
+  closeOrStop(report.outcome, [&] { log.close(); });
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.statistics = log.statistics();
   report.median_solve_us = percentile(report.statistics.solve_times_us, 0.5);
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
+  judge(scenario, report);
   writeSummary(out_dir / "summary.json", scenario, plugins, report);
-  if (scenario.plots)
+  if (scenario.plots && report.state != "interrupted")
     report.plot_problem = writeRunPlots(
         out_dir, scenario.name,
         {!scenario.openLoop(), report.has_twist, report.statistics.max_insertion_force_N.has_value()});

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/io/run_folder.hpp"
 #include "apps/run/step_log.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "simulation/plant_driver.hpp"
@@ -37,12 +38,18 @@ struct RunReport {
   double wall_time_s = 0.0;
   double prediction_step_s = 0.0;  ///< the step the reference preview was sampled at
   bool has_twist = false;          ///< the plant reported the articulated twist (twist.csv written)
+  bool shape_truncated = false;    ///< centerline.csv reached outputs.max_shape_points
+  std::string state = "running";   ///< running, finished, stopped, interrupted or failed
+  std::string reason;              ///< why, unless finished
   double final_tip_twist_rad = 0.0;
   std::string plot_problem;  ///< empty when the plots were written
 };
 
-/// Runs and writes into out_dir (created). Progress goes to stderr when the run takes over a second.
-RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,
+/// Runs and writes into the claimed folder: summary.json first with state running, then the log as the run
+/// goes, the final summary and the plots. Progress goes to stderr when the run takes over a second. A stop
+/// request (Ctrl-C) ends it at a step boundary as interrupted. Throws OutputError when a result cannot be
+/// written.
+RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,
                       bool show_progress);
 
 }  // namespace stylet

@@ -6,13 +6,12 @@
 
 namespace stylet {
 
-StepLog::StepLog(const std::string& csv_path) : csv_(csv_path) {
-  if (!csv_) throw std::runtime_error(csv_path + ": cannot create log file");
+StepLog::StepLog(const std::filesystem::path& csv_path) : csv_(csv_path) {
   csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
           "z_mm,"
           "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
           "solver_iterations,solve_time_us,cost,status,unreachable,clamped,insertion_force_N\n";
-  csv_.precision(10);
+  csv_.stream().precision(10);
 }
 
 void StepLog::onStep(const StepRecord& r) {
@@ -45,7 +44,7 @@ void StepLog::onStep(const StepRecord& r) {
   stats_.max_tension_N = std::max(stats_.max_tension_N, c.tendon_tensions_N.maxCoeff());
   stats_.solve_times_us.push_back(r.solve_time_us);
   ++stats_.solver_status_counts[status];
-  if (status == "solver_failure" || status == "invalid_input") ++stats_.solver_failures;
+  if (r.report.solver_failed) ++stats_.solver_failures;
   if (r.report.tensions_unreachable) ++stats_.unreachable_steps;
   if (r.clamped) ++stats_.clamped_steps;
 }

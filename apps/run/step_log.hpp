@@ -2,12 +2,13 @@
 /// @file
 /// Writes log.csv as the run goes (a row per step, flushed) and gathers the figures of summary.json.
 
-#include <fstream>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "apps/io/checked_output.hpp"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
@@ -25,13 +26,16 @@ struct RunStatistics {
 
 class StepLog final : public StepObserver {
  public:
-  /// Throws std::runtime_error if the file cannot be created.
-  explicit StepLog(const std::string& csv_path);
+  /// Throws OutputError if the file cannot be created.
+  explicit StepLog(const std::filesystem::path& csv_path);
+  /// Writes and flushes the row; throws OutputError when the file cannot take it.
   void onStep(const StepRecord& record) override;
+  /// Flushes and closes, checked.
+  void close() { csv_.close(); }
   const RunStatistics& statistics() const { return stats_; }
 
  private:
-  std::ofstream csv_;
+  CheckedFile csv_;
   RunStatistics stats_;
   double squared_error_sum_ = 0.0;
 };

@@ -2,6 +2,8 @@
 
 #include "apps/scenario/host_scenario_keys.hpp"
 
+#include <algorithm>
+
 #include "apps/scenario/plugin_keys.hpp"
 
 namespace stylet {
@@ -223,6 +225,12 @@ void addSafetyKeys(std::vector<KeySpec>& k) {
           "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; "
           "0 = none.");
   k.push_back(atLeast(deadline, 0.0));
+  KeySpec failures =
+      key("safety.max_solver_failure_fraction", ValueKind::number, "", "0.1",
+          "A run in which the controller reports no converged solution on more than this share "
+          "of its steps ends as failed (exit 1), even though each command was usable.");
+  failures.maximum = 1.0;
+  k.push_back(atLeast(failures, 0.0));
 }
 
 void addOutputAndPaperKeys(std::vector<KeySpec>& k) {
@@ -232,6 +240,12 @@ void addOutputAndPaperKeys(std::vector<KeySpec>& k) {
       nonNegative("outputs.shape_every_steps", ValueKind::integer, "", "10",
                   "centerline.csv gets the plant's whole centerline every this many steps and at the end "
                   "(0: only at the end); twist.csv gets the articulated twist every step."));
+  KeySpec points = positive("outputs.max_shape_points", ValueKind::integer, "", "50000",
+                            "Bound on the centerline points written to centerline.csv over a run (about 60 "
+                            "bytes each: 3 MB by default); past it only the final shape is written, and "
+                            "summary.json says so.");
+  points.maximum = 1e8;
+  k.push_back(points);
 
   KeySpec pf = key("paper.final_error_mm", ValueKind::number, "mm", "",
                    "The paper's published final error, for display.");
@@ -240,6 +254,32 @@ void addOutputAndPaperKeys(std::vector<KeySpec>& k) {
       key("paper.max_error_mm", ValueKind::number, "mm", "", "The paper's published max error, for display.");
   k.push_back(atLeast(pm, 0.0));
   k.push_back(key("paper.figure", ValueKind::text, "", "", "Where the paper shows it, e.g. \"Fig. 7(a)\"."));
+}
+
+// Every number gets a physically meaningful range from its unit, and every integer one that fits its type,
+// unless the key sets its own (scenarios/README.md, "Ranges").
+void applyPhysicalRanges(std::vector<KeySpec>& keys) {
+  struct Range {
+    const char* unit;
+    double limit;
+  };
+  constexpr Range ranges[] = {{"mm", 1e5},  {"mm/s", 1e3}, {"s", 1e7},          {"N", 1e3},
+                              {"rad", 1e3}, {"", 1e9},     {"s, mm/s, N", 1e7}, {"1/(mm N)", 1.0}};
+  for (KeySpec& spec : keys) {
+    if (spec.kind == ValueKind::integer) {
+      spec.maximum = std::min(spec.maximum, 1e8);
+      spec.minimum = std::max(spec.minimum, -1e8);
+      continue;
+    }
+    if (spec.kind == ValueKind::text || spec.kind == ValueKind::choice || spec.kind == ValueKind::file ||
+        spec.kind == ValueKind::boolean)
+      continue;
+    for (const Range& r : ranges) {
+      if (spec.unit != r.unit) continue;
+      if (!spec.allow_infinity) spec.maximum = std::min(spec.maximum, r.limit);
+      spec.minimum = std::max(spec.minimum, -r.limit);
+    }
+  }
 }
 
 }  // namespace
@@ -255,6 +295,7 @@ std::vector<KeySpec> hostScenarioKeys() {
   addSafetyKeys(k);
   addOpenLoopAndCalibration(k);
   addOutputAndPaperKeys(k);
+  applyPhysicalRanges(k);
   return k;
 }
 

@@ -46,6 +46,7 @@ struct Scenario {
   SafetyLimits safety;
   bool plots = true;
   int shape_every_steps = 10;
+  long max_shape_points = 50000;
   std::optional<double> paper_final_error_mm, paper_max_error_mm;
   std::string paper_figure;
   YAML::Node resolved;  ///< the whole resolved scenario, saved beside the results

@@ -8,12 +8,14 @@
 #include <map>
 #include <set>
 
+#include "apps/io/run_folder.hpp"
 #include "apps/scenario/host_scenario_keys.hpp"
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/scenario/scenario_validator.hpp"
 #include "apps/scenario/yaml_tree.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "plugins/strict_yaml.hpp"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
@@ -27,16 +29,14 @@ std::string joinLines(const std::vector<std::string>& lines) {
 }
 
 YAML::Node parseScenarioFile(const std::string& file) {
+  YAML::Node root;
   try {
-    YAML::Node root = YAML::LoadFile(file);
-    if (!root.IsMap()) throw ScenarioError({file + ": expected a mapping of scenario keys at the top level"});
-    return root;
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError({file + ": cannot open scenario file"});
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError({file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg});
+    root = loadStrictYamlFile(file);
+  } catch (const StrictYamlError& e) {
+    throw ScenarioError(e.problems());
   }
+  if (!root.IsMap()) throw ScenarioError({file + ": expected a mapping of scenario keys at the top level"});
+  return root;
 }
 
 // Applies "key.path=value" overrides; which keys exist is checked with the rest of the tree.
@@ -122,6 +122,12 @@ void checkHostConsistency(const YAML::Node& root, YAML::Node resolved, const Sce
                           ScenarioValidator& v, const std::string& file) {
   const double ts = resolved["sample_time_s"].as<double>();
   if (!resolved["name"]) resolved["name"] = std::filesystem::path(file).stem().string();
+  // The name is a folder name below --out: it must not leave it or collide with its root.
+  if (const std::string problem = runNameProblem(resolved["name"].Scalar()); !problem.empty()) {
+    const YAML::Node given = lookup(root, "name");
+    v.fail(given ? given : root, "name",
+           std::string(given ? "" : "(the file's name) ") + "cannot name a run folder: it " + problem);
+  }
   if (!resolved["safety"]["controller_deadline_s"]) resolved["safety"]["controller_deadline_s"] = ts;
   if (lookup(root, "duration_s")) {
     if (lookup(root, "steps"))
@@ -275,8 +281,10 @@ void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
   s.safety.max_depth_mm = safety["max_depth_mm"].as<double>();
   s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
   s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
+  s.safety.max_solver_failure_fraction = safety["max_solver_failure_fraction"].as<double>();
   s.plots = resolved["outputs"]["plots"].as<bool>();
   s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
+  s.max_shape_points = resolved["outputs"]["max_shape_points"].as<long>();
   if (const YAML::Node paper = resolved["paper"]) {
     if (paper["final_error_mm"]) s.paper_final_error_mm = paper["final_error_mm"].as<double>();
     if (paper["max_error_mm"]) s.paper_max_error_mm = paper["max_error_mm"].as<double>();

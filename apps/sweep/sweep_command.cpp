@@ -6,15 +6,18 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
+#include "apps/exit_codes.hpp"
+#include "apps/io/checked_output.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/io/run_folder.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/sweep/sweep_grid.hpp"
 
 namespace stylet {
 namespace {
-
-constexpr int kExitRunStopped = 1, kExitBadInput = 2;
 
 struct RunRow {
   bool finished = false;   ///< ran to the end without a safety stop
@@ -64,8 +67,8 @@ std::vector<SummaryRow> summarize(const SweepGrid& grid, const std::vector<RunRo
 }
 
 void writeSummary(const std::filesystem::path& file, const std::vector<SummaryRow>& summary) {
-  std::ofstream csv(file);
-  csv.precision(8);
+  CheckedFile csv(file);
+  csv.stream().precision(8);
   csv << "key,value,runs,stopped,mean_final_error_mm,max_final_error_mm,mean_rms_error_mm,mean_max_error_"
          "mm\n";
   std::printf("\n%-40s %5s %8s %15s %14s %14s  %s\n", "over runs with", "runs", "stopped", "mean_final_mm",
@@ -84,6 +87,7 @@ void writeSummary(const std::filesystem::path& file, const std::vector<SummaryRo
     }
     std::printf("  %s\n", row.value.c_str());
   }
+  csv.close();
 }
 
 std::string formatError(bool has_error, double value_mm) {
@@ -95,6 +99,13 @@ std::string formatError(bool has_error, double value_mm) {
 
 }  // namespace
 
+// Loads combination i of the grid (the shared overrides, then the combination's).
+Scenario loadCombination(const SweepOptions& options, const SweepGrid& grid, std::size_t i) {
+  std::vector<std::string> overrides = options.overrides;
+  for (const auto& o : grid.overrides(i)) overrides.push_back(o);
+  return loadScenario(options.scenario_file, overrides);
+}
+
 int runSweepCommand(const SweepOptions& options) {
   std::unique_ptr<SweepGrid> grid;
   try {
@@ -103,104 +114,108 @@ int runSweepCommand(const SweepOptions& options) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  // Every combination is loaded before anything runs, so a bad value stops the sweep before its first run.
-  std::vector<Scenario> scenarios;
-  for (std::size_t i = 0; i < grid->size(); ++i) {
-    std::vector<std::string> overrides = options.overrides;
-    for (const auto& o : grid->overrides(i)) overrides.push_back(o);
+  const std::optional<std::size_t> count = grid->combinationCount();
+  if (!count || (*count > kMaxSweepCombinations && !options.force)) {
+    std::cerr << "error: the sweep has " << (count ? std::to_string(*count) : std::string("more than 2^64"))
+              << " combinations, beyond the limit of " << kMaxSweepCombinations
+              << (count ? " (--force runs them anyway)" : "") << "\n";
+    return kExitBadInput;
+  }
+  // Every combination is checked before anything runs, so a bad value stops the sweep before its first run;
+  // they are loaded again one at a time to run, so a large sweep holds one scenario in memory.
+  for (std::size_t i = 0; i < *count; ++i) {
     try {
-      scenarios.push_back(loadScenario(options.scenario_file, overrides));
+      if (loadCombination(options, *grid, i).mode == "calibration") {
+        std::cerr << "error: " << options.scenario_file
+                  << ": mode is calibration: run it with `stylet calibrate`\n";
+        return kExitBadInput;
+      }
     } catch (const ScenarioError& e) {
       for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
       return kExitBadInput;
     }
-    if (scenarios.back().mode == "calibration") {
-      std::cerr << "error: " << options.scenario_file
-                << ": mode is calibration: run it with `stylet calibrate`\n";
-      return kExitBadInput;
-    }
+    if (interruptionRequested()) return interruptionExitCode();
   }
 
   const std::filesystem::path out(options.out_dir);
-  std::ofstream csv;
+  std::optional<RunFolder> folder;
+  std::unique_ptr<CheckedFile> csv;
   try {
+    folder.emplace(out);
     // Run folders of an earlier, larger sweep into the same folder would pass for this one's.
-    std::filesystem::remove_all(out / "runs");
-    std::filesystem::create_directories(out / "runs");
-    csv.open(out / "sweep.csv");
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "error: cannot prepare the output folder " << out.string() << ": " << e.what() << "\n";
+    std::error_code ec;
+    std::filesystem::remove_all(out / "runs", ec);
+    if (ec)
+      throw RunFolderError((out / "runs").string() +
+                           ": cannot remove the earlier sweep's runs: " + ec.message());
+    csv = std::make_unique<CheckedFile>(out / "sweep.csv");
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (!csv) {
-    std::cerr << "error: cannot write " << (out / "sweep.csv").string() << "\n";
-    return kExitBadInput;
-  }
-  csv << "run,status,final_error_mm,rms_error_mm,max_error_mm,final_x_mm,final_y_mm,final_z_mm,max_tension_N,"
-         "median_solve_us,wall_time_s";
-  for (const auto& axis : grid->axes()) csv << ',' << csvField(axis.key);
-  csv << ",stop_reason\n";
-  csv.precision(10);
-
-  std::printf("%-6s %-8s %13s %12s %12s", "run", "status", "final_err_mm", "rms_err_mm", "max_err_mm");
-  for (const auto& axis : grid->axes()) std::printf("  %s", axis.key.c_str());
-  std::printf("\n");
-
-  int exit_code = 0;
+  int exit_code = kExitOk;
   std::vector<RunRow> rows;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const Scenario& s = scenarios[i];
-    const std::string name = runName(i, scenarios.size());
-    LoadedPlugins plugins;
-    try {
-      plugins = loadScenarioPlugins(s);
-    } catch (const std::exception& e) {
-      std::cerr << "error: run " << name << ": " << s.source_file << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    RunReport r;
-    try {
-      r = runScenario(s, plugins, out / "runs" / name, false);
-    } catch (const std::exception& e) {
-      std::cerr << "error: run " << name << ": " << e.what() << "\n";
-      return kExitRunStopped;
-    }
-    const auto& st = r.statistics;
-    const RunRow row{!r.outcome.stopped_early, !s.openLoop(), st.final_error_mm, st.rms_error_mm,
-                     st.max_error_mm};
-    rows.push_back(row);
-    const std::string status = row.finished ? "ok" : "stopped";
-    csv << name << ',' << status << ',';
-    if (row.has_error)
-      csv << st.final_error_mm << ',' << st.rms_error_mm << ',' << st.max_error_mm;
-    else
-      csv << ",,";
-    csv << ',' << st.final_position_mm.x() << ',' << st.final_position_mm.y() << ','
-        << st.final_position_mm.z() << ',' << st.max_tension_N << ',' << r.median_solve_us << ','
-        << r.wall_time_s;
-    const std::vector<std::size_t> indices = grid->valueIndices(i);
-    for (std::size_t a = 0; a < indices.size(); ++a)
-      csv << ',' << csvField(grid->axes()[a].values[indices[a]]);
-    csv << ',' << csvField(r.outcome.stop_reason) << '\n';
-    csv.flush();  // an interrupted sweep keeps the rows it finished
+  try {
+    *csv << "run,status,final_error_mm,rms_error_mm,max_error_mm,final_x_mm,final_y_mm,final_z_mm,max_"
+            "tension_N,"
+            "median_solve_us,wall_time_s";
+    for (const auto& axis : grid->axes()) *csv << ',' << csvField(axis.key);
+    *csv << ",stop_reason\n";
+    csv->stream().precision(10);
+    csv->flush();
 
-    std::printf("%-6s %-8s %13s %12s %12s", name.c_str(), status.c_str(),
-                formatError(row.has_error, st.final_error_mm).c_str(),
-                formatError(row.has_error, st.rms_error_mm).c_str(),
-                formatError(row.has_error, st.max_error_mm).c_str());
-    for (std::size_t a = 0; a < indices.size(); ++a)
-      std::printf("  %s", grid->axes()[a].values[indices[a]].c_str());
+    std::printf("%-6s %-11s %13s %12s %12s", "run", "status", "final_err_mm", "rms_err_mm", "max_err_mm");
+    for (const auto& axis : grid->axes()) std::printf("  %s", axis.key.c_str());
     std::printf("\n");
-    std::fflush(stdout);
-    if (!row.finished) {
-      std::cerr << "stopped safely: run " << name << ": " << r.outcome.stop_reason << " ("
-                << r.outcome.safeStateText() << ")\n";
-      exit_code = kExitRunStopped;
+
+    for (std::size_t i = 0; i < *count && !interruptionRequested(); ++i) {
+      const Scenario s = loadCombination(options, *grid, i);
+      const std::string name = runName(i, *count);
+      LoadedPlugins plugins = loadScenarioPlugins(s);
+      const RunFolder run_folder(out / "runs" / name);
+      const RunReport r = runScenario(s, plugins, run_folder, false);
+      const auto& st = r.statistics;
+      const RunRow row{r.state == "finished", !s.openLoop(), st.final_error_mm, st.rms_error_mm,
+                       st.max_error_mm};
+      rows.push_back(row);
+      const std::string status = r.state == "finished" ? "ok" : r.state;
+      *csv << name << ',' << status << ',';
+      if (row.has_error)
+        *csv << st.final_error_mm << ',' << st.rms_error_mm << ',' << st.max_error_mm;
+      else
+        *csv << ",,";
+      *csv << ',' << st.final_position_mm.x() << ',' << st.final_position_mm.y() << ','
+           << st.final_position_mm.z() << ',' << st.max_tension_N << ',' << r.median_solve_us << ','
+           << r.wall_time_s;
+      const std::vector<std::size_t> indices = grid->valueIndices(i);
+      for (std::size_t a = 0; a < indices.size(); ++a)
+        *csv << ',' << csvField(grid->axes()[a].values[indices[a]]);
+      *csv << ',' << csvField(r.reason) << '\n';
+      csv->flush();  // an interrupted sweep keeps the rows it finished
+
+      std::printf("%-6s %-11s %13s %12s %12s", name.c_str(), status.c_str(),
+                  formatError(row.has_error, st.final_error_mm).c_str(),
+                  formatError(row.has_error, st.rms_error_mm).c_str(),
+                  formatError(row.has_error, st.max_error_mm).c_str());
+      for (std::size_t a = 0; a < indices.size(); ++a)
+        std::printf("  %s", grid->axes()[a].values[indices[a]].c_str());
+      std::printf("\n");
+      std::fflush(stdout);
+      if (!row.finished) {
+        std::cerr << r.state << ": run " << name << ": " << r.reason << " (" << r.outcome.safeStateText()
+                  << ")\n";
+        exit_code = kExitRunStopped;
+      }
     }
+    csv->close();
+    writeSummary(out / "sweep_summary.csv", summarize(*grid, rows));
+  } catch (const std::exception& e) {
+    // Runs may already be written: this is a failure while running, not bad input.
+    std::cerr << "error: sweep: " << e.what() << "\n";
+    return interruptionRequested() ? interruptionExitCode() : kExitRunStopped;
   }
-  writeSummary(out / "sweep_summary.csv", summarize(*grid, rows));
   std::cerr << "results in " << options.out_dir << " (sweep.csv, sweep_summary.csv, runs/)\n";
-  return exit_code;
+  return interruptionRequested() ? interruptionExitCode() : exit_code;
 }
 
 }  // namespace stylet

@@ -13,9 +13,11 @@ struct SweepOptions {
   std::vector<std::string> variations;  ///< "key=[v1, v2, ...]", see SweepGrid
   std::vector<std::string> overrides;   ///< "key=value", applied to every run
   std::string out_dir;
+  bool force = false;  ///< run more than kMaxSweepCombinations combinations
 };
 
-/// Returns the exit code (0 every run finished, 1 a run stopped early or failed, 2 bad input).
+/// Returns the exit code (0 every run finished, 1 a run stopped early or failed, 2 bad input, 130/143
+/// interrupted).
 int runSweepCommand(const SweepOptions& options);
 
 }  // namespace stylet

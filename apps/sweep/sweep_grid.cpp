@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <limits>
+
 namespace stylet {
 namespace {
 
@@ -39,14 +41,18 @@ SweepGrid::SweepGrid(const std::vector<std::string>& variations) {
   }
 }
 
-std::size_t SweepGrid::size() const {
+std::optional<std::size_t> SweepGrid::combinationCount() const {
   std::size_t count = 1;
-  for (const auto& axis : axes_) count *= axis.values.size();
+  for (const auto& axis : axes_) {
+    if (count > std::numeric_limits<std::size_t>::max() / axis.values.size()) return std::nullopt;
+    count *= axis.values.size();
+  }
   return count;
 }
 
 std::vector<std::size_t> SweepGrid::valueIndices(std::size_t index) const {
-  if (index >= size()) throw std::out_of_range("sweep combination out of range");
+  const std::optional<std::size_t> count = combinationCount();
+  if (!count || index >= *count) throw std::out_of_range("sweep combination out of range");
   std::vector<std::size_t> indices(axes_.size());
   for (std::size_t a = axes_.size(); a-- > 0;) {
     indices[a] = index % axes_[a].values.size();

@@ -3,11 +3,15 @@
 /// The grid of a parameter sweep: scenario keys, each with a list of values; every combination is one run.
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace stylet {
+
+/// Sweeps beyond this many combinations are refused unless forced (stylet sweep --force).
+constexpr std::size_t kMaxSweepCombinations = 10000;
 
 /// One varied key and the override texts ("key=value" right-hand sides) it takes.
 struct SweepAxis {
@@ -23,8 +27,8 @@ class SweepGrid final {
   explicit SweepGrid(const std::vector<std::string>& variations);
 
   const std::vector<SweepAxis>& axes() const { return axes_; }
-  /// Number of combinations (1 with no axes: the scenario as given).
-  std::size_t size() const;
+  /// Number of combinations (1 with no axes: the scenario as given); none when it overflows.
+  std::optional<std::size_t> combinationCount() const;
   /// The "key=value" overrides of combination `index` (0 <= index < size()); the last axis varies fastest.
   std::vector<std::string> overrides(std::size_t index) const;
   /// The value index on each axis of combination `index`.

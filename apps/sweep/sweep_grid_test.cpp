@@ -7,13 +7,13 @@ namespace {
 
 TEST(SweepGrid, NoVariationIsTheScenarioAsGiven) {
   const SweepGrid grid({});
-  EXPECT_EQ(grid.size(), 1u);
+  EXPECT_EQ(*grid.combinationCount(), 1u);
   EXPECT_TRUE(grid.overrides(0).empty());
 }
 
 TEST(SweepGrid, CombinationsAreTheProductWithTheLastAxisFastest) {
   const SweepGrid grid({"reference.target_mm=[[0, 10, 120], [0, -10, 120]]", "sample_time_s=[0.05, 0.5, 1]"});
-  ASSERT_EQ(grid.size(), 6u);
+  ASSERT_EQ(*grid.combinationCount(), 6u);
   EXPECT_EQ(grid.overrides(0),
             (std::vector<std::string>{"reference.target_mm=[0, 10, 120]", "sample_time_s=0.05"}));
   EXPECT_EQ(grid.overrides(2),

@@ -80,6 +80,7 @@ void MpcController::update(const stylet_measurement& measurement, const double* 
   report.solver_status = static_cast<uint32_t>(result.status);
   report.iterations = static_cast<uint32_t>(result.evaluations);
   report.cost = result.cost;
+  if (mpcStatusIsFailure(result.status)) report.flags |= STYLET_REPORT_SOLVER_FAILED;
   if (result.status == MpcStatus::invalid_input)
     throw sdk::Error(STYLET_INVALID_INPUT, "update: non-finite measurement or reference");
   if (result.status == MpcStatus::solver_failure && !std::isfinite(result.cost))

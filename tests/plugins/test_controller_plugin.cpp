@@ -25,9 +25,12 @@ stylet_status timing(const void*, stylet_controller_timing* t) {
 }
 stylet_status reset(void*) { return STYLET_OK; }
 stylet_status update(void*, const stylet_measurement*, const double*, uint32_t, stylet_command* command,
-                     stylet_controller_report*) {
+                     [[maybe_unused]] stylet_controller_report* report) {
   command->insertion_speed_mm_per_s = 10.0;
   command->tendon_tension_N[0] = 20.0;  // above every tension limit: the host must clamp it
+#if STYLET_TEST_VARIANT == 5
+  if (report != nullptr) report->flags |= STYLET_REPORT_SOLVER_FAILED;  // a usable but unconverged command
+#endif
 #if STYLET_TEST_VARIANT == 4
   static int calls = 0;
   if (++calls > 3) command->bend_rate_rad_per_s[0] = std::nan("");

@@ -141,7 +141,8 @@ typedef struct stylet_command {
 
 enum {
   STYLET_REPORT_TENSIONS_UNREACHABLE = 1u << 0, /* the virtual input needs more than the tendons can give */
-  STYLET_REPORT_TENSION_SATURATED = 1u << 1
+  STYLET_REPORT_TENSION_SATURATED = 1u << 1,
+  STYLET_REPORT_SOLVER_FAILED = 1u << 2 /* no converged solution: the command is the best point found */
 };
 
 typedef struct stylet_controller_report {

@@ -1,0 +1,67 @@
+#include "plugins/strict_yaml.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+namespace stylet {
+namespace {
+
+std::string at(const std::string& file, const YAML::Mark& mark) {
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+void findDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file,
+                       std::vector<std::string>& problems) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      findDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file, problems);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : "(complex key)";
+    const std::string child = path.empty() ? key : path + "." + key;
+    const auto [seen, inserted] = first_line.emplace(key, it->first.Mark().line + 1);
+    if (!inserted) {
+      problems.push_back(at(file, it->first.Mark()) + ": " + child + ": duplicate key (first given on line " +
+                         std::to_string(seen->second) + ")");
+    }
+    findDuplicateKeys(it->second, child, file, problems);
+  }
+}
+
+}  // namespace
+
+StrictYamlError::StrictYamlError(std::vector<std::string> problems)
+    : std::runtime_error([&] {
+        std::string text;
+        for (const auto& p : problems) text += (text.empty() ? "" : "\n") + p;
+        return text;
+      }()),
+      problems_(std::move(problems)) {}
+
+YAML::Node loadStrictYamlFile(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw StrictYamlError({file + ": no such file"});
+  if (!std::filesystem::is_regular_file(file, ec)) throw StrictYamlError({file + ": not a regular file"});
+  std::ifstream in(file);
+  if (!in) throw StrictYamlError({file + ": cannot open"});
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(in);
+  } catch (const YAML::ParserException& e) {
+    throw StrictYamlError({at(file, e.mark) + ": not valid YAML: " + e.msg});
+  }
+  if (documents.empty()) return YAML::Node();
+  std::vector<std::string> problems;
+  if (documents.size() > 1)
+    problems.push_back(at(file, documents[1].Mark()) + ": a second YAML document; the file must hold one");
+  findDuplicateKeys(documents[0], "", file, problems);
+  if (!problems.empty()) throw StrictYamlError(problems);
+  return documents[0];
+}
+
+}  // namespace stylet

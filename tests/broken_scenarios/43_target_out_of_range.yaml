@@ -1,0 +1,2 @@
+# expect: reference.target_mm: expected a list of 3 finite numbers each >= -100000 and <= 100000 (mm), got a list of 3
+reference: {type: fixed, target_mm: [0, 0, 1e300]}

@@ -1,0 +1,321 @@
+// The command never lies: hostile names run no shell, failed writes and interruptions are never success,
+// run folders hold one run's files, and every failure is a clear exit code (0, 1, 2, 130, 143).
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+// Runs a shell command line (the test's own shell, not stylet's) and collects its output.
+Result shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string quoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+Result stylet(const std::string& arguments) { return shell(std::string(STYLET_BINARY) + " " + arguments); }
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("stylet_robust_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json summary(const fs::path& dir) {
+  return nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+}
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(NoShell, QuotesDollarsBackticksAndSpacesInNamesAndPathsRunNothing) {
+  const fs::path dir = freshDir("shell");
+  const std::string hostile = "it's $(touch pwned1) `touch pwned2` \"q\" ;touch pwned3";
+  std::ofstream(dir / "scenario.yaml") << "name: " << nlohmann::json(hostile).dump()
+                                       << "\nsteps: 5\nreference: {type: fixed, target_mm: [0, 0, 10]}\n";
+  const fs::path out = dir / "o';touch pwned4;' $(touch pwned5)";
+  const Result r =
+      stylet("run " + quoted((dir / "scenario.yaml").string()) + " --out " + quoted(out.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"pwned1", "pwned2", "pwned3", "pwned4", "pwned5"}) {
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
+    EXPECT_FALSE(fs::exists(fs::current_path() / name)) << name;
+    EXPECT_FALSE(fs::exists(out / name)) << name;
+  }
+  EXPECT_TRUE(fs::exists(out / "log.csv"));
+  if (!shell("command -v gnuplot").output.empty()) {
+    EXPECT_TRUE(fs::exists(out / "path_3d.png")) << r.output;
+  }
+}
+
+TEST(CheckedOutput, AFileSizeLimitIsAFailureNamingTheFileNeverSuccess) {
+  const fs::path out = freshDir("fsize");
+  // 16 KB: the resolved scenario and the first summary fit, the log of 2000 steps does not.
+  const Result r =
+      shell("trap '' XFSZ; ulimit -f 16; " + std::string(STYLET_BINARY) +
+            " run scenarios/paper/fixed_target_1.yaml --set steps=2000 --set outputs.plots=false --out " +
+            out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("log.csv: write failed: File too large"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(" ok\n"), std::string::npos) << r.output;
+  const auto s = summary(out);  // written atomically: whole, and says why the run ended
+  EXPECT_EQ(s["state"], "stopped");
+  EXPECT_NE(s["stop_reason"].get<std::string>().find("File too large"), std::string::npos);
+}
+
+TEST(OwnFolders, ARunFolderKeepsNoFileOfAnEarlierRun) {
+  const fs::path out = freshDir("stale");
+  ASSERT_EQ(stylet("run scenarios/multibody/default_insertion.yaml --set duration_s=1 --out " + out.string())
+                .exit_code,
+            0);
+  ASSERT_TRUE(fs::exists(out / "twist.csv"));
+  std::ofstream(out / "my_notes.txt") << "keep me";
+  ASSERT_EQ(stylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --set outputs.plots=false --out " +
+                   out.string())
+                .exit_code,
+            0);
+  EXPECT_FALSE(fs::exists(out / "twist.csv")) << "the multibody run's file survived";
+  EXPECT_FALSE(fs::exists(out / "shape.png"));
+  EXPECT_FALSE(fs::exists(out / "insertion_force.png"));
+  EXPECT_TRUE(fs::exists(out / "my_notes.txt")) << "only the project's own files are removed";
+  EXPECT_EQ(summary(out)["scenario"], "fixed_target_1");
+}
+
+TEST(OwnFolders, ASecondRunIntoALockedFolderIsRefused) {
+  const fs::path out = freshDir("lock");
+  const int fd = open((out / ".stylet.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);  // as a running stylet holds it
+  const Result r = stylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --out " + out.string());
+  close(fd);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("another stylet run is writing into this folder"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "log.csv"));
+}
+
+TEST(OwnFolders, AnOutputPathThatIsAFileIsBadInputForEverySubcommand) {
+  const fs::path dir = freshDir("outfile");
+  std::ofstream(dir / "file") << "x";
+  const std::string out = " --out " + (dir / "file").string();
+  EXPECT_EQ(stylet("run scenarios/paper/fixed_target_1.yaml" + out).exit_code, 2);
+  EXPECT_EQ(stylet("compare scenarios/multibody/open_loop_one_tendon.yaml" + out).exit_code, 2);
+  EXPECT_EQ(stylet("calibrate scenarios/multibody/calibration.yaml" + out).exit_code, 2);
+  EXPECT_EQ(stylet("sweep scenarios/paper/fixed_target_1.yaml" + out).exit_code, 2);
+}
+
+TEST(OwnFolders, TwoScenariosOfOneNameAreRefusedByEverySubcommand) {
+  const fs::path dir = freshDir("names");
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  for (const char* sub : {"a", "b"})
+    std::ofstream(dir / sub / "same.yaml")
+        << "mode: open_loop\nsteps: 2\nopen_loop: {profile: [[0, 10, 0, 0, 0]]}\n";
+  const std::string files = " " + (dir / "a/same.yaml").string() + " " + (dir / "b/same.yaml").string();
+  for (const char* command : {"run", "validate", "compare"}) {
+    const std::string out = std::string(command) == "validate" ? "" : " --out " + (dir / "out").string();
+    const Result r = stylet(std::string(command) + files + out);
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("two scenarios are named same"), std::string::npos)
+        << command << ": " << r.output;
+  }
+}
+
+TEST(SilentNonsense, AControllerThatNeverConvergesEndsAsFailedNotOk) {
+  const fs::path out = freshDir("unconverged");
+  std::ofstream(out / "s.yaml")
+      << "steps: 20\nreference: {type: fixed, target_mm: [0, 0, 10]}\ncontroller: {plugin: "
+      << STYLET_TEST_PLUGIN_DIR << "/libstylet_controller_test_never_converges.so}\n";
+  const Result r =
+      stylet("run " + (out / "s.yaml").string() + " --set outputs.plots=false --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failed: s: the controller found no converged solution on 20 of 20 steps"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(summary(out)["state"], "failed");
+}
+
+TEST(SilentNonsense, CalibrationRefusesStraightPathsAndWritesNothing) {
+  const fs::path out = freshDir("straight");
+  std::ofstream csv(out / "straight.csv");
+  csv << "tendon,tension_N,x_mm,y_mm,z_mm\n";
+  for (int level = 1; level <= 3; ++level)
+    for (int k = 0; k <= 10; ++k) csv << "1," << level << ",0,0," << 10 * k << "\n";
+  csv.close();
+  const fs::path result = out / "result";
+  const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                          (out / "straight.csv").string() + " --out " + result.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("tendon 1: the paths do not bend with tension"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(result / "calibration.yaml"));
+}
+
+TEST(SilentNonsense, CalibrationRefusesTendonsThatBendTheWrongWay) {
+  const fs::path out = freshDir("mirrored");
+  std::ofstream csv(out / "mirrored.csv");
+  csv << "tendon,tension_N,x_mm,y_mm,z_mm\n";
+  // Arcs of curvature 1e-3 tau: tendon 1 bends toward +y as it should, tendon 2 also toward +y (it must bend
+  // 120 degrees counterclockwise of tendon 1).
+  for (int tendon = 1; tendon <= 2; ++tendon)
+    for (int level = 1; level <= 3; ++level)
+      for (int k = 0; k <= 20; ++k) {
+        const double kappa = 1e-3 * level, s = 7.5 * k;
+        csv << tendon << ',' << level << ",0," << (1 - std::cos(kappa * s)) / kappa << ','
+            << std::sin(kappa * s) / kappa << "\n";
+      }
+  csv.close();
+  const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                          (out / "mirrored.csv").string() + " --out " + (out / "result").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("tendon 2 bends 0 degrees from tendon 1, expected 120"), std::string::npos)
+      << r.output;
+}
+
+// Starts stylet with arguments, returns its pid; its output goes to log.
+pid_t start(const std::vector<std::string>& arguments, const fs::path& log,
+            const std::string& path_prefix = "") {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    if (!path_prefix.empty()) setenv("PATH", (path_prefix + ":" + getenv("PATH")).c_str(), 1);
+    std::vector<char*> argv{const_cast<char*>(STYLET_BINARY)};
+    for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(STYLET_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to timeout for the process; its exit code, or -1 if it had to be killed.
+int waitExit(pid_t pid, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return -1;
+}
+
+void waitForFile(const fs::path& file) {
+  for (int i = 0; i < 500 && !fs::exists(file); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+TEST(Signals, CtrlCStopsARunAtAStepWithItsLogAndExit130) {
+  const fs::path out = freshDir("sigint");
+  const pid_t pid = start(
+      {"run", "scenarios/multibody/default_insertion.yaml", "--set", "duration_s=600", "--out", out.string()},
+      out.parent_path() / "stylet_robust_sigint.log");
+  waitForFile(out / "log.csv");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitExit(pid, std::chrono::seconds(20)), 130);
+  const auto s = summary(out);
+  EXPECT_EQ(s["state"], "interrupted");
+  EXPECT_EQ(s["stop_reason"], "interrupted by SIGINT");
+  EXPECT_GT(s["steps"].get<int>(), 0);
+  const std::string log = slurp(out / "log.csv");
+  EXPECT_EQ(log.back(), '\n') << "the log ends with a whole row";
+}
+
+TEST(Signals, SigtermGives143AndAHelperProgramDoesNotHoldTheRun) {
+  const fs::path out = freshDir("sigterm");
+  // A gnuplot that never ends: the run must still stop when asked.
+  const fs::path bin = out / "bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\nsleep 600\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const pid_t pid =
+      start({"run", "scenarios/paper/fixed_target_1.yaml", "--set", "steps=5", "--out", out.string()},
+            out.parent_path() / "stylet_robust_sigterm.log", bin.string());
+  waitForFile(out / "plots.gp");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(waitExit(pid, std::chrono::seconds(20)), 143);
+}
+
+TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {
+  const fs::path out = freshDir("huge_sweep");
+  const std::string values = "[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]";
+  const std::string vary = " --vary 'steps=" + values + "' --vary 'controller.horizon=" + values +
+                           "' --vary 'sensor.seed=" + values +
+                           "' --vary 'controller.solver.max_evaluations=" + values +
+                           "' --vary 'safety.max_depth_mm=" + values + "'";
+  const auto begin = std::chrono::steady_clock::now();
+  const Result r = stylet("sweep scenarios/paper/fixed_target_1.yaml" + vary + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("the sweep has 100000 combinations, beyond the limit of 10000"), std::string::npos)
+      << r.output;
+  EXPECT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(10));
+}
+
+TEST(BoundedWork, TheShapeOutputOfALongRunIsBounded) {
+  const fs::path out = freshDir("long_shape");
+  const Result r = stylet(
+      "run scenarios/paper/fixed_target_1.yaml --set steps=3000 --set outputs.plots=false "
+      "--set outputs.max_shape_points=20000 --out " +
+      out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary(out);
+  EXPECT_EQ(s["centerline_truncated_at_points"], 20000);
+  // 20000 points, plus the final shape of 3001 points, at most.
+  EXPECT_LT(fs::file_size(out / "centerline.csv"), 23001u * 80u);
+}
+
+TEST(ExitCodes, AFifoAsAScenarioIsRefusedNotWaitedOn) {
+  const fs::path dir = freshDir("fifo");
+  ASSERT_EQ(mkfifo((dir / "scenario.yaml").c_str(), 0644), 0);
+  const auto begin = std::chrono::steady_clock::now();
+  const Result r = stylet("validate " + (dir / "scenario.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
+  EXPECT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(10));
+}
+
+TEST(ExitCodes, ASymlinkLoopOnThePluginPathIsListedNotACrash) {
+  const fs::path dir = freshDir("symlink_loop");
+  fs::create_symlink(dir / "libstylet_driver_loop.so", dir / "libstylet_driver_loop.so");
+  const Result r = shell("STYLET_PLUGIN_PATH=" + dir.string() + " " + STYLET_BINARY + " plugins");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("refused  " + (dir / "libstylet_driver_loop.so").string()), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
