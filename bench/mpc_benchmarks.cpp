@@ -76,8 +76,8 @@ void fullPaperScenario(benchmark::State& state) {
   IdealTipSensor sensor;
   NullObserver observer;
   for (auto _ : state) {
-    const ClosedLoopOutcome outcome =
-        runClosedLoop(*plant, *controller, reference, sensor, limiter, {s.sample_time_s, s.steps, {}}, observer);
+    const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, reference, sensor, limiter,
+                                                    {s.sample_time_s, s.steps, {}}, observer);
     benchmark::DoNotOptimize(outcome.steps_completed);
   }
 }

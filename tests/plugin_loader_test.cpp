@@ -190,8 +190,9 @@ TEST(PluginAbi, DriversBuiltAgainstAnOlderAndANewerHeaderRunTheLoop) {
       void onStep(const StepRecord& r) override { last = r; }
       StepRecord last;
     } observer;
-    const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                    sensor, SafetyLimiter(s.safety), {0.05, 40, {}}, observer);
+    const ClosedLoopOutcome outcome =
+        runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(s.safety),
+                      {0.05, 40, {}}, observer);
     EXPECT_FALSE(outcome.stopped_early) << age << ": " << outcome.stop_reason;
     EXPECT_GT(observer.last.truth.tip_position_mm.z(), 20.0) << age;  // it inserted
     EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u)
