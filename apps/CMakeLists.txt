@@ -20,6 +20,7 @@ add_library(stylet_app STATIC
   run/step_log.cpp
   run/gnuplot.cpp
   run/run_plots.cpp
+  calibrate/trajectory_csv.cpp
   calibrate/calibration_command.cpp
   compare/compare_command.cpp
   sweep/sweep_grid.cpp

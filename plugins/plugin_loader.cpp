@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -14,7 +16,9 @@
 namespace stylet {
 namespace {
 
-// Owns a dlopen handle; it closes last, after the plugin's instance is destroyed.
+// A loaded plugin library. Libraries stay loaded for the life of the process (dlopen of a loaded one is a
+// lookup), so a sweep or the scenario loader that opens the same plugin again and again costs no reload, and
+// no code is unmapped while a plugin's static data may still be referenced.
 class SharedLibrary final {
  public:
   explicit SharedLibrary(const std::filesystem::path& file) : file_(file) {
@@ -22,14 +26,20 @@ class SharedLibrary final {
     if (!std::filesystem::exists(file, ec)) throw PluginLoadError(file.string() + ": no such file");
     if (!std::filesystem::is_regular_file(file, ec))
       throw PluginLoadError(file.string() + ": not a regular file");
+    static std::mutex mutex;
+    static std::map<std::string, void*> loaded;
+    const std::string key = std::filesystem::absolute(file, ec).lexically_normal().string();
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = loaded.find(key); it != loaded.end()) {
+      handle_ = it->second;
+      return;
+    }
     handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle_ == nullptr) {
       const char* reason = dlerror();
       throw PluginLoadError(file.string() + ": cannot load: " + (reason ? reason : "unknown dlopen error"));
     }
-  }
-  ~SharedLibrary() {
-    if (handle_) dlclose(handle_);
+    loaded.emplace(key, handle_);
   }
   SharedLibrary(const SharedLibrary&) = delete;
   SharedLibrary& operator=(const SharedLibrary&) = delete;

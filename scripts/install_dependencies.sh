@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages stylet builds, tests and plots with. Skips apt when all are present.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev
-          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox clang-format
+          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox clang-format clang
           libsimbody-dev libosmesa6-dev libpng-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev)
 missing=()
 for p in "${packages[@]}"; do

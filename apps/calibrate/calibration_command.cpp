@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/calibrate/trajectory_csv.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
@@ -29,12 +30,6 @@ namespace {
 // Below this every level's curvature counts as straight (a path radius beyond 1 km).
 constexpr double kStraightCurvaturePerMm = 1e-6;
 constexpr std::size_t kMinimumPathPoints = 4;
-
-struct CalibrationPath {
-  int tendon = 0;
-  double tension_N = 0.0;
-  std::vector<Eigen::Vector3d> points_mm;
-};
 
 struct CalibrationSettings {
   std::vector<double> levels_N;
@@ -94,42 +89,6 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
     }
   }
   if (show_progress) std::fprintf(stderr, "\n");
-  return paths;
-}
-
-// Rows tendon,tension_N,x_mm,y_mm,z_mm (tendon 1-3, as printed), one path per (tendon, tension).
-std::vector<CalibrationPath> readPathsCsv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file + ": cannot open trajectories file");
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("tendon,tension_N,x_mm,y_mm,z_mm", 0) != 0)
-    throw std::runtime_error(file + ":1: expected the header tendon,tension_N,x_mm,y_mm,z_mm");
-  std::map<std::pair<int, double>, CalibrationPath> by_key;
-  std::vector<std::pair<int, double>> order;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    std::stringstream row(line);
-    double values[5];
-    char comma = ',';
-    bool ok = true;
-    for (int i = 0; i < 5 && ok; ++i)
-      ok = static_cast<bool>(row >> values[i]) && (i == 4 || (row >> comma && comma == ','));
-    if (!ok || !std::isfinite(values[1]) || !std::isfinite(values[2]) || !std::isfinite(values[3]) ||
-        !std::isfinite(values[4]))
-      throw std::runtime_error(file + ":" + std::to_string(number) + ": expected 5 finite numbers");
-    const int tendon = static_cast<int>(values[0]) - 1;
-    if (tendon < 0 || tendon > 2 || values[0] != tendon + 1)
-      throw std::runtime_error(file + ":" + std::to_string(number) + ": tendon must be 1, 2 or 3");
-    if (values[1] <= 0)
-      throw std::runtime_error(file + ":" + std::to_string(number) + ": tension must be > 0 N");
-    const auto key = std::make_pair(tendon, values[1]);
-    if (!by_key.count(key)) order.push_back(key), by_key[key] = {tendon, values[1], {}};
-    by_key[key].points_mm.emplace_back(values[2], values[3], values[4]);
-  }
-  std::vector<CalibrationPath> paths;
-  for (const auto& key : order) paths.push_back(by_key[key]);
-  if (paths.empty()) throw std::runtime_error(file + ": no rows");
   return paths;
 }
 

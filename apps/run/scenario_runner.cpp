@@ -158,7 +158,7 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
   if (!s.paper_figure.empty()) paper["figure"] = s.paper_figure;
   if (!paper.empty()) summary["paper"] = paper;
-  writeFileAtomically(file, summary.dump(2) + "\n");
+  writeFileAtomically(file, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "apps/scenario/scenario_validator.hpp"
 #include "apps/scenario/yaml_tree.hpp"
+#include "plugins/plugin_config.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "plugins/strict_yaml.hpp"
 #include "simulation/closed_loop_run.hpp"
@@ -264,6 +265,18 @@ void readReference(const YAML::Node& resolved, const YAML::Node& root, ScenarioV
   if (c["reference_mode"]) s.reference_mode = c["reference_mode"].as<std::string>();
 }
 
+// `stylet compare` reads compare.mapping itself: its calibration file is checked here like the plugins' ones.
+void checkCompareMapping(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v) {
+  const PluginConfiguration mapping =
+      configurationOf(resolved["compare"]["mapping"], compareMappingKeys(), 0.05);
+  try {
+    readTensionMapping(sdk::Config(mapping.view()), "", "compare.mapping");
+  } catch (const std::exception& e) {
+    const YAML::Node node = lookup(root, "compare.mapping.calibration_file");
+    v.fail(node ? node : lookup(root, "compare.mapping"), "compare.mapping", e.what());
+  }
+}
+
 void readSensor(const YAML::Node& sensor, Scenario& s) {
   s.sensor_type = sensor["type"].as<std::string>();
   if (s.sensor_type == "gaussian") {
@@ -336,6 +349,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.plant_driver = plant.name;
   s.plant_config = configurationOf(resolved["plant"], plant.info->keys, ts);
   checkPluginAccepts(plant, "plant", root, v, [&] { loadDriverPlugin(plant.name, s.plant_config); });
+  if (open_loop) checkCompareMapping(resolved, root, v);
   if (closed_loop) {
     s.controller_plugin = controller.name;
     s.controller_config = configurationOf(resolved["controller"], controller.info->keys, ts);

@@ -1,0 +1,17 @@
+# libFuzzer targets (clang, -DSTYLET_FUZZ=ON; scripts/fuzz.sh builds and runs them): the scenario loader, the
+# CSV readers and the calibration file reader.
+function(stylet_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  list(APPEND STYLET_FUZZERS ${name})
+  set(STYLET_FUZZERS ${STYLET_FUZZERS} PARENT_SCOPE)
+endfunction()
+
+stylet_add_fuzzer(scenario_loader_fuzzer stylet_app)
+stylet_add_fuzzer(csv_readers_fuzzer stylet_app)
+stylet_add_fuzzer(calibration_file_fuzzer stylet_plugin_support)
+# The scenario loader inspects and creates the plugins a scenario names.
+add_custom_target(stylet_fuzzers DEPENDS ${STYLET_FUZZERS} stylet_controller_bilinear_mpc stylet_driver_geometric
+                                         stylet_driver_multibody)

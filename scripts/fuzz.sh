@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (AddressSanitizer + UndefinedBehaviorSanitizer) into build-fuzz/ and
+# runs each on a seed corpus made from scenarios/ and tests/broken_scenarios/.
+#   scripts/fuzz.sh                 # a short run of each target (CI): 20000 executions
+#   scripts/fuzz.sh --runs 1000000  # the long run the README quotes
+#   scripts/fuzz.sh --seconds 600   # or by time
+set -euo pipefail
+cd "$(dirname "$0")/.."
+limit=(-runs=20000)
+case "${1:-}" in
+  --runs) limit=(-runs="$2") ;;
+  --seconds) limit=(-max_total_time="$2") ;;
+  "") ;;
+  *) echo "usage: scripts/fuzz.sh [--runs N | --seconds S]" >&2; exit 2 ;;
+esac
+bash scripts/install_dependencies.sh
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTYLET_FUZZ=ON \
+  -DSTYLET_SANITIZE=ON -DSTYLET_WERROR=OFF > build-fuzz.configure.log
+cmake --build build-fuzz --target stylet_fuzzers -j "$(nproc)"
+rm -f build-fuzz.configure.log
+
+corpus=build-fuzz/corpus
+mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration"
+cp scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml "$corpus/scenario/"
+cp tests/broken_scenarios/*.csv "$corpus/csv/"
+printf 'time_s,x_mm,y_mm,z_mm\n0,0,0,0\n1,0,1,20\n2,0,3,40\n' > "$corpus/csv/waypoints.csv"
+printf 'tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0,0\n1,2,0,0.5,20\n1,2,0,2,40\n' > "$corpus/csv/trajectories.csv"
+cp scenarios/multibody/calibrated/*.yaml tests/broken_scenarios/calibration_files/*.yaml "$corpus/calibration/"
+
+export STYLET_PLUGIN_PATH=$PWD/build-fuzz/bin
+export ASAN_OPTIONS=detect_leaks=0  # libFuzzer's own bookkeeping; leaks are the sanitizer build's job
+status=0
+for target in scenario_loader:scenario csv_readers:csv calibration_file:calibration; do
+  name=${target%%:*}
+  echo "fuzz: ${name}_fuzzer ${limit[*]}"
+  if ! build-fuzz/bin/${name}_fuzzer "${limit[@]}" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+      -artifact_prefix=build-fuzz/crash- "$corpus/${target##*:}" > "build-fuzz/${name}.log" 2>&1; then
+    echo "fuzz: ${name}_fuzzer FAILED (build-fuzz/${name}.log, build-fuzz/crash-*)"
+    tail -40 "build-fuzz/${name}.log"
+    status=1
+  fi
+  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "build-fuzz/${name}.log" | tail -2 || true
+done
+exit $status
