@@ -259,24 +259,34 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : stylet::kExitBadInput;
   }
-  if (show_version) {
-    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit
-              << ", plugin ABI " << STYLET_PLUGIN_ABI_VERSION << ")\n";
-    return 0;
-  }
-  if (app.get_subcommands().empty()) {
+  if (app.get_subcommands().empty() && !show_version) {
     std::cerr << app.help();
     return stylet::kExitBadInput;
   }
-  if (*run) return stylet::commandRun(run_files, overrides, out_dir);
-  if (*validate) return stylet::commandValidate(validate_files, overrides);
-  if (*calibrate) return stylet::runCalibrateCommand(calibrate_options);
-  if (*compare) return stylet::runCompareCommand(compare_options);
-  if (*sweep) return stylet::runSweepCommand(sweep_options);
-  if (app.got_subcommand("plugins")) return stylet::commandPlugins();
-  if (app.got_subcommand("schema")) {
+  int code = stylet::kExitOk;
+  if (show_version) {
+    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit << ", plugin ABI "
+              << STYLET_PLUGIN_ABI_VERSION << ")\n";
+  } else if (*run) {
+    code = stylet::commandRun(run_files, overrides, out_dir);
+  } else if (*validate) {
+    code = stylet::commandValidate(validate_files, overrides);
+  } else if (*calibrate) {
+    code = stylet::runCalibrateCommand(calibrate_options);
+  } else if (*compare) {
+    code = stylet::runCompareCommand(compare_options);
+  } else if (*sweep) {
+    code = stylet::runSweepCommand(sweep_options);
+  } else if (app.got_subcommand("plugins")) {
+    code = stylet::commandPlugins();
+  } else if (app.got_subcommand("schema")) {
     std::cout << stylet::schemaMarkdown(stylet::documentedScenarioKeys());
-    return 0;
   }
-  return 0;
+  // What the command printed is a result too (a table, a schema): a failed write is not success.
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "error: cannot write to standard output\n";
+    if (code == stylet::kExitOk) code = stylet::kExitRunStopped;
+  }
+  return code;
 }

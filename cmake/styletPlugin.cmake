@@ -14,5 +14,9 @@ function(stylet_plugin_library kind name)
                         VISIBILITY_INLINES_HIDDEN ON)
   target_compile_features(${target} PRIVATE cxx_std_17)
   target_link_libraries(${target} PRIVATE stylet::plugin_sdk)
-  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  # Every symbol must resolve at link time, except under clang's sanitizers, whose runtime only the executable
+  # carries.
+  if(NOT STYLET_PLUGIN_ALLOW_UNDEFINED)
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
 endfunction()

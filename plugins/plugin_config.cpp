@@ -34,6 +34,10 @@ std::vector<double> asNumberList(const YAML::Node& node, const std::string& wher
 }
 
 TendonCurvatureCurve calibrationCurve(const YAML::Node& tendon, const std::string& where) {
+  if (!tendon.IsMap())
+    throw ConfigError(where +
+                      ": expected a mapping with curvature_per_tension_per_mm_N, or tension_N and "
+                      "curvature_per_mm");
   try {
     if (tendon["curvature_per_tension_per_mm_N"]) {
       return TendonCurvatureCurve::linear(asFiniteNumber(tendon["curvature_per_tension_per_mm_N"], where));
@@ -108,10 +112,11 @@ std::array<TendonCurvatureCurve, 3> readCalibrationFile(const std::string& file)
     return text;
   };
 
-  if (!root.IsMap() || !root["format"] || !root["format"].IsScalar() ||
-      root["format"].Scalar() != "stylet-calibration/1") {
-    throw ConfigError(where(root["format"], "format") + ": expected 'format: stylet-calibration/1'");
-  }
+  if (!root.IsMap())
+    throw ConfigError(where(root, "(top level)") + ": expected a mapping with format and tendons");
+  const YAML::Node format = root["format"];
+  if (!format || !format.IsScalar() || format.Scalar() != "stylet-calibration/1")
+    throw ConfigError(where(format, "format") + ": expected 'format: stylet-calibration/1'");
   const YAML::Node tendons = root["tendons"];
   if (!tendons || !tendons.IsSequence() || tendons.size() != 3)
     throw ConfigError(where(tendons, "tendons") + ": expected a list of 3 entries");

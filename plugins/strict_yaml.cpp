@@ -1,5 +1,7 @@
 #include "plugins/strict_yaml.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -33,6 +35,31 @@ void findDuplicateKeys(const YAML::Node& node, const std::string& path, const st
   }
 }
 
+// Counts documents without building them, and stops after the second: yaml-cpp 0.7's LoadAll loops forever
+// on some malformed input (upstream issue 1040, fixed after 0.7), so it is not used.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ == 2) second_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  }
+  void OnMapEnd() override {}
+  int documents() const { return documents_; }
+  const YAML::Mark& secondStart() const { return second_; }
+
+ private:
+  int documents_ = 0;
+  YAML::Mark second_ = YAML::Mark::null_mark();
+};
+
 }  // namespace
 
 StrictYamlError::StrictYamlError(std::vector<std::string> problems)
@@ -49,19 +76,22 @@ YAML::Node loadStrictYamlFile(const std::string& file) {
   if (!std::filesystem::is_regular_file(file, ec)) throw StrictYamlError({file + ": not a regular file"});
   std::ifstream in(file);
   if (!in) throw StrictYamlError({file + ": cannot open"});
-  std::vector<YAML::Node> documents;
+  DocumentCounter counter;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(in);
+    YAML::Parser parser(in);
+    while (counter.documents() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    root = YAML::LoadFile(file);
   } catch (const YAML::ParserException& e) {
     throw StrictYamlError({at(file, e.mark) + ": not valid YAML: " + e.msg});
   }
-  if (documents.empty()) return YAML::Node();
   std::vector<std::string> problems;
-  if (documents.size() > 1)
-    problems.push_back(at(file, documents[1].Mark()) + ": a second YAML document; the file must hold one");
-  findDuplicateKeys(documents[0], "", file, problems);
+  if (counter.documents() > 1)
+    problems.push_back(at(file, counter.secondStart()) + ": a second YAML document; the file must hold one");
+  findDuplicateKeys(root, "", file, problems);
   if (!problems.empty()) throw StrictYamlError(problems);
-  return documents[0];
+  return root;
 }
 
 }  // namespace stylet

@@ -299,6 +299,11 @@ TEST(BoundedWork, TheShapeOutputOfALongRunIsBounded) {
   EXPECT_LT(fs::file_size(out / "centerline.csv"), 23001u * 80u);
 }
 
+TEST(CheckedOutput, AFailedWriteToStandardOutputIsNotSuccess) {
+  EXPECT_EQ(shell(std::string(STYLET_BINARY) + " schema > /dev/full").exit_code, 1);
+  EXPECT_EQ(shell(std::string(STYLET_BINARY) + " plugins > /dev/full").exit_code, 1);
+}
+
 TEST(ExitCodes, AFifoAsAScenarioIsRefusedNotWaitedOn) {
   const fs::path dir = freshDir("fifo");
   ASSERT_EQ(mkfifo((dir / "scenario.yaml").c_str(), 0644), 0);
