@@ -9,38 +9,20 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_helpers.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result stylet(const std::string& arguments) {
-  const std::string command = std::string(STYLET_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stylet_cli_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-nlohmann::json summary(const fs::path& dir) {
-  return nlohmann::json::parse(std::ifstream(dir / "summary.json"));
-}
+using ::stylet::test::freshDir;
+using ::stylet::test::Result;
+using ::stylet::test::runStylet;
+using ::stylet::test::summary;
 
 TEST(Cli, RunWritesTheRunFolder) {
   const fs::path out = freshDir("run");
-  const Result r = stylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string());
+  const Result r = runStylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = summary(out);
   EXPECT_NEAR(s["final_error_mm"].get<double>(), 0.144, 0.005);
@@ -67,8 +49,8 @@ TEST(Cli, RunWritesTheRunFolder) {
 TEST(Cli, SeveralScenariosGetATableAndAFolderEach) {
   const fs::path out = freshDir("several");
   const Result r =
-      stylet("run scenarios/paper/fixed_target_2.yaml scenarios/paper/tension_fixed_target_2.yaml --out " +
-             out.string() + " --set outputs.plots=false");
+      runStylet("run scenarios/paper/fixed_target_2.yaml scenarios/paper/tension_fixed_target_2.yaml --out " +
+                out.string() + " --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("fixed_target_2"), std::string::npos);
   EXPECT_NE(r.output.find("0.1370"), std::string::npos);  // the paper's figure beside ours
@@ -79,7 +61,7 @@ TEST(Cli, SeveralScenariosGetATableAndAFolderEach) {
 
 TEST(Cli, BrokenScenarioFailsCleanlyWithoutResults) {
   const fs::path out = freshDir("broken");
-  const Result r = stylet("run tests/broken_scenarios/05_horizon_not_integer.yaml --out " + out.string());
+  const Result r = runStylet("run tests/broken_scenarios/05_horizon_not_integer.yaml --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("05_horizon_not_integer.yaml:3:12: controller.horizon: expected an integer"),
             std::string::npos)
@@ -94,18 +76,18 @@ TEST(Cli, EveryShippedScenarioValidates) {
     std::ifstream file(entry.path());
     const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     if (text.find("format: stylet-calibration/1") != std::string::npos) continue;
-    const Result r = stylet("validate " + entry.path().string());
+    const Result r = runStylet("validate " + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
   }
 }
 
 TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
-  const Result r = stylet("plugins");
+  const Result r = runStylet("plugins");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("controller  bilinear_mpc"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("driver  geometric"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("driver  multibody"), std::string::npos) << r.output;
-  const Result refused = stylet("plugins");  // the test plugins are on no default path
+  const Result refused = runStylet("plugins");  // the test plugins are on no default path
   EXPECT_EQ(refused.output.find("test_abi3"), std::string::npos);
   const std::string env = "STYLET_PLUGIN_PATH=" STYLET_TEST_PLUGIN_DIR " ";
   FILE* pipe = popen((env + STYLET_BINARY + " plugins 2>&1").c_str(), "r");
@@ -120,24 +102,25 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
 }
 
 TEST(Cli, VersionNamesTheCommitAndTheSummaryRecordsIt) {
-  const Result v = stylet("--version");
+  const Result v = runStylet("--version");
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_NE(v.output.find("stylet 0.4.0 (commit "), std::string::npos) << v.output;
   EXPECT_NE(v.output.find("plugin ABI 4"), std::string::npos) << v.output;
   const fs::path out = freshDir("version");
-  ASSERT_EQ(stylet("run scenarios/paper/fixed_target_1.yaml --set steps=3 --set outputs.plots=false --out " +
-                   out.string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      runStylet("run scenarios/paper/fixed_target_1.yaml --set steps=3 --set outputs.plots=false --out " +
+                out.string())
+          .exit_code,
+      0);
   const auto s = summary(out);
   EXPECT_EQ(s["stylet_version"], "0.4.0");
   EXPECT_GE(s["stylet_git_commit"].get<std::string>().size(), 7u);
   EXPECT_DOUBLE_EQ(s["controller_prediction_step_s"].get<double>(), 0.05);
-  const Result none = stylet("");
+  const Result none = runStylet("");
   EXPECT_EQ(none.exit_code, 2) << "no subcommand is a usage error";
-  EXPECT_EQ(stylet("run").exit_code, 2) << "CLI misuse exits 2, not a CLI11 code";
-  EXPECT_EQ(stylet("frobnicate").exit_code, 2);
-  EXPECT_EQ(stylet("--help").exit_code, 0);
+  EXPECT_EQ(runStylet("run").exit_code, 2) << "CLI misuse exits 2, not a CLI11 code";
+  EXPECT_EQ(runStylet("frobnicate").exit_code, 2);
+  EXPECT_EQ(runStylet("--help").exit_code, 0);
 }
 
 TEST(Cli, ControllerNanStopsTheRunSafely) {
@@ -147,8 +130,8 @@ TEST(Cli, ControllerNanStopsTheRunSafely) {
   std::ofstream(out / "fixed_target_1.yaml")
       << "reference: {type: fixed, target_mm: [5, -15, 150]}\ncontroller: {plugin: " STYLET_TEST_PLUGIN_DIR
          "/libstylet_controller_test_nan_after_3.so}\n";
-  const Result r = stylet("run " + (out / "fixed_target_1.yaml").string() + " --out " + out.string() +
-                          " --set outputs.plots=false");
+  const Result r = runStylet("run " + (out / "fixed_target_1.yaml").string() + " --out " + out.string() +
+                             " --set outputs.plots=false");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("stopped safely: fixed_target_1: controller returned a non-finite command"),
             std::string::npos)
@@ -161,12 +144,12 @@ TEST(Cli, ControllerNanStopsTheRunSafely) {
 TEST(Cli, PreviewTracksTighterThanHeld) {
   const fs::path preview = freshDir("preview"), held = freshDir("held");
   ASSERT_EQ(
-      stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --out " + preview.string())
+      runStylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --out " + preview.string())
           .exit_code,
       0);
-  ASSERT_EQ(stylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --set "
-                   "controller.reference_mode=held --out " +
-                   held.string())
+  ASSERT_EQ(runStylet("run scenarios/paper/tracking_helix.yaml --set outputs.plots=false --set "
+                      "controller.reference_mode=held --out " +
+                      held.string())
                 .exit_code,
             0);
   const double preview_max = summary(preview)["max_error_mm"], held_max = summary(held)["max_error_mm"];
@@ -178,17 +161,17 @@ TEST(Cli, PreviewTracksTighterThanHeld) {
 
 TEST(Cli, CalibrateWritesAFileThePluginsLoad) {
   const fs::path out = freshDir("calibrate");
-  const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --out " + out.string() +
-                          " --set calibration.tendons=[1] --set calibration.tension_levels_N=[2,6]"
-                          " --set calibration.insertion_mm=60");
+  const Result r = runStylet("calibrate scenarios/multibody/calibration.yaml --out " + out.string() +
+                             " --set calibration.tendons=[1] --set calibration.tension_levels_N=[2,6]"
+                             " --set calibration.insertion_mm=60");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "calibration.yaml"));
   EXPECT_TRUE(fs::exists(out / "curvature_fits.csv"));
   // Measured paths (here the ones just written) give the same fit without running the plant.
   const fs::path again = freshDir("calibrate_csv");
   const Result csv =
-      stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " + (out / "paths.csv").string() +
-             " --out " + again.string() + " --set calibration.tendons=[1]");
+      runStylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                (out / "paths.csv").string() + " --out " + again.string() + " --set calibration.tendons=[1]");
   ASSERT_EQ(csv.exit_code, 0) << csv.output;
   const auto firstLine = [](const fs::path& file) {
     std::ifstream in(file);
@@ -201,35 +184,35 @@ TEST(Cli, CalibrateWritesAFileThePluginsLoad) {
   EXPECT_FALSE(firstLine(out / "calibration.yaml").empty());
   // A broken trajectories file names its line.
   std::ofstream(again / "broken.csv") << "tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0\n";
-  const Result broken = stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
-                               (again / "broken.csv").string() + " --out " + again.string());
+  const Result broken = runStylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                                  (again / "broken.csv").string() + " --out " + again.string());
   EXPECT_EQ(broken.exit_code, 2);
   EXPECT_NE(broken.output.find("broken.csv:2: expected 5 finite numbers"), std::string::npos)
       << broken.output;
   // The controller plugin loads what calibrate wrote.
   const Result v =
-      stylet("validate scenarios/paper/fixed_target_1.yaml --set controller.mapping.calibration_file=" +
-             fs::absolute(out / "calibration.yaml").string());
+      runStylet("validate scenarios/paper/fixed_target_1.yaml --set controller.mapping.calibration_file=" +
+                fs::absolute(out / "calibration.yaml").string());
   EXPECT_EQ(v.exit_code, 0) << v.output;
 }
 
 TEST(Cli, CompareReportsTheErrorAgainstDepth) {
   const fs::path out = freshDir("compare");
-  const Result r = stylet("compare scenarios/multibody/open_loop_one_tendon.yaml --out " + out.string() +
-                          " --set duration_s=2 --set outputs.plots=false");
+  const Result r = runStylet("compare scenarios/multibody/open_loop_one_tendon.yaml --out " + out.string() +
+                             " --set duration_s=2 --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("open_loop_one_tendon"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out / "compare.csv"));
   // Compare needs an open-loop scenario.
-  EXPECT_EQ(stylet("compare scenarios/paper/fixed_target_1.yaml --out " + out.string()).exit_code, 2);
+  EXPECT_EQ(runStylet("compare scenarios/paper/fixed_target_1.yaml --out " + out.string()).exit_code, 2);
 }
 
 TEST(Cli, SweepRunsEveryCombinationAndSummarizesEachValue) {
   const fs::path out = freshDir("sweep");
   const Result r =
-      stylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
-             " --set outputs.plots=false --set steps=60"
-             " --vary 'reference.target_mm=[[0, 5, 50], [0, -5, 50]]' --vary 'controller.horizon=[3, 5]'");
+      runStylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                " --set outputs.plots=false --set steps=60"
+                " --vary 'reference.target_mm=[[0, 5, 50], [0, -5, 50]]' --vary 'controller.horizon=[3, 5]'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* run : {"001", "002", "003", "004"})
     EXPECT_TRUE(fs::exists(out / "runs" / run / "summary.json"));
@@ -255,13 +238,13 @@ TEST(Cli, SweepRunsEveryCombinationAndSummarizesEachValue) {
 
 TEST(Cli, SweepRejectsABadValueBeforeRunning) {
   const fs::path out = freshDir("sweep_bad");
-  const Result r = stylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
-                          " --vary 'controller.horizon=[5, five]'");
+  const Result r = runStylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                             " --vary 'controller.horizon=[5, five]'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("controller.horizon: expected an integer"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(stylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
-                   " --vary controller.horizon=5")
+  EXPECT_EQ(runStylet("sweep scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                      " --vary controller.horizon=5")
                 .exit_code,
             2);
   EXPECT_FALSE(fs::exists(out));
@@ -273,8 +256,8 @@ TEST(Cli, SweepRejectsABadValueBeforeRunning) {
 // that away.
 TEST(Cli, SharedCalibrationUndershootsTowardTheWeakTendonAndPerTendonCalibrationDoesNot) {
   const fs::path out = freshDir("asymmetry");
-  const Result r = stylet("run scenarios/multibody/asymmetry/tracking_*.yaml --out " + out.string() +
-                          " --set outputs.plots=false");
+  const Result r = runStylet("run scenarios/multibody/asymmetry/tracking_*.yaml --out " + out.string() +
+                             " --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto final_error = [&](const std::string& name) {
     return summary(out / name)["final_error_mm"].get<double>();
@@ -294,8 +277,8 @@ TEST(Cli, SharedCalibrationUndershootsTowardTheWeakTendonAndPerTendonCalibration
 
 TEST(Cli, MultibodyRunLogsTheInsertionForceAndStopsSafelyAtItsLimit) {
   const fs::path out = freshDir("insertion_force");
-  Result r = stylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
-                    " --set outputs.plots=false");
+  Result r = runStylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
+                       " --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double max_force = summary(out)["max_insertion_force_N"].get<double>();
   EXPECT_GT(max_force, 1.0);  // 0.3 N cutting + 0.005 N/mm over ~245 mm inserted
@@ -306,16 +289,16 @@ TEST(Cli, MultibodyRunLogsTheInsertionForceAndStopsSafelyAtItsLimit) {
   EXPECT_EQ(header.substr(header.rfind(',') + 1), "insertion_force_N");
   EXPECT_NE(row.back(), ',') << row;  // the column is filled
 
-  r = stylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
-             " --set outputs.plots=false --set safety.max_insertion_force_N=1.0");
+  r = runStylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
+                " --set outputs.plots=false --set safety.max_insertion_force_N=1.0");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const auto stopped = summary(out);
   EXPECT_NE(stopped["stop_reason"].get<std::string>().find("insertion force"), std::string::npos);
   EXPECT_LT(stopped["final_position_mm"][2].get<double>(), 150.0);  // stopped well before the 200 mm
 
   // The geometric plant measures no force: no column value, no summary entry, no stop.
-  r = stylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
-             " --set outputs.plots=false --set safety.max_insertion_force_N=0.001");
+  r = runStylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                " --set outputs.plots=false --set safety.max_insertion_force_N=0.001");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(summary(out).contains("max_insertion_force_N"));
 }

@@ -16,24 +16,16 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "tests/cli_helpers.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-// Runs a shell command line (the test's own shell, not stylet's) and collects its output.
-Result shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using ::stylet::test::Result;
+using ::stylet::test::runStylet;
+using ::stylet::test::shell;
+using ::stylet::test::summary;
 
 std::string quoted(const std::string& text) {
   std::string q = "'";
@@ -41,18 +33,7 @@ std::string quoted(const std::string& text) {
   return q + "'";
 }
 
-Result stylet(const std::string& arguments) { return shell(std::string(STYLET_BINARY) + " " + arguments); }
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stylet_robust_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json summary(const fs::path& dir) {
-  return nlohmann::json::parse(std::ifstream(dir / "summary.json"));
-}
+fs::path freshDir(const std::string& name) { return ::stylet::test::freshDir("robust_" + name, true); }
 
 std::string slurp(const fs::path& file) {
   std::ifstream in(file);
@@ -66,7 +47,7 @@ TEST(NoShell, QuotesDollarsBackticksAndSpacesInNamesAndPathsRunNothing) {
                                        << "\nsteps: 5\nreference: {type: fixed, target_mm: [0, 0, 10]}\n";
   const fs::path out = dir / "o';touch pwned4;' $(touch pwned5)";
   const Result r =
-      stylet("run " + quoted((dir / "scenario.yaml").string()) + " --out " + quoted(out.string()));
+      runStylet("run " + quoted((dir / "scenario.yaml").string()) + " --out " + quoted(out.string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const char* name : {"pwned1", "pwned2", "pwned3", "pwned4", "pwned5"}) {
     EXPECT_FALSE(fs::exists(dir / name)) << name;
@@ -96,15 +77,17 @@ TEST(CheckedOutput, AFileSizeLimitIsAFailureNamingTheFileNeverSuccess) {
 
 TEST(OwnFolders, ARunFolderKeepsNoFileOfAnEarlierRun) {
   const fs::path out = freshDir("stale");
-  ASSERT_EQ(stylet("run scenarios/multibody/default_insertion.yaml --set duration_s=1 --out " + out.string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      runStylet("run scenarios/multibody/default_insertion.yaml --set duration_s=1 --out " + out.string())
+          .exit_code,
+      0);
   ASSERT_TRUE(fs::exists(out / "twist.csv"));
   std::ofstream(out / "my_notes.txt") << "keep me";
-  ASSERT_EQ(stylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --set outputs.plots=false --out " +
-                   out.string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      runStylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --set outputs.plots=false --out " +
+                out.string())
+          .exit_code,
+      0);
   EXPECT_FALSE(fs::exists(out / "twist.csv")) << "the multibody run's file survived";
   EXPECT_FALSE(fs::exists(out / "shape.png"));
   EXPECT_FALSE(fs::exists(out / "insertion_force.png"));
@@ -117,7 +100,7 @@ TEST(OwnFolders, ASecondRunIntoALockedFolderIsRefused) {
   const int fd = open((out / ".stylet.lock").c_str(), O_RDWR | O_CREAT, 0644);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);  // as a running stylet holds it
-  const Result r = stylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --out " + out.string());
+  const Result r = runStylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --out " + out.string());
   close(fd);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("another stylet run is writing into this folder"), std::string::npos) << r.output;
@@ -128,10 +111,10 @@ TEST(OwnFolders, AnOutputPathThatIsAFileIsBadInputForEverySubcommand) {
   const fs::path dir = freshDir("outfile");
   std::ofstream(dir / "file") << "x";
   const std::string out = " --out " + (dir / "file").string();
-  EXPECT_EQ(stylet("run scenarios/paper/fixed_target_1.yaml" + out).exit_code, 2);
-  EXPECT_EQ(stylet("compare scenarios/multibody/open_loop_one_tendon.yaml" + out).exit_code, 2);
-  EXPECT_EQ(stylet("calibrate scenarios/multibody/calibration.yaml" + out).exit_code, 2);
-  EXPECT_EQ(stylet("sweep scenarios/paper/fixed_target_1.yaml" + out).exit_code, 2);
+  EXPECT_EQ(runStylet("run scenarios/paper/fixed_target_1.yaml" + out).exit_code, 2);
+  EXPECT_EQ(runStylet("compare scenarios/multibody/open_loop_one_tendon.yaml" + out).exit_code, 2);
+  EXPECT_EQ(runStylet("calibrate scenarios/multibody/calibration.yaml" + out).exit_code, 2);
+  EXPECT_EQ(runStylet("sweep scenarios/paper/fixed_target_1.yaml" + out).exit_code, 2);
 }
 
 TEST(OwnFolders, TwoScenariosOfOneNameAreRefusedByEverySubcommand) {
@@ -144,7 +127,7 @@ TEST(OwnFolders, TwoScenariosOfOneNameAreRefusedByEverySubcommand) {
   const std::string files = " " + (dir / "a/same.yaml").string() + " " + (dir / "b/same.yaml").string();
   for (const char* command : {"run", "validate", "compare"}) {
     const std::string out = std::string(command) == "validate" ? "" : " --out " + (dir / "out").string();
-    const Result r = stylet(std::string(command) + files + out);
+    const Result r = runStylet(std::string(command) + files + out);
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
     EXPECT_NE(r.output.find("two scenarios are named same"), std::string::npos)
         << command << ": " << r.output;
@@ -157,7 +140,7 @@ TEST(SilentNonsense, AControllerThatNeverConvergesEndsAsFailedNotOk) {
       << "steps: 20\nreference: {type: fixed, target_mm: [0, 0, 10]}\ncontroller: {plugin: "
       << STYLET_TEST_PLUGIN_DIR << "/libstylet_controller_test_never_converges.so}\n";
   const Result r =
-      stylet("run " + (out / "s.yaml").string() + " --set outputs.plots=false --out " + out.string());
+      runStylet("run " + (out / "s.yaml").string() + " --set outputs.plots=false --out " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("failed: s: the controller found no converged solution on 20 of 20 steps"),
             std::string::npos)
@@ -173,8 +156,8 @@ TEST(SilentNonsense, CalibrationRefusesStraightPathsAndWritesNothing) {
     for (int k = 0; k <= 10; ++k) csv << "1," << level << ",0,0," << 10 * k << "\n";
   csv.close();
   const fs::path result = out / "result";
-  const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
-                          (out / "straight.csv").string() + " --out " + result.string());
+  const Result r = runStylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                             (out / "straight.csv").string() + " --out " + result.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("tendon 1: the paths do not bend with tension"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(result / "calibration.yaml"));
@@ -194,8 +177,8 @@ TEST(SilentNonsense, CalibrationRefusesTendonsThatBendTheWrongWay) {
             << std::sin(kappa * s) / kappa << "\n";
       }
   csv.close();
-  const Result r = stylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
-                          (out / "mirrored.csv").string() + " --out " + (out / "result").string());
+  const Result r = runStylet("calibrate scenarios/multibody/calibration.yaml --trajectories " +
+                             (out / "mirrored.csv").string() + " --out " + (out / "result").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("tendon 2 bends 0 degrees from tendon 1, expected 120"), std::string::npos)
       << r.output;
@@ -279,7 +262,7 @@ TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {
                            "' --vary 'controller.solver.max_evaluations=" + values +
                            "' --vary 'safety.max_depth_mm=" + values + "'";
   const auto begin = std::chrono::steady_clock::now();
-  const Result r = stylet("sweep scenarios/paper/fixed_target_1.yaml" + vary + " --out " + out.string());
+  const Result r = runStylet("sweep scenarios/paper/fixed_target_1.yaml" + vary + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("the sweep has 100000 combinations, beyond the limit of 10000"), std::string::npos)
       << r.output;
@@ -288,7 +271,7 @@ TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {
 
 TEST(BoundedWork, TheShapeOutputOfALongRunIsBounded) {
   const fs::path out = freshDir("long_shape");
-  const Result r = stylet(
+  const Result r = runStylet(
       "run scenarios/paper/fixed_target_1.yaml --set steps=3000 --set outputs.plots=false "
       "--set outputs.max_shape_points=20000 --out " +
       out.string());
@@ -308,7 +291,7 @@ TEST(ExitCodes, AFifoAsAScenarioIsRefusedNotWaitedOn) {
   const fs::path dir = freshDir("fifo");
   ASSERT_EQ(mkfifo((dir / "scenario.yaml").c_str(), 0644), 0);
   const auto begin = std::chrono::steady_clock::now();
-  const Result r = stylet("validate " + (dir / "scenario.yaml").string());
+  const Result r = runStylet("validate " + (dir / "scenario.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
   EXPECT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(10));

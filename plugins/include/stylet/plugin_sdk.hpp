@@ -601,13 +601,11 @@ struct DriverGlue {
   }
 };
 
-}  // namespace detail
-
-template <typename T>
-stylet_controller_api makeControllerApi(const char* name, const char* description, const char* version) {
-  using G = detail::ControllerGlue<T>;
-  const KeyTable& keys = detail::keyTable<T>();
-  stylet_controller_api api{};
+// The members every API table starts with: versions, names, the key table and the lifetime functions.
+template <typename T, typename Api, typename Glue>
+Api describedApi(const char* name, const char* description, const char* version) {
+  const KeyTable& keys = keyTable<T>();
+  Api api{};
   api.abi_version = STYLET_PLUGIN_ABI_VERSION;
   api.struct_size = sizeof(api);
   api.name = name;
@@ -616,13 +614,22 @@ stylet_controller_api makeControllerApi(const char* name, const char* descriptio
   api.config_keys = keys.data();
   api.config_key_count = keys.size();
   api.config_key_size = sizeof(stylet_config_key);
-  api.create = &G::create;
-  api.destroy = &G::destroy;
+  api.create = &Glue::create;
+  api.destroy = &Glue::destroy;
+  api.last_error = &Glue::lastError;
+  return api;
+}
+
+}  // namespace detail
+
+template <typename T>
+stylet_controller_api makeControllerApi(const char* name, const char* description, const char* version) {
+  using G = detail::ControllerGlue<T>;
+  stylet_controller_api api = detail::describedApi<T, stylet_controller_api, G>(name, description, version);
   api.timing = &G::timing;
   api.reset = &G::reset;
   api.update = &G::update;
   api.status_name = &detail::StatusNames<T>::name;
-  api.last_error = &G::lastError;
   return api;
 }
 
@@ -630,19 +637,8 @@ template <typename T>
 stylet_driver_api makeDriverApi(const char* name, const char* description, const char* version,
                                 uint32_t capabilities) {
   using G = detail::DriverGlue<T>;
-  const KeyTable& keys = detail::keyTable<T>();
-  stylet_driver_api api{};
-  api.abi_version = STYLET_PLUGIN_ABI_VERSION;
-  api.struct_size = sizeof(api);
-  api.name = name;
-  api.description = description;
-  api.version = version;
+  stylet_driver_api api = detail::describedApi<T, stylet_driver_api, G>(name, description, version);
   api.capabilities = capabilities;
-  api.config_keys = keys.data();
-  api.config_key_count = keys.size();
-  api.config_key_size = sizeof(stylet_config_key);
-  api.create = &G::create;
-  api.destroy = &G::destroy;
   api.configure = &G::configure;
   api.activate = &G::activate;
   api.deactivate = &G::deactivate;
@@ -654,7 +650,6 @@ stylet_driver_api makeDriverApi(const char* name, const char* description, const
   api.write_command = &G::writeCommand;
   api.advance = &G::advance;
   api.release = &G::release;
-  api.last_error = &G::lastError;
   api.shape = &G::shape;
   api.articulated_twist = &G::articulatedTwist;
   return api;
