@@ -265,8 +265,8 @@ int main(int argc, char** argv) {
   }
   int code = stylet::kExitOk;
   if (show_version) {
-    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit << ", plugin ABI "
-              << STYLET_PLUGIN_ABI_VERSION << ")\n";
+    std::cout << "stylet " << stylet::kStyletVersion << " (commit " << stylet::kStyletGitCommit
+              << ", plugin ABI " << STYLET_PLUGIN_ABI_VERSION << ")\n";
   } else if (*run) {
     code = stylet::commandRun(run_files, overrides, out_dir);
   } else if (*validate) {
