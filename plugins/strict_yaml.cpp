@@ -14,11 +14,20 @@ std::string at(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+// No scenario or calibration file nests this deep; an alias that refers to its own anchor makes the tree
+// endless, and every later walk over it would never return.
+constexpr int kMaxDepth = 64;
+
 void findDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file,
-                       std::vector<std::string>& problems) {
+                       std::vector<std::string>& problems, int depth = 0) {
+  if (depth > kMaxDepth) {
+    problems.push_back(at(file, node.Mark()) + ": " + path.substr(0, 200) + ": nested deeper than " +
+                       std::to_string(kMaxDepth) + " levels (an alias that contains itself?)");
+    throw StrictYamlError(problems);
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      findDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file, problems);
+      findDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file, problems, depth + 1);
     return;
   }
   if (!node.IsMap()) return;
@@ -31,7 +40,7 @@ void findDuplicateKeys(const YAML::Node& node, const std::string& path, const st
       problems.push_back(at(file, it->first.Mark()) + ": " + child + ": duplicate key (first given on line " +
                          std::to_string(seen->second) + ")");
     }
-    findDuplicateKeys(it->second, child, file, problems);
+    findDuplicateKeys(it->second, child, file, problems, depth + 1);
   }
 }
 
