@@ -60,6 +60,19 @@ TEST(NoShell, QuotesDollarsBackticksAndSpacesInNamesAndPathsRunNothing) {
   }
 }
 
+TEST(NoShell, PlotsAreDrawnIntoARelativeOutputFolder) {
+  if (shell("command -v gnuplot").output.empty()) GTEST_SKIP() << "gnuplot is not installed";
+  // A folder two levels below the working folder: a log path taken relative to the wrong folder misses it.
+  const fs::path relative = fs::path("build") / "robustness_relative_out";
+  fs::remove_all(relative);
+  const fs::path out = fs::absolute(relative);
+  const Result r =
+      runStylet("run scenarios/paper/fixed_target_1.yaml --set steps=5 --out " + relative.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("no plots"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / "path_3d.png"));
+}
+
 TEST(CheckedOutput, AFileSizeLimitIsAFailureNamingTheFileNeverSuccess) {
   const fs::path out = freshDir("fsize");
   // 16 KB: the resolved scenario and the first summary fit, the log of 2000 steps does not.

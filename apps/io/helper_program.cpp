@@ -37,16 +37,19 @@ HelperResult runHelperProgram(const std::vector<std::string>& argv, const std::f
     result.problem = argv[0] + " not found on PATH";
     return result;
   }
+  // The child changes folder before it opens its log: both must not depend on the host's working folder.
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::absolute(working_dir, ec);
+  const std::filesystem::path log = std::filesystem::absolute(log_file, ec);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   // The child starts with default signal handling, in its own process group: a Ctrl-C reaches the host, which
   // decides to terminate the helper.
@@ -91,7 +94,7 @@ HelperResult runHelperProgram(const std::vector<std::string>& argv, const std::f
   result.problem = argv[0] +
                    (WIFEXITED(status) ? " exited with status " + std::to_string(WEXITSTATUS(status))
                                       : " was killed by signal " + std::to_string(WTERMSIG(status))) +
-                   ", see " + log_file.string();
+                   ", see " + log.string();
   return result;
 }
 
