@@ -23,7 +23,7 @@ void PlantDriverPlugin::write(const stylet_command& command) { plant_->writeComm
 
 void PlantDriverPlugin::advance(double duration_s) {
   plant_->advance(duration_s);
-  clock_s_ = plant_->readMeasurement().time_s;
+  clock_s_ += duration_s;  // a simulator's clock is its integrated time; no second measurement per step
 }
 
 stylet_status PlantDriverPlugin::shape(stylet_shape& out) {
