@@ -1,0 +1,350 @@
+// The only translation unit that talks to OpenGL.
+#define GL_GLEXT_PROTOTYPES 1
+#include "render/osmesa_renderer.hpp"
+
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace stylet {
+namespace {
+
+const char* const kVertexShader = R"(#version 450 core
+layout(location = 0) in vec3 position_mm;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 colour;
+layout(location = 3) in vec3 pattern;
+layout(location = 4) in vec4 second_colour;
+uniform mat4 clip_from_world;
+uniform mat3 camera_from_world;
+out vec3 camera_normal;
+out vec4 base_colour;
+out vec3 checker;
+out vec4 checker_colour;
+void main() {
+  gl_Position = clip_from_world * vec4(position_mm, 1.0);
+  camera_normal = camera_from_world * normal;
+  base_colour = colour;
+  checker = pattern;
+  checker_colour = second_colour;
+}
+)";
+
+// A headlight at the camera, two-sided. The checkerboard is box-filtered over the pixel's footprint so its
+// edges are anti-aliased like geometry edges (multisampling shades once per pixel).
+const char* const kFragmentShader = R"(#version 450 core
+in vec3 camera_normal;
+in vec4 base_colour;
+in vec3 checker;
+in vec4 checker_colour;
+uniform float ambient;
+out vec4 fragment;
+float filteredSquareWave(float p, float w) {
+  return 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
+}
+void main() {
+  vec4 colour = base_colour;
+  if (checker.z > 0.5) {
+    vec2 w = fwidth(checker.xy) + vec2(1e-5);
+    float t = 0.5 - 0.5 * filteredSquareWave(checker.x, w.x) * filteredSquareWave(checker.y, w.y);
+    colour = mix(base_colour, checker_colour, clamp(t, 0.0, 1.0));
+  }
+  float light = ambient + (1.0 - ambient) * abs(normalize(camera_normal).z);
+  fragment = vec4(colour.rgb * light, colour.a);
+}
+)";
+
+GLuint compileShader(GLenum kind, const char* source) {
+  const GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+// A bilinear tap of the wide pinhole canvas for one pixel of the distorted frame.
+struct RemapTap {
+  std::int32_t offset = -1;      ///< byte offset of the top-left source pixel; -1: outside the canvas
+  std::uint16_t wx = 0, wy = 0;  ///< weights of the right and lower neighbours, 0..256
+};
+
+}  // namespace
+
+struct OsMesaRenderer::Gl {
+  OSMesaContext context = nullptr;
+  std::vector<std::uint8_t> context_buffer = std::vector<std::uint8_t>(16 * 16 * 4);
+  GLuint program = 0, vertex_array = 0, vertex_buffer = 0;
+  GLuint multisample_framebuffer = 0, multisample_colour = 0, multisample_depth = 0;
+  GLuint resolve_framebuffer = 0, resolve_colour = 0;
+  GLint clip_location = -1, rotation_location = -1, ambient_location = -1;
+  std::size_t buffer_capacity_bytes = 0;
+  Camera pinhole;  ///< what OpenGL draws: the camera without distortion, on a canvas wide enough
+  std::vector<std::uint8_t> canvas_rgba;
+  std::vector<RemapTap> remap;  ///< empty for an undistorted camera
+  SceneMesh mesh;
+
+  ~Gl() {
+    if (!context) return;
+    OSMesaMakeCurrent(context, context_buffer.data(), GL_UNSIGNED_BYTE, 16, 16);
+    glDeleteBuffers(1, &vertex_buffer);
+    glDeleteVertexArrays(1, &vertex_array);
+    glDeleteProgram(program);
+    glDeleteFramebuffers(1, &multisample_framebuffer);
+    glDeleteFramebuffers(1, &resolve_framebuffer);
+    glDeleteRenderbuffers(1, &multisample_colour);
+    glDeleteRenderbuffers(1, &multisample_depth);
+    glDeleteRenderbuffers(1, &resolve_colour);
+    OSMesaDestroyContext(context);
+  }
+  void makeCurrent() {
+    if (!OSMesaMakeCurrent(context, context_buffer.data(), GL_UNSIGNED_BYTE, 16, 16))
+      throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+  }
+};
+
+namespace {
+
+// The pinhole canvas that covers every pixel of the distorted frame, and the map from frame to canvas.
+void planDistortion(const Camera& camera, Camera& pinhole, std::vector<RemapTap>& remap) {
+  pinhole = camera;
+  pinhole.intrinsics.distortion = {0, 0, 0, 0, 0};
+  const CameraIntrinsics& k = camera.intrinsics;
+  if (!k.distorted()) return;
+  const int w = k.width_px, h = k.height_px;
+  std::vector<Eigen::Vector2d> source(static_cast<std::size_t>(w) * h);
+  double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector2d distorted((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px);
+      const Eigen::Vector2d ideal = camera.undistortNormalized(distorted);
+      if (!((camera.distortNormalized(ideal) - distorted).norm() < 1e-6))
+        throw std::runtime_error("renderer: camera " + camera.name +
+                                 ": the distortion cannot be inverted over the whole frame (it folds); use "
+                                 "smaller distortion coefficients");
+      const Eigen::Vector2d s(k.fx_px * ideal.x() + k.cx_px, k.fy_px * ideal.y() + k.cy_px);
+      source[static_cast<std::size_t>(v) * w + u] = s;
+      min_x = std::min(min_x, s.x()), max_x = std::max(max_x, s.x());
+      min_y = std::min(min_y, s.y()), max_y = std::max(max_y, s.y());
+    }
+  }
+  if (!std::isfinite(min_x + max_x + min_y + max_y) || max_x - min_x > 4.0 * w || max_y - min_y > 4.0 * h)
+    throw std::runtime_error(
+        "renderer: the camera's distortion folds the image (it is not invertible over "
+        "the frame); use smaller distortion coefficients");
+  const int x0 = static_cast<int>(std::floor(min_x)) - 2, y0 = static_cast<int>(std::floor(min_y)) - 2;
+  pinhole.intrinsics.width_px = static_cast<int>(std::ceil(max_x)) + 3 - x0;
+  pinhole.intrinsics.height_px = static_cast<int>(std::ceil(max_y)) + 3 - y0;
+  pinhole.intrinsics.cx_px = k.cx_px - x0;
+  pinhole.intrinsics.cy_px = k.cy_px - y0;
+  remap.resize(source.size());
+  const int cw = pinhole.intrinsics.width_px, ch = pinhole.intrinsics.height_px;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const double sx = source[i].x() - x0, sy = source[i].y() - y0;
+    const int ix = static_cast<int>(std::floor(sx)), iy = static_cast<int>(std::floor(sy));
+    if (ix < 0 || iy < 0 || ix + 1 >= cw || iy + 1 >= ch) continue;
+    remap[i].offset = (iy * cw + ix) * 4;
+    remap[i].wx = static_cast<std::uint16_t>(std::lround((sx - ix) * 256.0));
+    remap[i].wy = static_cast<std::uint16_t>(std::lround((sy - iy) * 256.0));
+  }
+}
+
+// OpenGL's clip coordinates from the camera's pixel coordinates, with image row v drawn as framebuffer row v
+// so that glReadPixels returns rows top to bottom (pixel centres at integer coordinates, as OpenCV's).
+Eigen::Matrix4d clipFromCamera(const CameraIntrinsics& k, double near_mm, double far_mm) {
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = 2.0 * k.fx_px / k.width_px;
+  p(0, 2) = 2.0 * (k.cx_px + 0.5) / k.width_px - 1.0;
+  p(1, 1) = 2.0 * k.fy_px / k.height_px;
+  p(1, 2) = 2.0 * (k.cy_px + 0.5) / k.height_px - 1.0;
+  p(2, 2) = (far_mm + near_mm) / (far_mm - near_mm);
+  p(2, 3) = -2.0 * far_mm * near_mm / (far_mm - near_mm);
+  p(3, 2) = 1.0;
+  return p;
+}
+
+GLuint makeRenderbuffer(GLenum format, int samples, int w, int h) {
+  GLuint id = 0;
+  glGenRenderbuffers(1, &id);
+  glBindRenderbuffer(GL_RENDERBUFFER, id);
+  if (samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+  return id;
+}
+
+}  // namespace
+
+OsMesaRenderer::OsMesaRenderer(const Camera& camera, const RenderSettings& settings)
+    : camera_(camera), settings_(settings), gl_(std::make_unique<Gl>()) {
+  if (auto problem = cameraProblem(camera))
+    throw std::runtime_error("renderer: camera " + camera.name + ": " + *problem);
+  if (settings.multisamples < 1 || settings.multisamples > 16)
+    throw std::runtime_error("renderer: multisamples must be 1..16");
+  planDistortion(camera_, gl_->pinhole, gl_->remap);
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            4,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            5,
+                            0};
+  gl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!gl_->context)
+    throw std::runtime_error(
+        "renderer: OSMesa could not create an OpenGL 4.5 core context (is libosmesa6 "
+        "the Mesa llvmpipe build?)");
+  gl_->makeCurrent();
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+  gl_->program = glCreateProgram();
+  glAttachShader(gl_->program, vs);
+  glAttachShader(gl_->program, fs);
+  glLinkProgram(gl_->program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(gl_->program, GL_LINK_STATUS, &linked);
+  if (!linked) throw std::runtime_error("renderer: shader program does not link");
+  gl_->clip_location = glGetUniformLocation(gl_->program, "clip_from_world");
+  gl_->rotation_location = glGetUniformLocation(gl_->program, "camera_from_world");
+  gl_->ambient_location = glGetUniformLocation(gl_->program, "ambient");
+
+  glGenVertexArrays(1, &gl_->vertex_array);
+  glBindVertexArray(gl_->vertex_array);
+  glGenBuffers(1, &gl_->vertex_buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, gl_->vertex_buffer);
+  const int stride = kSceneVertexFloats * sizeof(float);
+  const int sizes[] = {3, 3, 4, 3, 4};
+  std::size_t offset = 0;
+  for (GLuint attribute = 0; attribute < 5; ++attribute) {
+    glEnableVertexAttribArray(attribute);
+    glVertexAttribPointer(attribute, sizes[attribute], GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offset * sizeof(float)));
+    offset += sizes[attribute];
+  }
+
+  const int w = gl_->pinhole.intrinsics.width_px, h = gl_->pinhole.intrinsics.height_px;
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const int samples = std::min(settings.multisamples, static_cast<int>(max_samples));
+  glGenFramebuffers(1, &gl_->multisample_framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->multisample_framebuffer);
+  gl_->multisample_colour = makeRenderbuffer(GL_RGBA8, samples, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->multisample_colour);
+  gl_->multisample_depth = makeRenderbuffer(GL_DEPTH_COMPONENT24, samples, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->multisample_depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("renderer: the multisampled framebuffer is incomplete");
+  glGenFramebuffers(1, &gl_->resolve_framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_framebuffer);
+  gl_->resolve_colour = makeRenderbuffer(GL_RGBA8, 1, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->resolve_colour);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("renderer: the resolve framebuffer is incomplete");
+  gl_->canvas_rgba.resize(static_cast<std::size_t>(w) * h * 4);
+}
+
+OsMesaRenderer::~OsMesaRenderer() = default;
+
+void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
+  Gl& gl = *gl_;
+  gl.makeCurrent();
+  buildSceneMesh(scene, settings_.detail, gl.mesh);
+  const std::size_t bytes = gl.mesh.vertices.size() * sizeof(float);
+  glBindVertexArray(gl.vertex_array);
+  glBindBuffer(GL_ARRAY_BUFFER, gl.vertex_buffer);
+  if (bytes > gl.buffer_capacity_bytes) {
+    gl.buffer_capacity_bytes = std::max(bytes, 2 * gl.buffer_capacity_bytes);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(gl.buffer_capacity_bytes), nullptr, GL_STREAM_DRAW);
+  }
+  if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), gl.mesh.vertices.data());
+
+  const CameraIntrinsics& k = gl.pinhole.intrinsics;
+  Eigen::Matrix4d camera_from_world = Eigen::Matrix4d::Identity();
+  camera_from_world.topLeftCorner<3, 3>() = camera_.pose.rotation;
+  camera_from_world.topRightCorner<3, 1>() = camera_.pose.translation_mm;
+  const Eigen::Matrix4f clip =
+      (clipFromCamera(k, settings_.near_mm, settings_.far_mm) * camera_from_world).cast<float>();
+  const Eigen::Matrix3f rotation = camera_.pose.rotation.cast<float>();
+
+  glBindFramebuffer(GL_FRAMEBUFFER, gl.multisample_framebuffer);
+  glViewport(0, 0, k.width_px, k.height_px);
+  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(gl.program);
+  glUniformMatrix4fv(gl.clip_location, 1, GL_FALSE, clip.data());  // Eigen is column-major, as GL
+  glUniformMatrix3fv(gl.rotation_location, 1, GL_FALSE, rotation.data());
+  glUniform1f(gl.ambient_location, scene.ambient);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(gl.mesh.opaque_vertex_count));
+  const std::size_t translucent = gl.mesh.vertexCount() - gl.mesh.opaque_vertex_count;
+  if (translucent > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(gl.mesh.opaque_vertex_count),
+                 static_cast<GLsizei>(translucent));
+    glDepthMask(GL_TRUE);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.multisample_framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl.resolve_framebuffer);
+  glBlitFramebuffer(0, 0, k.width_px, k.height_px, 0, 0, k.width_px, k.height_px, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.resolve_framebuffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, k.width_px, k.height_px, GL_RGBA, GL_UNSIGNED_BYTE, gl.canvas_rgba.data());
+  if (glGetError() != GL_NO_ERROR)
+    throw std::runtime_error("renderer: OpenGL reported an error while drawing");
+
+  const int w = camera_.intrinsics.width_px, h = camera_.intrinsics.height_px;
+  if (image.width != w || image.height != h) image.resize(w, h);
+  const std::uint8_t* canvas = gl.canvas_rgba.data();
+  std::uint8_t* out = image.pixels.data();
+  const std::size_t count = static_cast<std::size_t>(w) * h;
+  if (gl.remap.empty()) {
+    for (std::size_t i = 0; i < count; ++i) {
+      out[3 * i] = canvas[4 * i];
+      out[3 * i + 1] = canvas[4 * i + 1];
+      out[3 * i + 2] = canvas[4 * i + 2];
+    }
+    return;
+  }
+  const std::size_t row = static_cast<std::size_t>(k.width_px) * 4;
+  const std::uint8_t background[3] = {static_cast<std::uint8_t>(std::lround(scene.background.r * 255)),
+                                      static_cast<std::uint8_t>(std::lround(scene.background.g * 255)),
+                                      static_cast<std::uint8_t>(std::lround(scene.background.b * 255))};
+  for (std::size_t i = 0; i < count; ++i) {
+    const RemapTap& tap = gl.remap[i];
+    if (tap.offset < 0) {
+      std::copy(background, background + 3, out + 3 * i);
+      continue;
+    }
+    const std::uint8_t* a = canvas + tap.offset;
+    const std::uint8_t* b = a + row;
+    const unsigned wx = tap.wx, wy = tap.wy;
+    for (int c = 0; c < 3; ++c) {
+      const unsigned top = a[c] * (256 - wx) + a[4 + c] * wx;
+      const unsigned bottom = b[c] * (256 - wx) + b[4 + c] * wx;
+      out[3 * i + c] = static_cast<std::uint8_t>((top * (256 - wy) + bottom * wy + 32768) >> 16);
+    }
+  }
+}
+
+}  // namespace stylet

@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// Headless rendering of a scene through a camera: an OpenGL 4.5 core context from OSMesa (llvmpipe, no
+/// display), multisampled, drawn through the camera's pinhole; a distorted camera's frame is then resampled
+/// from a wider pinhole render through a map computed once from the camera model. One renderer per camera;
+/// everything it needs is allocated at its first frame.
+
+#include <memory>
+#include <string>
+
+#include "render/camera_model.hpp"
+#include "render/rgb_image.hpp"
+#include "render/scene.hpp"
+#include "render/scene_mesh.hpp"
+
+namespace stylet {
+
+struct RenderSettings {
+  int multisamples = 4;  ///< 1 = no anti-aliasing
+  MeshDetail detail;
+  double near_mm = 1.0, far_mm = 5000.0;
+};
+
+class OsMesaRenderer final {
+ public:
+  /// Throws std::runtime_error (with the reason) when the camera is unusable or no context can be made.
+  OsMesaRenderer(const Camera& camera, const RenderSettings& settings = {});
+  ~OsMesaRenderer();
+  OsMesaRenderer(const OsMesaRenderer&) = delete;
+  OsMesaRenderer& operator=(const OsMesaRenderer&) = delete;
+
+  /// Draws the scene into `image` (resized to the camera's resolution if it is not).
+  void render(const Scene& scene, RgbImage& image);
+  const Camera& camera() const { return camera_; }
+
+ private:
+  struct Gl;
+  Camera camera_;
+  RenderSettings settings_;
+  std::unique_ptr<Gl> gl_;
+};
+
+}  // namespace stylet

@@ -1,0 +1,107 @@
+#include "render/osmesa_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+namespace stylet {
+namespace {
+
+Camera testCamera(bool distorted) {
+  Camera camera;
+  camera.intrinsics = CameraIntrinsics::fromHorizontalFov(640, 480, 1.05);
+  camera.intrinsics.cx_px = 318.7;
+  camera.intrinsics.cy_px = 241.3;
+  if (distorted) camera.intrinsics.distortion = {-0.18, 0.05, 0.001, -0.0005, 0.0};
+  camera.pose = CameraPose::lookAt({230, 0, 105}, {0, 0, 105}, {0, 1, 0});
+  return camera;
+}
+
+// The centroid of the pixels darker than the background: where a dark sphere on a light background is seen.
+Eigen::Vector2d darkCentroid(const RgbImage& image, int x0, int y0, int x1, int y1) {
+  double sum = 0, sx = 0, sy = 0;
+  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y) {
+    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+      const std::uint8_t* p = image.row(y) + 3 * x;
+      const double darkness = 230.0 - (p[0] + p[1] + p[2]) / 3.0;
+      if (darkness <= 0) continue;
+      sum += darkness;
+      sx += darkness * x;
+      sy += darkness * y;
+    }
+  }
+  return {sx / sum, sy / sum};
+}
+
+Scene spheres(const std::vector<Eigen::Vector3d>& centers) {
+  Scene scene;
+  scene.background = {230 / 255.0f, 230 / 255.0f, 230 / 255.0f, 1};
+  scene.ambient = 1.0f;  // flat colour: the centroid is the projected centre
+  for (const auto& c : centers) scene.spheres.push_back({c, 1.2, {0, 0, 0, 1}});
+  return scene;
+}
+
+void expectSpheresWhereProjected(bool distorted) {
+  const Camera camera = testCamera(distorted);
+  OsMesaRenderer renderer(camera);
+  const std::vector<Eigen::Vector3d> centers = {{0, 0, 105}, {0, 40, 20},   {0, -50, 200},
+                                                {0, 75, 0},  {0, -80, 230}, {10, 20, 60}};
+  RgbImage image;
+  renderer.render(spheres(centers), image);
+  ASSERT_EQ(image.width, 640);
+  ASSERT_EQ(image.height, 480);
+  for (const auto& c : centers) {
+    const Eigen::Vector2d expected = *camera.project(c);
+    const int x = static_cast<int>(expected.x()), y = static_cast<int>(expected.y());
+    const Eigen::Vector2d seen = darkCentroid(image, x - 12, y - 12, x + 13, y + 13);
+    EXPECT_NEAR(seen.x(), expected.x(), 0.5) << c.transpose();
+    EXPECT_NEAR(seen.y(), expected.y(), 0.5) << c.transpose();
+  }
+}
+
+TEST(OsMesaRenderer, PinholePixelsAreWhereTheCameraProjects) { expectSpheresWhereProjected(false); }
+TEST(OsMesaRenderer, DistortedPixelsAreWhereTheCameraProjects) { expectSpheresWhereProjected(true); }
+
+TEST(OsMesaRenderer, RendersAreDeterministic) {
+  OsMesaRenderer renderer(testCamera(true));
+  Scene scene = spheres({{0, 0, 100}});
+  scene.tubes.push_back({{{0, 0, -50}, {0, 5, 50}, {0, 20, 150}}, 0.65, {0.1f, 0.1f, 0.3f, 1}, true});
+  scene.boxes.push_back(
+      {{0, 0, 110}, {30, 60, 110}, Eigen::Quaterniond::Identity(), {0.8f, 0.9f, 1.0f, 0.3f}});
+  RgbImage first, second;
+  renderer.render(scene, first);
+  renderer.render(scene, second);
+  EXPECT_EQ(first.pixels, second.pixels);
+  OsMesaRenderer other(testCamera(true));
+  RgbImage third;
+  other.render(scene, third);
+  EXPECT_EQ(first.pixels, third.pixels);
+}
+
+TEST(OsMesaRenderer, TranslucentBoxTintsWhatIsBehindIt) {
+  OsMesaRenderer renderer(testCamera(false));
+  Scene scene = spheres({{0, 0, 105}});
+  RgbImage plain, tinted;
+  renderer.render(scene, plain);
+  scene.boxes.push_back(
+      {{20, 0, 105}, {5, 30, 30}, Eigen::Quaterniond::Identity(), {0.0f, 0.0f, 1.0f, 0.5f}});
+  renderer.render(scene, tinted);
+  const Eigen::Vector2d c = *testCamera(false).project({0, 0, 105});
+  const std::uint8_t* behind = tinted.row(int(c.y())) + 3 * int(c.x());
+  const std::uint8_t* around = tinted.row(int(c.y()) + 20) + 3 * int(c.x());
+  // Both faces of the box lie in front: 1/4 of what is behind shows through, under 3/4 of the blue.
+  EXPECT_LT(behind[0], 20);            // the dark sphere still shows through
+  EXPECT_NEAR(around[0], 230 / 4, 4);  // the grey background, dimmed
+  EXPECT_NEAR(around[2], 230 / 4 + 3 * 255 / 4, 4);
+  EXPECT_NEAR(behind[2], 3 * 255 / 4, 4);
+}
+
+TEST(OsMesaRenderer, RefusesABadCamera) {
+  Camera camera = testCamera(false);
+  camera.intrinsics.fx_px = 0;
+  EXPECT_THROW(OsMesaRenderer{camera}, std::runtime_error);
+  camera = testCamera(false);
+  camera.intrinsics.distortion = {-1.5, 0, 0, 0, 0};  // folds inside the frame
+  EXPECT_THROW(OsMesaRenderer{camera}, std::runtime_error);
+}
+
+}  // namespace
+}  // namespace stylet

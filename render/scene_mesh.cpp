@@ -1,0 +1,182 @@
+#include "render/scene_mesh.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace stylet {
+namespace {
+
+struct Pattern {
+  float u = 0.0f, v = 0.0f, enabled = 0.0f;
+  Rgba second;
+};
+
+// Appends triangles to one of the two vertex lists.
+class TriangleSink {
+ public:
+  explicit TriangleSink(std::vector<float>& out) : out_(out) {}
+  void vertex(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Rgba& c,
+              const Pattern& pattern = {}) {
+    const float values[kSceneVertexFloats] = {float(p.x()),
+                                              float(p.y()),
+                                              float(p.z()),
+                                              float(n.x()),
+                                              float(n.y()),
+                                              float(n.z()),
+                                              c.r,
+                                              c.g,
+                                              c.b,
+                                              c.a,
+                                              pattern.u,
+                                              pattern.v,
+                                              pattern.enabled,
+                                              pattern.second.r,
+                                              pattern.second.g,
+                                              pattern.second.b,
+                                              pattern.second.a};
+    out_.insert(out_.end(), values, values + kSceneVertexFloats);
+  }
+  void triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                const Eigen::Vector3d& na, const Eigen::Vector3d& nb, const Eigen::Vector3d& nc,
+                const Rgba& colour) {
+    vertex(a, na, colour);
+    vertex(b, nb, colour);
+    vertex(c, nc, colour);
+  }
+
+ private:
+  std::vector<float>& out_;
+};
+
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d helper =
+      std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return axis.cross(helper).normalized();
+}
+
+void addDisc(TriangleSink& sink, const Eigen::Vector3d& center, const Eigen::Vector3d& normal,
+             const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, double radius, int sides,
+             const Rgba& colour) {
+  for (int s = 0; s < sides; ++s) {
+    const double a0 = 2.0 * std::numbers::pi * s / sides, a1 = 2.0 * std::numbers::pi * (s + 1) / sides;
+    const Eigen::Vector3d p0 = center + radius * (std::cos(a0) * e1 + std::sin(a0) * e2);
+    const Eigen::Vector3d p1 = center + radius * (std::cos(a1) * e1 + std::sin(a1) * e2);
+    sink.triangle(center, p0, p1, normal, normal, normal, colour);
+  }
+}
+
+void addTube(TriangleSink& sink, const SceneTube& tube, int sides) {
+  const auto& p = tube.points_mm;
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero(), e1 = Eigen::Vector3d::Zero(), e2 = Eigen::Vector3d::Zero();
+  bool started = false;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const Eigen::Vector3d segment = p[i + 1] - p[i];
+    if (segment.norm() < 1e-9) continue;  // a repeated point has no direction
+    axis = segment.normalized();
+    // Parallel transport of the ring's reference direction keeps the tube from twisting.
+    e1 = started ? Eigen::Vector3d((e1 - e1.dot(axis) * axis).normalized()) : anyPerpendicular(axis);
+    e2 = axis.cross(e1);
+    const auto radial = [&](int s) {
+      const double angle = 2.0 * std::numbers::pi * s / sides;
+      return Eigen::Vector3d(std::cos(angle) * e1 + std::sin(angle) * e2);
+    };
+    for (int s = 0; s < sides; ++s) {
+      const Eigen::Vector3d n0 = radial(s), n1 = radial(s + 1);
+      const Eigen::Vector3d a0 = p[i] + tube.radius_mm * n0, a1 = p[i] + tube.radius_mm * n1;
+      const Eigen::Vector3d b0 = p[i + 1] + tube.radius_mm * n0, b1 = p[i + 1] + tube.radius_mm * n1;
+      sink.triangle(a0, b0, b1, n0, n0, n1, tube.colour);
+      sink.triangle(a0, b1, a1, n0, n1, n1, tube.colour);
+    }
+    if (tube.capped && !started) addDisc(sink, p[i], -axis, e1, e2, tube.radius_mm, sides, tube.colour);
+    started = true;
+  }
+  if (tube.capped && started) addDisc(sink, p.back(), axis, e1, e2, tube.radius_mm, sides, tube.colour);
+}
+
+void addSphere(TriangleSink& sink, const SceneSphere& sphere, int slices, int stacks) {
+  const auto point = [&](int stack, int slice) {
+    const double theta = std::numbers::pi * stack / stacks, phi = 2.0 * std::numbers::pi * slice / slices;
+    return Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+  };
+  for (int i = 0; i < stacks; ++i) {
+    for (int j = 0; j < slices; ++j) {
+      const Eigen::Vector3d n00 = point(i, j), n01 = point(i, j + 1), n10 = point(i + 1, j),
+                            n11 = point(i + 1, j + 1);
+      const auto at = [&](const Eigen::Vector3d& n) -> Eigen::Vector3d {
+        return sphere.center_mm + sphere.radius_mm * n;
+      };
+      if (i > 0) sink.triangle(at(n00), at(n10), at(n11), n00, n10, n11, sphere.colour);
+      if (i + 1 < stacks) sink.triangle(at(n00), at(n11), at(n01), n00, n11, n01, sphere.colour);
+    }
+  }
+}
+
+void addQuad(TriangleSink& sink, const Eigen::Vector3d corners[4], const Eigen::Vector3d& normal,
+             const Rgba& colour, const Pattern patterns[4]) {
+  for (const int index : {0, 1, 2, 0, 2, 3}) sink.vertex(corners[index], normal, colour, patterns[index]);
+}
+
+void addBox(TriangleSink& sink, const SceneBox& box) {
+  const Eigen::Matrix3d rotation = box.orientation.normalized().toRotationMatrix();
+  const Pattern none[4];
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double side : {-1.0, 1.0}) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      const Eigen::Vector3d n = side * rotation.col(axis);
+      const Eigen::Vector3d center = box.center_mm + side * box.half_extents_mm[axis] * rotation.col(axis);
+      const Eigen::Vector3d ea = box.half_extents_mm[a] * rotation.col(a),
+                            eb = box.half_extents_mm[b] * rotation.col(b);
+      const Eigen::Vector3d corners[4] = {center - ea - eb, center + ea - eb, center + ea + eb,
+                                          center - ea + eb};
+      addQuad(sink, corners, n, box.colour, none);
+    }
+  }
+}
+
+void addRectangle(TriangleSink& sink, const SceneRectangle& r) {
+  const Eigen::Vector3d eu = r.half_u_mm * r.u_axis, ev = r.half_v_mm * r.v_axis;
+  const Eigen::Vector3d corners[4] = {r.center_mm - eu - ev, r.center_mm + eu - ev, r.center_mm + eu + ev,
+                                      r.center_mm - eu + ev};
+  Pattern patterns[4];
+  if (r.checker_square_mm > 0.0) {
+    const float u_squares = float(2.0 * r.half_u_mm / r.checker_square_mm);
+    const float v_squares = float(2.0 * r.half_v_mm / r.checker_square_mm);
+    const float us[4] = {0.0f, u_squares, u_squares, 0.0f}, vs[4] = {0.0f, 0.0f, v_squares, v_squares};
+    for (int i = 0; i < 4; ++i) patterns[i] = {us[i], vs[i], 1.0f, r.second_colour};
+  }
+  addQuad(sink, corners, r.u_axis.cross(r.v_axis).normalized(), r.colour, patterns);
+}
+
+template <typename Add>
+void addAll(const Scene& scene, bool translucent, TriangleSink& sink, Add&& add) {
+  const auto wanted = [&](const Rgba& colour) { return (colour.a < 1.0f) == translucent; };
+  for (const auto& r : scene.rectangles)
+    if (wanted(r.colour)) add(r);
+  for (const auto& b : scene.boxes)
+    if (wanted(b.colour)) add(b);
+  for (const auto& t : scene.tubes)
+    if (wanted(t.colour)) add(t);
+  for (const auto& s : scene.spheres)
+    if (wanted(s.colour)) add(s);
+  (void)sink;
+}
+
+}  // namespace
+
+void buildSceneMesh(const Scene& scene, const MeshDetail& detail, SceneMesh& mesh) {
+  mesh.vertices.clear();
+  TriangleSink sink(mesh.vertices);
+  for (const bool translucent : {false, true}) {
+    addAll(scene, translucent, sink, [&](const auto& object) {
+      using T = std::decay_t<decltype(object)>;
+      if constexpr (std::is_same_v<T, SceneTube>) addTube(sink, object, detail.tube_sides);
+      if constexpr (std::is_same_v<T, SceneSphere>)
+        addSphere(sink, object, detail.sphere_slices, detail.sphere_stacks);
+      if constexpr (std::is_same_v<T, SceneBox>) addBox(sink, object);
+      if constexpr (std::is_same_v<T, SceneRectangle>) addRectangle(sink, object);
+    });
+    if (!translucent) mesh.opaque_vertex_count = mesh.vertexCount();
+  }
+}
+
+}  // namespace stylet
