@@ -1,5 +1,5 @@
 # The camera model (pure maths, shared with the tracker) and the OSMesa renderer of plain scenes.
-add_library(stylet_camera STATIC camera_model.cpp)
+add_library(stylet_camera STATIC camera_model.cpp bench_cameras.cpp)
 target_include_directories(stylet_camera PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_camera PUBLIC Eigen3::Eigen PRIVATE stylet_warnings)
 

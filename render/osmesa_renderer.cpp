@@ -2,8 +2,10 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include "render/osmesa_renderer.hpp"
 
+// clang-format off
+#include <GL/osmesa.h>  // before glext.h, which needs its types
 #include <GL/glext.h>
-#include <GL/osmesa.h>
+// clang-format on
 
 #include <algorithm>
 #include <cmath>
@@ -33,14 +35,15 @@ void main() {
 }
 )";
 
-// A headlight at the camera, two-sided. The checkerboard is box-filtered over the pixel's footprint so its
-// edges are anti-aliased like geometry edges (multisampling shades once per pixel).
+// A headlight at the camera and a room light, two-sided. The checkerboard is box-filtered over the pixel's
+// footprint so its edges are anti-aliased like geometry edges (multisampling shades once per pixel).
 const char* const kFragmentShader = R"(#version 450 core
 in vec3 camera_normal;
 in vec4 base_colour;
 in vec3 checker;
 in vec4 checker_colour;
 uniform float ambient;
+uniform vec3 room_light;
 out vec4 fragment;
 float filteredSquareWave(float p, float w) {
   return 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
@@ -52,7 +55,8 @@ void main() {
     float t = 0.5 - 0.5 * filteredSquareWave(checker.x, w.x) * filteredSquareWave(checker.y, w.y);
     colour = mix(base_colour, checker_colour, clamp(t, 0.0, 1.0));
   }
-  float light = ambient + (1.0 - ambient) * abs(normalize(camera_normal).z);
+  vec3 n = normalize(camera_normal);
+  float light = ambient + (1.0 - ambient) * max(abs(n.z), abs(dot(n, room_light)));
   fragment = vec4(colour.rgb * light, colour.a);
 }
 )";
@@ -85,7 +89,7 @@ struct OsMesaRenderer::Gl {
   GLuint program = 0, vertex_array = 0, vertex_buffer = 0;
   GLuint multisample_framebuffer = 0, multisample_colour = 0, multisample_depth = 0;
   GLuint resolve_framebuffer = 0, resolve_colour = 0;
-  GLint clip_location = -1, rotation_location = -1, ambient_location = -1;
+  GLint clip_location = -1, rotation_location = -1, ambient_location = -1, light_location = -1;
   std::size_t buffer_capacity_bytes = 0;
   Camera pinhole;  ///< what OpenGL draws: the camera without distortion, on a canvas wide enough
   std::vector<std::uint8_t> canvas_rgba;
@@ -222,6 +226,7 @@ OsMesaRenderer::OsMesaRenderer(const Camera& camera, const RenderSettings& setti
   gl_->clip_location = glGetUniformLocation(gl_->program, "clip_from_world");
   gl_->rotation_location = glGetUniformLocation(gl_->program, "camera_from_world");
   gl_->ambient_location = glGetUniformLocation(gl_->program, "ambient");
+  gl_->light_location = glGetUniformLocation(gl_->program, "room_light");
 
   glGenVertexArrays(1, &gl_->vertex_array);
   glBindVertexArray(gl_->vertex_array);
@@ -289,6 +294,9 @@ void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
   glUniformMatrix4fv(gl.clip_location, 1, GL_FALSE, clip.data());  // Eigen is column-major, as GL
   glUniformMatrix3fv(gl.rotation_location, 1, GL_FALSE, rotation.data());
   glUniform1f(gl.ambient_location, scene.ambient);
+  const Eigen::Vector3f room_light =
+      (camera_.pose.rotation * scene.room_light_direction.normalized()).cast<float>();
+  glUniform3fv(gl.light_location, 1, room_light.data());
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);

@@ -52,7 +52,10 @@ struct Scene {
   std::vector<SceneBox> boxes;
   std::vector<SceneRectangle> rectangles;
   Rgba background{0.85f, 0.85f, 0.85f, 1.0f};
-  float ambient = 0.45f;  ///< share of the colour lit regardless of the light (a headlight at the camera)
+  float ambient = 0.45f;  ///< share of the colour lit regardless of the lights
+  /// Two lights, each two-sided, the brighter one counts: a headlight at the camera and a room light from
+  /// this world direction (the bench is lit from above, +x).
+  Eigen::Vector3d room_light_direction = Eigen::Vector3d(1.0, 0.0, 0.3).normalized();
 
   void clear() {
     tubes.clear();
