@@ -37,5 +37,14 @@ target_link_libraries(stylet PRIVATE stylet_app CLI11::CLI11 stylet_warnings)
 add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Cameras: files, calibration, the camera sensor, videos. OpenCV and OSMesa stay behind these files.
+add_library(stylet_camera_app STATIC
+  camera/camera_file.cpp
+  camera/calibration_views.cpp
+  camera/camera_calibration_procedure.cpp)
+target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_plugin_support yaml-cpp::yaml-cpp
+                      PRIVATE stylet_warnings)
+stylet_add_test(camera_calibration_procedure_test camera/camera_calibration_procedure_test.cpp stylet_camera_app)
+
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
