@@ -6,6 +6,15 @@ add_custom_target(stylet_version_source
   BYPRODUCTS ${STYLET_VERSION_SOURCE}
   COMMENT "Recording the git commit")
 
+# Cameras: files, calibration, the camera sensor, videos. OpenCV and OSMesa stay behind these files.
+add_library(stylet_camera_app STATIC
+  camera/camera_file.cpp
+  camera/calibration_views.cpp
+  camera/camera_calibration_procedure.cpp
+  camera/bench_scene.cpp
+  camera/camera_tip_sensor.cpp)
+target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_plugin_support yaml-cpp::yaml-cpp
+                      PRIVATE stylet_warnings)
 add_library(stylet_app STATIC
   io/interruption.cpp
   io/helper_program.cpp
@@ -28,7 +37,7 @@ add_library(stylet_app STATIC
   run/scenario_runner.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support stylet_camera_app yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 add_executable(stylet stylet_main.cpp)
@@ -37,13 +46,6 @@ target_link_libraries(stylet PRIVATE stylet_app CLI11::CLI11 stylet_warnings)
 add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Cameras: files, calibration, the camera sensor, videos. OpenCV and OSMesa stay behind these files.
-add_library(stylet_camera_app STATIC
-  camera/camera_file.cpp
-  camera/calibration_views.cpp
-  camera/camera_calibration_procedure.cpp)
-target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_plugin_support yaml-cpp::yaml-cpp
-                      PRIVATE stylet_warnings)
 stylet_add_test(camera_calibration_procedure_test camera/camera_calibration_procedure_test.cpp stylet_camera_app)
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)

@@ -67,6 +67,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
   Eigen::Matrix3Xd preview(3, timing.preview_length);
   PlantShape shape;
   std::optional<Measurement> last_valid;
+  double last_valid_time_s = 0.0, last_valid_latency_s = 0.0;
   double previous_time_s = -1.0;
   try {
     startPlant(plant);
@@ -107,11 +108,34 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     const double t_k = k * settings.sample_time_s;
     record.reference_mm = reference.positionAt(t_k);
     record.error_mm = (record.truth.tip_position_mm - record.reference_mm).norm();
-    const SensorReading reading = sensor.observe(record.truth, shape, record.truth.time_s);
+    SensorReading reading;
+    try {
+      reading = sensor.observe(record.truth, shape, record.truth.time_s);
+    } catch (const std::exception& e) {
+      return finish(plant, k, true, std::string("the sensor failed: ") + e.what());
+    }
     record.sensor_valid = reading.valid;
-    if (reading.valid) last_valid = reading.measurement;
-    if (!last_valid) return finish(plant, k, true, "the sensor has no valid reading yet");
+    record.sensor_status = reading.status;
+    record.sensor_fresh = reading.fresh;
+    if (reading.valid) record.sensor_truth_mm = reading.acquired_truth_mm;
+    if (reading.valid) {
+      last_valid = reading.measurement;
+      last_valid_time_s = record.truth.time_s;
+      last_valid_latency_s = reading.latency_s;
+    }
+    if (!last_valid)
+      return finish(plant, k, true,
+                    std::string("the sensor has no valid reading yet (") + reading.status + ")");
     record.measured = *last_valid;
+    record.sensor_latency_s = last_valid_latency_s + (record.truth.time_s - last_valid_time_s);
+    const double lost_s = record.truth.time_s - last_valid_time_s;
+    if (!reading.valid && lost_s > settings.max_sensor_loss_s) {
+      notify(record);
+      std::ostringstream why;
+      why << "the sensor has had no valid reading for " << lost_s << " s (" << reading.status
+          << "), more than sensor.max_lost_s = " << settings.max_sensor_loss_s << " s";
+      return finish(plant, k, true, why.str());
+    }
     if (k == settings.steps) {
       record.final_row = true;
       if (auto problem = notify(record)) return finish(plant, k, true, *problem);

@@ -7,6 +7,7 @@
 /// reason; a failed release is part of the reason.
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,10 @@ struct StepRecord {
   Measurement truth;         ///< what the plant reports
   Measurement measured;      ///< what the controller saw
   bool sensor_valid = true;  ///< false: the sensor had no reading; measured is the last valid one
+  const char* sensor_status = "ideal";
+  double sensor_latency_s = 0.0;                   ///< age of the tip the controller saw
+  bool sensor_fresh = true;                        ///< a new reading this step
+  std::optional<Eigen::Vector3d> sensor_truth_mm;  ///< the true tip when this step's reading was acquired
   Eigen::Vector3d reference_mm = Eigen::Vector3d::Zero();
   double error_mm = 0.0;  ///< |truth tip - reference|
   Command command;        ///< as sent to the plant, after the limiter
@@ -43,6 +48,8 @@ struct ClosedLoopSettings {
   int steps = 210;
   /// Asked at every step boundary; a reason ends the run there as an interruption (e.g. Ctrl-C).
   std::function<std::optional<std::string>()> stop_request;
+  /// A sensor without a valid reading for longer than this stops the run safely (a camera that lost the tip).
+  double max_sensor_loss_s = std::numeric_limits<double>::infinity();
 };
 
 /// A command stays valid this many loop periods past the measurement it answers: a plant never holds a

@@ -24,7 +24,7 @@ SensorReading GaussianTipSensor::observe(const Measurement& truth, const PlantSh
       seen.tip_direction(i) += settings_.direction_noise_std_rad * normal_(generator_);
     seen.tip_direction.normalize();
   }
-  return {seen, 0.0, true};
+  return {seen, 0.0, true, "gaussian", true, truth.tip_position_mm};
 }
 
 }  // namespace stylet

@@ -4,15 +4,22 @@
 /// the plant's shape at a time, and returns its reading with the reading's latency and whether it is valid
 /// (a camera may lose the tip). Ideal and Gaussian sensing are the first implementations.
 
+#include <optional>
+
 #include "simulation/plant_shape.hpp"
 #include "simulation/run_types.hpp"
 
 namespace stylet {
 
 struct SensorReading {
-  Measurement measurement;  ///< what the controller is given
-  double latency_s = 0.0;   ///< how old the tip in it is at time_s
-  bool valid = true;        ///< false: no usable reading this period (the host holds the last valid one)
+  Measurement measurement;       ///< what the controller is given
+  double latency_s = 0.0;        ///< how old the tip in it is at time_s
+  bool valid = true;             ///< false: no usable reading this period (the host holds the last valid one)
+  const char* status = "ideal";  ///< a short static text for the log, e.g. "tracked" or "lost: no needle"
+  bool fresh = true;             ///< false: the same reading as last period (no new camera frame yet)
+  /// The true tip when the reading was acquired, where the sensor knows it (simulated sensors): the reading's
+  /// own error, without its latency.
+  std::optional<Eigen::Vector3d> acquired_truth_mm;
 };
 
 class TipSensor {
@@ -29,7 +36,7 @@ class TipSensor {
 class IdealTipSensor final : public TipSensor {
  public:
   SensorReading observe(const Measurement& truth, const PlantShape&, double) override {
-    return {truth, 0.0, true};
+    return {truth, 0.0, true, "ideal", true, truth.tip_position_mm};
   }
 };
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli_helpers.hpp"
@@ -286,8 +287,17 @@ TEST(Cli, MultibodyRunLogsTheInsertionForceAndStopsSafelyAtItsLimit) {
   std::string header, row;
   std::getline(log, header);
   std::getline(log, row);
-  EXPECT_EQ(header.substr(header.rfind(',') + 1), "insertion_force_N");
-  EXPECT_NE(row.back(), ',') << row;  // the column is filled
+  const auto column = [](const std::string& line, int index) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (int i = 0; i <= index; ++i) std::getline(cells, cell, ',');
+    return cell;
+  };
+  int force_column = -1;
+  for (int i = 0; i < 64; ++i)
+    if (column(header, i) == "insertion_force_N") force_column = i;
+  ASSERT_GE(force_column, 0) << header;
+  EXPECT_FALSE(column(row, force_column).empty()) << row;  // the column is filled
 
   r = runStylet("run scenarios/multibody/default_insertion.yaml --out " + out.string() +
                 " --set outputs.plots=false --set safety.max_insertion_force_N=1.0");

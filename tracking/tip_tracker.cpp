@@ -66,7 +66,7 @@ TipTracker::~TipTracker() = default;
 TipTracker::TipTracker(TipTracker&&) noexcept = default;
 TipTracker& TipTracker::operator=(TipTracker&&) noexcept = default;
 
-TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& entry_px) {
+TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& behind_px) {
   Buffers& b = *buffers_;
   const TrackerSettings& s = settings_;
   TipObservation result;
@@ -87,14 +87,14 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& e
     b.components[label].label = label;
     b.components[label].area = b.stats.at<int>(label, cv::CC_STAT_AREA);
   }
-  // Near and far ends of every component large enough to be (part of) the needle.
+  // Near and far ends of every component large enough to be (part of) the needle, seen from behind its base.
   for (int y = 0; y < frame.height; ++y) {
     const int* row = b.labels.ptr<int>(y);
     for (int x = 0; x < frame.width; ++x) {
       if (row[x] == 0) continue;
       Component& c = b.components[row[x]];
       if (c.area < s.min_area_px) continue;
-      const double distance = (Eigen::Vector2d(x, y) - entry_px).squaredNorm();
+      const double distance = (Eigen::Vector2d(x, y) - behind_px).squaredNorm();
       if (distance < c.near_distance) c.near_distance = distance, c.near_px = {x, y};
       if (distance > c.far_distance) c.far_distance = distance, c.far_px = {x, y};
     }
@@ -206,44 +206,53 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& e
   }
   const Eigen::Vector2d centre = mean + (offset_sum / profiles) * normal;
   constexpr double kStep = 0.25;
-  const auto along = [&](double t) -> std::optional<double> {
+  // Contrast along the axis: the needle's score over the background beside it at the same station, so that
+  // edges in the background crossing the needle (a phantom's face, a template plate) cancel.
+  const auto contrastAt = [&](double t) -> std::optional<double> {
     double sum = 0.0;
     for (const double l : {-0.5, 0.0, 0.5}) {
       const auto value = sample(centre + t * axis + l * normal);
       if (!value) return std::nullopt;
       sum += *value;
     }
-    return sum / 3.0;
+    const auto left = sample(centre + t * axis - reach_across * normal);
+    const auto right = sample(centre + t * axis + reach_across * normal);
+    if (!left || !right) return std::nullopt;
+    return sum / 3.0 - 0.5 * (*left + *right);
   };
+  // The end is where the contrast falls to half of its level just behind the end (the needle may look
+  // different further back, under a template plate or outside the phantom, so only the last pixels count).
   b.distal_scores.clear();
-  for (double t = t_far - 0.5 * length; t <= t_far - 4.0; t += kStep)
-    if (auto value = along(t)) b.distal_scores.push_back(static_cast<float>(*value));
-  double background_sum = 0.0;
-  int background_count = 0;
-  for (double t = t_far + 4.0; t <= t_far + 8.0; t += kStep)
-    if (auto value = along(t)) background_sum += *value, ++background_count;
-  if (b.distal_scores.empty() || background_count == 0) {
+  for (double t = t_far - 4.0; t <= t_far - 2.0 + 1e-9; t += kStep)
+    if (auto value = contrastAt(t)) b.distal_scores.push_back(static_cast<float>(*value));
+  if (b.distal_scores.empty() || !contrastAt(t_far + 4.0)) {
     result.status = TrackStatus::tip_outside_image;
     result.tip_px = far;
     return result;
   }
   const auto middle = b.distal_scores.begin() + static_cast<long>(b.distal_scores.size() / 2);
   std::nth_element(b.distal_scores.begin(), middle, b.distal_scores.end());
-  const double foreground = *middle, background = background_sum / background_count;
-  if (foreground - background < 10.0) {
+  const double half_level = 0.5 * *middle;
+  if (half_level < 5.0) {
     result.status = TrackStatus::no_needle;  // no contrast left to find the end with
     return result;
   }
-  double t_end = t_far - 4.0;
-  for (double t = t_far - 4.0; t < t_far + 8.0 - 1e-9; t += kStep) {
-    const auto value = along(t + 0.5 * kStep);
-    const double membership =
-        value ? std::clamp((*value - background) / (foreground - background), -0.5, 1.5) : 0.0;
-    t_end += membership * kStep;
+  std::optional<double> t_end;
+  double previous_t = t_far - 2.0, previous = half_level * 2.0;
+  for (double t = t_far - 2.0 + 0.5 * kStep; t <= t_far + 4.0 && !t_end; t += 0.5 * kStep) {
+    const double value = contrastAt(t).value_or(0.0);
+    if (value < half_level)
+      t_end = previous_t + (previous - half_level) / (previous - value) * (t - previous_t);
+    previous_t = t;
+    previous = value;
+  }
+  if (!t_end) {
+    result.status = TrackStatus::no_needle;  // no end: not a needle's tip
+    return result;
   }
   const double width = 2.0 * half_width;
   result.status = TrackStatus::found;
-  result.tip_px = centre + t_end * axis;
+  result.tip_px = centre + *t_end * axis;
   result.axis = axis;
   result.width_px = width;
   return result;

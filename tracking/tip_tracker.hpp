@@ -52,8 +52,9 @@ class TipTracker final {
   ~TipTracker();
   TipTracker(TipTracker&&) noexcept;
   TipTracker& operator=(TipTracker&&) noexcept;
-  /// `entry_px`: where the needle enters the view (the projected insertion point; may lie outside the image).
-  TipObservation track(const RgbImage& frame, const Eigen::Vector2d& entry_px);
+  /// `behind_px`: a point behind the needle's base (far back along the insertion, usually outside the image);
+  /// the tip is the needle's end farthest from it.
+  TipObservation track(const RgbImage& frame, const Eigen::Vector2d& behind_px);
   const TrackerSettings& settings() const { return settings_; }
 
  private:

@@ -109,6 +109,7 @@ class ShapeTrace final : public StepObserver {
 
 std::unique_ptr<TipSensor> makeTipSensor(const Scenario& s) {
   if (s.sensor_type == "gaussian") return std::make_unique<GaussianTipSensor>(s.gaussian_sensor);
+  if (s.sensor_type == "camera") return makeCameraTipSensor(s.camera_sensor);
   return std::make_unique<IdealTipSensor>();
 }
 
@@ -152,6 +153,13 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
   if (r.has_twist) summary["final_tip_twist_rad"] = r.final_tip_twist_rad;
   if (r.shape_truncated) summary["centerline_truncated_at_points"] = s.max_shape_points;
   if (st.max_insertion_force_N) summary["max_insertion_force_N"] = *st.max_insertion_force_N;
+  if (!s.openLoop()) {
+    summary["sensor"] = {{"type", s.sensor_type},
+                         {"rms_error_mm", st.rms_sensing_error_mm},
+                         {"max_error_mm", st.max_sensing_error_mm},
+                         {"readings", st.sensed_rows},
+                         {"invalid_steps", st.sensor_invalid_rows}};
+  }
   json paper = json::object();
   if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
@@ -234,9 +242,13 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   const std::unique_ptr<TipSensor> sensor = makeTipSensor(scenario);
   const SafetyLimiter limiter(scenario.safety);
   StepLog log(out_dir / "log.csv");
-  ClosedLoopSettings settings{
-      scenario.sample_time_s, scenario.steps,
-      [] { return interruptionRequested() ? std::optional<std::string>(interruptionText()) : std::nullopt; }};
+  ClosedLoopSettings settings;
+  settings.sample_time_s = scenario.sample_time_s;
+  settings.steps = scenario.steps;
+  if (scenario.sensor_type == "camera") settings.max_sensor_loss_s = scenario.camera_sensor.max_lost_s;
+  settings.stop_request = [] {
+    return interruptionRequested() ? std::optional<std::string>(interruptionText()) : std::nullopt;
+  };
   const auto start = std::chrono::steady_clock::now();
   {
     ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps, scenario.max_shape_points);

@@ -10,7 +10,9 @@ StepLog::StepLog(const std::filesystem::path& csv_path) : csv_(csv_path) {
   csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
           "z_mm,"
           "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
-          "solver_iterations,solve_time_us,cost,status,unreachable,clamped,insertion_force_N\n";
+          "solver_iterations,solve_time_us,cost,status,unreachable,clamped,insertion_force_N,sensor_status,"
+          "sensor_"
+          "latency_s,sensed_true_x_mm,sensed_true_y_mm,sensed_true_z_mm\n";
   csv_.stream().precision(10);
 }
 
@@ -28,6 +30,11 @@ void StepLog::onStep(const StepRecord& r) {
        << r.report.iterations << ',' << r.solve_time_us << ',' << r.report.cost << ',' << status << ','
        << int(r.report.tensions_unreachable) << ',' << int(r.clamped) << ',';
   if (t.has_insertion_force) csv_ << t.insertion_force_N;  // empty when the plant does not measure it
+  csv_ << ',' << r.sensor_status << ',' << r.sensor_latency_s << ',';
+  if (r.sensor_truth_mm)  // the true tip when the reading was taken: the sensor's own error, without delay
+    csv_ << r.sensor_truth_mm->x() << ',' << r.sensor_truth_mm->y() << ',' << r.sensor_truth_mm->z();
+  else
+    csv_ << ",,";
   csv_ << '\n';
   csv_.flush();  // an interrupted run keeps its rows
 
@@ -37,6 +44,14 @@ void StepLog::onStep(const StepRecord& r) {
   stats_.max_error_mm = std::max(stats_.max_error_mm, r.error_mm);
   squared_error_sum_ += r.error_mm * r.error_mm;
   stats_.rms_error_mm = std::sqrt(squared_error_sum_ / stats_.rows);
+  if (r.sensor_valid && r.sensor_fresh && r.sensor_truth_mm) {
+    const double sensing_error = (r.measured.tip_position_mm - *r.sensor_truth_mm).norm();
+    sensing_squared_sum_ += sensing_error * sensing_error;
+    ++stats_.sensed_rows;
+    stats_.rms_sensing_error_mm = std::sqrt(sensing_squared_sum_ / stats_.sensed_rows);
+    stats_.max_sensing_error_mm = std::max(stats_.max_sensing_error_mm, sensing_error);
+  }
+  if (!r.sensor_valid) ++stats_.sensor_invalid_rows;
   stats_.simulated_time_s = t.time_s;
   if (t.has_insertion_force)
     stats_.max_insertion_force_N = std::max(stats_.max_insertion_force_N.value_or(0.0), t.insertion_force_N);

@@ -22,6 +22,10 @@ struct RunStatistics {
   int solver_failures = 0, unreachable_steps = 0, clamped_steps = 0;
   double simulated_time_s = 0.0;
   std::optional<double> max_insertion_force_N;  ///< when the plant measures it
+  /// The sensor's own error: each new valid reading against the true tip when it was acquired (a camera's
+  /// tracking error, without its latency).
+  double rms_sensing_error_mm = 0.0, max_sensing_error_mm = 0.0;
+  int sensed_rows = 0, sensor_invalid_rows = 0;
 };
 
 class StepLog final : public StepObserver {
@@ -37,7 +41,7 @@ class StepLog final : public StepObserver {
  private:
   CheckedFile csv_;
   RunStatistics stats_;
-  double squared_error_sum_ = 0.0;
+  double squared_error_sum_ = 0.0, sensing_squared_sum_ = 0.0;
 };
 
 double percentile(std::vector<double> values, double fraction);

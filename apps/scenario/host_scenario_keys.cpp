@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "apps/camera/camera_tip_sensor.hpp"
 #include "apps/scenario/plugin_keys.hpp"
+#include "stylet/plugin_sdk.hpp"
 
 namespace stylet {
 namespace {
@@ -186,9 +188,98 @@ void addReferenceKeys(std::vector<KeySpec>& k) {
   k.push_back(atLeast(end, 0.0));
 }
 
+KeySpec& within(KeySpec& s, double minimum, double maximum) {
+  s.minimum = minimum;
+  s.maximum = maximum;
+  return s;
+}
+
+// sensor.type camera: the synthetic bench camera and the tip tracker (apps/camera/camera_tip_sensor.hpp).
+void addCameraSensorKeys(std::vector<KeySpec>& k) {
+  const auto camera = [&](KeySpec spec) { k.push_back(when(std::move(spec), "sensor.type", {"camera"})); };
+  const CameraSensorSettings d;
+  const TrackerSettings t;
+  KeySpec views = key("sensor.views", ValueKind::integer, "", "1",
+                      "1: the webcam above the phantom, the tip located on the motion plane (planar runs, "
+                      "u_y = 0, as the paper's experiments); 2: that webcam and one from the side, the tip "
+                      "triangulated (3-D).");
+  camera(within(views, 1, 2));
+  camera(key("sensor.true_camera_file", ValueKind::file, "", "",
+             "Camera file (stylet-camera/1) of the cameras that render the frames; empty: the bench's "
+             "(640x480, 60 degree view, 210 mm away, mild barrel distortion)."));
+  camera(key("sensor.camera_file", ValueKind::file, "", "",
+             "Camera file the tracker uses, e.g. one written by `stylet camera-calibrate`; empty: the true "
+             "cameras (perfect calibration)."));
+  KeySpec rate = key("sensor.frame_rate_hz", ValueKind::number, "Hz", sdk::yamlNumber(d.frame_rate_hz),
+                     "Camera frame rate.");
+  camera(within(rate, 0.1, 1000.0));
+  KeySpec latency =
+      key("sensor.latency_frames", ValueKind::integer, "frames", std::to_string(d.latency_frames),
+          "A frame reaches the controller this many frame periods after its exposure ended.");
+  camera(within(latency, 0, 100));
+  KeySpec sub = key("sensor.exposure_subframes", ValueKind::integer, "", std::to_string(d.exposure_subframes),
+                    "Motion blur: each frame is the mean of this many renders over the exposure (1: none).");
+  camera(within(sub, 1, 16));
+  KeySpec exposure =
+      key("sensor.exposure_s", ValueKind::number, "s", sdk::yamlNumber(d.exposure_s),
+          "Exposure time, ending at the frame's time stamp (matters with exposure_subframes > 1).");
+  camera(within(exposure, 0.0, 1.0));
+  KeySpec noise =
+      key("sensor.pixel_noise_std", ValueKind::number, "8-bit levels", sdk::yamlNumber(d.pixel_noise_std),
+          "Gaussian noise added to every channel of every pixel.");
+  camera(within(noise, 0.0, 100.0));
+  KeySpec lost =
+      key("sensor.max_lost_s", ValueKind::number, "s", sdk::yamlNumber(d.max_lost_s),
+          "A tip the tracker has lost (no needle, several candidates, outside the image) for longer "
+          "than this stops the run safely.");
+  camera(atLeast(lost, 0.0, true));
+  camera(key("sensor.plane_point_mm", ValueKind::vector3, "mm", "[0, 0, 0]",
+             "A point of the plane the needle moves in (one view)."));
+  camera(key("sensor.plane_normal", ValueKind::vector3, "", "[1, 0, 0]",
+             "Normal of that plane (one view); the default is the paper's planar motion, x = 0."));
+  camera(
+      key("sensor.entry_point_mm", ValueKind::vector3, "mm", "[0, 0, 0]",
+          "Where the needle enters the phantom; the tracker takes the needle's far end from it as the tip."));
+  KeySpec radius =
+      key("sensor.needle_radius_mm", ValueKind::number, "mm", sdk::yamlNumber(d.needle_radius_mm),
+          "Outer radius of the needle as the camera sees it (corrects for its end face).");
+  camera(within(radius, 0.01, 10.0));
+  camera(key("sensor.tracker.channel_weights", ValueKind::vector3, "", "[-0.333333, -0.333333, -0.333333]",
+             "RGB decomposition: score = channel_offset + weights . (r, g, b) in 8-bit levels; the default "
+             "scores darkness (a dark needle in a light phantom)."));
+  KeySpec offset = key("sensor.tracker.channel_offset", ValueKind::number, "8-bit levels",
+                       sdk::yamlNumber(t.channel_offset), "Offset of the score.");
+  camera(within(offset, -2550.0, 2550.0));
+  KeySpec threshold = key("sensor.tracker.threshold", ValueKind::number, "8-bit levels",
+                          sdk::yamlNumber(t.threshold), "Pixels scoring above it are needle.");
+  threshold.minimum = 0.0;
+  threshold.minimum_exclusive = true;
+  threshold.maximum = 255.0;
+  camera(threshold);
+  KeySpec opening = key("sensor.tracker.opening_radius_px", ValueKind::integer, "px",
+                        std::to_string(t.opening_radius_px), "Morphological opening of the mask (0: none).");
+  camera(within(opening, 0, 10));
+  KeySpec area = key("sensor.tracker.min_area_px", ValueKind::integer, "px", std::to_string(t.min_area_px),
+                     "Smaller components are noise.");
+  camera(within(area, 1, 1e6));
+  KeySpec gap = key("sensor.tracker.max_gap_px", ValueKind::number, "px", sdk::yamlNumber(t.max_gap_px),
+                    "Pieces of one needle (hidden in between) may be this far apart.");
+  camera(within(gap, 0.0, 1e4));
+  KeySpec border =
+      key("sensor.tracker.border_margin_px", ValueKind::number, "px", sdk::yamlNumber(t.border_margin_px),
+          "A tip this close to the image border counts as outside the image (lost).");
+  camera(within(border, 0.0, 1e3));
+  KeySpec axis =
+      key("sensor.tracker.axis_length_px", ValueKind::number, "px", sdk::yamlNumber(t.axis_length_px),
+          "Length of needle behind the tip used for its axis and the sub-pixel end.");
+  camera(within(axis, 6.0, 200.0));
+}
+
 // sensor: what the controller sees of the tip.
 void addSensorKeys(std::vector<KeySpec>& k) {
-  k.push_back(choice("sensor.type", {"ideal", "gaussian"}, "ideal", "What the controller sees of the tip."));
+  k.push_back(choice("sensor.type", {"ideal", "gaussian", "camera"}, "ideal",
+                     "What the controller sees of the tip: the truth, the truth with Gaussian noise, or the "
+                     "bench camera (rendered frames and the tip tracker)."));
   KeySpec pn =
       when(key("sensor.position_noise_std_mm", ValueKind::number, "mm", "0", "Per-axis position noise."),
            "sensor.type", {"gaussian"});
@@ -199,8 +290,9 @@ void addSensorKeys(std::vector<KeySpec>& k) {
   k.push_back(atLeast(dn, 0.0));
   KeySpec seed =
       when(key("sensor.seed", ValueKind::integer, "", "1", "Random seed; equal seeds give equal runs."),
-           "sensor.type", {"gaussian"});
+           "sensor.type", {"gaussian", "camera"});
   k.push_back(atLeast(seed, 0));
+  addCameraSensorKeys(k);
 }
 
 // safety: the host's limits between controller and plant, for every driver.

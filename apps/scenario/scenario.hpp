@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/camera/camera_tip_sensor.hpp"
 #include "plugins/plugin_configuration.hpp"
 #include "simulation/gaussian_tip_sensor.hpp"
 #include "simulation/open_loop_profile.hpp"
@@ -41,8 +42,9 @@ struct Scenario {
   PluginConfiguration controller_config;  ///< the resolved `controller` section, given to the controller
   std::string input_space, reference_mode;
   ReferenceSpec reference;
-  std::string sensor_type = "ideal";  ///< ideal or gaussian
+  std::string sensor_type = "ideal";  ///< ideal, gaussian or camera
   GaussianSensorSettings gaussian_sensor;
+  CameraSensorSettings camera_sensor;
   SafetyLimits safety;
   bool plots = true;
   int shape_every_steps = 10;

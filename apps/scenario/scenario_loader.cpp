@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "apps/camera/camera_file.hpp"
 #include "apps/io/run_folder.hpp"
 #include "apps/scenario/host_scenario_keys.hpp"
 #include "apps/scenario/plugin_keys.hpp"
@@ -277,13 +278,73 @@ void checkCompareMapping(const YAML::Node& resolved, const YAML::Node& root, Sce
   }
 }
 
-void readSensor(const YAML::Node& sensor, Scenario& s) {
+Eigen::Vector3d vector3Of(const YAML::Node& node) {
+  return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
+}
+
+void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
+  CameraSensorSettings& c = s.camera_sensor;
+  c.views = sensor["views"].as<int>();
+  // A file key left empty is absent from the resolved scenario.
+  const auto file = [&](const char* key) {
+    return sensor[key] ? sensor[key].as<std::string>() : std::string();
+  };
+  c.true_camera_file = file("true_camera_file");
+  c.camera_file = file("camera_file");
+  c.frame_rate_hz = sensor["frame_rate_hz"].as<double>();
+  c.latency_frames = sensor["latency_frames"].as<int>();
+  c.exposure_subframes = sensor["exposure_subframes"].as<int>();
+  c.exposure_s = sensor["exposure_s"].as<double>();
+  c.pixel_noise_std = sensor["pixel_noise_std"].as<double>();
+  c.seed = sensor["seed"].as<std::uint64_t>();
+  c.max_lost_s = sensor["max_lost_s"].as<double>();
+  c.plane.point_mm = vector3Of(sensor["plane_point_mm"]);
+  c.plane.normal = vector3Of(sensor["plane_normal"]);
+  c.entry_point_mm = vector3Of(sensor["entry_point_mm"]);
+  c.needle_radius_mm = sensor["needle_radius_mm"].as<double>();
+  const YAML::Node t = sensor["tracker"];
+  const Eigen::Vector3d weights = vector3Of(t["channel_weights"]);
+  c.tracker.channel_weights = {weights.x(), weights.y(), weights.z()};
+  c.tracker.channel_offset = t["channel_offset"].as<double>();
+  c.tracker.threshold = t["threshold"].as<double>();
+  c.tracker.opening_radius_px = t["opening_radius_px"].as<int>();
+  c.tracker.min_area_px = t["min_area_px"].as<int>();
+  c.tracker.max_gap_px = t["max_gap_px"].as<double>();
+  c.tracker.border_margin_px = t["border_margin_px"].as<double>();
+  c.tracker.axis_length_px = t["axis_length_px"].as<double>();
+  if (!(c.plane.normal.norm() > 1e-9))
+    v.fail(lookup(root, "sensor.plane_normal"), "sensor.plane_normal", "must not be zero");
+  c.plane.normal.normalize();
+  if (c.exposure_subframes > 1 && !(c.exposure_s > 0.0))
+    v.fail(lookup(root, "sensor.exposure_s"), "sensor.exposure_s",
+           "must be above 0 with exposure_subframes > 1");
+  if (auto problem = trackerSettingsProblem(c.tracker))
+    v.fail(lookup(root, "sensor.tracker"), "sensor.tracker", *problem);
+  // The camera files are read now, so that a broken one is reported with the scenario's other problems.
+  for (const char* key : {"true_camera_file", "camera_file"}) {
+    const std::string name = file(key);
+    if (name.empty()) continue;
+    const std::string path = std::string("sensor.") + key;
+    try {
+      const CameraFile cameras = readCameraFile(name);
+      if (static_cast<int>(cameras.cameras.size()) < c.views)
+        v.fail(lookup(root, path), path,
+               name + " has " + std::to_string(cameras.cameras.size()) + " camera(s); sensor.views = " +
+                   std::to_string(c.views) + " needs " + std::to_string(c.views));
+    } catch (const CameraFileError& e) {
+      v.fail(lookup(root, path), path, e.what());
+    }
+  }
+}
+
+void readSensor(const YAML::Node& sensor, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
   s.sensor_type = sensor["type"].as<std::string>();
   if (s.sensor_type == "gaussian") {
     s.gaussian_sensor.position_noise_std_mm = sensor["position_noise_std_mm"].as<double>();
     s.gaussian_sensor.direction_noise_std_rad = sensor["direction_noise_std_rad"].as<double>();
     s.gaussian_sensor.seed = sensor["seed"].as<std::uint64_t>();
   }
+  if (s.sensor_type == "camera") readCameraSensor(sensor, root, v, s);
 }
 
 void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
@@ -365,7 +426,8 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.name = resolved["name"].as<std::string>();
   s.description = resolved["description"].as<std::string>();
   s.steps = resolved["steps"].as<int>();
-  if (closed_loop) readSensor(resolved["sensor"], s);
+  if (closed_loop) readSensor(resolved["sensor"], root, v, s);
+  if (!v.problems.empty()) throw ScenarioError(v.problems);
   readSafetyOutputsAndPaper(resolved, s);
   s.resolved = resolved;
   return s;

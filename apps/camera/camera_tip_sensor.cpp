@@ -1,0 +1,212 @@
+#include "apps/camera/camera_tip_sensor.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "apps/camera/bench_scene.hpp"
+#include "apps/camera/camera_file.hpp"
+#include "render/bench_cameras.hpp"
+#include "render/frame_effects.hpp"
+#include "render/osmesa_renderer.hpp"
+
+namespace stylet {
+namespace {
+
+struct ShapeSample {
+  double time_s = 0.0;
+  std::vector<Eigen::Vector3d> centerline_mm;
+};
+
+}  // namespace
+
+struct CameraTipSensor::State {
+  std::vector<Camera> true_cameras, tracker_cameras;
+  std::vector<std::unique_ptr<OsMesaRenderer>> renderers;
+  std::vector<TipTracker> trackers;
+  std::vector<Eigen::Vector2d> behind_px;  ///< per view: a pixel far behind the needle's base
+  std::vector<RgbImage> frames;
+  RgbImage sub_frame;
+  FrameAverager averager;
+  PixelNoise noise;
+  Scene scene;
+  std::vector<ShapeSample> history;  ///< oldest first; entries reused
+  std::size_t history_size = 0;
+  std::vector<Eigen::Vector3d> interpolated;
+  double radius_mm = 0.65;
+  long last_frame = std::numeric_limits<long>::min();
+  SensorReading last_reading;
+
+  State(const CameraSensorSettings& s, std::vector<Camera> truth, std::vector<Camera> believed)
+      : true_cameras(std::move(truth)),
+        tracker_cameras(std::move(believed)),
+        noise(s.pixel_noise_std, s.seed) {}
+
+  void remember(double time_s, const PlantShape& shape, double keep_s) {
+    // Drop what no frame can need any more, keeping one sample older than the window to interpolate from.
+    std::size_t drop = 0;
+    while (drop + 1 < history_size && history[drop + 1].time_s < time_s - keep_s) ++drop;
+    if (drop > 0) {
+      std::rotate(history.begin(), history.begin() + static_cast<long>(drop),
+                  history.begin() + static_cast<long>(history_size));
+      history_size -= drop;
+    }
+    if (history_size == history.size()) history.emplace_back();
+    ShapeSample& sample = history[history_size++];
+    sample.time_s = time_s;
+    sample.centerline_mm.assign(shape.centerline_mm.begin(), shape.centerline_mm.end());
+    radius_mm = shape.centerline_radius_mm;
+  }
+
+  // The centerline at a time: linear between the samples either side (the nearer one when their point counts
+  // differ, as a growing traced path's do); the plant is at rest before the first sample.
+  const std::vector<Eigen::Vector3d>& centerlineAt(double time_s) {
+    if (time_s <= history[0].time_s || history_size == 1) return history[0].centerline_mm;
+    std::size_t i = 1;
+    while (i < history_size && history[i].time_s < time_s) ++i;
+    if (i == history_size) return history[history_size - 1].centerline_mm;
+    const ShapeSample &a = history[i - 1], &b = history[i];
+    const double w = (time_s - a.time_s) / std::max(1e-12, b.time_s - a.time_s);
+    if (a.centerline_mm.size() != b.centerline_mm.size()) return w < 0.5 ? a.centerline_mm : b.centerline_mm;
+    interpolated.resize(a.centerline_mm.size());
+    for (std::size_t p = 0; p < interpolated.size(); ++p)
+      interpolated[p] = (1.0 - w) * a.centerline_mm[p] + w * b.centerline_mm[p];
+    return interpolated;
+  }
+
+  void renderView(std::size_t view, const std::vector<Eigen::Vector3d>& centerline, RgbImage& into) {
+    scene.clear();
+    addBenchFixtures(scene);
+    addCameraNeedle(scene, centerline, radius_mm);
+    renderers[view]->render(scene, into);
+  }
+};
+
+CameraTipSensor::CameraTipSensor(const CameraSensorSettings& settings, std::vector<Camera> true_cameras,
+                                 std::vector<Camera> tracker_cameras)
+    : settings_(settings),
+      state_(std::make_unique<State>(settings, std::move(true_cameras), std::move(tracker_cameras))) {
+  State& s = *state_;
+  const std::size_t views = static_cast<std::size_t>(settings.views);
+  if (settings.views < 1 || settings.views > 2)
+    throw std::invalid_argument("camera sensor: views must be 1 or 2");
+  if (s.true_cameras.size() < views || s.tracker_cameras.size() < views)
+    throw std::invalid_argument("camera sensor: " + std::to_string(views) +
+                                " view(s) need as many cameras in the "
+                                "camera files");
+  for (std::size_t i = 0; i < views; ++i) {
+    if (s.true_cameras[i].intrinsics.width_px != s.tracker_cameras[i].intrinsics.width_px ||
+        s.true_cameras[i].intrinsics.height_px != s.tracker_cameras[i].intrinsics.height_px)
+      throw std::invalid_argument("camera sensor: camera " + std::to_string(i + 1) +
+                                  " has a different image size in the true and the tracker's camera file");
+    s.renderers.push_back(std::make_unique<OsMesaRenderer>(s.true_cameras[i]));
+    s.trackers.emplace_back(settings.tracker);
+    // Far back along the insertion as the image shows it (from two nearby points: a far point's distorted
+    // projection is meaningless), so that the tip is the needle's end farthest from it.
+    const Camera& believed = s.tracker_cameras[i];
+    const auto entry = believed.project(settings.entry_point_mm);
+    const auto ahead =
+        believed.project(settings.entry_point_mm + 10.0 * settings.insertion_direction.normalized());
+    if (!entry || !ahead || (*ahead - *entry).norm() < 1e-6)
+      throw std::invalid_argument("camera sensor: camera " + believed.name +
+                                  " does not see the insertion direction at the entry point");
+    s.behind_px.push_back(*entry - 5000.0 * (*ahead - *entry).normalized());
+  }
+  s.frames.resize(views);
+}
+
+CameraTipSensor::~CameraTipSensor() = default;
+
+void CameraTipSensor::reset() {
+  State& s = *state_;
+  s.history_size = 0;
+  s.noise.reset();
+  s.last_frame = std::numeric_limits<long>::min();
+  s.last_reading = {};
+}
+
+SensorReading CameraTipSensor::observe(const Measurement& truth, const PlantShape& shape, double time_s) {
+  State& s = *state_;
+  const double period = 1.0 / settings_.frame_rate_hz;
+  const double latency = settings_.latency_frames * period;
+  s.remember(time_s, shape, latency + settings_.exposure_s + 3.0 * period);
+  // The newest frame whose exposure ended at least `latency` ago.
+  const long frame = static_cast<long>(std::floor((time_s - latency) * settings_.frame_rate_hz + 1e-9));
+  if (frame == s.last_frame) {
+    SensorReading held = s.last_reading;
+    held.fresh = false;
+    held.latency_s = time_s - static_cast<double>(frame) * period;
+    if (held.valid) {
+      held.measurement = truth;
+      held.measurement.tip_position_mm = s.last_reading.measurement.tip_position_mm;
+      held.measurement.tip_direction = s.last_reading.measurement.tip_direction;
+      held.status = "held";
+    }
+    return held;
+  }
+  s.last_frame = frame;
+  const double exposure_end_s = static_cast<double>(frame) * period;
+  std::array<TipObservation, 2> observations;
+  const std::size_t views = static_cast<std::size_t>(settings_.views);
+  for (std::size_t view = 0; view < views; ++view) {
+    RgbImage& image = s.frames[view];
+    const int subframes = std::max(1, settings_.exposure_subframes);
+    if (subframes == 1) {
+      s.renderView(view, s.centerlineAt(exposure_end_s), image);
+    } else {
+      s.averager.begin(s.true_cameras[view].intrinsics.width_px, s.true_cameras[view].intrinsics.height_px);
+      for (int j = 0; j < subframes; ++j) {
+        const double t = exposure_end_s - settings_.exposure_s * (1.0 - double(j) / (subframes - 1));
+        s.renderView(view, s.centerlineAt(t), s.sub_frame);
+        s.averager.add(s.sub_frame);
+      }
+      s.averager.finish(image);
+    }
+    s.noise.apply(image);
+    observations[view] = s.trackers[view].track(image, s.behind_px[view]);
+  }
+  SensorReading reading;
+  reading.measurement = truth;
+  reading.latency_s = time_s - exposure_end_s;
+  const std::vector<Eigen::Vector3d>& seen = s.centerlineAt(exposure_end_s);
+  if (!seen.empty()) reading.acquired_truth_mm = seen.back();
+  for (std::size_t view = 0; view < views; ++view) {
+    const TipObservation& o = observations[view];
+    if (!o.found()) {
+      reading.valid = false;
+      reading.status = trackStatusName(o.status);
+      s.last_reading = reading;
+      return reading;
+    }
+  }
+  const std::optional<TipEstimate> tip =
+      settings_.views == 1 ? locateTipOnPlane(s.tracker_cameras[0], observations[0], settings_.plane,
+                                              settings_.needle_radius_mm)
+                           : triangulateTip(s.tracker_cameras[0], observations[0], s.tracker_cameras[1],
+                                            observations[1], settings_.needle_radius_mm);
+  if (!tip) {
+    reading.valid = false;
+    reading.status =
+        settings_.views == 1 ? "lost: ray misses the motion plane" : "lost: views do not triangulate";
+  } else {
+    reading.measurement.tip_position_mm = tip->position_mm;
+    reading.measurement.tip_direction = tip->direction;
+    reading.status = "tracked";
+  }
+  s.last_reading = reading;
+  return reading;
+}
+
+std::unique_ptr<CameraTipSensor> makeCameraTipSensor(const CameraSensorSettings& settings) {
+  std::vector<Camera> truth;
+  if (settings.true_camera_file.empty()) {
+    truth = {benchTopCamera(), benchSideCamera()};
+  } else {
+    truth = readCameraFile(settings.true_camera_file).cameras;
+  }
+  const std::vector<Camera> believed =
+      settings.camera_file.empty() ? truth : readCameraFile(settings.camera_file).cameras;
+  return std::make_unique<CameraTipSensor>(settings, truth, believed);
+}
+
+}  // namespace stylet
