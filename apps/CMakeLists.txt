@@ -12,9 +12,12 @@ add_library(stylet_camera_app STATIC
   camera/calibration_views.cpp
   camera/camera_calibration_procedure.cpp
   camera/bench_scene.cpp
-  camera/camera_tip_sensor.cpp)
+  camera/camera_tip_sensor.cpp
+  camera/image_io.cpp
+  camera/camera_calibrate_command.cpp)
 target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_plugin_support yaml-cpp::yaml-cpp
-                      PRIVATE stylet_warnings)
+                      PRIVATE ${OpenCV_LIBS} stylet_warnings)
+target_include_directories(stylet_camera_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_library(stylet_app STATIC
   io/interruption.cpp
   io/helper_program.cpp

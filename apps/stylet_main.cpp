@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "apps/calibrate/calibration_command.hpp"
+#include "apps/camera/camera_calibrate_command.hpp"
 #include "apps/compare/compare_command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/interruption.hpp"
@@ -248,6 +249,41 @@ int main(int argc, char** argv) {
   sweep->add_option("--out", sweep_options.out_dir, "Output folder")->capture_default_str();
   sweep->add_flag("--force", sweep_options.force, "Run a sweep of more than 10000 combinations");
 
+  stylet::CameraCalibrateOptions camera_options;
+  auto* camera_calibrate = app.add_subcommand(
+      "camera-calibrate", "Calibrate the bench cameras from checkerboard views (rendered, or image files)");
+  camera_calibrate->add_option("--out", camera_options.out_file, "Camera file to write")
+      ->capture_default_str();
+  camera_calibrate
+      ->add_option("--true-cameras", camera_options.true_camera_file,
+                   "Camera file of the cameras to render (default: the bench's top and side cameras)")
+      ->check(CLI::ExistingFile);
+  camera_calibrate->add_option("--cameras", camera_options.cameras, "How many of them to calibrate")
+      ->capture_default_str();
+  camera_calibrate->add_option("--board-views", camera_options.board_views, "Board views per camera")
+      ->capture_default_str();
+  camera_calibrate->add_option("--board", camera_options.board, "Inner corners, COLUMNSxROWS (sum odd)")
+      ->capture_default_str();
+  camera_calibrate->add_option("--square-mm", camera_options.square_mm, "Board square size (mm)")
+      ->capture_default_str();
+  camera_calibrate
+      ->add_option("--noise", camera_options.pixel_noise_std, "Pixel noise of the renders (8-bit levels)")
+      ->capture_default_str();
+  camera_calibrate->add_option("--seed", camera_options.seed, "Seed of the board poses and the noise")
+      ->capture_default_str();
+  camera_calibrate->add_option("--images", camera_options.images_dir,
+                               "A real camera: folder of checkerboard images instead of renders");
+  camera_calibrate->add_option("--reference", camera_options.reference_image,
+                               "With --images: an image of the board at its known place in the world");
+  camera_calibrate->add_option("--reference-corner-mm", camera_options.reference_corner_mm,
+                               "With --images: world position of the board's first inner corner, x,y,z");
+  camera_calibrate->add_option("--reference-u", camera_options.reference_u_axis,
+                               "With --images: world direction of the board's columns, x,y,z");
+  camera_calibrate->add_option("--reference-v", camera_options.reference_v_axis,
+                               "With --images: world direction of the board's rows, x,y,z");
+  camera_calibrate->add_option("--name", camera_options.camera_name, "With --images: the camera's name")
+      ->capture_default_str();
+
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
@@ -277,6 +313,8 @@ int main(int argc, char** argv) {
     code = stylet::runCompareCommand(compare_options);
   } else if (*sweep) {
     code = stylet::runSweepCommand(sweep_options);
+  } else if (*camera_calibrate) {
+    code = stylet::runCameraCalibrateCommand(camera_options);
   } else if (app.got_subcommand("plugins")) {
     code = stylet::commandPlugins();
   } else if (app.got_subcommand("schema")) {
