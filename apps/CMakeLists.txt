@@ -6,6 +6,11 @@ add_custom_target(stylet_version_source
   BYPRODUCTS ${STYLET_VERSION_SOURCE}
   COMMENT "Recording the git commit")
 
+# Files, folders, helper programs and signals, for every command.
+add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/checked_output.cpp io/run_folder.cpp)
+target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_app_io PRIVATE stylet_warnings)
+
 # Cameras: files, calibration, the camera sensor, videos. OpenCV and OSMesa stay behind these files.
 add_library(stylet_camera_app STATIC
   camera/camera_file.cpp
@@ -14,15 +19,16 @@ add_library(stylet_camera_app STATIC
   camera/bench_scene.cpp
   camera/camera_tip_sensor.cpp
   camera/image_io.cpp
-  camera/camera_calibrate_command.cpp)
-target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_plugin_support yaml-cpp::yaml-cpp
+  camera/camera_calibrate_command.cpp
+  camera/track_command.cpp
+  video/shape_frames.cpp
+  video/run_log.cpp
+  video/video_overlay.cpp
+  video/video_command.cpp)
+target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_video stylet_app_io stylet_plugin_support yaml-cpp::yaml-cpp
                       PRIVATE ${OpenCV_LIBS} stylet_warnings)
 target_include_directories(stylet_camera_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_library(stylet_app STATIC
-  io/interruption.cpp
-  io/helper_program.cpp
-  io/checked_output.cpp
-  io/run_folder.cpp
   scenario/scenario_schema.cpp
   scenario/host_scenario_keys.cpp
   scenario/plugin_keys.cpp
@@ -40,7 +46,7 @@ add_library(stylet_app STATIC
   run/scenario_runner.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support stylet_camera_app yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 add_executable(stylet stylet_main.cpp)
@@ -53,3 +59,4 @@ stylet_add_test(camera_calibration_procedure_test camera/camera_calibration_proc
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
+stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)

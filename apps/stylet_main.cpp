@@ -8,6 +8,7 @@
 
 #include "apps/calibrate/calibration_command.hpp"
 #include "apps/camera/camera_calibrate_command.hpp"
+#include "apps/camera/track_command.hpp"
 #include "apps/compare/compare_command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/interruption.hpp"
@@ -18,6 +19,7 @@
 #include "apps/scenario/scenario_schema.hpp"
 #include "apps/stylet_version.hpp"
 #include "apps/sweep/sweep_command.hpp"
+#include "apps/video/video_command.hpp"
 #include "plugins/plugin_loader.hpp"
 
 namespace stylet {
@@ -121,6 +123,8 @@ int commandRun(const std::vector<std::string>& files, const std::vector<std::str
     if (r.state != "finished" && exit_code == kExitOk) exit_code = kExitRunStopped;
     if (!r.plot_problem.empty())
       std::cerr << "warning: " << s.name << ": no plots: " << r.plot_problem << "\n";
+    if (!r.video_problem.empty())
+      std::cerr << "warning: " << s.name << ": no video: " << r.video_problem << "\n";
   }
   std::cerr << "results in " << out_dir << "\n";
   return interruptionRequested() ? interruptionExitCode() : exit_code;
@@ -284,6 +288,47 @@ int main(int argc, char** argv) {
   camera_calibrate->add_option("--name", camera_options.camera_name, "With --images: the camera's name")
       ->capture_default_str();
 
+  stylet::VideoOptions video_options;
+  auto* video =
+      app.add_subcommand("video", "Make an MP4 of a finished run (scenarios with outputs.video: true)");
+  video->add_option("run_dir", video_options.run_dir, "Run folder")->required();
+  video->add_option("--out", video_options.out_file, "Video file (default RUN_DIR/video.mp4)");
+  video->add_option("--camera", video_options.camera_file, "Camera file to film with (default: the bench's)")
+      ->check(CLI::ExistingFile);
+  video->add_option("--view", video_options.view, "Which camera of it (1 = top, 2 = side)")
+      ->capture_default_str();
+  video->add_option("--fps", video_options.frames_per_second, "Frame rate (default: real time)");
+  video->add_option("--png", video_options.png_dir, "Also write every frame as PNG into this folder");
+
+  stylet::TrackOptions track_options;
+  std::vector<double> plane_point{0, 0, 0}, plane_normal{1, 0, 0}, entry_point{0, 0, 0}, insertion{0, 0, 1},
+      weights{-1.0 / 3, -1.0 / 3, -1.0 / 3};
+  auto* track = app.add_subcommand(
+      "track", "Track the needle's tip in an image folder, a video file or a V4L2 device; CSV of the tip");
+  track->add_option("input", track_options.input, "Image folder, video file, or device (/dev/video0 or 0)")
+      ->required();
+  track->add_option("--camera", track_options.camera_file, "Camera file (stylet camera-calibrate)")
+      ->required();
+  track->add_option("--view", track_options.view, "Which camera of the file")->capture_default_str();
+  track->add_option("--out", track_options.out_file, "CSV to write")->capture_default_str();
+  track->add_option("--fps", track_options.folder_frames_per_second, "Frame rate of an image folder")
+      ->capture_default_str();
+  track->add_option("--max-frames", track_options.max_frames, "Stop after this many frames (0: all)")
+      ->capture_default_str();
+  track->add_option("--plane-point", plane_point, "A point of the motion plane, mm")->expected(3);
+  track->add_option("--plane-normal", plane_normal, "The motion plane's normal")->expected(3);
+  track->add_option("--entry-point", entry_point, "Where the needle enters the phantom, mm")->expected(3);
+  track->add_option("--insertion-direction", insertion, "The direction of insertion")->expected(3);
+  track->add_option("--needle-radius", track_options.sensor.needle_radius_mm, "Needle radius as seen, mm")
+      ->capture_default_str();
+  track->add_option("--weights", weights, "RGB decomposition weights of the score")->expected(3);
+  track->add_option("--offset", track_options.sensor.tracker.channel_offset, "Offset of the score")
+      ->capture_default_str();
+  track->add_option("--threshold", track_options.sensor.tracker.threshold, "Needle pixels score above it")
+      ->capture_default_str();
+  track->add_option("--min-area", track_options.sensor.tracker.min_area_px, "Smallest needle component, px")
+      ->capture_default_str();
+
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
@@ -315,6 +360,16 @@ int main(int argc, char** argv) {
     code = stylet::runSweepCommand(sweep_options);
   } else if (*camera_calibrate) {
     code = stylet::runCameraCalibrateCommand(camera_options);
+  } else if (*track) {
+    const auto vector3 = [](const std::vector<double>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); };
+    track_options.sensor.plane.point_mm = vector3(plane_point);
+    track_options.sensor.plane.normal = vector3(plane_normal);
+    track_options.sensor.entry_point_mm = vector3(entry_point);
+    track_options.sensor.insertion_direction = vector3(insertion);
+    track_options.sensor.tracker.channel_weights = {weights[0], weights[1], weights[2]};
+    code = stylet::runTrackCommand(track_options);
+  } else if (*video) {
+    code = stylet::runVideoCommand(video_options);
   } else if (app.got_subcommand("plugins")) {
     code = stylet::commandPlugins();
   } else if (app.got_subcommand("schema")) {

@@ -15,12 +15,15 @@ namespace {
 
 constexpr const char* kLockFileName = ".stylet.lock";
 
-constexpr std::array<std::string_view, 26> kResultFiles = {"log.csv",
+constexpr std::array<std::string_view, 29> kResultFiles = {"log.csv",
                                                            "summary.json",
                                                            "summary.json.tmp",
                                                            "scenario.resolved.yaml",
                                                            "centerline.csv",
                                                            "twist.csv",
+                                                           "shapes.csv",
+                                                           "video.mp4",
+                                                           "video.mp4.partial.mp4",
                                                            "plots.gp",
                                                            "plots.gp.log",
                                                            "path_3d.png",

@@ -9,6 +9,8 @@
 #include "apps/io/interruption.hpp"
 #include "apps/run/run_plots.hpp"
 #include "apps/stylet_version.hpp"
+#include "apps/video/shape_frames.hpp"
+#include "apps/video/video_command.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "simulation/gaussian_tip_sensor.hpp"
 
@@ -105,6 +107,29 @@ class ShapeTrace final : public StepObserver {
   PlantShape shape_;
   std::unique_ptr<CheckedFile> centerline_, twist_;
   double final_tip_twist_rad_ = 0.0;
+};
+
+// Writes the plant's whole shape every step into shapes.csv, for `stylet video`.
+class ShapeFramesTrace final : public StepObserver {
+ public:
+  ShapeFramesTrace(StepObserver& inner, PlantDriver& plant, const std::filesystem::path& dir, bool enabled)
+      : inner_(inner), plant_(plant) {
+    if (enabled) writer_ = std::make_unique<ShapeFramesWriter>(dir / "shapes.csv");
+  }
+  void onStep(const StepRecord& record) override {
+    inner_.onStep(record);
+    if (!writer_ || !plant_.readShape(shape_)) return;
+    writer_->write(record.step, record.truth.time_s, shape_);
+  }
+  void close() {
+    if (writer_) writer_->close();
+  }
+
+ private:
+  StepObserver& inner_;
+  PlantDriver& plant_;
+  PlantShape shape_;
+  std::unique_ptr<ShapeFramesWriter> writer_;
 };
 
 std::unique_ptr<TipSensor> makeTipSensor(const Scenario& s) {
@@ -252,13 +277,15 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   const auto start = std::chrono::steady_clock::now();
   {
     ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps, scenario.max_shape_points);
-    ProgressObserver progress(shape, scenario.name, scenario.steps, show_progress);
+    ShapeFramesTrace frames(shape, *plugins.plant, out_dir, scenario.video);
+    ProgressObserver progress(frames, scenario.name, scenario.steps, show_progress);
     report.outcome =
         runClosedLoop(*plugins.plant, *plugins.controller, reference, *sensor, limiter, settings, progress);
     report.has_twist = shape.hasTwist();
     report.final_tip_twist_rad = shape.finalTipTwist();
     report.shape_truncated = shape.truncated();
     closeOrStop(report.outcome, [&] { shape.close(); });
+    closeOrStop(report.outcome, [&] { frames.close(); });
   }
   closeOrStop(report.outcome, [&] { log.close(); });
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -267,6 +294,16 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
   judge(scenario, report);
   writeSummary(out_dir / "summary.json", scenario, plugins, report);
+  if (scenario.video && report.state != "interrupted") {
+    try {
+      VideoOptions video;
+      video.run_dir = out_dir.string();
+      video.progress = show_progress;
+      makeRunVideo(video);
+    } catch (const std::exception& e) {
+      report.video_problem = e.what();
+    }
+  }
   if (scenario.plots && report.state != "interrupted")
     report.plot_problem = writeRunPlots(
         out_dir, scenario.name,

@@ -42,7 +42,8 @@ struct RunReport {
   std::string state = "running";   ///< running, finished, stopped, interrupted or failed
   std::string reason;              ///< why, unless finished
   double final_tip_twist_rad = 0.0;
-  std::string plot_problem;  ///< empty when the plots were written
+  std::string plot_problem;   ///< empty when the plots were written
+  std::string video_problem;  ///< empty when no video was asked for or it was written
 };
 
 /// Runs and writes into the claimed folder: summary.json first with state running, then the log as the run

@@ -329,6 +329,11 @@ void addOutputAndPaperKeys(std::vector<KeySpec>& k) {
   k.push_back(
       key("outputs.plots", ValueKind::boolean, "", "true", "Write PNG plots (gnuplot) beside the log."));
   k.push_back(
+      key("outputs.video", ValueKind::boolean, "", "false",
+          "Record the plant's whole shape every step (shapes.csv, about 30 KB a step for the multibody "
+          "plant) and write video.mp4 through the bench's top camera at the end; `stylet video` makes "
+          "others from the same run."));
+  k.push_back(
       nonNegative("outputs.shape_every_steps", ValueKind::integer, "", "10",
                   "centerline.csv gets the plant's whole centerline every this many steps and at the end "
                   "(0: only at the end); twist.csv gets the articulated twist every step."));

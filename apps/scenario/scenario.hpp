@@ -47,6 +47,7 @@ struct Scenario {
   CameraSensorSettings camera_sensor;
   SafetyLimits safety;
   bool plots = true;
+  bool video = false;  ///< shapes.csv every step and video.mp4 at the end
   int shape_every_steps = 10;
   long max_shape_points = 50000;
   std::optional<double> paper_final_error_mm, paper_max_error_mm;

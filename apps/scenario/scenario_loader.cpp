@@ -357,6 +357,7 @@ void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
   s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
   s.safety.max_solver_failure_fraction = safety["max_solver_failure_fraction"].as<double>();
   s.plots = resolved["outputs"]["plots"].as<bool>();
+  s.video = resolved["outputs"]["video"].as<bool>();
   s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
   s.max_shape_points = resolved["outputs"]["max_shape_points"].as<long>();
   if (const YAML::Node paper = resolved["paper"]) {

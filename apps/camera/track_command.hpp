@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// `stylet track INPUT --camera FILE`: the camera sensor's tracker on recorded or live frames, so bench
+/// recordings go through the same code as the synthetic camera. INPUT is a folder of images (sorted by
+/// name), a video file, or a V4L2 device (/dev/videoN, or its number), read through OpenCV's VideoCapture.
+/// Writes a CSV (frame, time, status, tip pixel, axis, tip in mm on the motion plane) as it goes.
+
+#include <string>
+
+#include "apps/camera/camera_tip_sensor.hpp"
+
+namespace stylet {
+
+struct TrackOptions {
+  std::string input;
+  std::string camera_file;
+  int view = 1;
+  std::string out_file = "track.csv";
+  double folder_frames_per_second = 30.0;  ///< times of an image folder's frames
+  long max_frames = 0;                     ///< 0: all (a device: until interrupted)
+  CameraSensorSettings sensor;             ///< tracker, motion plane, entry point, needle radius
+};
+
+/// 0 all frames read, 1 the output failed, 2 bad input (no camera file, an input that cannot be opened).
+int runTrackCommand(const TrackOptions& options);
+
+}  // namespace stylet
