@@ -73,10 +73,11 @@ TEST(Cli, BrokenScenarioFailsCleanlyWithoutResults) {
 TEST(Cli, EveryShippedScenarioValidates) {
   for (const auto& entry : fs::recursive_directory_iterator("scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
-    // Calibration files written by `stylet calibrate` live beside the scenarios that use them.
+    // Calibration and camera files (`stylet calibrate`, `stylet camera-calibrate`) live beside the scenarios.
     std::ifstream file(entry.path());
     const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     if (text.find("format: stylet-calibration/1") != std::string::npos) continue;
+    if (text.find("format: stylet-camera/1") != std::string::npos) continue;
     const Result r = runStylet("validate " + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
   }
