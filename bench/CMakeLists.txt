@@ -4,3 +4,7 @@ add_dependencies(stylet_benchmarks stylet_controller_bilinear_mpc stylet_driver_
 
 add_executable(stylet_multibody_benchmarks multibody_benchmarks.cpp)
 target_link_libraries(stylet_multibody_benchmarks PRIVATE stylet_multibody benchmark::benchmark stylet_warnings)
+
+add_executable(stylet_camera_benchmarks camera_benchmarks.cpp)
+target_link_libraries(stylet_camera_benchmarks PRIVATE stylet_camera_app stylet_multibody benchmark::benchmark
+                      stylet_warnings)

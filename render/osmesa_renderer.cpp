@@ -14,6 +14,8 @@
 namespace stylet {
 namespace {
 
+// Lighting per vertex (a headlight at the camera and a room light, both two-sided), so that the fragment
+// shaders are as cheap as llvmpipe's fill rate needs: plain surfaces only pass their colour on.
 const char* const kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 position_mm;
 layout(location = 1) in vec3 normal;
@@ -22,42 +24,62 @@ layout(location = 3) in vec3 pattern;
 layout(location = 4) in vec4 second_colour;
 uniform mat4 clip_from_world;
 uniform mat3 camera_from_world;
-out vec3 camera_normal;
+uniform float ambient;
+uniform vec3 room_light;
+out vec4 lit_colour;
+out vec4 lit_second_colour;
+out vec2 checker;
 out vec4 base_colour;
-out vec3 checker;
-out vec4 checker_colour;
+out vec3 ribbon;
 void main() {
   gl_Position = clip_from_world * vec4(position_mm, 1.0);
-  camera_normal = camera_from_world * normal;
+  vec3 n = normalize(camera_from_world * normal);
+  float light = ambient + (1.0 - ambient) * max(abs(n.z), abs(dot(n, room_light)));
+  lit_colour = vec4(colour.rgb * light, colour.a);
+  lit_second_colour = vec4(second_colour.rgb * light, second_colour.a);
+  checker = pattern.xy;
   base_colour = colour;
-  checker = pattern;
-  checker_colour = second_colour;
+  ribbon = pattern;
 }
 )";
 
-// A headlight at the camera and a room light, two-sided. The checkerboard is box-filtered over the pixel's
-// footprint so its edges are anti-aliased like geometry edges (multisampling shades once per pixel).
-const char* const kFragmentShader = R"(#version 450 core
-in vec3 camera_normal;
+const char* const kPlainFragmentShader = R"(#version 450 core
+in vec4 lit_colour;
+out vec4 fragment;
+void main() { fragment = lit_colour; }
+)";
+
+// The checkerboard is box-filtered over the pixel's footprint so that its edges are anti-aliased like
+// geometry edges (multisampling shades once per pixel).
+// A ribbon's coverage from its distance to the axis and past the far end in pixels (fwidth turns mm into
+// pixels), shaded as a cylinder under the headlight.
+const char* const kRibbonFragmentShader = R"(#version 450 core
 in vec4 base_colour;
-in vec3 checker;
-in vec4 checker_colour;
+in vec3 ribbon;
 uniform float ambient;
-uniform vec3 room_light;
+out vec4 fragment;
+void main() {
+  float radius = ribbon.z;
+  float across = clamp((radius - abs(ribbon.x)) / max(fwidth(ribbon.x), 1e-6) + 0.5, 0.0, 1.0);
+  float along = clamp(-ribbon.y / max(fwidth(ribbon.y), 1e-6) + 0.5, 0.0, 1.0);
+  float facing = sqrt(max(0.0, 1.0 - (ribbon.x / radius) * (ribbon.x / radius)));
+  float light = ambient + (1.0 - ambient) * facing;
+  fragment = vec4(base_colour.rgb * light, base_colour.a * across * along);
+}
+)";
+
+const char* const kCheckerFragmentShader = R"(#version 450 core
+in vec4 lit_colour;
+in vec4 lit_second_colour;
+in vec2 checker;
 out vec4 fragment;
 float filteredSquareWave(float p, float w) {
   return 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
 }
 void main() {
-  vec4 colour = base_colour;
-  if (checker.z > 0.5) {
-    vec2 w = fwidth(checker.xy) + vec2(1e-5);
-    float t = 0.5 - 0.5 * filteredSquareWave(checker.x, w.x) * filteredSquareWave(checker.y, w.y);
-    colour = mix(base_colour, checker_colour, clamp(t, 0.0, 1.0));
-  }
-  vec3 n = normalize(camera_normal);
-  float light = ambient + (1.0 - ambient) * max(abs(n.z), abs(dot(n, room_light)));
-  fragment = vec4(colour.rgb * light, colour.a);
+  vec2 w = fwidth(checker) + vec2(1e-5);
+  float t = 0.5 - 0.5 * filteredSquareWave(checker.x, w.x) * filteredSquareWave(checker.y, w.y);
+  fragment = mix(lit_colour, lit_second_colour, clamp(t, 0.0, 1.0));
 }
 )";
 
@@ -75,10 +97,15 @@ GLuint compileShader(GLenum kind, const char* source) {
   return shader;
 }
 
+struct ShaderProgram {
+  GLuint id = 0;
+  GLint clip = -1, rotation = -1, ambient = -1, light = -1;
+};
+
 // A bilinear tap of the wide pinhole canvas for one pixel of the distorted frame.
 struct RemapTap {
-  std::int32_t offset = -1;      ///< byte offset of the top-left source pixel; -1: outside the canvas
-  std::uint16_t wx = 0, wy = 0;  ///< weights of the right and lower neighbours, 0..256
+  std::int32_t offset = -1;       ///< byte offset of the top-left source pixel; -1: outside the canvas
+  std::uint16_t weights[4] = {};  ///< of the top-left, top-right, bottom-left, bottom-right pixel; sum 256
 };
 
 }  // namespace
@@ -86,10 +113,10 @@ struct RemapTap {
 struct OsMesaRenderer::Gl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> context_buffer = std::vector<std::uint8_t>(16 * 16 * 4);
-  GLuint program = 0, vertex_array = 0, vertex_buffer = 0;
+  GLuint vertex_array = 0, vertex_buffer = 0;
+  ShaderProgram plain, checker, ribbon;
   GLuint multisample_framebuffer = 0, multisample_colour = 0, multisample_depth = 0;
   GLuint resolve_framebuffer = 0, resolve_colour = 0;
-  GLint clip_location = -1, rotation_location = -1, ambient_location = -1, light_location = -1;
   std::size_t buffer_capacity_bytes = 0;
   Camera pinhole;  ///< what OpenGL draws: the camera without distortion, on a canvas wide enough
   std::vector<std::uint8_t> canvas_rgba;
@@ -101,7 +128,9 @@ struct OsMesaRenderer::Gl {
     OSMesaMakeCurrent(context, context_buffer.data(), GL_UNSIGNED_BYTE, 16, 16);
     glDeleteBuffers(1, &vertex_buffer);
     glDeleteVertexArrays(1, &vertex_array);
-    glDeleteProgram(program);
+    glDeleteProgram(plain.id);
+    glDeleteProgram(checker.id);
+    glDeleteProgram(ribbon.id);
     glDeleteFramebuffers(1, &multisample_framebuffer);
     glDeleteFramebuffers(1, &resolve_framebuffer);
     glDeleteRenderbuffers(1, &multisample_colour);
@@ -116,6 +145,26 @@ struct OsMesaRenderer::Gl {
 };
 
 namespace {
+
+ShaderProgram linkProgram(const char* vertex_source, const char* fragment_source) {
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragment_source);
+  ShaderProgram program;
+  program.id = glCreateProgram();
+  glAttachShader(program.id, vs);
+  glAttachShader(program.id, fs);
+  glLinkProgram(program.id);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(program.id, GL_LINK_STATUS, &linked);
+  if (!linked) throw std::runtime_error("renderer: shader program does not link");
+  program.clip = glGetUniformLocation(program.id, "clip_from_world");
+  program.rotation = glGetUniformLocation(program.id, "camera_from_world");
+  program.ambient = glGetUniformLocation(program.id, "ambient");
+  program.light = glGetUniformLocation(program.id, "room_light");
+  return program;
+}
 
 // The pinhole canvas that covers every pixel of the distorted frame, and the map from frame to canvas.
 void planDistortion(const Camera& camera, Camera& pinhole, std::vector<RemapTap>& remap) {
@@ -156,8 +205,12 @@ void planDistortion(const Camera& camera, Camera& pinhole, std::vector<RemapTap>
     const int ix = static_cast<int>(std::floor(sx)), iy = static_cast<int>(std::floor(sy));
     if (ix < 0 || iy < 0 || ix + 1 >= cw || iy + 1 >= ch) continue;
     remap[i].offset = (iy * cw + ix) * 4;
-    remap[i].wx = static_cast<std::uint16_t>(std::lround((sx - ix) * 256.0));
-    remap[i].wy = static_cast<std::uint16_t>(std::lround((sy - iy) * 256.0));
+    const double fx = sx - ix, fy = sy - iy;
+    const double share[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+    int total = 0;
+    for (int n = 1; n < 4; ++n)
+      total += remap[i].weights[n] = static_cast<std::uint16_t>(std::lround(share[n] * 256.0));
+    remap[i].weights[0] = static_cast<std::uint16_t>(256 - total);
   }
 }
 
@@ -212,21 +265,9 @@ OsMesaRenderer::OsMesaRenderer(const Camera& camera, const RenderSettings& setti
         "renderer: OSMesa could not create an OpenGL 4.5 core context (is libosmesa6 "
         "the Mesa llvmpipe build?)");
   gl_->makeCurrent();
-  const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-  gl_->program = glCreateProgram();
-  glAttachShader(gl_->program, vs);
-  glAttachShader(gl_->program, fs);
-  glLinkProgram(gl_->program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint linked = 0;
-  glGetProgramiv(gl_->program, GL_LINK_STATUS, &linked);
-  if (!linked) throw std::runtime_error("renderer: shader program does not link");
-  gl_->clip_location = glGetUniformLocation(gl_->program, "clip_from_world");
-  gl_->rotation_location = glGetUniformLocation(gl_->program, "camera_from_world");
-  gl_->ambient_location = glGetUniformLocation(gl_->program, "ambient");
-  gl_->light_location = glGetUniformLocation(gl_->program, "room_light");
+  gl_->plain = linkProgram(kVertexShader, kPlainFragmentShader);
+  gl_->checker = linkProgram(kVertexShader, kCheckerFragmentShader);
+  gl_->ribbon = linkProgram(kVertexShader, kRibbonFragmentShader);
 
   glGenVertexArrays(1, &gl_->vertex_array);
   glBindVertexArray(gl_->vertex_array);
@@ -268,7 +309,8 @@ OsMesaRenderer::~OsMesaRenderer() = default;
 void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
   Gl& gl = *gl_;
   gl.makeCurrent();
-  buildSceneMesh(scene, settings_.detail, gl.mesh);
+  const MeshViewpoint viewpoint{camera_.pose.centerMm(), 1.0 / camera_.intrinsics.fx_px};
+  buildSceneMesh(scene, settings_.detail, viewpoint, gl.mesh);
   const std::size_t bytes = gl.mesh.vertices.size() * sizeof(float);
   glBindVertexArray(gl.vertex_array);
   glBindBuffer(GL_ARRAY_BUFFER, gl.vertex_buffer);
@@ -290,24 +332,40 @@ void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
   glViewport(0, 0, k.width_px, k.height_px);
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(gl.program);
-  glUniformMatrix4fv(gl.clip_location, 1, GL_FALSE, clip.data());  // Eigen is column-major, as GL
-  glUniformMatrix3fv(gl.rotation_location, 1, GL_FALSE, rotation.data());
-  glUniform1f(gl.ambient_location, scene.ambient);
   const Eigen::Vector3f room_light =
       (camera_.pose.rotation * scene.room_light_direction.normalized()).cast<float>();
-  glUniform3fv(gl.light_location, 1, room_light.data());
+  const auto use = [&](const ShaderProgram& program) {
+    glUseProgram(program.id);
+    glUniformMatrix4fv(program.clip, 1, GL_FALSE, clip.data());  // Eigen is column-major, as GL
+    glUniformMatrix3fv(program.rotation, 1, GL_FALSE, rotation.data());
+    glUniform1f(program.ambient, scene.ambient);
+    glUniform3fv(program.light, 1, room_light.data());
+  };
+  const SceneMesh& mesh = gl.mesh;
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(gl.mesh.opaque_vertex_count));
-  const std::size_t translucent = gl.mesh.vertexCount() - gl.mesh.opaque_vertex_count;
-  if (translucent > 0) {
+  use(gl.plain);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.plain_vertex_count));
+  if (mesh.checker_vertex_count > 0) {
+    use(gl.checker);
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(mesh.plain_vertex_count),
+                 static_cast<GLsizei>(mesh.checker_vertex_count));
+  }
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  if (mesh.ribbon_vertex_count > 0) {
+    use(gl.ribbon);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(mesh.plain_vertex_count + mesh.checker_vertex_count),
+                 static_cast<GLsizei>(mesh.ribbon_vertex_count));
+  }
+  const std::size_t translucent = mesh.vertexCount() - mesh.opaqueVertexCount();
+  if (translucent > 0) {
+    use(gl.plain);
+    glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
-    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(gl.mesh.opaque_vertex_count),
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(mesh.opaqueVertexCount()),
                  static_cast<GLsizei>(translucent));
     glDepthMask(GL_TRUE);
   }
@@ -346,12 +404,10 @@ void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
     }
     const std::uint8_t* a = canvas + tap.offset;
     const std::uint8_t* b = a + row;
-    const unsigned wx = tap.wx, wy = tap.wy;
-    for (int c = 0; c < 3; ++c) {
-      const unsigned top = a[c] * (256 - wx) + a[4 + c] * wx;
-      const unsigned bottom = b[c] * (256 - wx) + b[4 + c] * wx;
-      out[3 * i + c] = static_cast<std::uint8_t>((top * (256 - wy) + bottom * wy + 32768) >> 16);
-    }
+    const unsigned w0 = tap.weights[0], w1 = tap.weights[1], w2 = tap.weights[2], w3 = tap.weights[3];
+    for (int c = 0; c < 3; ++c)
+      out[3 * i + c] =
+          static_cast<std::uint8_t>((a[c] * w0 + a[4 + c] * w1 + b[c] * w2 + b[4 + c] * w3 + 128) >> 8);
   }
 }
 

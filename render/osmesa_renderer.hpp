@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// Headless rendering of a scene through a camera: an OpenGL 4.5 core context from OSMesa (llvmpipe, no
-/// display), multisampled, drawn through the camera's pinhole; a distorted camera's frame is then resampled
-/// from a wider pinhole render through a map computed once from the camera model. One renderer per camera;
-/// everything it needs is allocated at its first frame.
+/// display), drawn through the camera's pinhole (multisampled on request); a distorted camera's frame is then
+/// resampled from a wider pinhole render through a map computed once from the camera model. One renderer per
+/// camera; everything it needs is allocated at its first frame.
 
 #include <memory>
 #include <string>
@@ -16,7 +16,9 @@
 namespace stylet {
 
 struct RenderSettings {
-  int multisamples = 4;  ///< 1 = no anti-aliasing
+  /// Multisampling costs llvmpipe about 2 ms a frame plus 1 ms a full-screen layer at 640x480; ribbons and
+  /// checkerboards are anti-aliased without it, so the camera renders with 1 and videos with 4.
+  int multisamples = 1;
   MeshDetail detail;
   double near_mm = 1.0, far_mm = 5000.0;
 };

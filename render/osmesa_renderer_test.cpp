@@ -87,11 +87,46 @@ TEST(OsMesaRenderer, TranslucentBoxTintsWhatIsBehindIt) {
   const Eigen::Vector2d c = *testCamera(false).project({0, 0, 105});
   const std::uint8_t* behind = tinted.row(int(c.y())) + 3 * int(c.x());
   const std::uint8_t* around = tinted.row(int(c.y()) + 20) + 3 * int(c.x());
-  // Both faces of the box lie in front: 1/4 of what is behind shows through, under 3/4 of the blue.
+  // A translucent box tints once (its faces turned away are not drawn): half of what is behind shows through.
   EXPECT_LT(behind[0], 20);            // the dark sphere still shows through
-  EXPECT_NEAR(around[0], 230 / 4, 4);  // the grey background, dimmed
-  EXPECT_NEAR(around[2], 230 / 4 + 3 * 255 / 4, 4);
-  EXPECT_NEAR(behind[2], 3 * 255 / 4, 4);
+  EXPECT_NEAR(around[0], 230 / 2, 4);  // the grey background, dimmed
+  EXPECT_NEAR(around[2], 230 / 2 + 255 / 2, 4);
+  EXPECT_NEAR(behind[2], 255 / 2, 4);
+}
+
+// A ribbon's anti-aliased edges put its centre line and its end where the camera projects them.
+TEST(OsMesaRenderer, RibbonEdgesAreSubPixelExact) {
+  const Camera camera = testCamera(false);
+  OsMesaRenderer renderer(camera);
+  Scene scene;
+  scene.background = {1, 1, 1, 1};
+  scene.ambient = 1.0f;
+  // Along z at a height y = 0.137 mm off a pixel row, ending at z = 123.4 mm.
+  const Eigen::Vector3d start(0, 0.137, 20), end(0, 0.137, 123.4);
+  scene.tubes.push_back({{start, end}, 0.65, {0, 0, 0, 1}, false, true});
+  RgbImage image;
+  renderer.render(scene, image);
+  const Eigen::Vector2d middle = *camera.project(0.5 * (start + end));
+  // Coverage across the ribbon at its middle column: its centroid is the projected axis.
+  double sum = 0, moment = 0;
+  const int column = static_cast<int>(std::lround(middle.x()));
+  for (int y = static_cast<int>(middle.y()) - 8; y <= static_cast<int>(middle.y()) + 8; ++y) {
+    const double coverage = 1.0 - image.row(y)[3 * column] / 255.0;
+    sum += coverage;
+    moment += coverage * y;
+  }
+  EXPECT_NEAR(moment / sum, middle.y(), 0.05);
+  // Coverage along its row from the middle toward the end: the covered length ends at the projected end,
+  // past it by the end rim's reach (the end is seen 0.08 rad off side-on).
+  const int row = static_cast<int>(std::lround(middle.y()));
+  const double end_x = camera.project(end)->x();
+  const int step = end_x > middle.x() ? 1 : -1;
+  double covered = 0;
+  for (int x = column; x >= 0 && x < image.width; x += step) covered += 1.0 - image.row(row)[3 * x] / 255.0;
+  const Eigen::Vector3d view = (end - camera.pose.centerMm()).normalized();
+  const double dv = std::abs(view.z()),
+               rim_px = 0.65 * dv / std::sqrt(1 - dv * dv) * camera.intrinsics.fx_px / 230.0;
+  EXPECT_NEAR(column - 0.5 * step + step * covered, end_x + step * rim_px, 0.1);
 }
 
 TEST(OsMesaRenderer, RefusesABadCamera) {

@@ -14,12 +14,16 @@ struct Rgba {
   float r = 1.0f, g = 1.0f, b = 1.0f, a = 1.0f;  ///< 0..1; a < 1 is translucent
 };
 
-/// A tube of constant radius along a polyline, closed by flat discs at both ends when `capped`.
+/// A tube of constant radius along a polyline, closed by flat discs at both ends when `capped`. A `ribbon`
+/// tube is drawn as a strip facing the camera whose edges and far end are anti-aliased analytically (coverage
+/// from the distance to the axis in pixels): exact sub-pixel edges without multisampling, for thin tubes seen
+/// by a tracking camera.
 struct SceneTube {
   std::vector<Eigen::Vector3d> points_mm;
   double radius_mm = 0.5;
   Rgba colour;
   bool capped = true;
+  bool ribbon = false;
 };
 
 struct SceneSphere {

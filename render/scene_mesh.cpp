@@ -7,7 +7,7 @@ namespace stylet {
 namespace {
 
 struct Pattern {
-  float u = 0.0f, v = 0.0f, enabled = 0.0f;
+  float u = 0.0f, v = 0.0f, w = 0.0f;
   Rgba second;
 };
 
@@ -29,7 +29,7 @@ class TriangleSink {
                                               c.a,
                                               pattern.u,
                                               pattern.v,
-                                              pattern.enabled,
+                                              pattern.w,
                                               pattern.second.r,
                                               pattern.second.g,
                                               pattern.second.b,
@@ -116,7 +116,7 @@ void addQuad(TriangleSink& sink, const Eigen::Vector3d corners[4], const Eigen::
   for (const int index : {0, 1, 2, 0, 2, 3}) sink.vertex(corners[index], normal, colour, patterns[index]);
 }
 
-void addBox(TriangleSink& sink, const SceneBox& box) {
+void addBox(TriangleSink& sink, const SceneBox& box, const MeshViewpoint& view) {
   const Eigen::Matrix3d rotation = box.orientation.normalized().toRotationMatrix();
   const Pattern none[4];
   for (int axis = 0; axis < 3; ++axis) {
@@ -124,6 +124,7 @@ void addBox(TriangleSink& sink, const SceneBox& box) {
       const int a = (axis + 1) % 3, b = (axis + 2) % 3;
       const Eigen::Vector3d n = side * rotation.col(axis);
       const Eigen::Vector3d center = box.center_mm + side * box.half_extents_mm[axis] * rotation.col(axis);
+      if (box.colour.a < 1.0f && n.dot(view.eye_mm - center) <= 0.0) continue;  // a back face
       const Eigen::Vector3d ea = box.half_extents_mm[a] * rotation.col(a),
                             eb = box.half_extents_mm[b] * rotation.col(b);
       const Eigen::Vector3d corners[4] = {center - ea - eb, center + ea - eb, center + ea + eb,
@@ -142,40 +143,86 @@ void addRectangle(TriangleSink& sink, const SceneRectangle& r) {
     const float u_squares = float(2.0 * r.half_u_mm / r.checker_square_mm);
     const float v_squares = float(2.0 * r.half_v_mm / r.checker_square_mm);
     const float us[4] = {0.0f, u_squares, u_squares, 0.0f}, vs[4] = {0.0f, 0.0f, v_squares, v_squares};
-    for (int i = 0; i < 4; ++i) patterns[i] = {us[i], vs[i], 1.0f, r.second_colour};
+    for (int i = 0; i < 4; ++i) patterns[i] = {us[i], vs[i], 0.0f, r.second_colour};
   }
   addQuad(sink, corners, r.u_axis.cross(r.v_axis).normalized(), r.colour, patterns);
 }
 
-template <typename Add>
-void addAll(const Scene& scene, bool translucent, TriangleSink& sink, Add&& add) {
-  const auto wanted = [&](const Rgba& colour) { return (colour.a < 1.0f) == translucent; };
-  for (const auto& r : scene.rectangles)
-    if (wanted(r.colour)) add(r);
-  for (const auto& b : scene.boxes)
-    if (wanted(b.colour)) add(b);
-  for (const auto& t : scene.tubes)
-    if (wanted(t.colour)) add(t);
-  for (const auto& s : scene.spheres)
-    if (wanted(s.colour)) add(s);
-  (void)sink;
+// A strip through the tube's axis facing the eye, one pixel wider than the tube each side (and past its far
+// end) so that the fragment shader can fade its edges by their distance from the axis.
+void addRibbon(TriangleSink& sink, const SceneTube& tube, const MeshViewpoint& view) {
+  const auto& p = tube.points_mm;
+  if (p.size() < 2) return;
+  double remaining = 0.0;  // length from a point to the far end
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) remaining += (p[i + 1] - p[i]).norm();
+  const float r = float(tube.radius_mm);
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const Eigen::Vector3d segment = p[i + 1] - p[i];
+    const double length = segment.norm();
+    if (length < 1e-9) continue;
+    const Eigen::Vector3d axis = segment / length;
+    const Eigen::Vector3d middle = 0.5 * (p[i] + p[i + 1]);
+    const Eigen::Vector3d to_eye = view.eye_mm - middle;
+    Eigen::Vector3d across = axis.cross(to_eye);
+    if (across.norm() < 1e-9) continue;  // seen end-on
+    across.normalize();
+    const double pixel_mm = to_eye.norm() * view.mm_per_pixel_per_depth;
+    const double half = tube.radius_mm + 1.5 * pixel_mm;
+    const bool last = i + 2 == p.size();
+    // The silhouette of the tube's end rim reaches r |d.v| / sqrt(1 - (d.v)^2) along the axis past the end's
+    // centre as the eye sees it (d the axis, v the viewing ray): the ribbon ends there, as the tube would.
+    double rim = 0.0;
+    if (last) {
+      const double dv = std::abs(axis.dot((p[i + 1] - view.eye_mm).normalized()));
+      rim = std::min(5.0 * tube.radius_mm, tube.radius_mm * dv / std::sqrt(std::max(1e-6, 1.0 - dv * dv)));
+    }
+    const Eigen::Vector3d a = p[i],
+                          b = last ? Eigen::Vector3d(p[i + 1] + (rim + 1.5 * pixel_mm) * axis) : p[i + 1];
+    const float ta = float(-remaining - rim), tb = float(last ? 1.5 * pixel_mm : -(remaining - length) - rim);
+    const Eigen::Vector3d normal = to_eye.normalized();
+    const Eigen::Vector3d corners[4] = {a - half * across, b - half * across, b + half * across,
+                                        a + half * across};
+    const Pattern patterns[4] = {{float(-half), ta, r, {}},
+                                 {float(-half), tb, r, {}},
+                                 {float(half), tb, r, {}},
+                                 {float(half), ta, r, {}}};
+    addQuad(sink, corners, normal, tube.colour, patterns);
+    remaining -= length;
+  }
+}
+
+enum class Pass { plain, checker, ribbon, translucent };
+
+Pass passOf(const Rgba& colour, bool checker, bool ribbon = false) {
+  if (colour.a < 1.0f) return Pass::translucent;
+  if (ribbon) return Pass::ribbon;
+  return checker ? Pass::checker : Pass::plain;
 }
 
 }  // namespace
 
-void buildSceneMesh(const Scene& scene, const MeshDetail& detail, SceneMesh& mesh) {
+void buildSceneMesh(const Scene& scene, const MeshDetail& detail, const MeshViewpoint& view,
+                    SceneMesh& mesh) {
   mesh.vertices.clear();
   TriangleSink sink(mesh.vertices);
-  for (const bool translucent : {false, true}) {
-    addAll(scene, translucent, sink, [&](const auto& object) {
-      using T = std::decay_t<decltype(object)>;
-      if constexpr (std::is_same_v<T, SceneTube>) addTube(sink, object, detail.tube_sides);
-      if constexpr (std::is_same_v<T, SceneSphere>)
-        addSphere(sink, object, detail.sphere_slices, detail.sphere_stacks);
-      if constexpr (std::is_same_v<T, SceneBox>) addBox(sink, object);
-      if constexpr (std::is_same_v<T, SceneRectangle>) addRectangle(sink, object);
-    });
-    if (!translucent) mesh.opaque_vertex_count = mesh.vertexCount();
+  for (const Pass pass : {Pass::plain, Pass::checker, Pass::ribbon, Pass::translucent}) {
+    const std::size_t first = mesh.vertexCount();
+    for (const auto& r : scene.rectangles)
+      if (passOf(r.colour, r.checker_square_mm > 0.0) == pass) addRectangle(sink, r);
+    for (const auto& b : scene.boxes)
+      if (passOf(b.colour, false) == pass) addBox(sink, b, view);
+    for (const auto& t : scene.tubes) {
+      if (passOf(t.colour, false, t.ribbon) != pass) continue;
+      if (t.ribbon)
+        addRibbon(sink, t, view);
+      else
+        addTube(sink, t, detail.tube_sides);
+    }
+    for (const auto& s : scene.spheres)
+      if (passOf(s.colour, false) == pass) addSphere(sink, s, detail.sphere_slices, detail.sphere_stacks);
+    if (pass == Pass::plain) mesh.plain_vertex_count = mesh.vertexCount() - first;
+    if (pass == Pass::checker) mesh.checker_vertex_count = mesh.vertexCount() - first;
+    if (pass == Pass::ribbon) mesh.ribbon_vertex_count = mesh.vertexCount() - first;
   }
 }
 

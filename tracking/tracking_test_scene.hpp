@@ -27,7 +27,8 @@ inline Scene benchScene(const std::vector<std::vector<Eigen::Vector3d>>& needles
   Scene scene;
   scene.background = {0.78f, 0.8f, 0.82f, 1.0f};
   scene.rectangles.push_back({{-45, 0, 110}, {0, 0, 1}, {0, 1, 0}, 200, 150, {0.82f, 0.82f, 0.8f, 1.0f}});
-  for (const auto& points : needles) scene.tubes.push_back({points, 0.65, {0.16f, 0.16f, 0.18f, 1.0f}, true});
+  for (const auto& points : needles)
+    scene.tubes.push_back({points, 0.65, {0.16f, 0.16f, 0.18f, 1.0f}, true, true});
   scene.boxes.push_back(
       {{0, 0, 120}, {40, 70, 120}, Eigen::Quaterniond::Identity(), {0.93f, 0.9f, 0.8f, 0.3f}});
   return scene;

@@ -17,12 +17,14 @@ void addBenchFixtures(Scene& scene) {
 }
 
 void addCameraNeedle(Scene& scene, const std::vector<Eigen::Vector3d>& centerline_mm, double radius_mm) {
-  scene.tubes.push_back({centerline_mm, radius_mm > 0.0 ? radius_mm : 0.65, kNeedleColour, true});
+  scene.tubes.push_back({centerline_mm, radius_mm > 0.0 ? radius_mm : 0.65, kNeedleColour, true, true});
 }
 
 void addDetailedStylet(Scene& scene, const PlantShape& shape) {
   if (shape.bodies.empty()) {
-    addCameraNeedle(scene, shape.centerline_mm, shape.centerline_radius_mm);
+    scene.tubes.push_back({shape.centerline_mm,
+                           shape.centerline_radius_mm > 0.0 ? shape.centerline_radius_mm : 0.65,
+                           kNeedleColour, true, false});
   } else {
     for (const ShapeBody& body : shape.bodies) {
       const Eigen::Vector3d axis = body.orientation * Eigen::Vector3d::UnitZ();

@@ -82,7 +82,9 @@ void makeRunVideo(const VideoOptions& o) {
   if (out.extension() != ".mp4") throw BadVideoInput("--out: the video file must end in .mp4");
   if (!o.png_dir.empty()) fs::create_directories(o.png_dir);
 
-  OsMesaRenderer renderer(camera);
+  RenderSettings quality;
+  quality.multisamples = 4;  // a video is made once; edges without stair steps are worth the time
+  OsMesaRenderer renderer(camera, quality);
   const double rate = o.frames_per_second > 0.0 ? o.frames_per_second : realTimeRate(log);
   VideoEncoder encoder(out, camera.intrinsics.width_px, camera.intrinsics.height_px + kPlotStripHeightPx,
                        {rate, 20});
