@@ -11,6 +11,8 @@ install(EXPORT styletTargets NAMESPACE stylet:: DESTINATION ${STYLET_CMAKE_INSTA
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/styletConfig.cmake.in
                               ${CMAKE_BINARY_DIR}/styletConfig.cmake INSTALL_DESTINATION ${STYLET_CMAKE_INSTALL_DIR}
                               PATH_VARS STYLET_PLUGIN_INSTALL_DIR)
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/styletConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+# A plugin asking for an SDK version gets that one or any newer: the SDK header only grows within a plugin ABI,
+# and the ABI's major version is checked by the host when it loads the plugin (a mismatch is refused there).
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/styletConfigVersion.cmake COMPATIBILITY AnyNewerVersion)
 install(FILES ${CMAKE_BINARY_DIR}/styletConfig.cmake ${CMAKE_BINARY_DIR}/styletConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/styletPlugin.cmake DESTINATION ${STYLET_CMAKE_INSTALL_DIR})

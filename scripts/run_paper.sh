@@ -6,6 +6,8 @@
 #   results/calibration/ stylet calibrate on the default multibody stylet (Sec. II-C, Fig. 5b)
 #   results/compare/     stylet compare on the shipped open-loop profiles (Sec. V-B, Fig. 6)
 #   results/asymmetry/   the directional-asymmetry study (shared vs per-tendon c)
+#   results/camera/      the bench through the rendered camera: calibration of both cameras from rendered
+#                        checkerboards, the closed loops through them (the moving target with video.mp4)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
@@ -20,3 +22,8 @@ $stylet compare scenarios/multibody/asymmetry/open_loop_*.yaml --out results/asy
 $stylet run scenarios/multibody/asymmetry/target_*.yaml scenarios/multibody/asymmetry/bench_*.yaml \
   scenarios/multibody/asymmetry/tracking_*.yaml --out results/asymmetry/closed_loop
 bash scripts/asymmetry_study.sh --out results/asymmetry/study
+$stylet camera-calibrate --out results/camera/calibration/bench_cameras.yaml
+$stylet run scenarios/camera/closed_loop_fixed_target_*.yaml --out results/camera
+$stylet run scenarios/camera/closed_loop_moving_target.yaml --out results/camera/closed_loop_moving_target \
+  --set outputs.video=true
+echo "video of the multibody moving-target insertion through two cameras: results/camera/closed_loop_moving_target/video.mp4"

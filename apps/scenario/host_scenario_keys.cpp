@@ -237,9 +237,12 @@ void addCameraSensorKeys(std::vector<KeySpec>& k) {
              "A point of the plane the needle moves in (one view)."));
   camera(key("sensor.plane_normal", ValueKind::vector3, "", "[1, 0, 0]",
              "Normal of that plane (one view); the default is the paper's planar motion, x = 0."));
+  camera(key("sensor.entry_point_mm", ValueKind::vector3, "mm", "[0, 0, 0]",
+             "Where the needle enters the phantom (the template hole)."));
   camera(
-      key("sensor.entry_point_mm", ValueKind::vector3, "mm", "[0, 0, 0]",
-          "Where the needle enters the phantom; the tracker takes the needle's far end from it as the tip."));
+      key("sensor.insertion_direction", ValueKind::vector3, "", "[0, 0, 1]",
+          "The direction of insertion at the entry point: the tip is the needle's end farthest along it as "
+          "each camera sees it."));
   KeySpec radius =
       key("sensor.needle_radius_mm", ValueKind::number, "mm", sdk::yamlNumber(d.needle_radius_mm),
           "Outer radius of the needle as the camera sees it (corrects for its end face).");

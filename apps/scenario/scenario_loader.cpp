@@ -301,6 +301,9 @@ void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, Scenario
   c.plane.point_mm = vector3Of(sensor["plane_point_mm"]);
   c.plane.normal = vector3Of(sensor["plane_normal"]);
   c.entry_point_mm = vector3Of(sensor["entry_point_mm"]);
+  c.insertion_direction = vector3Of(sensor["insertion_direction"]);
+  if (!(c.insertion_direction.norm() > 1e-9))
+    v.fail(lookup(root, "sensor.insertion_direction"), "sensor.insertion_direction", "must not be zero");
   c.needle_radius_mm = sensor["needle_radius_mm"].as<double>();
   const YAML::Node t = sensor["tracker"];
   const Eigen::Vector3d weights = vector3Of(t["channel_weights"]);
