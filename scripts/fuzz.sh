@@ -20,17 +20,18 @@ cmake --build build-fuzz --target stylet_fuzzers -j "$(nproc)"
 rm -f build-fuzz.configure.log
 
 corpus=build-fuzz/corpus
-mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration"
+mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera"
 cp scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml "$corpus/scenario/"
 cp tests/broken_scenarios/*.csv "$corpus/csv/"
 printf 'time_s,x_mm,y_mm,z_mm\n0,0,0,0\n1,0,1,20\n2,0,3,40\n' > "$corpus/csv/waypoints.csv"
 printf 'tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0,0\n1,2,0,0.5,20\n1,2,0,2,40\n' > "$corpus/csv/trajectories.csv"
 cp scenarios/multibody/calibrated/*.yaml tests/broken_scenarios/calibration_files/*.yaml "$corpus/calibration/"
+cp scenarios/camera/calibrated/*.yaml tests/broken_scenarios/camera_files/*.yaml "$corpus/camera/"
 
 export STYLET_PLUGIN_PATH=$PWD/build-fuzz/bin
 export ASAN_OPTIONS=detect_leaks=0  # libFuzzer's own bookkeeping; leaks are the sanitizer build's job
 status=0
-for target in scenario_loader:scenario csv_readers:csv calibration_file:calibration; do
+for target in scenario_loader:scenario csv_readers:csv calibration_file:calibration camera_file:camera; do
   name=${target%%:*}
   echo "fuzz: ${name}_fuzzer ${limit[*]}"
   if ! build-fuzz/bin/${name}_fuzzer "${limit[@]}" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \

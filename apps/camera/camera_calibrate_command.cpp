@@ -136,15 +136,9 @@ int runCameraCalibrateCommand(const CameraCalibrateOptions& o) {
     writeFileAtomically(out, cameraFileText(file, comment));
     std::printf("camera file: %s\n", out.string().c_str());
     return kExitOk;
-  } catch (const BadInput& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const CameraFileError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const ImageFileError& e) {
-    std::cerr << "error: " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: calibration failed: " << e.what() << "\n";
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // bad options, camera or image files, an unwritable output
     std::cerr << "error: " << e.what() << "\n";
   }
   return kExitBadInput;

@@ -138,16 +138,10 @@ int runTrackCommand(const TrackOptions& o) {
     if (frames == 0) throw BadTrackInput(o.input + ": no frames could be read");
     std::printf("track: %ld frames, tip found in %ld; %s\n", frames, found, o.out_file.c_str());
     return interruptionRequested() ? interruptionExitCode() : kExitOk;
-  } catch (const BadTrackInput& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const CameraFileError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const ImageFileError& e) {
-    std::cerr << "error: " << e.what() << "\n";
   } catch (const OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitRunStopped;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // bad input: a camera file, an image, a frame size, an option
     std::cerr << "error: " << e.what() << "\n";
   }
   return kExitBadInput;

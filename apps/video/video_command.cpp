@@ -120,18 +120,14 @@ int runVideoCommand(const VideoOptions& options) {
         options.out_file.empty() ? fs::path(options.run_dir) / "video.mp4" : fs::path(options.out_file);
     std::printf("video: %s\n", out.string().c_str());
     return kExitOk;
-  } catch (const BadVideoInput& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const RunDataError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const CameraFileError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-  } catch (const VideoError& e) {
+  } catch (const VideoError& e) {  // encoding or writing the video
     std::cerr << "error: " << e.what() << "\n";
     return kExitRunStopped;
-  } catch (const std::exception& e) {
+  } catch (const ImageFileError& e) {  // writing a PNG frame
     std::cerr << "error: " << e.what() << "\n";
     return kExitRunStopped;
+  } catch (const std::exception& e) {  // a run folder without what the video needs, bad options
+    std::cerr << "error: " << e.what() << "\n";
   }
   return kExitBadInput;
 }
