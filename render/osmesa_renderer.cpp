@@ -136,6 +136,7 @@ struct OsMesaRenderer::Gl {
     glDeleteRenderbuffers(1, &multisample_colour);
     glDeleteRenderbuffers(1, &multisample_depth);
     glDeleteRenderbuffers(1, &resolve_colour);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbinds, so that the context's framebuffer is freed too
     OSMesaDestroyContext(context);
   }
   void makeCurrent() {
