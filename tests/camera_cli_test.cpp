@@ -43,6 +43,15 @@ TEST(CameraCli, ARunThroughTheCameraLogsTheTrackedAndTheTrueTip) {
   EXPECT_NE(row.find(",tracked,"), std::string::npos) << row;
 }
 
+TEST(CameraCli, APlantWithoutAShapeCannotBeFilmedAndSaysSo) {
+  const fs::path out = freshDir("camera_no_shape");
+  const auto r = runStylet("run scenarios/examples/minimal_driver_fixed_target.yaml --out " + out.string() +
+                           " --set sensor.type=camera --set outputs.plots=false");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the plant reports no shape"), std::string::npos) << r.output;
+  EXPECT_EQ(summary(out)["state"], "stopped");
+}
+
 TEST(CameraCli, OutputsVideoWritesAnMp4OfEveryStep) {
   const VideoFacts facts = probeVideo(cameraRun() / "video.mp4");
   EXPECT_EQ(facts.codec, "h264");

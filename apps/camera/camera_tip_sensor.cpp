@@ -127,6 +127,10 @@ void CameraTipSensor::reset() {
 
 SensorReading CameraTipSensor::observe(const Measurement& truth, const PlantShape& shape, double time_s) {
   State& s = *state_;
+  if (shape.centerline_mm.size() < 2)
+    throw std::runtime_error(
+        "the plant reports no shape; a camera needs the plant's centerline (the geometric and "
+        "multibody plants report it)");
   const double period = 1.0 / settings_.frame_rate_hz;
   const double latency = settings_.latency_frames * period;
   s.remember(time_s, shape, latency + settings_.exposure_s + 3.0 * period);
