@@ -21,7 +21,10 @@ rm -f build-fuzz.configure.log
 
 corpus=build-fuzz/corpus
 mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera"
-cp scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml "$corpus/scenario/"
+# Named by their paths: scenarios in different folders share file names.
+for file in scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml; do
+  cp "$file" "$corpus/scenario/${file//\//_}"
+done
 cp tests/broken_scenarios/*.csv "$corpus/csv/"
 printf 'time_s,x_mm,y_mm,z_mm\n0,0,0,0\n1,0,1,20\n2,0,3,40\n' > "$corpus/csv/waypoints.csv"
 printf 'tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0,0\n1,2,0,0.5,20\n1,2,0,2,40\n' > "$corpus/csv/trajectories.csv"
