@@ -1,5 +1,5 @@
 # libFuzzer targets (clang, -DSTYLET_FUZZ=ON; scripts/fuzz.sh builds and runs them): the scenario loader, the
-# CSV readers, the calibration file reader and the camera file reader.
+# CSV readers, the calibration file reader, the camera file reader and the bench protocol's decoder.
 function(stylet_add_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -13,6 +13,7 @@ stylet_add_fuzzer(scenario_loader_fuzzer stylet_app)
 stylet_add_fuzzer(csv_readers_fuzzer stylet_app)
 stylet_add_fuzzer(calibration_file_fuzzer stylet_plugin_support)
 stylet_add_fuzzer(camera_file_fuzzer stylet_camera_app)
+stylet_add_fuzzer(bench_protocol_fuzzer stylet_bench_protocol)
 # The scenario loader inspects and creates the plugins a scenario names.
 add_custom_target(stylet_fuzzers DEPENDS ${STYLET_FUZZERS} stylet_controller_bilinear_mpc stylet_driver_geometric
                                          stylet_driver_multibody)

@@ -20,7 +20,7 @@ cmake --build build-fuzz --target stylet_fuzzers -j "$(nproc)"
 rm -f build-fuzz.configure.log
 
 corpus=build-fuzz/corpus
-mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera"
+mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera" "$corpus/protocol"
 # Named by their paths: scenarios in different folders share file names.
 for file in scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml; do
   cp "$file" "$corpus/scenario/${file//\//_}"
@@ -30,11 +30,14 @@ printf 'time_s,x_mm,y_mm,z_mm\n0,0,0,0\n1,0,1,20\n2,0,3,40\n' > "$corpus/csv/way
 printf 'tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0,0\n1,2,0,0.5,20\n1,2,0,2,40\n' > "$corpus/csv/trajectories.csv"
 cp scenarios/multibody/calibrated/*.yaml tests/broken_scenarios/calibration_files/*.yaml "$corpus/calibration/"
 cp scenarios/camera/calibrated/*.yaml tests/broken_scenarios/camera_files/*.yaml "$corpus/camera/"
+# The protocol decoder's seed: a heartbeat frame's header and payload without its CRC (the fuzzer finds frames).
+printf '\xa5\x5a\x01\x0a\x01\x00\x08\x00\x00\x00\x00\x00\x00\x00\x00\x00' > "$corpus/protocol/heartbeat"
 
 export STYLET_PLUGIN_PATH=$PWD/build-fuzz/bin
 export ASAN_OPTIONS=detect_leaks=0  # libFuzzer's own bookkeeping; leaks are the sanitizer build's job
 status=0
-for target in scenario_loader:scenario csv_readers:csv calibration_file:calibration camera_file:camera; do
+for target in scenario_loader:scenario csv_readers:csv calibration_file:calibration camera_file:camera \
+    bench_protocol:protocol; do
   name=${target%%:*}
   echo "fuzz: ${name}_fuzzer ${limit[*]}"
   if ! build-fuzz/bin/${name}_fuzzer "${limit[@]}" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
