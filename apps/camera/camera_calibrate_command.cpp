@@ -11,15 +11,11 @@
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/checked_output.hpp"
+#include "apps/io/command_input_error.hpp"
 #include "render/bench_cameras.hpp"
 
 namespace stylet {
 namespace {
-
-class BadInput : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 CheckerboardSpec boardFrom(const CameraCalibrateOptions& o) {
   CheckerboardSpec board;
@@ -27,9 +23,10 @@ CheckerboardSpec boardFrom(const CameraCalibrateOptions& o) {
   std::istringstream text(o.board);
   if (!(text >> board.inner_columns >> separator >> board.inner_rows) ||
       (separator != 'x' && separator != 'X') || !text.eof())
-    throw BadInput("--board: expected inner corners as COLUMNSxROWS, e.g. 9x6, got '" + o.board + "'");
+    throw CommandInputError("--board: expected inner corners as COLUMNSxROWS, e.g. 9x6, got '" + o.board +
+                            "'");
   board.square_mm = o.square_mm;
-  if (auto problem = board.problem()) throw BadInput("--board/--square-mm: " + *problem);
+  if (auto problem = board.problem()) throw CommandInputError("--board/--square-mm: " + *problem);
   return board;
 }
 
@@ -38,7 +35,7 @@ Eigen::Vector3d vectorFrom(const std::string& text, const char* option) {
   char a = 0, b = 0;
   std::istringstream in(text);
   if (!(in >> v.x() >> a >> v.y() >> b >> v.z()) || a != ',' || b != ',' || !in.eof() || !v.allFinite())
-    throw BadInput(std::string(option) + ": expected three numbers x,y,z, got '" + text + "'");
+    throw CommandInputError(std::string(option) + ": expected three numbers x,y,z, got '" + text + "'");
   return v;
 }
 
@@ -76,8 +73,8 @@ CameraFile calibrateRendered(const CameraCalibrateOptions& o, const Checkerboard
   else
     truth = readCameraFile(o.true_camera_file).cameras;
   if (o.cameras < 1 || o.cameras > static_cast<int>(truth.size()))
-    throw BadInput("--cameras: " + std::to_string(o.cameras) + " asked, " + std::to_string(truth.size()) +
-                   " camera(s) known");
+    throw CommandInputError("--cameras: " + std::to_string(o.cameras) + " asked, " +
+                            std::to_string(truth.size()) + " camera(s) known");
   CameraFile file;
   for (int i = 0; i < o.cameras; ++i) {
     RenderedCalibrationSettings settings;
@@ -96,19 +93,19 @@ CameraFile calibrateRendered(const CameraCalibrateOptions& o, const Checkerboard
 
 CameraFile calibrateImages(const CameraCalibrateOptions& o, const CheckerboardSpec& board) {
   if (o.reference_image.empty())
-    throw BadInput("--images needs --reference (a view of the board at its known place)");
+    throw CommandInputError("--images needs --reference (a view of the board at its known place)");
   BoardPlacement placement;
   placement.first_corner_mm = vectorFrom(o.reference_corner_mm, "--reference-corner-mm");
   placement.u_axis = vectorFrom(o.reference_u_axis, "--reference-u").normalized();
   placement.v_axis = vectorFrom(o.reference_v_axis, "--reference-v").normalized();
   if (std::abs(placement.u_axis.dot(placement.v_axis)) > 1e-3)
-    throw BadInput("--reference-u and --reference-v must be perpendicular");
+    throw CommandInputError("--reference-u and --reference-v must be perpendicular");
   std::error_code ec;
   if (!std::filesystem::is_directory(o.images_dir, ec))
-    throw BadInput("--images: not a folder: " + o.images_dir);
+    throw CommandInputError("--images: not a folder: " + o.images_dir);
   std::vector<RgbImage> views;
   for (const auto& path : imageFilesIn(o.images_dir)) views.push_back(readImageFile(path));
-  if (views.empty()) throw BadInput("--images: no image files in " + o.images_dir);
+  if (views.empty()) throw CommandInputError("--images: no image files in " + o.images_dir);
   const RgbImage reference = readImageFile(o.reference_image);
   const CameraCalibrationResult r = calibrateFromImages(o.camera_name, views, reference, placement, board);
   printFit(r);
@@ -123,9 +120,9 @@ CameraFile calibrateImages(const CameraCalibrateOptions& o, const CheckerboardSp
 int runCameraCalibrateCommand(const CameraCalibrateOptions& o) {
   try {
     const CheckerboardSpec board = boardFrom(o);
-    if (o.board_views < 3 || o.board_views > 200) throw BadInput("--board-views: expected 3..200");
+    if (o.board_views < 3 || o.board_views > 200) throw CommandInputError("--board-views: expected 3..200");
     if (!(o.pixel_noise_std >= 0.0 && o.pixel_noise_std <= 100.0))
-      throw BadInput("--noise: expected 0..100 levels");
+      throw CommandInputError("--noise: expected 0..100 levels");
     const bool from_images = !o.images_dir.empty();
     const CameraFile file = from_images ? calibrateImages(o, board) : calibrateRendered(o, board);
     const std::filesystem::path out(o.out_file);

@@ -30,6 +30,7 @@ struct CameraTipSensor::State {
   FrameAverager averager;
   PixelNoise noise;
   Scene scene;
+  std::size_t needle = 0;            ///< the needle's tube in `scene`
   std::vector<ShapeSample> history;  ///< oldest first; entries reused
   std::size_t history_size = 0;
   std::vector<Eigen::Vector3d> interpolated;
@@ -74,10 +75,15 @@ struct CameraTipSensor::State {
     return interpolated;
   }
 
+  // The bench is built once; each frame only moves the needle (its points' storage is kept).
   void renderView(std::size_t view, const std::vector<Eigen::Vector3d>& centerline, RgbImage& into) {
-    scene.clear();
-    addBenchFixtures(scene);
-    addCameraNeedle(scene, centerline, radius_mm);
+    if (scene.tubes.empty()) {
+      addBenchFixtures(scene);
+      addCameraNeedle(scene, centerline, radius_mm);
+      needle = scene.tubes.size() - 1;
+    }
+    scene.tubes[needle].points_mm.assign(centerline.begin(), centerline.end());
+    scene.tubes[needle].radius_mm = radius_mm > 0.0 ? radius_mm : scene.tubes[needle].radius_mm;
     renderers[view]->render(scene, into);
   }
 };

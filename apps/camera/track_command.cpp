@@ -11,17 +11,13 @@
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/checked_output.hpp"
+#include "apps/io/command_input_error.hpp"
 #include "apps/io/interruption.hpp"
 
 namespace stylet {
 namespace {
 
 namespace fs = std::filesystem;
-
-class BadTrackInput : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Frames from an image folder, a video file or a camera device, with their times.
 class FrameSource {
@@ -31,17 +27,18 @@ class FrameSource {
     if (fs::is_directory(o.input, ec)) {
       files_ = imageFilesIn(o.input);
       if (files_.empty())
-        throw BadTrackInput(o.input + ": no image files (png, jpg, bmp, tif) in the folder");
+        throw CommandInputError(o.input + ": no image files (png, jpg, bmp, tif) in the folder");
       return;
     }
     const bool number = !o.input.empty() && o.input.find_first_not_of("0123456789") == std::string::npos;
     live_ = number || o.input.rfind("/dev/", 0) == 0;
     if (!number && !fs::exists(o.input, ec))
-      throw BadTrackInput(o.input + ": no such file, folder or device");
+      throw CommandInputError(o.input + ": no such file, folder or device");
     const bool opened = number ? capture_.open(std::stoi(o.input), cv::CAP_V4L2)
                                : capture_.open(o.input, live_ ? cv::CAP_V4L2 : cv::CAP_FFMPEG);
     if (!opened || !capture_.isOpened())
-      throw BadTrackInput(o.input + ": OpenCV cannot open it as a " + (live_ ? "V4L2 device" : "video file"));
+      throw CommandInputError(o.input + ": OpenCV cannot open it as a " +
+                              (live_ ? "V4L2 device" : "video file"));
     start_ = std::chrono::steady_clock::now();
   }
 
@@ -78,28 +75,30 @@ class FrameSource {
 int runTrackCommand(const TrackOptions& o) {
   try {
     if (o.camera_file.empty())
-      throw BadTrackInput("--camera: a camera file is needed (stylet camera-calibrate writes one)");
+      throw CommandInputError("--camera: a camera file is needed (stylet camera-calibrate writes one)");
     const CameraFile cameras = readCameraFile(o.camera_file);
     if (o.view < 1 || o.view > static_cast<int>(cameras.cameras.size()))
-      throw BadTrackInput("--view " + std::to_string(o.view) + ": " + o.camera_file + " has " +
-                          std::to_string(cameras.cameras.size()) + " camera(s)");
-    if (!(o.folder_frames_per_second > 0.0)) throw BadTrackInput("--fps: must be above 0");
+      throw CommandInputError("--view " + std::to_string(o.view) + ": " + o.camera_file + " has " +
+                              std::to_string(cameras.cameras.size()) + " camera(s)");
+    if (!(o.folder_frames_per_second > 0.0)) throw CommandInputError("--fps: must be above 0");
     if (!(o.sensor.needle_radius_mm > 0.0 && o.sensor.needle_radius_mm < 10.0))
-      throw BadTrackInput("--needle-radius: expected 0..10 mm");
+      throw CommandInputError("--needle-radius: expected 0..10 mm");
     const Camera& camera = cameras.cameras[static_cast<std::size_t>(o.view - 1)];
     TrackOptions checked = o;
     MotionPlane& plane = checked.sensor.plane;
     if (!plane.normal.allFinite() || plane.normal.norm() < 1e-9 || !plane.point_mm.allFinite())
-      throw BadTrackInput("--plane-normal/--plane-point: a finite point and a non-zero normal are needed");
+      throw CommandInputError(
+          "--plane-normal/--plane-point: a finite point and a non-zero normal are needed");
     plane.normal.normalize();
     if (!o.sensor.insertion_direction.allFinite() || o.sensor.insertion_direction.norm() < 1e-9)
-      throw BadTrackInput("--insertion-direction: must be a non-zero vector");
-    if (auto problem = trackerSettingsProblem(o.sensor.tracker)) throw BadTrackInput("tracker: " + *problem);
+      throw CommandInputError("--insertion-direction: must be a non-zero vector");
+    if (auto problem = trackerSettingsProblem(o.sensor.tracker))
+      throw CommandInputError("tracker: " + *problem);
     const auto entry = camera.project(o.sensor.entry_point_mm);
     const auto ahead =
         camera.project(o.sensor.entry_point_mm + 10.0 * o.sensor.insertion_direction.normalized());
     if (!entry || !ahead || (*ahead - *entry).norm() < 1e-6)
-      throw BadTrackInput("the camera does not see the insertion direction at the entry point");
+      throw CommandInputError("the camera does not see the insertion direction at the entry point");
     const Eigen::Vector2d behind = *entry - 5000.0 * (*ahead - *entry).normalized();
     FrameSource source(o);
     TipTracker tracker(o.sensor.tracker);
@@ -112,10 +111,10 @@ int runTrackCommand(const TrackOptions& o) {
     while ((o.max_frames == 0 || frames < o.max_frames) && !interruptionRequested() &&
            source.next(frame, time_s)) {
       if (frame.width != camera.intrinsics.width_px || frame.height != camera.intrinsics.height_px)
-        throw BadTrackInput("frame " + std::to_string(frames) + " is " + std::to_string(frame.width) + "x" +
-                            std::to_string(frame.height) + " px; the camera file says " +
-                            std::to_string(camera.intrinsics.width_px) + "x" +
-                            std::to_string(camera.intrinsics.height_px));
+        throw CommandInputError("frame " + std::to_string(frames) + " is " + std::to_string(frame.width) +
+                                "x" + std::to_string(frame.height) + " px; the camera file says " +
+                                std::to_string(camera.intrinsics.width_px) + "x" +
+                                std::to_string(camera.intrinsics.height_px));
       const TipObservation observation = tracker.track(frame, behind);
       csv << frames << ',' << time_s << ',' << trackStatusName(observation.status) << ',';
       if (observation.found()) {
@@ -135,7 +134,7 @@ int runTrackCommand(const TrackOptions& o) {
       ++frames;
     }
     csv.close();
-    if (frames == 0) throw BadTrackInput(o.input + ": no frames could be read");
+    if (frames == 0) throw CommandInputError(o.input + ": no frames could be read");
     std::printf("track: %ld frames, tip found in %ld; %s\n", frames, found, o.out_file.c_str());
     return interruptionRequested() ? interruptionExitCode() : kExitOk;
   } catch (const OutputError& e) {

@@ -10,6 +10,7 @@
 #include "apps/camera/camera_file.hpp"
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/io/command_input_error.hpp"
 #include "apps/video/run_log.hpp"
 #include "apps/video/shape_frames.hpp"
 #include "apps/video/video_overlay.hpp"
@@ -22,18 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class BadVideoInput : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 Camera videoCamera(const VideoOptions& o) {
   const std::vector<Camera> cameras = o.camera_file.empty()
                                           ? std::vector<Camera>{benchTopCamera(), benchSideCamera()}
                                           : readCameraFile(o.camera_file).cameras;
   if (o.view < 1 || o.view > static_cast<int>(cameras.size()))
-    throw BadVideoInput("--view " + std::to_string(o.view) + ": there are " + std::to_string(cameras.size()) +
-                        " camera(s)");
+    throw CommandInputError("--view " + std::to_string(o.view) + ": there are " +
+                            std::to_string(cameras.size()) + " camera(s)");
   return cameras[static_cast<std::size_t>(o.view - 1)];
 }
 
@@ -65,21 +61,22 @@ void addReference(Scene& scene, const std::vector<LoggedStep>& log, std::size_t 
 void makeRunVideo(const VideoOptions& o) {
   const fs::path dir(o.run_dir);
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw BadVideoInput(o.run_dir + ": not a run folder");
+  if (!fs::is_directory(dir, ec)) throw CommandInputError(o.run_dir + ": not a run folder");
   if (!fs::exists(dir / "log.csv", ec))
-    throw BadVideoInput(o.run_dir + " has no log.csv: not a run folder (make one with `stylet run`)");
+    throw CommandInputError(o.run_dir + " has no log.csv: not a run folder (make one with `stylet run`)");
   if (!fs::exists(dir / "shapes.csv", ec))
-    throw BadVideoInput(o.run_dir +
-                        " has no shapes.csv: the run did not record its shape every step; re-run the "
-                        "scenario with outputs.video: true (stylet run SCENARIO --set outputs.video=true)");
+    throw CommandInputError(
+        o.run_dir +
+        " has no shapes.csv: the run did not record its shape every step; re-run the "
+        "scenario with outputs.video: true (stylet run SCENARIO --set outputs.video=true)");
   if (!(o.frames_per_second >= 0.0 && o.frames_per_second <= 240.0))
-    throw BadVideoInput("--fps: expected 0..240");
+    throw CommandInputError("--fps: expected 0..240");
   const std::vector<LoggedStep> log = readRunLog(dir / "log.csv");
   const std::vector<ShapeFrame> shapes = readShapeFrames(dir / "shapes.csv");
-  if (shapes.empty()) throw BadVideoInput((dir / "shapes.csv").string() + ": no shapes recorded");
+  if (shapes.empty()) throw CommandInputError((dir / "shapes.csv").string() + ": no shapes recorded");
   const Camera camera = videoCamera(o);
   const fs::path out = o.out_file.empty() ? dir / "video.mp4" : fs::path(o.out_file);
-  if (out.extension() != ".mp4") throw BadVideoInput("--out: the video file must end in .mp4");
+  if (out.extension() != ".mp4") throw CommandInputError("--out: the video file must end in .mp4");
   if (!o.png_dir.empty()) fs::create_directories(o.png_dir);
 
   RenderSettings quality;
