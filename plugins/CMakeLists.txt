@@ -31,3 +31,4 @@ stylet_add_plugin(driver geometric SOURCES geometric_driver/geometric_driver_plu
                   LIBS stylet_plugin_support stylet_simulation)
 stylet_add_plugin(driver multibody SOURCES multibody_driver/multibody_driver_plugin.cpp
                   LIBS stylet_plugin_support stylet_multibody)
+stylet_add_plugin(driver bench SOURCES bench_driver/bench_driver_plugin.cpp LIBS stylet_bench_link stylet_plugin_sdk)

@@ -228,6 +228,16 @@ class DriverPlugin final : public PlantDriver {
   void release() override { check(api_.release(instance_), "release"); }
   bool readShape(PlantShape& shape) override;
   std::vector<double> articulatedTwist() override;
+  std::optional<DeviceLimits> deviceLimits() override {
+    if (api_.device_limits == nullptr) return std::nullopt;
+    stylet_device_limits l{};
+    l.struct_size = sizeof(l);
+    const stylet_status status = api_.device_limits(instance_, &l);
+    if (status == STYLET_NOT_SUPPORTED) return std::nullopt;
+    check(status, "device_limits");
+    return DeviceLimits{l.max_tension_N, l.max_insertion_speed_mm_per_s, l.min_insertion_speed_mm_per_s,
+                        l.max_depth_mm};
+  }
 
  private:
   std::string name() const { return library_.file().filename().string(); }

@@ -140,7 +140,7 @@ sbp_decode_result sbp_decode(sbp_decoder* decoder, const uint8_t** data, size_t*
 /* Messages: fixed layouts, lengths checked on reading. */
 #define HELLO_BYTES 6u
 #define DEVICE_INFO_BYTES 31u
-#define STATE_BYTES 50u
+#define STATE_BYTES 66u
 #define COMMAND_BYTES 24u
 #define ACK_BYTES 4u
 #define HEARTBEAT_BYTES 8u
@@ -213,8 +213,10 @@ void sbp_make_state(sbp_frame* frame, uint16_t sequence, const sbp_state* m) {
   putS32(&w, m->stage_position_um);
   putS32(&w, m->stage_speed_um_per_s);
   for (i = 0; i < 3; ++i) putS32(&w, m->tension_mN[i]);
-  put8(&w, m->tip_valid);
+  put8(&w, m->measured);
   for (i = 0; i < 3; ++i) putS32(&w, m->tip_um[i]);
+  for (i = 0; i < 3; ++i) putS32(&w, m->tip_direction_ppm[i]);
+  putS32(&w, m->insertion_force_mN);
   put32(&w, m->faults);
   put8(&w, m->enabled);
   put16(&w, m->applied_command_sequence);
@@ -229,8 +231,10 @@ int sbp_read_state(const sbp_frame* frame, sbp_state* m) {
   m->stage_position_um = getS32(&r);
   m->stage_speed_um_per_s = getS32(&r);
   for (i = 0; i < 3; ++i) m->tension_mN[i] = getS32(&r);
-  m->tip_valid = get8(&r);
+  m->measured = get8(&r);
   for (i = 0; i < 3; ++i) m->tip_um[i] = getS32(&r);
+  for (i = 0; i < 3; ++i) m->tip_direction_ppm[i] = getS32(&r);
+  m->insertion_force_mN = getS32(&r);
   m->faults = get32(&r);
   m->enabled = get8(&r);
   m->applied_command_sequence = get16(&r);
@@ -293,3 +297,40 @@ void sbp_make_empty(sbp_frame* frame, uint8_t type, uint16_t sequence) {
 }
 
 int sbp_known_type(uint8_t type) { return type >= SBP_HELLO && type <= SBP_HEARTBEAT; }
+
+static const char* const fault_names[8] = {"watchdog",    "e-stop",      "tension limit", "speed limit",
+                                           "depth limit", "motor stall", "sensor range",  "command expired"};
+
+static size_t append_text(char* out, size_t capacity, size_t at, const char* text) {
+  while (*text != '\0') {
+    if (at + 1 < capacity) out[at] = *text;
+    ++at;
+    ++text;
+  }
+  if (capacity > 0) out[at + 1 < capacity ? at : capacity - 1] = '\0';
+  return at;
+}
+
+size_t sbp_describe_faults(uint32_t faults, char* out, size_t capacity) {
+  static const char hex[] = "0123456789abcdef";
+  size_t at = 0;
+  uint32_t bit;
+  uint32_t unknown = faults & ~0xFFu;
+  if (capacity > 0) out[0] = '\0';
+  if (faults == 0) return append_text(out, capacity, 0, "none");
+  for (bit = 0; bit < 8; ++bit) {
+    if ((faults & (1u << bit)) == 0) continue;
+    if (at > 0) at = append_text(out, capacity, at, ", ");
+    at = append_text(out, capacity, at, fault_names[bit]);
+  }
+  if (unknown != 0) {
+    char text[20] = "unknown 0x";
+    int digit;
+    size_t n = 10;
+    for (digit = 7; digit >= 0; --digit) text[n++] = hex[(unknown >> (4 * digit)) & 0xFu];
+    text[n] = '\0';
+    if (at > 0) at = append_text(out, capacity, at, ", ");
+    at = append_text(out, capacity, at, text);
+  }
+  return at;
+}

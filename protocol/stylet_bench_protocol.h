@@ -17,7 +17,7 @@ extern "C" {
 #define SBP_SYNC_1 0x5Au
 #define SBP_HEADER_BYTES 8u
 #define SBP_CRC_BYTES 2u
-#define SBP_MAX_PAYLOAD 64u
+#define SBP_MAX_PAYLOAD 96u
 #define SBP_MAX_FRAME (SBP_HEADER_BYTES + SBP_MAX_PAYLOAD + SBP_CRC_BYTES)
 
 typedef enum {
@@ -42,6 +42,10 @@ typedef enum {
 #define SBP_FAULT_MOTOR_STALL 0x0020u
 #define SBP_FAULT_SENSOR 0x0040u          /* a load cell or encoder reading out of range */
 #define SBP_FAULT_COMMAND_EXPIRED 0x0080u /* the last command's valid_until passed */
+
+/* Bits of SBP_STATE.measured. */
+#define SBP_MEASURED_TIP 0x01u   /* tip_um and tip_direction_ppm hold the bench tracker's tip */
+#define SBP_MEASURED_FORCE 0x02u /* insertion_force_mN holds the stage load cell's reading */
 
 /* Results in SBP_ACK.result. */
 #define SBP_ACK_ACCEPTED 0u
@@ -111,8 +115,10 @@ typedef struct {
   int32_t stage_position_um;
   int32_t stage_speed_um_per_s;
   int32_t tension_mN[3];
-  uint8_t tip_valid; /* 1: tip_um holds the bench tracker's tip */
+  uint8_t measured; /* SBP_MEASURED_* bits: which optional readings below hold values */
   int32_t tip_um[3];
+  int32_t tip_direction_ppm[3]; /* unit vector x 10^6 */
+  int32_t insertion_force_mN;   /* axial force on the stage's load cell */
   uint32_t faults;
   uint8_t enabled;
   uint16_t applied_command_sequence;
@@ -148,6 +154,10 @@ void sbp_make_heartbeat(sbp_frame* frame, uint16_t sequence, const sbp_heartbeat
 int sbp_read_heartbeat(const sbp_frame* frame, sbp_heartbeat* message);
 /* ENABLE, DISABLE, ESTOP, REARM: no payload. */
 void sbp_make_empty(sbp_frame* frame, uint8_t type, uint16_t sequence);
+
+/* Writes "watchdog, motor stall" for the set fault bits ("none" for 0, "unknown 0x..." for others) as a
+ * NUL-terminated string, cut to capacity; returns the length it needed. */
+size_t sbp_describe_faults(uint32_t faults, char* out, size_t capacity);
 
 /* 1 for the types above, 0 for any other (a frame of an unknown type is ignored, not an error). */
 int sbp_known_type(uint8_t type);

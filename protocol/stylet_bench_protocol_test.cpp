@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -46,7 +47,11 @@ sbp_state sampleState() {
   s.tension_mN[0] = 7000;
   s.tension_mN[1] = -3;
   s.tension_mN[2] = 2147483647;
-  s.tip_valid = 1;
+  s.measured = SBP_MEASURED_TIP | SBP_MEASURED_FORCE;
+  s.tip_direction_ppm[0] = -1000000;
+  s.tip_direction_ppm[1] = 123456;
+  s.tip_direction_ppm[2] = 2147483647;
+  s.insertion_force_mN = -35000;
   s.tip_um[0] = -2147483647 - 1;
   s.tip_um[1] = 25000;
   s.tip_um[2] = 180000;
@@ -77,8 +82,10 @@ TEST(BenchProtocol, EveryMessageRoundTrips) {
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(back.tension_mN[i], state.tension_mN[i]);
     EXPECT_EQ(back.tip_um[i], state.tip_um[i]);
+    EXPECT_EQ(back.tip_direction_ppm[i], state.tip_direction_ppm[i]);
   }
-  EXPECT_EQ(back.tip_valid, 1);
+  EXPECT_EQ(back.measured, SBP_MEASURED_TIP | SBP_MEASURED_FORCE);
+  EXPECT_EQ(back.insertion_force_mN, state.insertion_force_mN);
   EXPECT_EQ(back.faults, state.faults);
   EXPECT_EQ(back.enabled, 1);
   EXPECT_EQ(back.applied_command_sequence, state.applied_command_sequence);
@@ -245,3 +252,17 @@ TEST(BenchProtocol, RandomisedStreamsNeverDeliverDamagedFrames) {
 }
 
 }  // namespace
+
+TEST(BenchProtocol, FaultWordsAreNamed) {
+  char text[128];
+  EXPECT_EQ(sbp_describe_faults(0, text, sizeof(text)), 4u);
+  EXPECT_STREQ(text, "none");
+  sbp_describe_faults(SBP_FAULT_WATCHDOG | SBP_FAULT_MOTOR_STALL, text, sizeof(text));
+  EXPECT_STREQ(text, "watchdog, motor stall");
+  sbp_describe_faults(SBP_FAULT_COMMAND_EXPIRED | 0x100u, text, sizeof(text));
+  EXPECT_STREQ(text, "command expired, unknown 0x00000100");
+  char small[6];
+  const size_t needed = sbp_describe_faults(SBP_FAULT_ESTOP | SBP_FAULT_SENSOR, small, sizeof(small));
+  EXPECT_EQ(needed, std::string("e-stop, sensor range").size());
+  EXPECT_STREQ(small, "e-sto");
+}

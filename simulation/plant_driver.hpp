@@ -6,6 +6,7 @@
 /// PlantError when the plant fails, release() included: a failed safe stop is reported, never ignored.
 
 #include <Eigen/Core>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +26,13 @@ struct PlantCapabilities {
   bool hardware = false;
   bool can_reset = true;      ///< reset() returns it to its initial state by itself
   bool needs_homing = false;  ///< a person must home it; the host never does
+};
+
+/// The limits a device reports of itself; the host enforces the lower of these and its own.
+struct DeviceLimits {
+  double max_tension_N = 0.0;
+  double max_insertion_speed_mm_per_s = 0.0, min_insertion_speed_mm_per_s = 0.0;
+  double max_depth_mm = 0.0;
 };
 
 class PlantDriver {
@@ -56,6 +64,8 @@ class PlantDriver {
   }
   /// Twist [rad] of each link of the articulated section about its axis, relative to the shaft, if known.
   virtual std::vector<double> articulatedTwist() { return {}; }
+  /// The device's own limits (hardware, after configure()), if it reports any.
+  virtual std::optional<DeviceLimits> deviceLimits() { return std::nullopt; }
 };
 
 /// Takes a plant from creation to accepting commands: configure, reset (only a plant that can reset itself;

@@ -236,6 +236,16 @@ typedef struct stylet_shape {
   uint32_t tendon_point_capacity, tendon_point_total;
 } stylet_shape;
 
+/* The limits a device reports of itself (its firmware's), for the host to enforce as well as its own. */
+typedef struct stylet_device_limits {
+  uint32_t struct_size;
+  uint32_t reserved;
+  double max_tension_N;
+  double max_insertion_speed_mm_per_s;
+  double min_insertion_speed_mm_per_s;
+  double max_depth_mm; /* stage travel */
+} stylet_device_limits;
+
 typedef struct stylet_driver_api {
   uint32_t abi_version; /* STYLET_PLUGIN_ABI_VERSION */
   uint32_t struct_size; /* sizeof(stylet_driver_api) */
@@ -269,6 +279,9 @@ typedef struct stylet_driver_api {
   /* Optional: twist [rad] of each articulated link about its axis relative to the shaft, proximal first;
    * *count is set to how many there are, STYLET_BUFFER_TOO_SMALL when above capacity. */
   stylet_status (*articulated_twist)(void* instance, double* twist_rad, uint32_t capacity, uint32_t* count);
+  /* Optional (added in 4.1): the device's own limits, known after configure(); STYLET_NOT_SUPPORTED when it
+   * reports none. The host enforces the lower of these and its own. */
+  stylet_status (*device_limits)(void* instance, stylet_device_limits* limits);
 } stylet_driver_api;
 
 #define STYLET_DRIVER_API_MIN_SIZE \

@@ -341,6 +341,8 @@ class Driver {
   virtual void release() = 0;
   virtual stylet_status shape(stylet_shape&) { return STYLET_NOT_SUPPORTED; }
   virtual stylet_status articulatedTwist(double*, uint32_t, uint32_t*) { return STYLET_NOT_SUPPORTED; }
+  /// Hardware: the limits the device reported (fill the values; the glue sets struct_size).
+  virtual stylet_status deviceLimits(stylet_device_limits&) { return STYLET_NOT_SUPPORTED; }
 };
 
 namespace detail {
@@ -599,6 +601,16 @@ struct DriverGlue {
       return self(p)->driver->articulatedTwist(twist, capacity, count);
     });
   }
+  static stylet_status deviceLimits(void* p, stylet_device_limits* out) {
+    return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
+      if (out == nullptr) throw Error(STYLET_INVALID_INPUT, "device_limits: no output");
+      stylet_device_limits limits{};
+      limits.struct_size = sizeof(limits);
+      const stylet_status status = self(p)->driver->deviceLimits(limits);
+      if (status == STYLET_OK) writeSized(limits, *out);
+      return status;
+    });
+  }
 };
 
 // The members every API table starts with: versions, names, the key table and the lifetime functions.
@@ -652,6 +664,7 @@ stylet_driver_api makeDriverApi(const char* name, const char* description, const
   api.release = &G::release;
   api.shape = &G::shape;
   api.articulated_twist = &G::articulatedTwist;
+  api.device_limits = &G::deviceLimits;
   return api;
 }
 

@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// The host side of the bench protocol (docs/PROTOCOL.md) over a ByteLink: the handshake, acknowledged
+/// requests and commands, heartbeats when due, and the newest state with the host's time of receipt. Errors
+/// are BenchError with a one-line reason.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "hardware/byte_link.hpp"
+#include "stylet_bench_protocol.h"
+
+namespace stylet {
+
+class BenchError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ReceivedState {
+  sbp_state state{};
+  double host_time_s = 0.0;  ///< monotonic, when it arrived
+};
+
+/// "accepted", "refused: the actuators are disabled", ...
+std::string ackResultText(std::uint8_t result);
+/// "watchdog, e-stop" for a fault word.
+std::string faultText(std::uint32_t faults);
+
+class BenchHostSession {
+ public:
+  BenchHostSession(std::unique_ptr<ByteLink> link, double heartbeat_period_s);
+
+  /// HELLO with a fresh session number, then DEVICE_INFO echoing it within timeout_s. Throws BenchError for
+  /// silence, another protocol version or other units.
+  sbp_device_info handshake(double timeout_s);
+  /// ENABLE, DISABLE, ESTOP or REARM, and its ACK result within timeout_s (throws BenchError on none).
+  std::uint8_t request(std::uint8_t type, double timeout_s);
+  /// Sends a COMMAND; returns its sequence number.
+  std::uint16_t sendCommand(const sbp_command& command);
+  /// The ACK of `sequence` if it arrived.
+  std::optional<std::uint8_t> ackOf(std::uint16_t sequence) const;
+  /// Reads whatever arrives within timeout_s (at least one read), sending heartbeats when due. Throws
+  /// BenchError when the link fails.
+  void pump(double timeout_s);
+  /// The newest STATE (by its counter), if any came.
+  const std::optional<ReceivedState>& latestState() const { return latest_; }
+  /// Host time of the last frame of any kind, and of the last STATE whose counter moved.
+  double lastFrameHostS() const { return last_frame_s_; }
+  double lastFreshStateHostS() const { return last_fresh_state_s_; }
+  const sbp_decoder& decoder() const { return decoder_; }
+  const std::string& linkName() const { return link_->name(); }
+
+ private:
+  void send(const sbp_frame& frame);
+  void handle(const sbp_frame& frame, double now_s);
+
+  std::unique_ptr<ByteLink> link_;
+  double heartbeat_period_s_;
+  sbp_decoder decoder_{};
+  std::uint16_t sequence_ = 0;
+  std::uint32_t session_ = 0;
+  double last_sent_s_ = 0.0, last_frame_s_ = 0.0, last_fresh_state_s_ = 0.0;
+  std::optional<sbp_device_info> info_;
+  std::optional<ReceivedState> latest_;
+  // The most recent acknowledgements, by sequence (a small ring: only the last few matter).
+  struct Ack {
+    std::uint16_t sequence;
+    std::uint8_t result;
+    bool used;
+  };
+  Ack acks_[16] = {};
+  unsigned next_ack_ = 0;
+};
+
+}  // namespace stylet

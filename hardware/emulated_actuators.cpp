@@ -1,0 +1,124 @@
+#include "hardware/emulated_actuators.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stylet_bench_protocol.h"
+
+namespace stylet {
+namespace {
+
+std::int32_t quantised(double value, double resolution) {
+  const double counts = resolution > 0.0 ? std::round(value / resolution) * resolution : value;
+  return static_cast<std::int32_t>(std::lround(counts * 1000.0));
+}
+
+}  // namespace
+
+EmulatedActuators::EmulatedActuators(PlantDriver& plant, const ActuatorDynamics& dynamics)
+    : plant_(plant), dynamics_(dynamics), random_(dynamics.seed) {
+  last_ = plant_.readMeasurement();
+  plant_time_s_ = last_.time_s;
+  truth_.stage_position_mm = truth_.motor_position_mm = last_.stage_position_mm;
+}
+
+void EmulatedActuators::apply(const ActuatorSetpoint& setpoint) { setpoint_ = setpoint; }
+
+void EmulatedActuators::safeStop() { setpoint_ = ActuatorSetpoint{}; }
+
+void EmulatedActuators::stickLoadCell(int tendon, bool stuck) {
+  const int i = std::clamp(tendon, 0, 2);
+  if (stuck && !stuck_[i]) stuck_reading_mN_[i] = read().tension_mN[i];
+  stuck_[i] = stuck;
+}
+
+void EmulatedActuators::setTensionGain(double gain) { tension_gain_ = gain; }
+
+void EmulatedActuators::stallMotor(bool stalled) { motor_stalled_ = stalled; }
+
+void EmulatedActuators::step(double dt_s) {
+  ActuatorTruth& t = truth_;
+  // Tension loops: first order towards the setpoint, rate limited.
+  const double alpha = 1.0 - std::exp(-2.0 * M_PI * dynamics_.tension_bandwidth_hz * dt_s);
+  const double max_change = dynamics_.tension_rate_limit_N_per_s * dt_s;
+  for (int i = 0; i < 3; ++i) {
+    t.setpoint_tension_N[i] = 1e-3 * setpoint_.tension_mN[i];
+    const double target = tension_gain_ * t.setpoint_tension_N[i];
+    t.tension_N[i] += std::clamp(alpha * (target - t.tension_N[i]), -max_change, max_change);
+  }
+  // Stage: the motor follows the commanded speed within its limit; the stage follows the motor through the
+  // lead screw's backlash.
+  t.setpoint_speed_mm_per_s = 1e-3 * setpoint_.insertion_speed_um_per_s;
+  const double speed = motor_stalled_ ? 0.0
+                                      : std::clamp(t.setpoint_speed_mm_per_s, -dynamics_.max_speed_mm_per_s,
+                                                   dynamics_.max_speed_mm_per_s);
+  t.motor_position_mm += speed * dt_s;
+  const double half_gap = 0.5 * dynamics_.backlash_mm;
+  const double previous_stage = t.stage_position_mm;
+  t.stage_position_mm = std::clamp(t.stage_position_mm, t.motor_position_mm - half_gap,
+                                   t.motor_position_mm + half_gap);
+  const double stage_speed = dt_s > 0.0 ? (t.stage_position_mm - previous_stage) / dt_s : 0.0;
+  stalled_for_s_ = (std::abs(t.setpoint_speed_mm_per_s) > 1e-6 && speed == 0.0) ? stalled_for_s_ + dt_s : 0.0;
+  stall_detected_ = stalled_for_s_ >= dynamics_.stall_detect_s;  // the firmware latches it
+
+  Command command;
+  command.sequence = ++plant_sequence_;
+  command.valid_until_s = plant_time_s_ + 2.0 * dt_s + 1e-6;
+  command.virtual_input(0) = stage_speed;
+  for (int i = 0; i < 3; ++i) command.tendon_tensions_N(i) = std::max(0.0, t.tension_N[i]);
+  plant_.writeCommand(command);
+  plant_.advance(dt_s);
+  last_ = plant_.readMeasurement();
+  plant_time_s_ = last_.time_s;
+  t.time_s += dt_s;
+  for (int i = 0; i < 3; ++i) t.tip_mm[i] = last_.tip_position_mm(i);
+
+  // The tracker: a frame every 1/rate, reported after the latency.
+  if (dynamics_.tip_rate_hz > 0.0 && t.time_s + 1e-9 >= next_tip_s_) {
+    next_tip_s_ += 1.0 / dynamics_.tip_rate_hz;
+    TipSample sample{};
+    sample.ready_s = t.time_s + dynamics_.tip_latency_s;
+    Eigen::Vector3d direction = last_.tip_direction;
+    for (int i = 0; i < 3; ++i) {
+      sample.tip_um[i] = static_cast<std::int32_t>(
+          std::lround(1e3 * (last_.tip_position_mm(i) + dynamics_.tip_noise_mm * unit_normal_(random_))));
+      direction(i) += dynamics_.tip_direction_noise_rad * unit_normal_(random_);
+    }
+    direction.normalize();
+    for (int i = 0; i < 3; ++i) sample.direction_ppm[i] = static_cast<std::int32_t>(std::lround(1e6 * direction(i)));
+    tips_in_flight_.push_back(sample);
+  }
+  while (!tips_in_flight_.empty() && tips_in_flight_.front().ready_s <= t.time_s + 1e-9) {
+    tip_ = tips_in_flight_.front();
+    has_tip_ = true;
+    tips_in_flight_.pop_front();
+  }
+}
+
+ActuatorReadings EmulatedActuators::read() {
+  ActuatorReadings r;
+  r.stage_position_um = quantised(truth_.motor_position_mm, dynamics_.encoder_resolution_mm);
+  r.stage_speed_um_per_s = static_cast<std::int32_t>(
+      std::lround(1e3 * (motor_stalled_ ? 0.0
+                                        : std::clamp(truth_.setpoint_speed_mm_per_s, -dynamics_.max_speed_mm_per_s,
+                                                     dynamics_.max_speed_mm_per_s))));
+  for (int i = 0; i < 3; ++i) {
+    const double reading = truth_.tension_N[i] + dynamics_.load_cell_noise_N * unit_normal_(random_);
+    r.tension_mN[i] = stuck_[i] ? stuck_reading_mN_[i] : quantised(reading, dynamics_.load_cell_resolution_N);
+  }
+  if (has_tip_) {
+    r.measured |= SBP_MEASURED_TIP;
+    for (int i = 0; i < 3; ++i) {
+      r.tip_um[i] = tip_.tip_um[i];
+      r.tip_direction_ppm[i] = tip_.direction_ppm[i];
+    }
+  }
+  if (last_.has_insertion_force) {
+    r.measured |= SBP_MEASURED_FORCE;
+    r.insertion_force_mN = static_cast<std::int32_t>(std::lround(1e3 * last_.insertion_force_N));
+  }
+  if (stall_detected_) r.faults |= SBP_FAULT_MOTOR_STALL;
+  return r;
+}
+
+}  // namespace stylet

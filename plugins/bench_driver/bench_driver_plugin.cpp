@@ -1,0 +1,287 @@
+// The bench: the OncoReach test bench's microcontroller over a serial port or TCP, speaking the bench
+// protocol (docs/PROTOCOL.md). configure() opens the link and shakes hands, activate() enables the actuators,
+// advance() waits on the device's clock, release() disables them (tensions released, stage stopped). The host
+// never re-arms, homes or resets it: a latched fault needs `rearm: true`, which a person sets.
+
+#include <cmath>
+#include <optional>
+#include <stylet/plugin_sdk.hpp>
+
+#include "hardware/bench_host_session.hpp"
+#include "hardware/monotonic_clock.hpp"
+
+namespace stylet {
+namespace {
+
+using sdk::Error;
+
+struct BenchDriverSettings {
+  std::string connection, device, host;
+  int baud_rate = 115200, port = 5760;
+  double handshake_timeout_s = 2.0, ack_timeout_s = 0.2, heartbeat_period_s = 0.02, silence_timeout_s = 0.05,
+         stale_state_timeout_s = 0.05, max_tip_age_s = 0.5;
+  bool rearm = false;
+};
+
+std::int32_t toMicro(double value, double scale, const char* what) {
+  const double scaled = std::round(value * scale);
+  if (!std::isfinite(scaled) || std::abs(scaled) > 2.0e9)
+    throw Error(STYLET_INVALID_INPUT, std::string("write_command: ") + what + " out of range");
+  return static_cast<std::int32_t>(scaled);
+}
+
+class BenchDriver final : public sdk::Driver {
+  // A link or protocol failure inside a call, as the device failure that call reports.
+  template <typename Body>
+  auto guard(const char* call, Body&& body) {
+    if (!session_) throw Error(STYLET_INVALID_STATE, std::string(call) + ": not connected");
+    try {
+      return body();
+    } catch (const BenchError& e) {
+      throw Error(STYLET_DEVICE_FAILURE, std::string(call) + ": " + e.what());
+    }
+  }
+
+ public:
+  explicit BenchDriver(const sdk::Config& config) {
+    s_.connection = config.text("connection");
+    s_.device = config.has("device") ? config.text("device") : "";
+    s_.host = config.text("host");
+    s_.baud_rate = static_cast<int>(config.integer("baud_rate"));
+    s_.port = static_cast<int>(config.integer("port"));
+    s_.handshake_timeout_s = config.number("handshake_timeout_s");
+    s_.ack_timeout_s = config.number("ack_timeout_s");
+    s_.heartbeat_period_s = config.number("heartbeat_period_s");
+    s_.silence_timeout_s = config.number("silence_timeout_s");
+    s_.stale_state_timeout_s = config.number("stale_state_timeout_s");
+    s_.max_tip_age_s = config.number("max_tip_age_s");
+    s_.rearm = config.boolean("rearm");
+    if (s_.connection == "serial" && s_.device.empty())
+      throw Error(STYLET_INVALID_CONFIG, "device: the serial port to open (e.g. /dev/ttyACM0) is required");
+    if (s_.connection == "serial" && !supportedBaudRate(s_.baud_rate))
+      throw Error(STYLET_INVALID_CONFIG, "baud_rate: " + std::to_string(s_.baud_rate) +
+                                             " is not a standard rate (9600, 19200, 38400, 57600, 115200, "
+                                             "230400, 460800, 500000, 921600, 1000000, 2000000, 4000000)");
+  }
+
+  static void declareKeys(sdk::KeyTable& keys) {
+    keys.choice("connection", {"serial", "tcp"}, "serial",
+                "serial: a serial port (termios, raw 8N1); tcp: a TCP connection (the emulator on loopback).");
+    keys.text("device", "", "The serial port, e.g. /dev/ttyACM0, or the emulator's pseudo-terminal.");
+    keys.integer("baud_rate", "115200", "Serial baud rate (8N1).").atLeast(9600).atMost(4000000);
+    keys.text("host", "127.0.0.1", "TCP host.");
+    keys.integer("port", "5760", "TCP port.").atLeast(1).atMost(65535);
+    keys.number("handshake_timeout_s", "s", "2", "Wait this long for DEVICE_INFO after HELLO.").above(0).atMost(60);
+    keys.number("ack_timeout_s", "s", "0.2", "Wait this long for a request's or command's acknowledgement.")
+        .above(0)
+        .atMost(10);
+    keys.number("heartbeat_period_s", "s", "0.02",
+                "Send a frame at least this often; at most a quarter of the device's watchdog.")
+        .above(0)
+        .atMost(1);
+    keys.number("silence_timeout_s", "s", "0.05", "No frame from the device this long is a device failure.")
+        .above(0)
+        .atMost(10);
+    keys.number("stale_state_timeout_s", "s", "0.05",
+                "STATE without a new counter this long (a hung device) is a device failure.")
+        .above(0)
+        .atMost(10);
+    keys.number("max_tip_age_s", "s", "0.5",
+                "The bench tracker's tip older than this (lost, or never seen) is a device failure.")
+        .above(0)
+        .atMost(60);
+    keys.boolean("rearm", "false",
+                 "Clear faults the device has latched, at configure. Only when a person has checked the bench.");
+  }
+
+  void configure() override {
+    std::unique_ptr<ByteLink> link;
+    try {
+      link = s_.connection == "serial" ? openSerialPort(s_.device, s_.baud_rate)
+                                       : connectTcp(s_.host, s_.port, s_.handshake_timeout_s);
+    } catch (const LinkError& e) {
+      throw Error(STYLET_DEVICE_FAILURE, std::string("configure: ") + e.what());
+    }
+    session_ = std::make_unique<BenchHostSession>(std::move(link), s_.heartbeat_period_s);
+    try {
+      info_ = session_->handshake(s_.handshake_timeout_s);
+      if (s_.heartbeat_period_s > 0.25e-3 * info_.watchdog_ms)
+        throw BenchError("heartbeat_period_s " + std::to_string(s_.heartbeat_period_s) +
+                         " s is longer than a quarter of the device's watchdog (" +
+                         std::to_string(info_.watchdog_ms) + " ms)");
+      waitForState("the first state");
+      const std::uint32_t faults = session_->latestState()->state.faults;
+      if (faults != 0 && !s_.rearm)
+        throw BenchError("the device has latched faults (" + faultText(faults) +
+                         "); check the bench, then re-arm with --set plant.rearm=true");
+      if (faults != 0) {
+        const std::uint8_t result = session_->request(SBP_REARM, s_.ack_timeout_s);
+        if (result != SBP_ACK_ACCEPTED) throw BenchError("REARM " + ackResultText(result));
+        waitForState("a state after REARM");
+        const std::uint32_t left = session_->latestState()->state.faults;
+        if (left != 0) throw BenchError("faults remain after REARM: " + faultText(left));
+      }
+      const double start = monotonicSeconds();  // the tracker must see the tip before a run may start
+      while ((session_->latestState()->state.measured & SBP_MEASURED_TIP) == 0) {
+        if (monotonicSeconds() - start > s_.max_tip_age_s)
+          throw BenchError("the bench reports no tip position (is its tracker running?)");
+        session_->pump(0.005);
+      }
+    } catch (const BenchError& e) {
+      session_.reset();
+      throw Error(STYLET_DEVICE_FAILURE, std::string("configure: ") + e.what());
+    }
+  }
+
+  void activate() override {
+    const std::uint8_t result = guard("activate", [&] { return session_->request(SBP_ENABLE, s_.ack_timeout_s); });
+    if (result != SBP_ACK_ACCEPTED) throw Error(STYLET_DEVICE_FAILURE, "activate: ENABLE " + ackResultText(result));
+    deadline_device_s_.reset();
+  }
+
+  void deactivate() override { release(); }
+  void cleanup() override { session_.reset(); }
+
+  double clockS() const override {
+    if (!session_ || !session_->latestState()) return 0.0;
+    const ReceivedState& r = *session_->latestState();
+    return 1e-6 * double(r.state.device_time_us) + (monotonicSeconds() - r.host_time_s);
+  }
+
+  void read(stylet_measurement& m) override {
+    guard("read_measurement", [&] {
+      session_->pump(0.0);
+      checkHealth();
+      return 0;
+    });
+    const ReceivedState& r = *session_->latestState();
+    const sbp_state& st = r.state;
+    m.valid_fields = STYLET_MEASURED_STAGE_POSITION | STYLET_MEASURED_TENDON_TENSIONS | STYLET_MEASURED_HOST_TIME;
+    m.time_s = 1e-6 * double(st.device_time_us);
+    m.host_time_s = r.host_time_s;
+    m.stage_position_mm = 1e-3 * st.stage_position_um;
+    for (int i = 0; i < 3; ++i) m.tendon_tension_N[i] = 1e-3 * st.tension_mN[i];
+    if (st.measured & SBP_MEASURED_TIP) {
+      last_tip_ = st;
+      last_tip_device_s_ = m.time_s;
+    }
+    if (last_tip_) {
+      m.valid_fields |= STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
+      for (int i = 0; i < 3; ++i) {
+        m.tip_position_mm[i] = 1e-3 * last_tip_->tip_um[i];
+        m.tip_direction[i] = 1e-6 * last_tip_->tip_direction_ppm[i];
+      }
+    }
+    if (st.measured & SBP_MEASURED_FORCE) {
+      m.valid_fields |= STYLET_MEASURED_INSERTION_FORCE;
+      m.insertion_force_N = 1e-3 * st.insertion_force_mN;
+    }
+    if (!last_tip_ || m.time_s - last_tip_device_s_ > s_.max_tip_age_s)
+      throw Error(STYLET_DEVICE_FAILURE, "read_measurement: the bench tracker has not reported the tip for more "
+                                         "than max_tip_age_s = " + std::to_string(s_.max_tip_age_s) + " s");
+    if (!deadline_device_s_) deadline_device_s_ = m.time_s;  // advance() counts from the first measurement
+  }
+
+  void write(const stylet_command& c) override {
+    sbp_command command{};
+    command.insertion_speed_um_per_s = toMicro(c.insertion_speed_mm_per_s, 1e3, "insertion speed");
+    for (int i = 0; i < 3; ++i) command.tension_mN[i] = toMicro(c.tendon_tension_N[i], 1e3, "tension");
+    const double until_us = std::floor(c.valid_until_s * 1e6);
+    command.valid_until_us = std::isfinite(until_us) ? static_cast<std::uint64_t>(std::max(0.0, until_us))
+                                                     : ~std::uint64_t{0};
+    const std::uint16_t sequence = guard("write_command", [&] { return session_->sendCommand(command); });
+    const double end = monotonicSeconds() + s_.ack_timeout_s;
+    for (;;) {
+      if (const auto result = session_->ackOf(sequence)) {
+        if (*result != SBP_ACK_ACCEPTED)
+          throw Error(STYLET_DEVICE_FAILURE, "write_command: the device " + ackResultText(*result));
+        return;
+      }
+      // A lost ACK: the state's applied sequence tells whether the command took effect.
+      const auto& latest = session_->latestState();
+      if (latest && latest->state.applied_command_sequence == sequence && latest->host_time_s > end - s_.ack_timeout_s)
+        return;
+      if (monotonicSeconds() > end)
+        throw Error(STYLET_DEVICE_FAILURE, "write_command: no acknowledgement of command " + std::to_string(sequence) +
+                                               " within " + std::to_string(s_.ack_timeout_s) + " s");
+      guard("write_command", [&] {
+        session_->pump(0.0005);
+        return 0;
+      });
+    }
+  }
+
+  // Waits until a state of device time >= the last deadline + duration arrives: paced by the device's clock
+  // with absolute deadlines, so the loop does not drift.
+  void advance(double duration_s) override {
+    if (!deadline_device_s_) throw Error(STYLET_INVALID_STATE, "advance: no measurement read yet");
+    *deadline_device_s_ += duration_s;
+    const double half_period = 0.5e-3 * info_.state_period_ms;
+    guard("advance", [&] {
+      for (;;) {
+        session_->pump(0.0002);
+        checkHealth();
+        if (1e-6 * double(session_->latestState()->state.device_time_us) >= *deadline_device_s_ - half_period)
+          return 0;
+      }
+    });
+  }
+
+  void release() override {
+    if (!session_) return;  // never connected: nothing to release
+    try {
+      const std::uint8_t result = session_->request(SBP_DISABLE, s_.ack_timeout_s);
+      if (result != SBP_ACK_ACCEPTED) throw BenchError("DISABLE " + ackResultText(result));
+    } catch (const BenchError& e) {
+      throw Error(STYLET_DEVICE_FAILURE,
+                  std::string("release: ") + e.what() + "; the device's watchdog (" +
+                      std::to_string(info_.watchdog_ms) + " ms) releases the tendons if the link is gone");
+    }
+  }
+
+  stylet_status deviceLimits(stylet_device_limits& limits) override {
+    if (!session_) return STYLET_NOT_SUPPORTED;
+    limits.max_tension_N = 1e-3 * info_.max_tension_mN;
+    limits.max_insertion_speed_mm_per_s = 1e-3 * info_.max_speed_um_per_s;
+    limits.min_insertion_speed_mm_per_s = 1e-3 * info_.min_speed_um_per_s;
+    limits.max_depth_mm = 1e-3 * info_.max_depth_um;
+    return STYLET_OK;
+  }
+
+ private:
+  void waitForState(const char* what) {
+    const double end = monotonicSeconds() + s_.handshake_timeout_s;
+    const double since = monotonicSeconds();
+    while (!session_->latestState() || session_->lastFreshStateHostS() < since) {
+      if (monotonicSeconds() > end) throw BenchError(std::string("no STATE (") + what + ") from the device");
+      session_->pump(0.005);
+    }
+  }
+
+  // Silence, a frozen state and device faults end the run: the device is then in (or going to) its safe state.
+  void checkHealth() {
+    const double now = monotonicSeconds();
+    if (now - session_->lastFrameHostS() > s_.silence_timeout_s)
+      throw BenchError("the device has been silent for " + std::to_string(now - session_->lastFrameHostS()) +
+                       " s (link dropped?)");
+    if (now - session_->lastFreshStateHostS() > s_.stale_state_timeout_s)
+      throw BenchError("stale state: the device's state counter has not moved for " +
+                       std::to_string(now - session_->lastFreshStateHostS()) + " s");
+    const sbp_state& st = session_->latestState()->state;
+    if (st.faults != 0) throw BenchError("the device reports faults: " + faultText(st.faults) + " (it is in its safe state)");
+  }
+
+  BenchDriverSettings s_;
+  std::unique_ptr<BenchHostSession> session_;
+  sbp_device_info info_{};
+  std::optional<double> deadline_device_s_;
+  std::optional<sbp_state> last_tip_;
+  double last_tip_device_s_ = 0.0;
+};
+
+}  // namespace
+}  // namespace stylet
+
+STYLET_DRIVER_PLUGIN(stylet::BenchDriver, "bench",
+                     "The OncoReach bench over a serial port or TCP (the bench protocol, docs/PROTOCOL.md)", "1.0.0",
+                     STYLET_DRIVER_HARDWARE)
