@@ -65,6 +65,7 @@ endfunction()
 
 include(cmake/styletPlugin.cmake)
 
+add_subdirectory(realtime)
 add_subdirectory(controller)
 add_subdirectory(plugins)
 add_subdirectory(simulation)

@@ -7,7 +7,7 @@ add_custom_target(stylet_version_source
   COMMENT "Recording the git commit")
 
 # Files, folders, helper programs and signals, for every command.
-add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/checked_output.cpp io/run_folder.cpp)
+add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/checked_output.cpp io/run_folder.cpp io/sha256.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_app_io PRIVATE stylet_warnings)
 
@@ -44,19 +44,21 @@ add_library(stylet_app STATIC
   sweep/sweep_grid.cpp
   sweep/sweep_command.cpp
   run/scenario_runner.cpp
+  emulate/emulate_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 add_executable(stylet stylet_main.cpp)
 target_link_libraries(stylet PRIVATE stylet_app CLI11::CLI11 stylet_warnings)
 # The plugins are runtime dependencies: build them with the command.
-add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody)
+add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody stylet_driver_bench)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 stylet_add_test(camera_calibration_procedure_test camera/camera_calibration_procedure_test.cpp stylet_camera_app)
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
+stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)

@@ -10,6 +10,7 @@
 #include "apps/camera/camera_calibrate_command.hpp"
 #include "apps/camera/track_command.hpp"
 #include "apps/compare/compare_command.hpp"
+#include "apps/emulate/emulate_command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/interruption.hpp"
 #include "apps/io/run_folder.hpp"
@@ -329,6 +330,26 @@ int main(int argc, char** argv) {
   track->add_option("--min-area", track_options.sensor.tracker.min_area_px, "Smallest needle component, px")
       ->capture_default_str();
 
+  stylet::EmulateOptions emulate_options;
+  auto* emulate = app.add_subcommand(
+      "emulate",
+      "Emulate the bench's microcontroller on a pseudo-terminal or a loopback TCP port (docs/bench.md)");
+  emulate->add_option("scenario", emulate_options.scenario_file, "Bench scenario (its emulator section)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  emulate->add_flag("--pty", emulate_options.pty, "Serve on a new pseudo-terminal; prints its path");
+  emulate->add_option("--tcp", emulate_options.tcp_port, "Serve on 127.0.0.1:PORT (0: a free port)")
+      ->check(CLI::Range(0, 65535));
+  emulate->add_option("--fault", emulate_options.faults,
+                      "Inject a fault: KIND@TIME[+DURATION][:VALUE] (repeat)");
+  emulate->add_option("--log", emulate_options.log_file, "Write the device's state (CSV) as it goes");
+  emulate->add_option("--duration", emulate_options.duration_s, "Stop after this many seconds (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  emulate
+      ->add_option("--sessions", emulate_options.sessions,
+                   "TCP: stop after this many host sessions (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  emulate->add_option("--set", emulate_options.overrides, "Override a scenario key: key.path=value");
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
@@ -368,6 +389,8 @@ int main(int argc, char** argv) {
     track_options.sensor.insertion_direction = vector3(insertion);
     track_options.sensor.tracker.channel_weights = {weights[0], weights[1], weights[2]};
     code = stylet::runTrackCommand(track_options);
+  } else if (*emulate) {
+    code = stylet::runEmulateCommand(emulate_options);
   } else if (*video) {
     code = stylet::runVideoCommand(video_options);
   } else if (app.got_subcommand("plugins")) {

@@ -77,7 +77,7 @@ void fullPaperScenario(benchmark::State& state) {
   NullObserver observer;
   for (auto _ : state) {
     const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, reference, sensor, limiter,
-                                                    {s.sample_time_s, s.steps, {}}, observer);
+                                                    loopSettings(s.sample_time_s, s.steps), observer);
     benchmark::DoNotOptimize(outcome.steps_completed);
   }
 }

@@ -1,8 +1,8 @@
 # The bench: byte links (serial, TCP, pseudo-terminals), the host's side of the protocol, and the emulator
 # (the firmware's side, emulated actuators, faults). Only the protocol codec crosses into firmware.
-add_library(stylet_bench_link STATIC monotonic_clock.cpp byte_link.cpp bench_host_session.cpp)
+add_library(stylet_bench_link STATIC byte_link.cpp bench_host_session.cpp)
 target_include_directories(stylet_bench_link PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stylet_bench_link PUBLIC stylet_bench_protocol PRIVATE stylet_warnings util)
+target_link_libraries(stylet_bench_link PUBLIC stylet_bench_protocol stylet_realtime PRIVATE stylet_warnings util)
 
 add_library(stylet_bench_emulator STATIC bench_firmware.cpp emulated_actuators.cpp fault_plan.cpp bench_emulator.cpp)
 target_link_libraries(stylet_bench_emulator PUBLIC stylet_bench_link stylet_simulation PRIVATE stylet_warnings)

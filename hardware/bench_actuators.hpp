@@ -21,7 +21,8 @@ struct ActuatorReadings {
   std::int32_t tip_um[3] = {0, 0, 0};
   std::int32_t tip_direction_ppm[3] = {0, 0, 1000000};
   std::int32_t insertion_force_mN = 0;
-  std::uint32_t faults = 0;  ///< faults the actuators detect themselves (SBP_FAULT_MOTOR_STALL, SBP_FAULT_SENSOR)
+  std::uint32_t faults =
+      0;  ///< faults the actuators detect themselves (SBP_FAULT_MOTOR_STALL, SBP_FAULT_SENSOR)
 };
 
 class BenchActuators {

@@ -1,26 +1,59 @@
 #include "hardware/bench_emulator.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <mutex>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
-#include "hardware/monotonic_clock.hpp"
+#include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
 
+namespace {
+
+// The firmware's view of actuators that the physics thread steps: every call under their lock.
+class LockedActuators final : public BenchActuators {
+ public:
+  LockedActuators(EmulatedActuators& actuators, std::mutex& mutex) : actuators_(actuators), mutex_(mutex) {}
+  void apply(const ActuatorSetpoint& setpoint) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    actuators_.apply(setpoint);
+  }
+  void safeStop() override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    actuators_.safeStop();
+  }
+  ActuatorReadings read() override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return actuators_.read();
+  }
+
+ private:
+  EmulatedActuators& actuators_;
+  std::mutex& mutex_;
+};
+
+}  // namespace
+
 struct BenchEmulator::Impl {
-  Impl(PlantDriver& plant, const EmulatorSettings& settings, EmulatorEvents sink)
+  Impl(PlantDriver& plant_driver, const EmulatorSettings& settings, EmulatorEvents sink)
       : s(settings),
         events(std::move(sink)),
-        actuators(plant, settings.dynamics),
+        plant(plant_driver),
+        actuators(plant_driver, settings.dynamics),
+        locked(actuators, mutex),
         random(settings.seed),
         started(settings.faults.size(), false) {
     firmware = std::make_unique<BenchFirmware>(
-        s.device, actuators, [this](const std::uint8_t* bytes, std::size_t size) { outgoing(bytes, size); },
-        [this](std::uint64_t time_us, const std::string& what) { say(1e-6 * double(time_us), "firmware: " + what); });
+        s.device, locked, [this](const std::uint8_t* bytes, std::size_t size) { outgoing(bytes, size); },
+        [this](std::uint64_t time_us, const std::string& what) {
+          say(1e-6 * double(time_us), "firmware: " + what);
+        });
     if (!s.log_file.empty()) {
       log = std::fopen(s.log_file.c_str(), "w");
       if (log == nullptr) throw std::runtime_error(s.log_file + ": cannot create the emulator log");
@@ -30,9 +63,43 @@ struct BenchEmulator::Impl {
                    "tip_y_mm,tip_z_mm\n");
     }
     start_s = monotonicSeconds();
+    physics = std::thread([this] { runPhysics(); });
   }
   ~Impl() {
+    stop_physics = true;
+    physics.join();
     if (log != nullptr) std::fclose(log);
+  }
+
+  // The plant's thread: a step every state period at absolute deadlines; the plant is advanced outside the
+  // lock, so the firmware is never kept waiting by it.
+  void runPhysics() {
+    const double period = 1e-3 * s.device.state_period_ms;
+    double next = start_s;
+    try {
+      while (!stop_physics) {
+        sleepUntilSeconds(next);
+        next += period;
+        if (monotonicSeconds() > next + 20 * period && !behind_reported) {
+          behind_reported = true;
+          say(deviceS(), "the plant runs slower than real time; its steps fall behind");
+        }
+        Command command;
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          command = actuators.beginStep(period);
+        }
+        plant.writeCommand(command);
+        plant.advance(period);
+        const Measurement after = plant.readMeasurement();
+        const std::lock_guard<std::mutex> lock(mutex);
+        actuators.finishStep(after);
+        logRow();
+      }
+    } catch (const std::exception& e) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      physics_error = std::string("the plant failed: ") + e.what();
+    }
   }
 
   double deviceS() const { return monotonicSeconds() - start_s; }
@@ -93,7 +160,8 @@ struct BenchEmulator::Impl {
     const double t = deviceS() - first_enable_s;
     for (std::size_t i = 0; i < s.faults.size(); ++i) {
       const bool on = s.faults[i].activeAt(t);
-      if (on != started[i]) say(deviceS(), std::string(on ? "fault injected: " : "fault over: ") + s.faults[i].text);
+      if (on != started[i])
+        say(deviceS(), std::string(on ? "fault injected: " : "fault over: ") + s.faults[i].text);
       started[i] = on;
     }
     if (active(FaultKind::die)) {
@@ -102,6 +170,7 @@ struct BenchEmulator::Impl {
       std::_Exit(70);
     }
     firmware->freezeState(active(FaultKind::stale_state) != nullptr);
+    const std::lock_guard<std::mutex> lock(mutex);
     const FaultEvent* stuck = active(FaultKind::tension_stuck);
     for (int i = 0; i < 3; ++i) actuators.stickLoadCell(i, stuck != nullptr && int(stuck->value) == i + 1);
     const FaultEvent* overshoot = active(FaultKind::tension_overshoot);
@@ -112,31 +181,29 @@ struct BenchEmulator::Impl {
     if (log == nullptr) return;
     const ActuatorTruth& t = actuators.truth();
     std::fprintf(log, "%.6f,%d,%u,%.6g,%.6f,%.6f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", t.time_s,
-                 firmware->enabled() ? 1 : 0, firmware->faults(), t.setpoint_speed_mm_per_s, t.motor_position_mm,
-                 t.stage_position_mm, t.setpoint_tension_N[0], t.setpoint_tension_N[1], t.setpoint_tension_N[2],
-                 t.tension_N[0], t.tension_N[1], t.tension_N[2], t.tip_mm[0], t.tip_mm[1], t.tip_mm[2]);
+                 enabled_now.load() ? 1 : 0, faults_now.load(), t.setpoint_speed_mm_per_s,
+                 t.motor_position_mm, t.stage_position_mm, t.setpoint_tension_N[0], t.setpoint_tension_N[1],
+                 t.setpoint_tension_N[2], t.tension_N[0], t.tension_N[1], t.tension_N[2], t.tip_mm[0],
+                 t.tip_mm[1], t.tip_mm[2]);
     std::fflush(log);
   }
-  // One pass of the device's loop: faults, firmware (watchdog, state), delayed frames, physics; then waits for
-  // bytes until the next thing is due.
+  // One pass of the device's loop: faults, firmware (watchdog, state), delayed frames; then waits for bytes
+  // until the next thing is due (the next STATE, or a millisecond for the watchdog).
   std::string cycle() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!physics_error.empty()) throw PlantError(physics_error);
+    }
     applyFaults();
     firmware->tick(static_cast<std::uint64_t>(1e6 * deviceS()));
+    enabled_now = firmware->enabled();
+    faults_now = firmware->faults();
     while (!delayed.empty() && delayed.front().due_s <= deviceS()) {
       if (link != nullptr && !active(FaultKind::link_drop)) writeNow(delayed.front().bytes);
       delayed.pop_front();
     }
-    const double period = 1e-3 * s.device.state_period_ms;
-    if (deviceS() >= next_physics_s) {
-      actuators.step(period);
-      logRow();
-      next_physics_s += period;
-      if (deviceS() > next_physics_s + 20 * period) {  // far behind (a slow plant): catch up, say so once
-        if (!behind_reported) say(deviceS(), "the plant runs slower than real time; its steps fall behind");
-        behind_reported = true;
-      }
-    }
-    const double wait_s = std::clamp(next_physics_s - deviceS(), 0.0, 1e-3);
+    double wait_s = std::clamp(1e-6 * double(firmware->nextStateDueUs()) - deviceS(), 0.0, 1e-3);
+    if (!delayed.empty()) wait_s = std::min(wait_s, std::max(0.0, delayed.front().due_s - deviceS()));
     if (link == nullptr) {
       sleepUntilSeconds(monotonicSeconds() + wait_s);
       return {};
@@ -153,7 +220,10 @@ struct BenchEmulator::Impl {
 
   EmulatorSettings s;
   EmulatorEvents events;
+  PlantDriver& plant;
   EmulatedActuators actuators;
+  std::mutex mutex;  // guards actuators, physics_error and the log between the two threads
+  LockedActuators locked;
   std::unique_ptr<BenchFirmware> firmware;
   ByteLink* link = nullptr;
   std::mt19937_64 random;
@@ -165,8 +235,11 @@ struct BenchEmulator::Impl {
   std::deque<Delayed> delayed;
   std::FILE* log = nullptr;
   std::string ended;
-  double start_s = 0.0, next_physics_s = 0.0, first_enable_s = -1.0;
-  bool behind_reported = false;
+  double start_s = 0.0, first_enable_s = -1.0;
+  std::atomic<bool> behind_reported{false}, stop_physics{false}, enabled_now{false};
+  std::atomic<std::uint32_t> faults_now{0};
+  std::string physics_error;
+  std::thread physics;  // last: started once everything above exists
 };
 
 BenchEmulator::BenchEmulator(PlantDriver& plant, const EmulatorSettings& settings, EmulatorEvents events)
@@ -180,10 +253,18 @@ std::string BenchEmulator::serve(ByteLink& link, const std::function<bool()>& st
   impl_->delayed.clear();
   std::string why;
   while (why.empty()) {
-    if (stop && stop()) why = "stopped";
-    else why = impl_->cycle();
+    if (stop && stop())
+      why = "stopped";
+    else
+      why = impl_->cycle();
   }
   impl_->link = nullptr;
+  const BenchFirmware& f = *impl_->firmware;
+  char text[260], faults[120];
+  sbp_describe_faults(f.faults(), faults, sizeof(faults));
+  std::snprintf(text, sizeof(text), "commands applied %u, refused %u; faults latched: %s",
+                f.commandsApplied(), f.commandsRefused(), faults);
+  impl_->say(impl_->deviceS(), text);
   return why;
 }
 

@@ -2,7 +2,9 @@
 /// @file
 /// The bench emulator: the firmware (BenchFirmware) in front of emulated actuators over a simulated plant,
 /// run in real time on the device's clock, with faults injected on the link, in the firmware and in the
-/// actuators. A step of the plant every state period; STATE is sent before the step, so it leaves on time.
+/// actuators. The plant steps on its own thread every state period (absolute deadlines), so a slow plant step
+/// never holds back a STATE, an ACK or the watchdog: the firmware's loop only does I/O and waits for what is
+/// due.
 
 #include <functional>
 #include <memory>

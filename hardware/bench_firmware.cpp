@@ -51,6 +51,7 @@ void BenchFirmware::receive(const std::uint8_t* data, std::size_t size, std::uin
 }
 
 void BenchFirmware::acknowledge(const sbp_frame& frame, std::uint8_t result) {
+  if (frame.type == SBP_COMMAND && result != SBP_ACK_ACCEPTED) ++commands_refused_;
   const sbp_ack ack{frame.sequence, frame.type, result};
   sbp_frame out;
   sbp_make_ack(&out, sequence_++, &ack);
@@ -59,7 +60,7 @@ void BenchFirmware::acknowledge(const sbp_frame& frame, std::uint8_t result) {
 
 void BenchFirmware::handle(const sbp_frame& frame, std::uint64_t now_us) {
   if (!sbp_known_type(frame.type)) return;  // a newer host's message: ignored
-  last_host_frame_us_ = now_us;               // any valid frame feeds the watchdog
+  last_host_frame_us_ = now_us;             // any valid frame feeds the watchdog
   switch (frame.type) {
     case SBP_HELLO: {
       sbp_hello hello{};
@@ -145,7 +146,8 @@ void BenchFirmware::handleCommand(const sbp_frame& frame, std::uint64_t now_us) 
 
 void BenchFirmware::tick(std::uint64_t now_us) {
   if (enabled_ && now_us > last_host_frame_us_ + 1000ull * description_.watchdog_ms)
-    latch(SBP_FAULT_WATCHDOG, now_us, "no frame from the host for " + std::to_string(description_.watchdog_ms) + " ms");
+    latch(SBP_FAULT_WATCHDOG, now_us,
+          "no frame from the host for " + std::to_string(description_.watchdog_ms) + " ms");
   if (enabled_ && has_command_ && now_us > valid_until_us_)
     latch(SBP_FAULT_COMMAND_EXPIRED, now_us, "the last command expired without a newer one");
   const ActuatorReadings readings = actuators_.read();
@@ -155,7 +157,8 @@ void BenchFirmware::tick(std::uint64_t now_us) {
     latch(SBP_FAULT_DEPTH_LIMIT, now_us, "stage beyond its travel");
   bool tension_over = false;
   for (int i = 0; i < 3; ++i)
-    tension_over = tension_over || readings.tension_mN[i] > static_cast<std::int32_t>(description_.max_tension_mN);
+    tension_over =
+        tension_over || readings.tension_mN[i] > static_cast<std::int32_t>(description_.max_tension_mN);
   if (tension_over && (faults_ & SBP_FAULT_TENSION_LIMIT) == 0)
     latch(SBP_FAULT_TENSION_LIMIT, now_us, "a load cell reads above the tension limit");
   if (now_us < next_state_us_) return;

@@ -27,8 +27,9 @@ class RecordingActuators final : public BenchActuators {
 class FirmwareTest : public ::testing::Test {
  protected:
   FirmwareTest()
-      : firmware(device, actuators, [this](const std::uint8_t* b, std::size_t n) { collect(b, n); },
-                 [this](std::uint64_t, const std::string& e) { events.push_back(e); }) {
+      : firmware(
+            device, actuators, [this](const std::uint8_t* b, std::size_t n) { collect(b, n); },
+            [this](std::uint64_t, const std::string& e) { events.push_back(e); }) {
     sbp_decoder_init(&decoder);
   }
   void collect(const std::uint8_t* bytes, std::size_t size) {

@@ -1,8 +1,9 @@
 #include "hardware/bench_host_session.hpp"
 
+#include <algorithm>
 #include <random>
 
-#include "hardware/monotonic_clock.hpp"
+#include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
 
@@ -53,9 +54,9 @@ void BenchHostSession::handle(const sbp_frame& frame, double now_s) {
     ReceivedState received;
     if (sbp_read_state(&frame, &received.state) != 0) return;
     // A repeated counter (a duplicated frame or a frozen state task) is not news.
-    const auto ahead = latest_ ? static_cast<std::uint16_t>(received.state.state_counter -
-                                                             latest_->state.state_counter)
-                               : std::uint16_t{1};
+    const auto ahead =
+        latest_ ? static_cast<std::uint16_t>(received.state.state_counter - latest_->state.state_counter)
+                : std::uint16_t{1};
     const bool fresh = ahead != 0 && ahead < 0x8000u;
     if (!fresh) return;
     received.host_time_s = now_s;
@@ -67,6 +68,7 @@ void BenchHostSession::handle(const sbp_frame& frame, double now_s) {
   } else if (frame.type == SBP_ACK) {
     sbp_ack ack{};
     if (sbp_read_ack(&frame, &ack) != 0) return;
+    if (ackOf(ack.acked_sequence)) return;  // a duplicated frame's second ACK says nothing new
     acks_[next_ack_++ % 16] = {ack.acked_sequence, ack.result, true};
   }
 }
@@ -82,7 +84,8 @@ void BenchHostSession::pump(double timeout_s) {
       send(beat);
     }
     std::uint8_t buffer[1024];
-    const double wait = std::min(std::max(0.0, end - now), std::max(0.0, last_sent_s_ + heartbeat_period_s_ - now));
+    const double wait =
+        std::min(std::max(0.0, end - now), std::max(0.0, last_sent_s_ + heartbeat_period_s_ - now));
     std::size_t got = 0;
     try {
       got = link_->read(buffer, sizeof(buffer), wait);
@@ -95,7 +98,12 @@ void BenchHostSession::pump(double timeout_s) {
     for (;;) {
       const sbp_decode_result result = sbp_decode(&decoder_, &data, &got, &frame);
       if (result == SBP_DECODE_NONE) break;
-      if (result == SBP_DECODE_FRAME) handle(frame, arrived);
+      if (result == SBP_DECODE_FRAME) {
+        handle(frame, arrived);
+      } else {
+        bad_frame_times_s_[next_bad_++ % 32] = arrived;
+        ++bad_seen_;
+      }
     }
   } while (monotonicSeconds() < end);
 }
@@ -112,7 +120,8 @@ sbp_device_info BenchHostSession::handshake(double timeout_s) {
   while (!info_) {
     const double now = monotonicSeconds();
     if (now >= end)
-      throw BenchError(link_->name() + ": no DEVICE_INFO answer to HELLO within " + std::to_string(timeout_s) +
+      throw BenchError(link_->name() + ": no DEVICE_INFO answer to HELLO within " +
+                       std::to_string(timeout_s) +
                        " s (is the device connected and powered, the port and baud rate right?)");
     if (now >= next_hello) {  // HELLO again every 0.25 s: the first may meet a device still booting
       send(hello);
@@ -128,6 +137,13 @@ sbp_device_info BenchHostSession::handshake(double timeout_s) {
     throw BenchError(link_->name() + ": the device reports units " + std::to_string(info_->units) +
                      "; this host knows only 1 (um, mN, us)");
   return *info_;
+}
+
+int BenchHostSession::recentBadFrames(double window_s) const {
+  const double since = monotonicSeconds() - window_s;
+  int count = 0;
+  for (unsigned i = 0; i < std::min(bad_seen_, 32u); ++i) count += bad_frame_times_s_[i] >= since ? 1 : 0;
+  return count;
 }
 
 std::optional<std::uint8_t> BenchHostSession::ackOf(std::uint16_t sequence) const {

@@ -41,7 +41,7 @@ class BenchHostSession {
   std::uint8_t request(std::uint8_t type, double timeout_s);
   /// Sends a COMMAND; returns its sequence number.
   std::uint16_t sendCommand(const sbp_command& command);
-  /// The ACK of `sequence` if it arrived.
+  /// The ACK of `sequence` if it arrived (the first one: a duplicate cannot change it).
   std::optional<std::uint8_t> ackOf(std::uint16_t sequence) const;
   /// Reads whatever arrives within timeout_s (at least one read), sending heartbeats when due. Throws
   /// BenchError when the link fails.
@@ -52,6 +52,8 @@ class BenchHostSession {
   double lastFrameHostS() const { return last_frame_s_; }
   double lastFreshStateHostS() const { return last_fresh_state_s_; }
   const sbp_decoder& decoder() const { return decoder_; }
+  /// Frames dropped for a bad CRC, length or version within the last window_s.
+  int recentBadFrames(double window_s) const;
   const std::string& linkName() const { return link_->name(); }
 
  private:
@@ -74,6 +76,8 @@ class BenchHostSession {
   };
   Ack acks_[16] = {};
   unsigned next_ack_ = 0;
+  double bad_frame_times_s_[32] = {};  // when the last bad frames were found (a ring)
+  unsigned next_bad_ = 0, bad_seen_ = 0;
 };
 
 }  // namespace stylet

@@ -5,7 +5,7 @@
 
 #include "hardware/bench_emulator.hpp"
 #include "hardware/bench_host_session.hpp"
-#include "hardware/monotonic_clock.hpp"
+#include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
 namespace {

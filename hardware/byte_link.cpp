@@ -17,7 +17,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "hardware/monotonic_clock.hpp"
+#include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
 namespace {
@@ -83,7 +83,8 @@ std::size_t ByteLink::read(std::uint8_t* buffer, std::size_t capacity, double ti
   const ssize_t got = ::read(fd_, buffer, capacity);
   if (got > 0) return static_cast<std::size_t>(got);
   if (got < 0 && (errno == EAGAIN || errno == EINTR)) return 0;
-  throw LinkError(name_ + (got == 0 ? ": the other side closed the link" : ": read failed: " + lastSystemError()));
+  throw LinkError(name_ +
+                  (got == 0 ? ": the other side closed the link" : ": read failed: " + lastSystemError()));
 }
 
 void ByteLink::write(const std::uint8_t* bytes, std::size_t size, double timeout_s) {
@@ -98,7 +99,8 @@ void ByteLink::write(const std::uint8_t* bytes, std::size_t size, double timeout
     if (sent < 0 && errno != EAGAIN && errno != EINTR)
       throw LinkError(name_ + ": write failed: " + lastSystemError());
     const double left = deadline - monotonicSeconds();
-    if (left <= 0.0) throw LinkError(name_ + ": the link took no bytes for " + std::to_string(timeout_s) + " s");
+    if (left <= 0.0)
+      throw LinkError(name_ + ": the link took no bytes for " + std::to_string(timeout_s) + " s");
     pollfd p{fd_, POLLOUT, 0};
     poll(&p, 1, pollMilliseconds(left));
   }

@@ -37,6 +37,12 @@ void EmulatedActuators::setTensionGain(double gain) { tension_gain_ = gain; }
 void EmulatedActuators::stallMotor(bool stalled) { motor_stalled_ = stalled; }
 
 void EmulatedActuators::step(double dt_s) {
+  plant_.writeCommand(beginStep(dt_s));
+  plant_.advance(dt_s);
+  finishStep(plant_.readMeasurement());
+}
+
+Command EmulatedActuators::beginStep(double dt_s) {
   ActuatorTruth& t = truth_;
   // Tension loops: first order towards the setpoint, rate limited.
   const double alpha = 1.0 - std::exp(-2.0 * M_PI * dynamics_.tension_bandwidth_hz * dt_s);
@@ -55,8 +61,8 @@ void EmulatedActuators::step(double dt_s) {
   t.motor_position_mm += speed * dt_s;
   const double half_gap = 0.5 * dynamics_.backlash_mm;
   const double previous_stage = t.stage_position_mm;
-  t.stage_position_mm = std::clamp(t.stage_position_mm, t.motor_position_mm - half_gap,
-                                   t.motor_position_mm + half_gap);
+  t.stage_position_mm =
+      std::clamp(t.stage_position_mm, t.motor_position_mm - half_gap, t.motor_position_mm + half_gap);
   const double stage_speed = dt_s > 0.0 ? (t.stage_position_mm - previous_stage) / dt_s : 0.0;
   stalled_for_s_ = (std::abs(t.setpoint_speed_mm_per_s) > 1e-6 && speed == 0.0) ? stalled_for_s_ + dt_s : 0.0;
   stall_detected_ = stalled_for_s_ >= dynamics_.stall_detect_s;  // the firmware latches it
@@ -66,11 +72,14 @@ void EmulatedActuators::step(double dt_s) {
   command.valid_until_s = plant_time_s_ + 2.0 * dt_s + 1e-6;
   command.virtual_input(0) = stage_speed;
   for (int i = 0; i < 3; ++i) command.tendon_tensions_N(i) = std::max(0.0, t.tension_N[i]);
-  plant_.writeCommand(command);
-  plant_.advance(dt_s);
-  last_ = plant_.readMeasurement();
-  plant_time_s_ = last_.time_s;
   t.time_s += dt_s;
+  return command;
+}
+
+void EmulatedActuators::finishStep(const Measurement& plant_after) {
+  ActuatorTruth& t = truth_;
+  last_ = plant_after;
+  plant_time_s_ = last_.time_s;
   for (int i = 0; i < 3; ++i) t.tip_mm[i] = last_.tip_position_mm(i);
 
   // The tracker: a frame every 1/rate, reported after the latency.
@@ -85,7 +94,8 @@ void EmulatedActuators::step(double dt_s) {
       direction(i) += dynamics_.tip_direction_noise_rad * unit_normal_(random_);
     }
     direction.normalize();
-    for (int i = 0; i < 3; ++i) sample.direction_ppm[i] = static_cast<std::int32_t>(std::lround(1e6 * direction(i)));
+    for (int i = 0; i < 3; ++i)
+      sample.direction_ppm[i] = static_cast<std::int32_t>(std::lround(1e6 * direction(i)));
     tips_in_flight_.push_back(sample);
   }
   while (!tips_in_flight_.empty() && tips_in_flight_.front().ready_s <= t.time_s + 1e-9) {
@@ -98,10 +108,10 @@ void EmulatedActuators::step(double dt_s) {
 ActuatorReadings EmulatedActuators::read() {
   ActuatorReadings r;
   r.stage_position_um = quantised(truth_.motor_position_mm, dynamics_.encoder_resolution_mm);
-  r.stage_speed_um_per_s = static_cast<std::int32_t>(
-      std::lround(1e3 * (motor_stalled_ ? 0.0
-                                        : std::clamp(truth_.setpoint_speed_mm_per_s, -dynamics_.max_speed_mm_per_s,
-                                                     dynamics_.max_speed_mm_per_s))));
+  r.stage_speed_um_per_s = static_cast<std::int32_t>(std::lround(
+      1e3 * (motor_stalled_ ? 0.0
+                            : std::clamp(truth_.setpoint_speed_mm_per_s, -dynamics_.max_speed_mm_per_s,
+                                         dynamics_.max_speed_mm_per_s))));
   for (int i = 0; i < 3; ++i) {
     const double reading = truth_.tension_N[i] + dynamics_.load_cell_noise_N * unit_normal_(random_);
     r.tension_mN[i] = stuck_[i] ? stuck_reading_mN_[i] : quantised(reading, dynamics_.load_cell_resolution_N);

@@ -16,18 +16,18 @@
 namespace stylet {
 
 struct ActuatorDynamics {
-  double tension_bandwidth_hz = 20.0;        ///< first-order closed tension loop
-  double tension_rate_limit_N_per_s = 60.0;  ///< fastest change of a tendon's tension
-  double load_cell_noise_N = 0.005;          ///< standard deviation
-  double load_cell_resolution_N = 0.001;     ///< one count
-  double max_speed_mm_per_s = 10.0;          ///< motor speed limit
-  double encoder_resolution_mm = 0.0005;     ///< one count, on the motor side of the lead screw
-  double backlash_mm = 0.01;                 ///< lead-screw dead band between motor and stage
-  double stall_detect_s = 0.05;              ///< commanded to move but the motor did not, this long
-  double tip_rate_hz = 30.0;                 ///< the bench tracker's frame rate; 0: no tip reported
-  double tip_latency_s = 0.033;              ///< from acquisition to report
-  double tip_noise_mm = 0.02;                ///< standard deviation per axis
-  double tip_direction_noise_rad = 0.002;    ///< standard deviation per axis
+  double tension_bandwidth_hz = 20.0;         ///< first-order closed tension loop
+  double tension_rate_limit_N_per_s = 200.0;  ///< fastest change of a tendon's tension
+  double load_cell_noise_N = 0.005;           ///< standard deviation
+  double load_cell_resolution_N = 0.001;      ///< one count
+  double max_speed_mm_per_s = 25.0;           ///< motor speed limit
+  double encoder_resolution_mm = 0.0005;      ///< one count, on the motor side of the lead screw
+  double backlash_mm = 0.01;                  ///< lead-screw dead band between motor and stage
+  double stall_detect_s = 0.05;               ///< commanded to move but the motor did not, this long
+  double tip_rate_hz = 30.0;                  ///< the bench tracker's frame rate; 0: no tip reported
+  double tip_latency_s = 0.033;               ///< from acquisition to report
+  double tip_noise_mm = 0.02;                 ///< standard deviation per axis
+  double tip_direction_noise_rad = 0.002;     ///< standard deviation per axis
   std::uint64_t seed = 1;
 };
 
@@ -50,11 +50,15 @@ class EmulatedActuators final : public BenchActuators {
 
   /// Advances the actuators and the plant by dt_s. Throws PlantError when the plant fails.
   void step(double dt_s);
+  /// step() in two halves, so that the plant can be advanced outside a lock: beginStep advances the actuators
+  /// by dt_s and returns what the plant is to follow; finishStep takes the plant's state after it.
+  Command beginStep(double dt_s);
+  void finishStep(const Measurement& plant_after);
   const ActuatorTruth& truth() const { return truth_; }
 
   // Fault injection.
   void stickLoadCell(int tendon, bool stuck);  ///< the reading holds while the tension changes
-  void setTensionGain(double gain);            ///< the tension loop settles at gain x setpoint (overshoot > 1)
+  void setTensionGain(double gain);  ///< the tension loop settles at gain x setpoint (overshoot > 1)
   void stallMotor(bool stalled);
 
  private:

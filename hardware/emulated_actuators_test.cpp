@@ -138,7 +138,7 @@ TEST(EmulatedActuators, TheTipIsReportedAtTheTrackersRateAfterItsLatency) {
   a.step(1e-3);  // 31 ms: the frame taken at 1 ms arrives
   ActuatorReadings r = a.read();
   ASSERT_NE(r.measured & SBP_MEASURED_TIP, 0);
-  EXPECT_EQ(r.tip_um[2], 10);  // the tip at 1 ms, not now
+  EXPECT_EQ(r.tip_um[2], 10);                 // the tip at 1 ms, not now
   for (int i = 0; i < 59; ++i) a.step(1e-3);  // 90 ms: the frame taken at 50 ms arrived at 80 ms
   r = a.read();
   EXPECT_EQ(r.tip_um[2], 500);

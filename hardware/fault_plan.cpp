@@ -59,7 +59,8 @@ FaultEvent parseFault(const std::string& text, std::mt19937_64& random, double r
   for (const KindInfo& k : kKinds)
     if (name == k.name) info = &k;
   if (info == nullptr)
-    throw FaultSpecError("fault '" + text + "': unknown kind '" + name + "', expected one of " + faultKindList());
+    throw FaultSpecError("fault '" + text + "': unknown kind '" + name + "', expected one of " +
+                         faultKindList());
   event.kind = info->kind;
   std::string rest = text.substr(at + 1);
   const std::size_t colon = rest.find(':');
@@ -69,8 +70,8 @@ FaultEvent parseFault(const std::string& text, std::mt19937_64& random, double r
       throw FaultSpecError("fault '" + text + "': " + name + " takes no value");
     event.value = number(text, rest.substr(colon + 1), "value");
     if (event.value < info->min_value || event.value > info->max_value)
-      throw FaultSpecError("fault '" + text + "': value must lie in [" + std::to_string(info->min_value) + ", " +
-                           std::to_string(info->max_value) + "]");
+      throw FaultSpecError("fault '" + text + "': value must lie in [" + std::to_string(info->min_value) +
+                           ", " + std::to_string(info->max_value) + "]");
     rest = rest.substr(0, colon);
   }
   const std::size_t plus = rest.find('+');

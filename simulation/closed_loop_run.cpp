@@ -4,18 +4,22 @@
 #include <cmath>
 #include <sstream>
 
+#include "realtime/monotonic_clock.hpp"
+
 namespace stylet {
 namespace {
 
 // Tries each step of leaving the run; every failure is kept, since a plant that cannot reach its safe state
 // must be reported, never ignored.
-std::string shutDown(PlantDriver& plant) {
+std::string shutDown(PlantDriver& plant, const std::function<void(const std::string&)>& event) {
   std::string problems;
   const auto attempt = [&](const char* what, auto&& call) {
     try {
       call();
+      if (event) event(std::string(what) + ": done");
     } catch (const std::exception& e) {
       problems += std::string(problems.empty() ? "" : "; ") + what + " failed: " + e.what();
+      if (event) event(std::string(what) + " failed: " + e.what());
     }
   };
   attempt("release", [&] { plant.release(); });
@@ -24,13 +28,18 @@ std::string shutDown(PlantDriver& plant) {
   return problems;
 }
 
-ClosedLoopOutcome finish(PlantDriver& plant, int steps, bool stopped, std::string reason) {
-  const std::string problems = shutDown(plant);
-  if (!problems.empty()) {
-    reason += (reason.empty() ? "" : "; ") + problems;
-    stopped = true;
-  }
-  return {steps, stopped, std::move(reason), problems.empty()};
+// Takes the plant through configure, reset (only a plant that resets itself), activate; each transition is
+// an event. Returns the device's limits, if it reports any.
+std::optional<DeviceLimits> start(PlantDriver& plant, const std::function<void(const std::string&)>& event) {
+  const auto step = [&](const char* what, auto&& call) {
+    call();
+    if (event) event(std::string(what) + ": done");
+  };
+  step("configure", [&] { plant.configure(); });
+  if (plant.capabilities().can_reset) step("reset", [&] { plant.reset(); });
+  const std::optional<DeviceLimits> limits = plant.deviceLimits();
+  step("activate", [&] { plant.activate(); });
+  return limits;
 }
 
 }  // namespace
@@ -61,20 +70,36 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
                                 const ReferenceTrajectory& reference, TipSensor& sensor,
                                 const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
                                 StepObserver& observer) {
+  const auto& event = settings.event;
+  const auto finish = [&](int steps, bool stopped, std::string reason) {
+    if (stopped && event) event("stopping: " + reason);
+    const std::string problems = shutDown(plant, event);
+    if (!problems.empty()) {
+      reason += (reason.empty() ? "" : "; ") + problems;
+      stopped = true;
+    }
+    return ClosedLoopOutcome{steps, stopped, std::move(reason), problems.empty()};
+  };
   const ControllerTiming timing = controller.timing();
-  if (auto problem = timingProblem(timing, settings.sample_time_s)) return finish(plant, 0, true, *problem);
-  const double preview_step_s = previewStepS(timing, settings.sample_time_s);
+  if (auto problem = timingProblem(timing, settings.sample_time_s)) return finish(0, true, *problem);
+  const double ts = settings.sample_time_s;
+  const double preview_step_s = previewStepS(timing, ts);
   Eigen::Matrix3Xd preview(3, timing.preview_length);
   PlantShape shape;
   std::optional<Measurement> last_valid;
   double last_valid_time_s = 0.0, last_valid_latency_s = 0.0;
-  double previous_time_s = -1.0;
+  SafetySupervisor safety(limiter.limits());
   try {
-    startPlant(plant);
+    if (const std::optional<DeviceLimits> device = start(plant, event)) {
+      const std::string changed = safety.tighten(*device);
+      if (event)
+        event("device limits applied: " +
+              (changed.empty() ? std::string("none lower than the host's") : changed));
+    }
     controller.reset();
     sensor.reset();
   } catch (const std::exception& e) {
-    return finish(plant, 0, true, std::string("start failed: ") + e.what());
+    return finish(0, true, std::string("start failed: ") + e.what());
   }
   // An observer that cannot record a step (a full disk) ends the run: results nobody can read are no results.
   const auto notify = [&](const StepRecord& record) -> std::optional<std::string> {
@@ -85,34 +110,49 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
       return std::string("recording step ") + std::to_string(record.step) + " failed: " + e.what();
     }
   };
+  const double deadline_s = limiter.limits().controller_deadline_s;
+  const int max_overruns = limiter.limits().max_consecutive_overruns;
+  std::optional<Command> previous_command;
+  int overruns_in_a_row = 0;
+  // Paced runs measure their jitter against the schedule origin + k Ts: the loop's start when the host paces
+  // itself, the arrival of the first measurement when the device paces the loop.
+  const bool hardware_paced = !settings.wall_clock_pacing && plant.capabilities().hardware;
+  const bool paced = settings.wall_clock_pacing || hardware_paced;
+  const double t0 = monotonicSeconds();
+  double origin_s = 0.0;
   for (int k = 0; k <= settings.steps; ++k) {
     if (settings.stop_request) {
       if (auto reason = settings.stop_request()) {
-        ClosedLoopOutcome outcome = finish(plant, k, true, *reason);
+        ClosedLoopOutcome outcome = finish(k, true, *reason);
         outcome.interrupted = true;
         return outcome;
       }
     }
+    if (settings.wall_clock_pacing) sleepUntilSeconds(t0 + k * ts);
     StepRecord record;
     record.step = k;
+    record.wall_time_s = monotonicSeconds() - t0;
     try {
       record.truth = plant.readMeasurement();
       if (sensor.needsShape()) plant.readShape(shape);
     } catch (const std::exception& e) {
-      return finish(plant, k, true, std::string("plant measurement failed: ") + e.what());
+      return finish(k, true, std::string("plant measurement failed: ") + e.what());
     }
-    if (auto problem = limiter.checkMeasurement(record.truth, previous_time_s))
-      return finish(plant, k, true, *problem);
-    previous_time_s = record.truth.time_s;
+    if (k == 0 && hardware_paced) origin_s = record.truth.host_time_s - t0;
+    if (paced && k > 0) record.loop_jitter_s = record.wall_time_s - (origin_s + k * ts);
+    if (auto problem = safety.checkMeasurement(record.truth)) {
+      notify(record);
+      return finish(k, true, *problem);
+    }
     // The reference is indexed by step, so the plant's clock jitter (hardware) does not shift it.
-    const double t_k = k * settings.sample_time_s;
+    const double t_k = k * ts;
     record.reference_mm = reference.positionAt(t_k);
     record.error_mm = (record.truth.tip_position_mm - record.reference_mm).norm();
     SensorReading reading;
     try {
       reading = sensor.observe(record.truth, shape, record.truth.time_s);
     } catch (const std::exception& e) {
-      return finish(plant, k, true, std::string("the sensor failed: ") + e.what());
+      return finish(k, true, std::string("the sensor failed: ") + e.what());
     }
     record.sensor_valid = reading.valid;
     record.sensor_status = reading.status;
@@ -124,8 +164,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
       last_valid_latency_s = reading.latency_s;
     }
     if (!last_valid)
-      return finish(plant, k, true,
-                    std::string("the sensor has no valid reading yet (") + reading.status + ")");
+      return finish(k, true, std::string("the sensor has no valid reading yet (") + reading.status + ")");
     record.measured = *last_valid;
     record.sensor_latency_s = last_valid_latency_s + (record.truth.time_s - last_valid_time_s);
     const double lost_s = record.truth.time_s - last_valid_time_s;
@@ -134,42 +173,67 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
       std::ostringstream why;
       why << "the sensor has had no valid reading for " << lost_s << " s (" << reading.status
           << "), more than sensor.max_lost_s = " << settings.max_sensor_loss_s << " s";
-      return finish(plant, k, true, why.str());
+      return finish(k, true, why.str());
     }
     if (k == settings.steps) {
       record.final_row = true;
-      if (auto problem = notify(record)) return finish(plant, k, true, *problem);
+      if (auto problem = notify(record)) return finish(k, true, *problem);
       break;
     }
     reference.sample(t_k, preview_step_s, preview);
     Command command;
-    const auto start = std::chrono::steady_clock::now();
+    const auto solve_start = std::chrono::steady_clock::now();
     try {
       command = controller.update(record.measured, preview, record.report);
     } catch (const std::exception& e) {
       notify(record);
-      return finish(plant, k, true, std::string("controller failed: ") + e.what());
+      return finish(k, true, std::string("controller failed: ") + e.what());
     }
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
     record.solve_time_us = wall_s * 1e6;
-    if (auto problem = limiter.checkCommand(command, wall_s)) {
+    if (auto problem = safety.checkCommand(command)) {
       notify(record);
-      return finish(plant, k, true, *problem);
+      return finish(k, true, *problem);
     }
-    const LimitedCommand limited = limiter.limit(command);
+    // A late controller: its command answers an old measurement, so the previous one is held for this period;
+    // too many in a row and the run stops.
+    if (deadline_s > 0.0 && wall_s > deadline_s) {
+      ++overruns_in_a_row;
+      record.overrun = true;
+      std::ostringstream what;
+      what << "controller missed its deadline at step " << k << ": " << wall_s * 1e3 << " ms > "
+           << deadline_s * 1e3 << " ms (" << overruns_in_a_row << " in a row)";
+      if (event)
+        event(what.str() + (overruns_in_a_row > max_overruns ? "" : "; the previous command is held"));
+      if (overruns_in_a_row > max_overruns) {
+        notify(record);
+        return finish(
+            k, true,
+            what.str() + ", more than safety.max_consecutive_overruns = " + std::to_string(max_overruns));
+      }
+      command = previous_command.value_or(Command::stop());
+    } else {
+      overruns_in_a_row = 0;
+    }
+    const LimitedCommand limited =
+        record.overrun ? LimitedCommand{command, false} : safety.limit(command, ts);
     record.command = limited.command;
     record.command.sequence = static_cast<std::uint64_t>(k) + 1;
-    record.command.valid_until_s = record.truth.time_s + kCommandLifetimePeriods * settings.sample_time_s;
+    record.command.valid_until_s = record.truth.time_s + kCommandLifetimePeriods * ts;
     record.clamped = limited.clamped;
-    if (auto problem = notify(record)) return finish(plant, k, true, *problem);
+    record.deadline_missed = paced && monotonicSeconds() - t0 > origin_s + (k + 1) * ts;
+    if (auto problem = notify(record)) return finish(k, true, *problem);
     try {
       plant.writeCommand(record.command);
-      plant.advance(settings.sample_time_s);
+      safety.noteSent(record.command);
+      previous_command = record.command;
+      plant.advance(ts);
     } catch (const std::exception& e) {
-      return finish(plant, k, true, std::string("plant failed: ") + e.what());
+      return finish(k, true, std::string("plant failed: ") + e.what());
     }
   }
-  return finish(plant, settings.steps, false, {});
+  return finish(settings.steps, false, {});
 }
 
 }  // namespace stylet

@@ -14,6 +14,7 @@
 #include "simulation/plant_driver.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
+#include "simulation/safety_supervisor.hpp"
 #include "simulation/tip_controller.hpp"
 #include "simulation/tip_sensor.hpp"
 
@@ -34,7 +35,11 @@ struct StepRecord {
   ControllerReport report;
   double solve_time_us = 0.0;
   bool clamped = false;
-  bool final_row = false;  ///< the state after the last command; no command was computed
+  double wall_time_s = 0.0;      ///< host time since the loop started, when this step began
+  double loop_jitter_s = 0.0;    ///< paced runs: how late this step began against t0 + k Ts
+  bool deadline_missed = false;  ///< paced runs: the command went out after the next period had begun
+  bool overrun = false;          ///< the controller was late: the previous command was held instead
+  bool final_row = false;        ///< the state after the last command; no command was computed
 };
 
 class StepObserver {
@@ -50,7 +55,19 @@ struct ClosedLoopSettings {
   std::function<std::optional<std::string>()> stop_request;
   /// A sensor without a valid reading for longer than this stops the run safely (a camera that lost the tip).
   double max_sensor_loss_s = std::numeric_limits<double>::infinity();
+  /// The host sleeps until t0 + k Ts (absolute deadlines) before each step: a simulated plant in real time.
+  bool wall_clock_pacing = false;
+  /// Lifecycle transitions, the device's limits, overruns and the reason of a stop, as they happen.
+  std::function<void(const std::string&)> event;
 };
+
+/// Settings of a run of `steps` periods of sample_time_s, everything else at its default.
+inline ClosedLoopSettings loopSettings(double sample_time_s, int steps) {
+  ClosedLoopSettings settings;
+  settings.sample_time_s = sample_time_s;
+  settings.steps = steps;
+  return settings;
+}
 
 /// A command stays valid this many loop periods past the measurement it answers: a plant never holds a
 /// command after the host has missed one whole period beyond the expected one.

@@ -10,9 +10,14 @@ SafetyLimiter::SafetyLimiter(const SafetyLimits& limits) : limits_(limits) {
   if (!(limits_.max_tension_N > 0.0) ||
       !(limits_.min_insertion_speed_mm_per_s < limits_.max_insertion_speed_mm_per_s) ||
       !(limits_.max_depth_mm > 0.0) || !(limits_.controller_deadline_s >= 0.0) ||
-      !(limits_.max_insertion_force_N > 0.0)) {
+      !(limits_.max_insertion_force_N > 0.0) || !(limits_.max_tension_rate_N_per_s > 0.0) ||
+      !(limits_.workspace_min_mm.array() < limits_.workspace_max_mm.array()).all() ||
+      !(limits_.tension_tolerance_N > 0.0) || !(limits_.tension_disagreement_s >= 0.0) ||
+      limits_.max_consecutive_overruns < 1) {
     throw std::invalid_argument(
-        "safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0, force > 0");
+        "safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0, force > 0, "
+        "tension rate > 0, workspace min < max, tension tolerance > 0, disagreement time >= 0, overruns >= "
+        "1");
   }
 }
 

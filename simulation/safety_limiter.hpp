@@ -4,6 +4,8 @@
 /// Tension and speed are clamped; a non-finite command or measurement, a stale measurement, a missed
 /// deadline, too deep an insertion or too large an insertion force ends the run with a safe stop.
 
+#include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -20,6 +22,12 @@ struct SafetyLimits {
   double max_insertion_force_N = 20.0;  ///< measured axial force, for plants that measure it
   /// Share of steps without a converged controller solution above which the host calls a run failed.
   double max_solver_failure_fraction = 0.1;
+  double max_tension_rate_N_per_s = std::numeric_limits<double>::infinity();  ///< change between commands
+  Eigen::Vector3d workspace_min_mm{-150.0, -150.0, -50.0};  ///< the tip must stay inside this box
+  Eigen::Vector3d workspace_max_mm{150.0, 150.0, 400.0};
+  double tension_tolerance_N = 1.0;      ///< measured vs commanded tension, beyond it for
+  double tension_disagreement_s = 0.25;  ///< this long: a safe stop
+  int max_consecutive_overruns = 3;      ///< controller updates past the deadline in a row before a safe stop
 };
 
 struct LimitedCommand {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stylet/plugin_api.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -192,7 +193,7 @@ TEST(PluginAbi, DriversBuiltAgainstAnOlderAndANewerHeaderRunTheLoop) {
     } observer;
     const ClosedLoopOutcome outcome =
         runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(s.safety),
-                      {0.05, 40, {}}, observer);
+                      loopSettings(0.05, 40), observer);
     EXPECT_FALSE(outcome.stopped_early) << age << ": " << outcome.stop_reason;
     EXPECT_GT(observer.last.truth.tip_position_mm.z(), 20.0) << age;  // it inserted
     EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u)
@@ -211,8 +212,9 @@ TEST(HostSafety, AFailedReleaseIsReportedAndTheRunCountsAsStopped) {
    public:
     void onStep(const StepRecord&) override {}
   } observer;
-  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(s.safety), {0.05, 10, {}}, observer);
+  const ClosedLoopOutcome outcome =
+      runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(s.safety),
+                    loopSettings(0.05, 10), observer);
   EXPECT_TRUE(outcome.stopped_early) << "the run reached its end, but the plant is not known to be safe";
   EXPECT_FALSE(outcome.safe_state_reached);
   EXPECT_NE(outcome.stop_reason.find(
@@ -235,8 +237,9 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
   IdealTipSensor sensor;
   RecordingObserver observer;
-  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(s.safety), {0.05, 50, {}}, observer);
+  const ClosedLoopOutcome outcome =
+      runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(s.safety),
+                    loopSettings(0.05, 50), observer);
   EXPECT_TRUE(outcome.stopped_early);
   EXPECT_EQ(outcome.steps_completed, 3);
   EXPECT_EQ(outcome.stop_reason, "controller returned a non-finite command");
@@ -252,19 +255,33 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   EXPECT_LT((plant->readMeasurement().tip_position_mm - before.tip_position_mm).norm(), 1e-12);
 }
 
-TEST(HostSafety, MissedDeadlineStopsSafely) {
+TEST(HostSafety, MissedDeadlinesHoldThePreviousCommandThenStopSafely) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
   auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
   auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
   IdealTipSensor sensor;
   SafetyLimits limits = s.safety;
   limits.controller_deadline_s = 1e-9;  // no solve is that fast
+  limits.max_consecutive_overruns = 2;
   RecordingObserver observer;
+  std::vector<std::string> events;
+  ClosedLoopSettings settings = loopSettings(0.05, 10);
+  settings.event = [&](const std::string& e) { events.push_back(e); };
   const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(limits), {0.05, 10, {}}, observer);
+                                                  sensor, SafetyLimiter(limits), settings, observer);
   EXPECT_TRUE(outcome.stopped_early);
-  EXPECT_EQ(outcome.steps_completed, 0);
+  EXPECT_EQ(outcome.steps_completed, 2);  // two held periods, the third overrun stops
   EXPECT_NE(outcome.stop_reason.find("missed its deadline"), std::string::npos);
+  EXPECT_NE(outcome.stop_reason.find("3 in a row"), std::string::npos) << outcome.stop_reason;
+  ASSERT_EQ(observer.records.size(), 3u);
+  for (const StepRecord& r : observer.records) EXPECT_TRUE(r.overrun);
+  // Nothing was sent before the first overrun, so what is held is the stop command.
+  EXPECT_EQ(observer.records[0].command.tendon_tensions_N, Eigen::Vector3d::Zero());
+  EXPECT_EQ(observer.records[0].command.insertionSpeed(), 0.0);
+  ASSERT_GE(events.size(), 4u);
+  EXPECT_EQ(events[0], "configure: done");
+  EXPECT_NE(std::find(events.begin(), events.end(), "release: done"), events.end());
+  EXPECT_EQ(events.back(), "cleanup: done");
 }
 
 }  // namespace

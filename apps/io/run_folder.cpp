@@ -15,7 +15,10 @@ namespace {
 
 constexpr const char* kLockFileName = ".stylet.lock";
 
-constexpr std::array<std::string_view, 29> kResultFiles = {"log.csv",
+constexpr std::array<std::string_view, 32> kResultFiles = {"log.csv",
+                                                           "events.log",
+                                                           "emulator.csv",
+                                                           "emulator.log",
                                                            "summary.json",
                                                            "summary.json.tmp",
                                                            "scenario.resolved.yaml",

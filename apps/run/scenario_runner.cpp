@@ -7,11 +7,13 @@
 
 #include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
+#include "apps/io/sha256.hpp"
 #include "apps/run/run_plots.hpp"
 #include "apps/stylet_version.hpp"
 #include "apps/video/shape_frames.hpp"
 #include "apps/video/video_command.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "realtime/realtime_setup.hpp"
 #include "simulation/gaussian_tip_sensor.hpp"
 
 namespace stylet {
@@ -164,6 +166,9 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"input_space", s.input_space},
       {"controller_plugin", plugins.controller_file},
       {"plant_driver", plugins.plant_file},
+      {"plugins_sha256",
+       {{"controller", r.controller_sha256.empty() ? json() : json(r.controller_sha256)},
+        {"plant_driver", r.plant_sha256.empty() ? json() : json(r.plant_sha256)}}},
       {"controller_prediction_step_s", r.prediction_step_s},
       {"stylet_version", kStyletVersion},
       {"stylet_git_commit", kStyletGitCommit},
@@ -175,6 +180,20 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"simulated_time_s", st.simulated_time_s},
       {"real_time_factor", r.wall_time_s > 0 ? st.simulated_time_s / r.wall_time_s : 0.0},
   };
+  std::vector<double> jitter_ms;
+  for (double j : st.loop_jitter_s) jitter_ms.push_back(1e3 * std::abs(j));
+  json realtime = {{"pacing", r.pacing},
+                   {"scheduling", r.scheduling},
+                   {"memory", r.memory},
+                   {"deadline_misses", st.deadline_misses},
+                   {"controller_overruns", st.overrun_steps},
+                   {"max_consecutive_overruns", s.safety.max_consecutive_overruns}};
+  if (r.pacing != "none")
+    realtime["loop_jitter_ms"] = {{"median", percentile(jitter_ms, 0.5)},
+                                  {"p99", percentile(jitter_ms, 0.99)},
+                                  {"max", percentile(jitter_ms, 1.0)},
+                                  {"steps", jitter_ms.size()}};
+  summary["realtime"] = realtime;
   if (r.has_twist) summary["final_tip_twist_rad"] = r.final_tip_twist_rad;
   if (r.shape_truncated) summary["centerline_truncated_at_points"] = s.max_shape_points;
   if (st.max_insertion_force_N) summary["max_insertion_force_N"] = *st.max_insertion_force_N;
@@ -254,10 +273,35 @@ void judge(const Scenario& scenario, RunReport& r) {
   }
 }
 
+// events.log: one line per event with the host time since the run began, flushed as it happens; a hardware
+// run also says each on stderr.
+class EventLog {
+ public:
+  EventLog(const std::filesystem::path& file, bool echo) : file_(file), echo_(echo) {}
+  void operator()(const std::string& event) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    char stamp[32];
+    std::snprintf(stamp, sizeof(stamp), "%.6f ", t);
+    file_ << stamp << event << '\n';
+    file_.flush();
+    if (echo_) std::fprintf(stderr, "%s\n", event.c_str());
+  }
+  void close() { file_.close(); }
+
+ private:
+  CheckedFile file_;
+  bool echo_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,
                       bool show_progress) {
   const std::filesystem::path& out_dir = folder.path();
   RunReport report;
+  if (!scenario.openLoop()) report.controller_sha256 = sha256OfFile(plugins.controller_file);
+  report.plant_sha256 = sha256OfFile(plugins.plant_file);
+  const bool hardware = plugins.plant->capabilities().hardware;
+  report.pacing = scenario.wall_clock_pacing ? "wall_clock" : hardware ? "device" : "none";
   report.prediction_step_s = previewStepS(plugins.controller->timing(), scenario.sample_time_s);
   writeSummary(out_dir / "summary.json", scenario, plugins, report);  // state: running
   writeFileAtomically(
@@ -274,6 +318,15 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   settings.stop_request = [] {
     return interruptionRequested() ? std::optional<std::string>(interruptionText()) : std::nullopt;
   };
+  settings.wall_clock_pacing = scenario.wall_clock_pacing;
+  EventLog events(out_dir / "events.log", hardware);
+  settings.event = [&events](const std::string& e) { events(e); };
+  if (scenario.sched_fifo_priority > 0 || scenario.lock_memory) {
+    const RealtimeSetupResult setup = applyRealtimeSetup(scenario.sched_fifo_priority, scenario.lock_memory);
+    report.scheduling = setup.scheduling;
+    report.memory = setup.memory;
+    events("scheduling: " + setup.scheduling + "; memory: " + setup.memory);
+  }
   const auto start = std::chrono::steady_clock::now();
   {
     ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps, scenario.max_shape_points);
@@ -288,6 +341,7 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
     closeOrStop(report.outcome, [&] { frames.close(); });
   }
   closeOrStop(report.outcome, [&] { log.close(); });
+  closeOrStop(report.outcome, [&] { events.close(); });
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.statistics = log.statistics();
   report.median_solve_us = percentile(report.statistics.solve_times_us, 0.5);

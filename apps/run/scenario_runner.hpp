@@ -42,12 +42,16 @@ struct RunReport {
   std::string state = "running";   ///< running, finished, stopped, interrupted or failed
   std::string reason;              ///< why, unless finished
   double final_tip_twist_rad = 0.0;
-  std::string plot_problem;   ///< empty when the plots were written
-  std::string video_problem;  ///< empty when no video was asked for or it was written
+  std::string controller_sha256, plant_sha256;     ///< of the plugin files; empty for none (open loop)
+  std::string pacing = "none";                     ///< none, wall_clock (the host) or device (the driver)
+  std::string scheduling = "off", memory = "off";  ///< realtime.sched_fifo_priority, realtime.lock_memory
+  std::string plot_problem;                        ///< empty when the plots were written
+  std::string video_problem;                       ///< empty when no video was asked for or it was written
 };
 
-/// Runs and writes into the claimed folder: summary.json first with state running, then the log as the run
-/// goes, the final summary and the plots. Progress goes to stderr when the run takes over a second. A stop
+/// Runs and writes into the claimed folder: summary.json first with state running, then the log and
+/// events.log (lifecycle transitions, device limits, overruns, the stop) as the run goes, the final summary
+/// and the plots. Progress goes to stderr when the run takes over a second. A stop
 /// request (Ctrl-C) ends it at a step boundary as interrupted. Throws OutputError when a result cannot be
 /// written.
 RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,

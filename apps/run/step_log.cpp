@@ -12,7 +12,8 @@ StepLog::StepLog(const std::filesystem::path& csv_path) : csv_(csv_path) {
           "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
           "solver_iterations,solve_time_us,cost,status,unreachable,clamped,insertion_force_N,sensor_status,"
           "sensor_"
-          "latency_s,sensed_true_x_mm,sensed_true_y_mm,sensed_true_z_mm\n";
+          "latency_s,sensed_true_x_mm,sensed_true_y_mm,sensed_true_z_mm,measured_tension1_N,"
+          "measured_tension2_N,measured_tension3_N,wall_time_s,loop_jitter_s,deadline_missed,overrun\n";
   csv_.stream().precision(10);
 }
 
@@ -35,9 +36,16 @@ void StepLog::onStep(const StepRecord& r) {
     csv_ << r.sensor_truth_mm->x() << ',' << r.sensor_truth_mm->y() << ',' << r.sensor_truth_mm->z();
   else
     csv_ << ",,";
-  csv_ << '\n';
+  csv_ << ',';
+  if (t.has_tendon_tensions)  // what the plant measures (load cells on the bench)
+    csv_ << t.tendon_tensions_N(0) << ',' << t.tendon_tensions_N(1) << ',' << t.tendon_tensions_N(2);
+  else
+    csv_ << ",,";
+  csv_ << ',' << r.wall_time_s << ',' << r.loop_jitter_s << ',' << int(r.deadline_missed) << ','
+       << int(r.overrun) << '\n';
   csv_.flush();  // an interrupted run keeps its rows
 
+  if (stats_.rows == 0) first_time_s_ = t.time_s;  // a device's clock does not start at 0
   ++stats_.rows;
   stats_.final_error_mm = r.error_mm;
   stats_.final_position_mm = t.tip_position_mm;
@@ -52,7 +60,10 @@ void StepLog::onStep(const StepRecord& r) {
     stats_.max_sensing_error_mm = std::max(stats_.max_sensing_error_mm, sensing_error);
   }
   if (!r.sensor_valid) ++stats_.sensor_invalid_rows;
-  stats_.simulated_time_s = t.time_s;
+  stats_.simulated_time_s = t.time_s - first_time_s_;
+  if (r.step > 0) stats_.loop_jitter_s.push_back(r.loop_jitter_s);
+  if (r.deadline_missed) ++stats_.deadline_misses;
+  if (r.overrun) ++stats_.overrun_steps;
   if (t.has_insertion_force)
     stats_.max_insertion_force_N = std::max(stats_.max_insertion_force_N.value_or(0.0), t.insertion_force_N);
   if (r.final_row || status.empty()) return;

@@ -26,6 +26,8 @@ struct RunStatistics {
   /// tracking error, without its latency).
   double rms_sensing_error_mm = 0.0, max_sensing_error_mm = 0.0;
   int sensed_rows = 0, sensor_invalid_rows = 0;
+  std::vector<double> loop_jitter_s;  ///< paced runs, from step 1: lateness against the schedule
+  int deadline_misses = 0, overrun_steps = 0;
 };
 
 class StepLog final : public StepObserver {
@@ -41,7 +43,7 @@ class StepLog final : public StepObserver {
  private:
   CheckedFile csv_;
   RunStatistics stats_;
-  double squared_error_sum_ = 0.0, sensing_squared_sum_ = 0.0;
+  double squared_error_sum_ = 0.0, sensing_squared_sum_ = 0.0, first_time_s_ = 0.0;
 };
 
 double percentile(std::vector<double> values, double fraction);

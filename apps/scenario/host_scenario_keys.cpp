@@ -6,6 +6,8 @@
 
 #include "apps/camera/camera_tip_sensor.hpp"
 #include "apps/scenario/plugin_keys.hpp"
+#include "hardware/emulated_actuators.hpp"
+#include "hardware/fault_plan.hpp"
 #include "stylet/plugin_sdk.hpp"
 
 namespace stylet {
@@ -326,6 +328,106 @@ void addSafetyKeys(std::vector<KeySpec>& k) {
           "of its steps ends as failed (exit 1), even though each command was usable.");
   failures.maximum = 1.0;
   k.push_back(atLeast(failures, 0.0));
+  KeySpec rate =
+      positive("safety.max_tension_rate_N_per_s", ValueKind::number, "N/s", ".inf",
+               "Host limit on how fast a commanded tension may change from one command to the next.");
+  rate.allow_infinity = true;
+  k.push_back(rate);
+  k.push_back(key("safety.workspace_min_mm", ValueKind::vector3, "mm", "[-150, -150, -50]",
+                  "Lower corner of the box the tip must stay in; outside it the run stops safely."));
+  k.push_back(key("safety.workspace_max_mm", ValueKind::vector3, "mm", "[150, 150, 400]",
+                  "Upper corner of the tip's workspace box."));
+  k.push_back(
+      positive("safety.tension_tolerance_N", ValueKind::number, "N", "1",
+               "Measured and commanded tensions (plants that measure them) may differ by this much..."));
+  k.push_back(
+      nonNegative("safety.tension_disagreement_s", ValueKind::number, "s", "0.25",
+                  "...for at most this long; longer (a stuck load cell, an overshooting tension loop) "
+                  "stops the run safely."));
+  KeySpec overruns =
+      positive("safety.max_consecutive_overruns", ValueKind::integer, "", "3",
+               "A controller update past safety.controller_deadline_s holds the previous command "
+               "for one period; more than this many in a row stop the run safely.");
+  k.push_back(atLeast(overruns, 1));
+}
+
+// realtime: pacing the loop by the wall clock, and the scheduling it runs with.
+void addRealtimeKeys(std::vector<KeySpec>& k) {
+  k.push_back(choice("realtime.pacing", {"auto", "wall_clock"}, "auto",
+                     "auto: hardware drivers pace the loop on the device's clock (their advance() waits), "
+                     "simulators run as fast as they can; wall_clock: the host also sleeps until t0 + k Ts "
+                     "(absolute deadlines), so a simulated plant runs in real time."));
+  KeySpec priority =
+      nonNegative("realtime.sched_fifo_priority", ValueKind::integer, "", "0",
+                  "Run the loop under SCHED_FIFO at this priority (1-99; 0: leave the scheduler "
+                  "alone). A refusal is reported in summary.json, not fatal.");
+  priority.maximum = 99;
+  k.push_back(priority);
+  k.push_back(
+      key("realtime.lock_memory", ValueKind::boolean, "", "false",
+          "mlockall the process before the run (no page faults in the loop); a refusal is reported."));
+}
+
+// emulator: read only by `stylet emulate`, which stands in for the bench this scenario drives.
+void addEmulatorKeys(std::vector<KeySpec>& k) {
+  const std::string e = "emulator.";
+  k.push_back(
+      key(e + "plant_scenario", ValueKind::file, "", "",
+          "A scenario whose plant (any simulated driver that takes tensions) stands behind the emulated "
+          "bench; `stylet emulate` needs it."));
+  k.push_back(positive(e + "device.max_tension_N", ValueKind::number, "N", "10",
+                       "The device's tension limit, reported in the handshake."));
+  k.push_back(positive(e + "device.max_speed_mm_per_s", ValueKind::number, "mm/s", "20",
+                       "The device's fastest insertion speed."));
+  k.push_back(key(e + "device.min_speed_mm_per_s", ValueKind::number, "mm/s", "-5",
+                  "The device's fastest retraction (negative)."));
+  k.push_back(positive(e + "device.max_depth_mm", ValueKind::number, "mm", "280", "The stage's travel."));
+  KeySpec watchdog =
+      positive(e + "device.watchdog_ms", ValueKind::integer, "ms", "100",
+               "No frame from the host this long: tensions released, stage stopped, fault latched.");
+  watchdog.maximum = 60000;
+  k.push_back(watchdog);
+  KeySpec period = positive(e + "device.state_period_ms", ValueKind::integer, "ms", "5",
+                            "STATE every this long; also the emulated plant's step.");
+  period.maximum = 1000;
+  k.push_back(period);
+  const ActuatorDynamics d;
+  const auto y = [](double value) { return sdk::yamlNumber(value); };
+  k.push_back(positive(e + "actuators.tension_bandwidth_hz", ValueKind::number, "Hz",
+                       y(d.tension_bandwidth_hz),
+                       "Bandwidth of each tendon's closed tension loop (first order)."));
+  k.push_back(positive(e + "actuators.tension_rate_limit_N_per_s", ValueKind::number, "N/s",
+                       y(d.tension_rate_limit_N_per_s), "Fastest change of a tendon's tension."));
+  k.push_back(nonNegative(e + "actuators.load_cell_noise_N", ValueKind::number, "N", y(d.load_cell_noise_N),
+                          "Standard deviation of each load cell's reading."));
+  k.push_back(nonNegative(e + "actuators.load_cell_resolution_N", ValueKind::number, "N",
+                          y(d.load_cell_resolution_N), "One load-cell count (0: none)."));
+  k.push_back(positive(e + "actuators.max_speed_mm_per_s", ValueKind::number, "mm/s", y(d.max_speed_mm_per_s),
+                       "The stage motor's speed limit."));
+  k.push_back(nonNegative(e + "actuators.encoder_resolution_mm", ValueKind::number, "mm",
+                          y(d.encoder_resolution_mm),
+                          "One encoder count; the encoder sits on the motor, before the lead screw."));
+  k.push_back(nonNegative(e + "actuators.backlash_mm", ValueKind::number, "mm", y(d.backlash_mm),
+                          "The lead screw's dead band between motor and stage."));
+  k.push_back(positive(e + "actuators.stall_detect_s", ValueKind::number, "s", y(d.stall_detect_s),
+                       "A motor commanded to move that does not, this long, is a stall (fault latched)."));
+  k.push_back(nonNegative(e + "tracker.rate_hz", ValueKind::number, "Hz", y(d.tip_rate_hz),
+                          "The bench tracker's frame rate (0: the device reports no tip)."));
+  k.push_back(nonNegative(e + "tracker.latency_s", ValueKind::number, "s", y(d.tip_latency_s),
+                          "From a frame's acquisition to its tip in STATE."));
+  k.push_back(nonNegative(e + "tracker.noise_mm", ValueKind::number, "mm", y(d.tip_noise_mm),
+                          "Standard deviation of the reported tip, per axis."));
+  k.push_back(nonNegative(e + "tracker.direction_noise_rad", ValueKind::number, "rad",
+                          y(d.tip_direction_noise_rad),
+                          "Standard deviation of the reported direction, per axis."));
+  KeySpec seed = key(e + "seed", ValueKind::integer, "", "1",
+                     "Seed of the noise, the link corruption and random fault times.");
+  k.push_back(atLeast(seed, 0));
+  k.push_back(
+      key(e + "faults", ValueKind::text, "", "",
+          "Faults to inject, comma-separated: KIND@TIME[+DURATION][:VALUE], TIME in s after the host's "
+          "first ENABLE or \"random\"; KIND one of " +
+              faultKindList() + " (docs/bench.md)."));
 }
 
 void addOutputAndPaperKeys(std::vector<KeySpec>& k) {
@@ -393,6 +495,8 @@ std::vector<KeySpec> hostScenarioKeys() {
     if (k[i].only_when_key.empty()) k[i] = when(k[i], "mode", {"closed_loop"});
   }
   addSafetyKeys(k);
+  addRealtimeKeys(k);
+  addEmulatorKeys(k);
   addOpenLoopAndCalibration(k);
   addOutputAndPaperKeys(k);
   applyPhysicalRanges(k);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/camera/camera_tip_sensor.hpp"
+#include "hardware/bench_emulator.hpp"
 #include "plugins/plugin_configuration.hpp"
 #include "simulation/gaussian_tip_sensor.hpp"
 #include "simulation/open_loop_profile.hpp"
@@ -46,6 +47,11 @@ struct Scenario {
   GaussianSensorSettings gaussian_sensor;
   CameraSensorSettings camera_sensor;
   SafetyLimits safety;
+  bool wall_clock_pacing = false;  ///< realtime.pacing: wall_clock
+  int sched_fifo_priority = 0;     ///< 0: the scheduler is left alone
+  bool lock_memory = false;
+  std::string emulator_plant_scenario;  ///< for `stylet emulate`; empty: none given
+  EmulatorSettings emulator;            ///< the emulated device, actuators, tracker and faults
   bool plots = true;
   bool video = false;  ///< shapes.csv every step and video.mp4 at the end
   int shape_every_steps = 10;
@@ -58,6 +64,18 @@ struct Scenario {
 /// Reads, validates and resolves a scenario file; `overrides` are "key.path=value" (YAML value) applied
 /// first. Throws ScenarioError listing every problem; nothing is run or written.
 Scenario loadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+/// "two scenarios are named X (a.yaml, b.yaml)" when two share a name (their run folders would collide).
+inline std::optional<std::string> duplicateNameProblem(const std::vector<Scenario>& scenarios) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scenarios[i].name == scenarios[j].name)
+        return "two scenarios are named " + scenarios[i].name + " (" + scenarios[j].source_file + ", " +
+               scenarios[i].source_file + ")";
+    }
+  }
+  return std::nullopt;
+}
 
 /// YAML text of a node, block style.
 std::string emitYaml(const YAML::Node& node);

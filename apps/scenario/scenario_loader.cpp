@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <set>
 
 #include "apps/camera/camera_file.hpp"
@@ -278,10 +279,6 @@ void checkCompareMapping(const YAML::Node& resolved, const YAML::Node& root, Sce
   }
 }
 
-Eigen::Vector3d vector3Of(const YAML::Node& node) {
-  return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
-}
-
 void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
   CameraSensorSettings& c = s.camera_sensor;
   c.views = sensor["views"].as<int>();
@@ -298,15 +295,15 @@ void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, Scenario
   c.pixel_noise_std = sensor["pixel_noise_std"].as<double>();
   c.seed = sensor["seed"].as<std::uint64_t>();
   c.max_lost_s = sensor["max_lost_s"].as<double>();
-  c.plane.point_mm = vector3Of(sensor["plane_point_mm"]);
-  c.plane.normal = vector3Of(sensor["plane_normal"]);
-  c.entry_point_mm = vector3Of(sensor["entry_point_mm"]);
-  c.insertion_direction = vector3Of(sensor["insertion_direction"]);
+  c.plane.point_mm = vector3(sensor["plane_point_mm"]);
+  c.plane.normal = vector3(sensor["plane_normal"]);
+  c.entry_point_mm = vector3(sensor["entry_point_mm"]);
+  c.insertion_direction = vector3(sensor["insertion_direction"]);
   if (!(c.insertion_direction.norm() > 1e-9))
     v.fail(lookup(root, "sensor.insertion_direction"), "sensor.insertion_direction", "must not be zero");
   c.needle_radius_mm = sensor["needle_radius_mm"].as<double>();
   const YAML::Node t = sensor["tracker"];
-  const Eigen::Vector3d weights = vector3Of(t["channel_weights"]);
+  const Eigen::Vector3d weights = vector3(t["channel_weights"]);
   c.tracker.channel_weights = {weights.x(), weights.y(), weights.z()};
   c.tracker.channel_offset = t["channel_offset"].as<double>();
   c.tracker.threshold = t["threshold"].as<double>();
@@ -350,6 +347,57 @@ void readSensor(const YAML::Node& sensor, const YAML::Node& root, ScenarioValida
   if (s.sensor_type == "camera") readCameraSensor(sensor, root, v, s);
 }
 
+// The emulator's section: the device it reports, its actuators and tracker, and its faults (checked here, so
+// a misspelt fault is found with the scenario's other problems).
+void readEmulator(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
+  const YAML::Node e = resolved["emulator"];
+  if (e["plant_scenario"]) s.emulator_plant_scenario = e["plant_scenario"].as<std::string>();
+  EmulatorSettings& m = s.emulator;
+  const YAML::Node d = e["device"], a = e["actuators"], t = e["tracker"];
+  const auto micro = [](const YAML::Node& n) { return std::llround(1e3 * n.as<double>()); };
+  m.device.max_tension_mN = static_cast<std::uint32_t>(micro(d["max_tension_N"]));
+  m.device.max_speed_um_per_s = static_cast<std::int32_t>(micro(d["max_speed_mm_per_s"]));
+  m.device.min_speed_um_per_s = static_cast<std::int32_t>(micro(d["min_speed_mm_per_s"]));
+  m.device.max_depth_um = static_cast<std::int32_t>(micro(d["max_depth_mm"]));
+  m.device.watchdog_ms = d["watchdog_ms"].as<std::uint16_t>();
+  m.device.state_period_ms = d["state_period_ms"].as<std::uint16_t>();
+  ActuatorDynamics& x = m.dynamics;
+  x.tension_bandwidth_hz = a["tension_bandwidth_hz"].as<double>();
+  x.tension_rate_limit_N_per_s = a["tension_rate_limit_N_per_s"].as<double>();
+  x.load_cell_noise_N = a["load_cell_noise_N"].as<double>();
+  x.load_cell_resolution_N = a["load_cell_resolution_N"].as<double>();
+  x.max_speed_mm_per_s = a["max_speed_mm_per_s"].as<double>();
+  x.encoder_resolution_mm = a["encoder_resolution_mm"].as<double>();
+  x.backlash_mm = a["backlash_mm"].as<double>();
+  x.stall_detect_s = a["stall_detect_s"].as<double>();
+  x.tip_rate_hz = t["rate_hz"].as<double>();
+  x.tip_latency_s = t["latency_s"].as<double>();
+  x.tip_noise_mm = t["noise_mm"].as<double>();
+  x.tip_direction_noise_rad = t["direction_noise_rad"].as<double>();
+  x.seed = m.seed = e["seed"].as<std::uint64_t>();
+  if (m.device.min_speed_um_per_s >= m.device.max_speed_um_per_s)
+    v.fail(lookup(root, "emulator.device.min_speed_mm_per_s"), "emulator.device.min_speed_mm_per_s",
+           "must be below emulator.device.max_speed_mm_per_s");
+  const std::string faults = e["faults"] ? e["faults"].as<std::string>() : "";
+  std::mt19937_64 random(m.seed);
+  std::size_t begin = 0;
+  while (begin <= faults.size()) {
+    std::size_t end = faults.find(',', begin);
+    if (end == std::string::npos) end = faults.size();
+    std::string one = faults.substr(begin, end - begin);
+    one.erase(0, one.find_first_not_of(" \t"));
+    one.erase(one.find_last_not_of(" \t") + 1);
+    if (!one.empty()) {
+      try {
+        m.faults.push_back(parseFault(one, random));
+      } catch (const FaultSpecError& error) {
+        v.fail(lookup(root, "emulator.faults"), "emulator.faults", error.what());
+      }
+    }
+    begin = end + 1;
+  }
+}
+
 void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
   const YAML::Node safety = resolved["safety"];
   s.safety.max_tension_N = safety["max_tension_N"].as<double>();
@@ -359,6 +407,16 @@ void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
   s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
   s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
   s.safety.max_solver_failure_fraction = safety["max_solver_failure_fraction"].as<double>();
+  s.safety.max_tension_rate_N_per_s = safety["max_tension_rate_N_per_s"].as<double>();
+  s.safety.workspace_min_mm = vector3(safety["workspace_min_mm"]);
+  s.safety.workspace_max_mm = vector3(safety["workspace_max_mm"]);
+  s.safety.tension_tolerance_N = safety["tension_tolerance_N"].as<double>();
+  s.safety.tension_disagreement_s = safety["tension_disagreement_s"].as<double>();
+  s.safety.max_consecutive_overruns = safety["max_consecutive_overruns"].as<int>();
+  const YAML::Node realtime = resolved["realtime"];
+  s.wall_clock_pacing = realtime["pacing"].as<std::string>() == "wall_clock";
+  s.sched_fifo_priority = realtime["sched_fifo_priority"].as<int>();
+  s.lock_memory = realtime["lock_memory"].as<bool>();
   s.plots = resolved["outputs"]["plots"].as<bool>();
   s.video = resolved["outputs"]["video"].as<bool>();
   s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
@@ -431,8 +489,15 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.description = resolved["description"].as<std::string>();
   s.steps = resolved["steps"].as<int>();
   if (closed_loop) readSensor(resolved["sensor"], root, v, s);
+  readEmulator(resolved, root, v, s);
   if (!v.problems.empty()) throw ScenarioError(v.problems);
   readSafetyOutputsAndPaper(resolved, s);
+  try {
+    SafetyLimiter check(s.safety);
+  } catch (const std::invalid_argument& e) {
+    v.fail(lookup(root, "safety"), "safety", e.what());
+    throw ScenarioError(v.problems);
+  }
   s.resolved = resolved;
   return s;
 }

@@ -8,7 +8,7 @@
 #include <stylet/plugin_sdk.hpp>
 
 #include "hardware/bench_host_session.hpp"
-#include "hardware/monotonic_clock.hpp"
+#include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
 namespace {
@@ -56,8 +56,6 @@ class BenchDriver final : public sdk::Driver {
     s_.stale_state_timeout_s = config.number("stale_state_timeout_s");
     s_.max_tip_age_s = config.number("max_tip_age_s");
     s_.rearm = config.boolean("rearm");
-    if (s_.connection == "serial" && s_.device.empty())
-      throw Error(STYLET_INVALID_CONFIG, "device: the serial port to open (e.g. /dev/ttyACM0) is required");
     if (s_.connection == "serial" && !supportedBaudRate(s_.baud_rate))
       throw Error(STYLET_INVALID_CONFIG, "baud_rate: " + std::to_string(s_.baud_rate) +
                                              " is not a standard rate (9600, 19200, 38400, 57600, 115200, "
@@ -65,13 +63,16 @@ class BenchDriver final : public sdk::Driver {
   }
 
   static void declareKeys(sdk::KeyTable& keys) {
-    keys.choice("connection", {"serial", "tcp"}, "serial",
-                "serial: a serial port (termios, raw 8N1); tcp: a TCP connection (the emulator on loopback).");
+    keys.choice(
+        "connection", {"serial", "tcp"}, "serial",
+        "serial: a serial port (termios, raw 8N1); tcp: a TCP connection (the emulator on loopback).");
     keys.text("device", "", "The serial port, e.g. /dev/ttyACM0, or the emulator's pseudo-terminal.");
     keys.integer("baud_rate", "115200", "Serial baud rate (8N1).").atLeast(9600).atMost(4000000);
     keys.text("host", "127.0.0.1", "TCP host.");
     keys.integer("port", "5760", "TCP port.").atLeast(1).atMost(65535);
-    keys.number("handshake_timeout_s", "s", "2", "Wait this long for DEVICE_INFO after HELLO.").above(0).atMost(60);
+    keys.number("handshake_timeout_s", "s", "2", "Wait this long for DEVICE_INFO after HELLO.")
+        .above(0)
+        .atMost(60);
     keys.number("ack_timeout_s", "s", "0.2", "Wait this long for a request's or command's acknowledgement.")
         .above(0)
         .atMost(10);
@@ -90,11 +91,17 @@ class BenchDriver final : public sdk::Driver {
                 "The bench tracker's tip older than this (lost, or never seen) is a device failure.")
         .above(0)
         .atMost(60);
-    keys.boolean("rearm", "false",
-                 "Clear faults the device has latched, at configure. Only when a person has checked the bench.");
+    keys.boolean(
+        "rearm", "false",
+        "Clear faults the device has latched, at configure. Only when a person has checked the bench.");
   }
 
   void configure() override {
+    // Checked here, not at create(): a scenario names its port only when it is run (--set plant.device=...).
+    if (s_.connection == "serial" && s_.device.empty())
+      throw Error(STYLET_INVALID_CONFIG,
+                  "configure: device: no serial port given (--set plant.device=/dev/ttyACM0, or the path "
+                  "`stylet emulate --pty` printed)");
     std::unique_ptr<ByteLink> link;
     try {
       link = s_.connection == "serial" ? openSerialPort(s_.device, s_.baud_rate)
@@ -134,8 +141,10 @@ class BenchDriver final : public sdk::Driver {
   }
 
   void activate() override {
-    const std::uint8_t result = guard("activate", [&] { return session_->request(SBP_ENABLE, s_.ack_timeout_s); });
-    if (result != SBP_ACK_ACCEPTED) throw Error(STYLET_DEVICE_FAILURE, "activate: ENABLE " + ackResultText(result));
+    const std::uint8_t result =
+        guard("activate", [&] { return session_->request(SBP_ENABLE, s_.ack_timeout_s); });
+    if (result != SBP_ACK_ACCEPTED)
+      throw Error(STYLET_DEVICE_FAILURE, "activate: ENABLE " + ackResultText(result));
     deadline_device_s_.reset();
   }
 
@@ -156,7 +165,8 @@ class BenchDriver final : public sdk::Driver {
     });
     const ReceivedState& r = *session_->latestState();
     const sbp_state& st = r.state;
-    m.valid_fields = STYLET_MEASURED_STAGE_POSITION | STYLET_MEASURED_TENDON_TENSIONS | STYLET_MEASURED_HOST_TIME;
+    m.valid_fields =
+        STYLET_MEASURED_STAGE_POSITION | STYLET_MEASURED_TENDON_TENSIONS | STYLET_MEASURED_HOST_TIME;
     m.time_s = 1e-6 * double(st.device_time_us);
     m.host_time_s = r.host_time_s;
     m.stage_position_mm = 1e-3 * st.stage_position_um;
@@ -177,8 +187,10 @@ class BenchDriver final : public sdk::Driver {
       m.insertion_force_N = 1e-3 * st.insertion_force_mN;
     }
     if (!last_tip_ || m.time_s - last_tip_device_s_ > s_.max_tip_age_s)
-      throw Error(STYLET_DEVICE_FAILURE, "read_measurement: the bench tracker has not reported the tip for more "
-                                         "than max_tip_age_s = " + std::to_string(s_.max_tip_age_s) + " s");
+      throw Error(STYLET_DEVICE_FAILURE,
+                  "read_measurement: the bench tracker has not reported the tip for more "
+                  "than max_tip_age_s = " +
+                      std::to_string(s_.max_tip_age_s) + " s");
     if (!deadline_device_s_) deadline_device_s_ = m.time_s;  // advance() counts from the first measurement
   }
 
@@ -187,8 +199,8 @@ class BenchDriver final : public sdk::Driver {
     command.insertion_speed_um_per_s = toMicro(c.insertion_speed_mm_per_s, 1e3, "insertion speed");
     for (int i = 0; i < 3; ++i) command.tension_mN[i] = toMicro(c.tendon_tension_N[i], 1e3, "tension");
     const double until_us = std::floor(c.valid_until_s * 1e6);
-    command.valid_until_us = std::isfinite(until_us) ? static_cast<std::uint64_t>(std::max(0.0, until_us))
-                                                     : ~std::uint64_t{0};
+    command.valid_until_us =
+        std::isfinite(until_us) ? static_cast<std::uint64_t>(std::max(0.0, until_us)) : ~std::uint64_t{0};
     const std::uint16_t sequence = guard("write_command", [&] { return session_->sendCommand(command); });
     const double end = monotonicSeconds() + s_.ack_timeout_s;
     for (;;) {
@@ -199,11 +211,13 @@ class BenchDriver final : public sdk::Driver {
       }
       // A lost ACK: the state's applied sequence tells whether the command took effect.
       const auto& latest = session_->latestState();
-      if (latest && latest->state.applied_command_sequence == sequence && latest->host_time_s > end - s_.ack_timeout_s)
+      if (latest && latest->state.applied_command_sequence == sequence &&
+          latest->host_time_s > end - s_.ack_timeout_s)
         return;
       if (monotonicSeconds() > end)
-        throw Error(STYLET_DEVICE_FAILURE, "write_command: no acknowledgement of command " + std::to_string(sequence) +
-                                               " within " + std::to_string(s_.ack_timeout_s) + " s");
+        throw Error(STYLET_DEVICE_FAILURE, "write_command: no acknowledgement of command " +
+                                               std::to_string(sequence) + " within " +
+                                               std::to_string(s_.ack_timeout_s) + " s");
       guard("write_command", [&] {
         session_->pump(0.0005);
         return 0;
@@ -233,9 +247,9 @@ class BenchDriver final : public sdk::Driver {
       const std::uint8_t result = session_->request(SBP_DISABLE, s_.ack_timeout_s);
       if (result != SBP_ACK_ACCEPTED) throw BenchError("DISABLE " + ackResultText(result));
     } catch (const BenchError& e) {
-      throw Error(STYLET_DEVICE_FAILURE,
-                  std::string("release: ") + e.what() + "; the device's watchdog (" +
-                      std::to_string(info_.watchdog_ms) + " ms) releases the tendons if the link is gone");
+      throw Error(STYLET_DEVICE_FAILURE, std::string("release: ") + e.what() + "; the device's watchdog (" +
+                                             std::to_string(info_.watchdog_ms) +
+                                             " ms) releases the tendons if the link is gone");
     }
   }
 
@@ -258,7 +272,8 @@ class BenchDriver final : public sdk::Driver {
     }
   }
 
-  // Silence, a frozen state and device faults end the run: the device is then in (or going to) its safe state.
+  // Silence, a frozen state and device faults end the run: the device is then in (or going to) its safe
+  // state.
   void checkHealth() {
     const double now = monotonicSeconds();
     if (now - session_->lastFrameHostS() > s_.silence_timeout_s)
@@ -267,8 +282,14 @@ class BenchDriver final : public sdk::Driver {
     if (now - session_->lastFreshStateHostS() > s_.stale_state_timeout_s)
       throw BenchError("stale state: the device's state counter has not moved for " +
                        std::to_string(now - session_->lastFreshStateHostS()) + " s");
+    // A frame or two lost to noise is what CRCs are for; many means the link cannot be trusted.
+    const int bad = session_->recentBadFrames(0.5);
+    if (bad >= 5)
+      throw BenchError("the link is corrupting frames: " + std::to_string(bad) +
+                       " bad CRCs or lengths in 0.5 s");
     const sbp_state& st = session_->latestState()->state;
-    if (st.faults != 0) throw BenchError("the device reports faults: " + faultText(st.faults) + " (it is in its safe state)");
+    if (st.faults != 0)
+      throw BenchError("the device reports faults: " + faultText(st.faults) + " (it is in its safe state)");
   }
 
   BenchDriverSettings s_;
@@ -283,5 +304,5 @@ class BenchDriver final : public sdk::Driver {
 }  // namespace stylet
 
 STYLET_DRIVER_PLUGIN(stylet::BenchDriver, "bench",
-                     "The OncoReach bench over a serial port or TCP (the bench protocol, docs/PROTOCOL.md)", "1.0.0",
-                     STYLET_DRIVER_HARDWARE)
+                     "The OncoReach bench over a serial port or TCP (the bench protocol, docs/PROTOCOL.md)",
+                     "1.0.0", STYLET_DRIVER_HARDWARE)

@@ -1,4 +1,4 @@
-#include "hardware/monotonic_clock.hpp"
+#include "realtime/monotonic_clock.hpp"
 
 #include <cerrno>
 #include <cmath>

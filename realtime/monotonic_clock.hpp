@@ -7,7 +7,8 @@ namespace stylet {
 
 /// CLOCK_MONOTONIC [s].
 double monotonicSeconds();
-/// Sleeps until the monotonic clock reads deadline_s (returns at once when it is past); resumes after signals.
+/// Sleeps until the monotonic clock reads deadline_s (returns at once when it is past); resumes after
+/// signals.
 void sleepUntilSeconds(double deadline_s);
 
 }  // namespace stylet

@@ -1,0 +1,93 @@
+#include "apps/emulate/emulate_command.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <random>
+
+#include "apps/exit_codes.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/run/scenario_runner.hpp"
+#include "apps/scenario/scenario.hpp"
+#include "hardware/bench_emulator.hpp"
+#include "realtime/monotonic_clock.hpp"
+
+namespace stylet {
+namespace {
+
+void say(const std::string& line) { std::fprintf(stderr, "emulator: %s\n", line.c_str()); }
+
+}  // namespace
+
+int runEmulateCommand(const EmulateOptions& options) {
+  if (options.pty == (options.tcp_port >= 0)) {
+    std::cerr << "error: give exactly one of --pty and --tcp PORT\n";
+    return kExitBadInput;
+  }
+  Scenario scenario, plant_scenario;
+  LoadedPlant plant;
+  try {
+    scenario = loadScenario(options.scenario_file, options.overrides);
+    if (scenario.emulator_plant_scenario.empty())
+      throw std::runtime_error(
+          options.scenario_file +
+          ": emulator.plant_scenario: the scenario whose plant stands behind the emulated bench "
+          "is required");
+    plant_scenario = loadScenario(scenario.emulator_plant_scenario);
+    plant = loadScenarioPlant(plant_scenario);
+    if (!plant.plant->capabilities().simulated || plant.plant->capabilities().hardware)
+      throw std::runtime_error(scenario.emulator_plant_scenario + ": plant.driver " +
+                               plant_scenario.plant_driver +
+                               " is not a simulator; the emulator needs one behind it");
+    std::mt19937_64 random(scenario.emulator.seed + 1);
+    for (const std::string& text : options.faults)
+      scenario.emulator.faults.push_back(parseFault(text, random));
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  EmulatorSettings settings = scenario.emulator;
+  settings.log_file = options.log_file;
+  std::signal(SIGPIPE, SIG_IGN);  // a host that closes its socket is an event, not the emulator's end
+  try {
+    startPlant(*plant.plant);
+    BenchEmulator emulator(*plant.plant, settings, say);
+    for (const FaultEvent& f : settings.faults)
+      say("will inject " + f.text + " at " + std::to_string(f.at_s) + " s after the first ENABLE");
+    const double end = options.duration_s > 0.0 ? monotonicSeconds() + options.duration_s : 0.0;
+    const auto stop = [&] { return interruptionRequested() || (end > 0.0 && monotonicSeconds() >= end); };
+    if (options.pty) {
+      PseudoTerminal pty;
+      std::printf("device: %s\n", pty.slavePath().c_str());
+      std::fflush(stdout);
+      const std::unique_ptr<ByteLink> link = pty.takeMaster();
+      say("serving " + pty.slavePath() + " (" + plant_scenario.plant_driver + " plant behind it)");
+      say("ended: " + emulator.serve(*link, stop));
+    } else {
+      TcpListener listener(options.tcp_port);
+      std::printf("tcp: 127.0.0.1:%d\n", listener.port());
+      std::fflush(stdout);
+      say("listening on 127.0.0.1:" + std::to_string(listener.port()));
+      int sessions = 0;
+      while (!stop() && (options.sessions == 0 || sessions < options.sessions)) {
+        if (std::unique_ptr<ByteLink> link = listener.accept(0.0)) {
+          say("host connected");
+          say("host session ended: " + emulator.serve(*link, stop));
+          ++sessions;
+        } else {
+          emulator.idle(0.002);  // the device runs on with no host: watchdog, physics
+        }
+      }
+    }
+    plant.plant->release();
+  } catch (const std::exception& e) {
+    std::cerr << "error: the emulator failed: " << e.what() << "\n";
+    return kExitRunStopped;
+  }
+  return interruptionRequested() ? interruptionExitCode() : kExitOk;
+}
+
+}  // namespace stylet
