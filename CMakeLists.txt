@@ -63,6 +63,15 @@ function(stylet_add_test name source)
                        PROPERTIES ENVIRONMENT "STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}")
 endfunction()
 
+# The same, for tests that run in real time (the bench over a pseudo-terminal): each case alone, so the
+# other tests' load on the two cores cannot make a real-time deadline look missed.
+function(stylet_add_realtime_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json stylet_warnings)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}" RUN_SERIAL TRUE)
+endfunction()
+
 include(cmake/styletPlugin.cmake)
 
 add_subdirectory(realtime)

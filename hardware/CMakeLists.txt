@@ -10,4 +10,4 @@ target_link_libraries(stylet_bench_emulator PUBLIC stylet_bench_link stylet_simu
 stylet_add_test(bench_firmware_test bench_firmware_test.cpp stylet_bench_emulator)
 stylet_add_test(emulated_actuators_test emulated_actuators_test.cpp stylet_bench_emulator)
 stylet_add_test(fault_plan_test fault_plan_test.cpp stylet_bench_emulator)
-stylet_add_test(bench_link_test bench_link_test.cpp stylet_bench_emulator)
+stylet_add_realtime_test(bench_link_test bench_link_test.cpp stylet_bench_emulator)

@@ -75,22 +75,25 @@ struct BenchEmulator::Impl {
   // lock, so the firmware is never kept waiting by it.
   void runPhysics() {
     const double period = 1e-3 * s.device.state_period_ms;
-    double next = start_s;
+    double physics_s = start_s;  // how far the plant has come, on the host's clock
     try {
       while (!stop_physics) {
-        sleepUntilSeconds(next);
-        next += period;
-        if (monotonicSeconds() > next + 20 * period && !behind_reported) {
+        sleepUntilSeconds(physics_s + period);
+        // A plant slower than real time catches up in longer steps (up to ten periods), so the actuators'
+        // state stays close to the device's clock.
+        const double dt = std::clamp(monotonicSeconds() - physics_s, period, 10.0 * period);
+        physics_s += dt;
+        if (monotonicSeconds() > physics_s + 10.0 * period && !behind_reported) {
           behind_reported = true;
           say(deviceS(), "the plant runs slower than real time; its steps fall behind");
         }
         Command command;
         {
           const std::lock_guard<std::mutex> lock(mutex);
-          command = actuators.beginStep(period);
+          command = actuators.beginStep(dt);
         }
         plant.writeCommand(command);
-        plant.advance(period);
+        plant.advance(dt);
         const Measurement after = plant.readMeasurement();
         const std::lock_guard<std::mutex> lock(mutex);
         actuators.finishStep(after);

@@ -65,7 +65,8 @@ void BenchFirmware::handle(const sbp_frame& frame, std::uint64_t now_us) {
     case SBP_HELLO: {
       sbp_hello hello{};
       if (sbp_read_hello(&frame, &hello) != 0) return;
-      // A new session: whatever the last host was doing is over.
+      // A new session: whatever the last host was doing is over, and its command numbering with it.
+      has_applied_ = false;
       if (enabled_) {
         enabled_ = false;
         has_command_ = false;

@@ -53,6 +53,7 @@ void BenchHostSession::handle(const sbp_frame& frame, double now_s) {
   if (frame.type == SBP_STATE) {
     ReceivedState received;
     if (sbp_read_state(&frame, &received.state) != 0) return;
+    last_state_frame_s_ = now_s;
     // A repeated counter (a duplicated frame or a frozen state task) is not news.
     const auto ahead =
         latest_ ? static_cast<std::uint16_t>(received.state.state_counter - latest_->state.state_counter)

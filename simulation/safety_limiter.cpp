@@ -7,18 +7,24 @@
 namespace stylet {
 
 SafetyLimiter::SafetyLimiter(const SafetyLimits& limits) : limits_(limits) {
-  if (!(limits_.max_tension_N > 0.0) ||
-      !(limits_.min_insertion_speed_mm_per_s < limits_.max_insertion_speed_mm_per_s) ||
-      !(limits_.max_depth_mm > 0.0) || !(limits_.controller_deadline_s >= 0.0) ||
-      !(limits_.max_insertion_force_N > 0.0) || !(limits_.max_tension_rate_N_per_s > 0.0) ||
-      !(limits_.workspace_min_mm.array() < limits_.workspace_max_mm.array()).all() ||
-      !(limits_.tension_tolerance_N > 0.0) || !(limits_.tension_disagreement_s >= 0.0) ||
-      limits_.max_consecutive_overruns < 1) {
-    throw std::invalid_argument(
-        "safety limits: need max tension > 0, min speed < max speed, depth > 0, deadline >= 0, force > 0, "
-        "tension rate > 0, workspace min < max, tension tolerance > 0, disagreement time >= 0, overruns >= "
-        "1");
-  }
+  const SafetyLimits& l = limits_;
+  std::string problems;
+  const auto need = [&](bool ok, const char* what) {
+    if (!ok) problems += (problems.empty() ? "" : ", ") + std::string(what);
+  };
+  need(l.max_tension_N > 0.0, "max_tension_N > 0");
+  need(l.min_insertion_speed_mm_per_s < l.max_insertion_speed_mm_per_s,
+       "min_insertion_speed_mm_per_s < max_insertion_speed_mm_per_s");
+  need(l.max_depth_mm > 0.0, "max_depth_mm > 0");
+  need(l.controller_deadline_s >= 0.0, "controller_deadline_s >= 0");
+  need(l.max_insertion_force_N > 0.0, "max_insertion_force_N > 0");
+  need(l.max_tension_rate_N_per_s > 0.0, "max_tension_rate_N_per_s > 0");
+  need((l.workspace_min_mm.array() < l.workspace_max_mm.array()).all(),
+       "workspace_min_mm < workspace_max_mm on every axis");
+  need(l.tension_tolerance_N > 0.0, "tension_tolerance_N > 0");
+  need(l.tension_disagreement_s >= 0.0, "tension_disagreement_s >= 0");
+  need(l.max_consecutive_overruns >= 1, "max_consecutive_overruns >= 1");
+  if (!problems.empty()) throw std::invalid_argument("safety limits: need " + problems);
 }
 
 std::optional<std::string> SafetyLimiter::checkMeasurement(const Measurement& m,

@@ -220,6 +220,7 @@ class BenchDriver final : public sdk::Driver {
                                                std::to_string(s_.ack_timeout_s) + " s");
       guard("write_command", [&] {
         session_->pump(0.0005);
+        checkHealth();  // silence is found as fast while an ACK is awaited
         return 0;
       });
     }
@@ -276,9 +277,11 @@ class BenchDriver final : public sdk::Driver {
   // state.
   void checkHealth() {
     const double now = monotonicSeconds();
-    if (now - session_->lastFrameHostS() > s_.silence_timeout_s)
-      throw BenchError("the device has been silent for " + std::to_string(now - session_->lastFrameHostS()) +
-                       " s (link dropped?)");
+    // No STATE at all is a silent device (a dropped link); STATE that keeps coming with the same counter is a
+    // hung one.
+    if (now - session_->lastStateFrameHostS() > s_.silence_timeout_s)
+      throw BenchError("the device has been silent: no STATE for " +
+                       std::to_string(now - session_->lastStateFrameHostS()) + " s (link dropped?)");
     if (now - session_->lastFreshStateHostS() > s_.stale_state_timeout_s)
       throw BenchError("stale state: the device's state counter has not moved for " +
                        std::to_string(now - session_->lastFreshStateHostS()) + " s");

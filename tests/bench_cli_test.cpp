@@ -1,0 +1,322 @@
+// End-to-end tests of the bench: `stylet emulate` on a pseudo-terminal, `stylet run` through the bench driver
+// on it, as a user runs them: the same controller binary as the simulation, every injected fault ending in
+// the safe state with its reason, the device's watchdog when the host dies, Ctrl-C, and a re-arm after a
+// latched fault.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "tests/cli_helpers.hpp"
+
+extern char** environ;
+
+namespace stylet {
+namespace {
+
+using test::freshDir;
+using test::runStylet;
+using test::summary;
+namespace fs = std::filesystem;
+
+// A short fixed target toward tendon 1: 60 mm deep in 4 s.
+const std::string kBench = "scenarios/bench/fixed_target_plus_y.yaml";
+const std::string kSimulated = "scenarios/multibody/closed_loop_fixed_target_plus_y.yaml";
+const std::string kShort = " --set duration_s=4 --set reference.target_mm=[0,4,60] --set outputs.plots=false";
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// `stylet emulate SCENARIO --pty --log FILE [extra]` in the background, until stop().
+class Emulator {
+ public:
+  Emulator(const fs::path& dir, const std::string& extra = "") : dir_(dir) {
+    fs::create_directories(dir_);
+    const std::string line = std::string(STYLET_BINARY) + " emulate " + kBench + " --pty --log " +
+                             (dir_ / "emulator.csv").string() + " " + extra + " >" +
+                             (dir_ / "emulator.out").string() + " 2>" + (dir_ / "emulator.err").string();
+    // exec: the shell becomes the emulator, so its pid is the emulator's.
+    const std::string exec_line = "exec " + line;
+    const char* argv[] = {"/bin/sh", "-c", exec_line.c_str(), nullptr};
+    EXPECT_EQ(posix_spawn(&pid_, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+    for (int i = 0; i < 200 && device_.empty(); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      const std::string out = readFile(dir_ / "emulator.out");
+      if (out.rfind("device: ", 0) == 0 && out.find('\n') != std::string::npos)
+        device_ = out.substr(8, out.find('\n') - 8);
+    }
+    EXPECT_FALSE(device_.empty()) << readFile(dir_ / "emulator.err");
+  }
+  ~Emulator() { stop(); }
+  const std::string& device() const { return device_; }
+  // Ends it (SIGTERM) unless it ended by itself; returns its stderr.
+  std::string stop() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+      pid_ = -1;
+    }
+    return readFile(dir_ / "emulator.err");
+  }
+  fs::path csv() const { return dir_ / "emulator.csv"; }
+
+ private:
+  fs::path dir_;
+  pid_t pid_ = -1;
+  std::string device_;
+};
+
+struct EmulatorRow {
+  double time_s;
+  int enabled;
+  unsigned faults;
+  double setpoint_tension_N[3], tension_N[3], tip_mm[3];
+};
+
+std::vector<EmulatorRow> emulatorRows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<EmulatorRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() != 15) continue;  // a row cut off by the end
+    rows.push_back(
+        {v[0], int(v[1]), unsigned(v[2]), {v[6], v[7], v[8]}, {v[9], v[10], v[11]}, {v[12], v[13], v[14]}});
+  }
+  return rows;
+}
+
+// Every row of log.csv has the header's number of cells, and the last one is step `last_step`.
+void expectIntactLog(const fs::path& run, int last_step) {
+  std::ifstream in(run / "log.csv");
+  std::string header, line, last;
+  std::getline(in, header);
+  const auto cells = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
+  int rows = 0;
+  while (std::getline(in, line)) {
+    EXPECT_EQ(cells(line), cells(header)) << line;
+    last = line;
+    ++rows;
+  }
+  ASSERT_GT(rows, 0);
+  EXPECT_EQ(std::stoi(last.substr(0, last.find(','))), last_step);
+}
+
+std::string runOn(const Emulator& emulator, const fs::path& out, const std::string& extra = "") {
+  return "run " + kBench + " --out " + out.string() + kShort + " --set plant.device=" + emulator.device() +
+         extra;
+}
+
+TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmulator) {
+  const fs::path dir = freshDir("bench_same_binary", true);
+  const auto direct = runStylet("run " + kSimulated + " --out " + (dir / "direct").string() + kShort);
+  ASSERT_EQ(direct.exit_code, 0) << direct.output;
+  Emulator emulator(dir / "emulator");
+  const auto bench = runStylet(runOn(emulator, dir / "bench"));
+  const std::string emulator_log = emulator.stop();
+  ASSERT_EQ(bench.exit_code, 0) << bench.output << emulator_log;
+  const auto d = summary(dir / "direct"), b = summary(dir / "bench");
+  EXPECT_EQ(b["state"], "finished");
+  EXPECT_EQ(d["plugins_sha256"]["controller"], b["plugins_sha256"]["controller"]);
+  EXPECT_EQ(b["plugins_sha256"]["controller"].get<std::string>().size(), 64u);
+  EXPECT_NE(d["plugins_sha256"]["plant_driver"], b["plugins_sha256"]["plant_driver"]);
+  EXPECT_LT(d["final_error_mm"].get<double>(), 0.5);
+  EXPECT_LT(b["final_error_mm"].get<double>(), 0.5);
+  // The true tip (the plant behind the emulator) ends within 1 mm of the simulated run's.
+  const std::vector<EmulatorRow> rows = emulatorRows(emulator.csv());
+  ASSERT_FALSE(rows.empty());
+  const std::vector<double> final_direct = d["final_position_mm"];
+  double distance = 1e9;  // at the row of the bench run's last step, on the device's clock
+  std::ifstream log(dir / "bench" / "log.csv");
+  std::string line, last;
+  while (std::getline(log, line)) last = line;
+  const double last_time = std::stod(last.substr(last.find(',') + 1));
+  for (const EmulatorRow& r : rows) {
+    if (std::abs(r.time_s - last_time) > 0.003) continue;
+    distance = std::hypot(r.tip_mm[0] - final_direct[0], r.tip_mm[1] - final_direct[1],
+                          r.tip_mm[2] - final_direct[2]);
+  }
+  EXPECT_LT(distance, 1.0);
+  // Paced by the device's clock: real time, jitter measured, no command applied twice.
+  EXPECT_EQ(b["realtime"]["pacing"], "device");
+  EXPECT_GE(b["wall_time_s"].get<double>(), 0.95 * b["simulated_time_s"].get<double>());
+  EXPECT_EQ(b["realtime"]["loop_jitter_ms"]["steps"], b["steps"]);
+  EXPECT_NE(emulator_log.find("commands applied " + std::to_string(b["steps"].get<int>()) + ", refused 0"),
+            std::string::npos)
+      << emulator_log;
+  const std::string events = readFile(dir / "bench" / "events.log");
+  for (const char* transition :
+       {"configure: done", "activate: done", "release: done", "deactivate: done", "cleanup: done"})
+    EXPECT_NE(events.find(transition), std::string::npos) << transition << "\n" << events;
+  expectIntactLog(dir / "bench", b["steps"].get<int>());
+}
+
+struct FaultCase {
+  const char* name;
+  const char* fault;
+  const char* reason;  // in stop_reason
+  double detect_s;     // how long detection may take after the fault begins
+};
+
+class BenchFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(BenchFault, EndsInTheSafeStateWithItsReasonAndAnIntactLog) {
+  const FaultCase& c = GetParam();
+  const fs::path dir = freshDir(std::string("bench_fault_") + c.name, true);
+  Emulator emulator(dir / "emulator", std::string("--fault ") + c.fault);
+  const auto run = runStylet(runOn(emulator, dir / "run"));
+  const std::string emulator_log = emulator.stop();
+  EXPECT_EQ(run.exit_code, 1) << run.output << emulator_log;
+  const auto s = summary(dir / "run");
+  EXPECT_EQ(s["state"], "stopped");
+  const std::string reason = s["stop_reason"];
+  EXPECT_NE(reason.find(c.reason), std::string::npos) << reason;
+  EXPECT_NE(run.output.find(c.reason), std::string::npos) << run.output;  // said on stderr too
+  expectIntactLog(dir / "run", s["steps"].get<int>());
+  // On the device: tensions released (setpoints 0, actuators disabled) within detection + one period.
+  const std::size_t at = emulator_log.find("fault injected");
+  ASSERT_NE(at, std::string::npos) << emulator_log;
+  const double injected_s = std::stod(emulator_log.substr(emulator_log.rfind("t=", at) + 2));
+  double safe_s = -1.0;
+  for (const EmulatorRow& r : emulatorRows(emulator.csv())) {
+    const bool released = r.enabled == 0 && r.setpoint_tension_N[0] == 0 && r.setpoint_tension_N[1] == 0 &&
+                          r.setpoint_tension_N[2] == 0;
+    if (r.time_s >= injected_s && released) {
+      safe_s = r.time_s;
+      break;
+    }
+  }
+  if (std::string(c.name) != "die") {  // a dead emulator logs nothing more
+    ASSERT_GE(safe_s, 0.0) << "the device never reached its safe state\n" << emulator_log;
+    EXPECT_LE(safe_s - injected_s, c.detect_s + 0.05 + 0.02) << emulator_log;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryFault, BenchFault,
+    ::testing::Values(FaultCase{"link_drop", "link_drop@1", "silent", 0.1},
+                      FaultCase{"corrupt_bytes", "corrupt_bytes@1:0.05", "corrupting frames", 0.1},
+                      FaultCase{"delay_frames", "delay_frames@1:0.3", "silent", 0.1},
+                      FaultCase{"stale_state", "stale_state@1", "stale state", 0.1},
+                      FaultCase{"tension_stuck", "tension_stuck@0:1", "disagree with the commanded", 0.3},
+                      FaultCase{"tension_overshoot", "tension_overshoot@0:1.6", "tension limit", 0.3},
+                      FaultCase{"motor_stall", "motor_stall@1", "motor stall", 0.1},
+                      FaultCase{"die", "die@1", "closed", 0.1}),
+    [](const ::testing::TestParamInfo<FaultCase>& param) { return std::string(param.param.name); });
+
+TEST(BenchCli, DuplicatedFramesAreHarmlessAndNoCommandIsAppliedTwice) {
+  const fs::path dir = freshDir("bench_duplicates", true);
+  Emulator emulator(dir / "emulator", "--fault duplicate_frames@0.5+1.5");
+  const auto run = runStylet(runOn(emulator, dir / "run"));
+  const std::string emulator_log = emulator.stop();
+  ASSERT_EQ(run.exit_code, 0) << run.output << emulator_log;
+  const auto s = summary(dir / "run");
+  EXPECT_EQ(s["state"], "finished");
+  const std::string applied = "commands applied " + std::to_string(s["steps"].get<int>()) + ", refused ";
+  const std::size_t at = emulator_log.find(applied);
+  ASSERT_NE(at, std::string::npos) << emulator_log;
+  EXPECT_GT(std::stoi(emulator_log.substr(at + applied.size())), 10) << emulator_log;  // the copies, refused
+}
+
+TEST(BenchCli, WhenTheHostDiesTheDevicesWatchdogReleasesTheTendons) {
+  const fs::path dir = freshDir("bench_host_dies", true);
+  Emulator emulator(dir / "emulator");
+  const auto started = test::shell("(" + std::string(STYLET_BINARY) + " " + runOn(emulator, dir / "run") +
+                                   " >/dev/null 2>&1 & echo $! > " + (dir / "host.pid").string() + ")");
+  ASSERT_EQ(started.exit_code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  const pid_t host = std::stoi(readFile(dir / "host.pid"));
+  ASSERT_EQ(kill(host, SIGKILL), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  const std::string emulator_log = emulator.stop();
+  // The firmware's command expiry (two periods) or its 100 ms watchdog, whichever fires first.
+  EXPECT_NE(emulator_log.find(" latched; tensions released, stage stopped"), std::string::npos)
+      << emulator_log;
+  const std::vector<EmulatorRow> rows = emulatorRows(emulator.csv());
+  ASSERT_FALSE(rows.empty());
+  const EmulatorRow& last = rows.back();
+  EXPECT_EQ(last.enabled, 0);
+  EXPECT_NE(last.faults & (0x01u | 0x80u), 0u);  // watchdog or command expired
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(last.setpoint_tension_N[i], 0.0);
+    EXPECT_LT(last.tension_N[i], 0.05);
+  }
+  // What the host logged before it died is whole.
+  std::ifstream log(dir / "run" / "log.csv");
+  std::string header, line;
+  std::getline(log, header);
+  int rows_logged = 0;
+  while (std::getline(log, line)) ++rows_logged;
+  EXPECT_GT(rows_logged, 20);
+}
+
+TEST(BenchCli, CtrlCIsASafeStopThatLeavesTheDeviceDisabledNotFaulted) {
+  const fs::path dir = freshDir("bench_ctrl_c", true);
+  Emulator emulator(dir / "emulator");
+  const auto r = test::shell(std::string(STYLET_BINARY) + " " + runOn(emulator, dir / "run") +
+                             " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid");
+  const std::string emulator_log = emulator.stop();
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_EQ(summary(dir / "run")["state"], "interrupted");
+  EXPECT_TRUE(summary(dir / "run")["safe_state_reached"].get<bool>());
+  const std::vector<EmulatorRow> rows = emulatorRows(emulator.csv());
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.back().enabled, 0);
+  EXPECT_EQ(rows.back().faults, 0u);
+  EXPECT_NE(emulator_log.find("faults latched: none"), std::string::npos) << emulator_log;
+}
+
+TEST(BenchCli, AfterADroppedLinkTheLatchedWatchdogNeedsAPersonsRearm) {
+  const fs::path dir = freshDir("bench_rearm", true);
+  Emulator emulator(dir / "emulator", "--fault link_drop@1+0.3");
+  const auto first = runStylet(runOn(emulator, dir / "first"));
+  EXPECT_EQ(first.exit_code, 1) << first.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // the link is back
+  const auto second = runStylet(runOn(emulator, dir / "second"));
+  EXPECT_EQ(second.exit_code, 1) << second.output;
+  // The link's loss latched the watchdog or the expiry of the last command, whichever fired first.
+  EXPECT_NE(second.output.find("the device has latched faults ("), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("--set plant.rearm=true"), std::string::npos) << second.output;
+  const auto third = runStylet(runOn(emulator, dir / "third", " --set plant.rearm=true"));
+  const std::string emulator_log = emulator.stop();
+  EXPECT_EQ(third.exit_code, 0) << third.output << emulator_log;
+  EXPECT_NE(emulator_log.find("re-armed: "), std::string::npos) << emulator_log;
+}
+
+TEST(BenchCli, BadBenchInputIsNamed) {
+  const fs::path dir = freshDir("bench_bad_input", true);
+  auto r = runStylet("run " + kBench + " --out " + (dir / "a").string() + kShort);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("device: no serial port given"), std::string::npos) << r.output;
+  r = runStylet("run " + kBench + " --out " + (dir / "b").string() + kShort +
+                " --set plant.device=/nonexistent/tty");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/tty: cannot open"), std::string::npos) << r.output;
+  r = runStylet("run " + kBench + " --out " + (dir / "c").string() + kShort + " --set plant.baud_rate=12345");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("plant.baud_rate"), std::string::npos) << r.output;
+  r = runStylet("emulate scenarios/paper/fixed_target_1.yaml --pty");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("emulator.plant_scenario"), std::string::npos) << r.output;
+  r = runStylet("emulate " + kBench + " --pty --fault stall@1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown kind 'stall'"), std::string::npos) << r.output;
+  r = runStylet("emulate " + kBench + " --pty --tcp 0");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace
+}  // namespace stylet
