@@ -41,6 +41,7 @@ add_library(stylet_app STATIC
   calibrate/trajectory_csv.cpp
   calibrate/calibration_command.cpp
   compare/compare_command.cpp
+  compare/bench_comparison_command.cpp
   sweep/sweep_grid.cpp
   sweep/sweep_command.cpp
   run/scenario_runner.cpp

@@ -9,6 +9,7 @@
 #include "apps/calibrate/calibration_command.hpp"
 #include "apps/camera/camera_calibrate_command.hpp"
 #include "apps/camera/track_command.hpp"
+#include "apps/compare/bench_comparison_command.hpp"
 #include "apps/compare/compare_command.hpp"
 #include "apps/emulate/emulate_command.hpp"
 #include "apps/exit_codes.hpp"
@@ -350,6 +351,17 @@ int main(int argc, char** argv) {
                    "TCP: stop after this many host sessions (0: never)")
       ->check(CLI::NonNegativeNumber);
   emulate->add_option("--set", emulate_options.overrides, "Override a scenario key: key.path=value");
+  stylet::BenchComparisonOptions bench_compare_options;
+  auto* bench_compare = app.add_subcommand(
+      "bench-compare", "Bench runs (through the emulator) against the same scenarios simulated directly");
+  bench_compare
+      ->add_option("runs", bench_compare_options.run_folders, "Run folders in pairs: BENCH_RUN SIM_RUN ...")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  bench_compare
+      ->add_option("--max-difference-mm", bench_compare_options.max_difference_mm,
+                   "Exit 1 when a true final tip is further than this from the simulated one")
+      ->check(CLI::NonNegativeNumber);
   app.add_subcommand("plugins", "List the plugins found, and why any were refused");
   app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)");
 
@@ -389,6 +401,8 @@ int main(int argc, char** argv) {
     track_options.sensor.insertion_direction = vector3(insertion);
     track_options.sensor.tracker.channel_weights = {weights[0], weights[1], weights[2]};
     code = stylet::runTrackCommand(track_options);
+  } else if (*bench_compare) {
+    code = stylet::runBenchComparisonCommand(bench_compare_options);
   } else if (*emulate) {
     code = stylet::runEmulateCommand(emulate_options);
   } else if (*video) {

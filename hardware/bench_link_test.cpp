@@ -105,6 +105,18 @@ TEST(BenchLink, SilenceFromTheHostFiresTheDevicesWatchdog) {
   EXPECT_EQ(host.request(SBP_ENABLE, 0.5), SBP_ACK_ACCEPTED);
 }
 
+TEST(BenchLink, ADeviceThatNeverAnswersFailsTheHandshakeWithTheReason) {
+  PseudoTerminal pty;  // nobody serves the other end
+  BenchHostSession host(openSerialPort(pty.slavePath(), 115200), 0.02);
+  try {
+    host.handshake(0.3);
+    FAIL();
+  } catch (const BenchError& e) {
+    EXPECT_NE(std::string(e.what()).find("no DEVICE_INFO answer to HELLO within"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(BenchLink, AConnectionRefusedOrAMissingPortNamesTheEndpoint) {
   try {
     openSerialPort("/nonexistent/ttyX", 115200);

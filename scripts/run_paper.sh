@@ -8,6 +8,9 @@
 #   results/asymmetry/   the directional-asymmetry study (shared vs per-tendon c)
 #   results/camera/      the bench through the rendered camera: calibration of both cameras from rendered
 #                        checkerboards, the closed loops through them (the moving target with video.mp4)
+#   results/bench/       the bench experiments through the bench driver and its emulator (a pseudo-terminal,
+#                        the multibody plant behind it) at 20 Hz in real time, against the same scenarios
+#                        simulated directly; the 100 Hz real-time loop over loopback TCP
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
@@ -27,3 +30,10 @@ $stylet run scenarios/camera/closed_loop_fixed_target_*.yaml --out results/camer
 $stylet run scenarios/camera/closed_loop_moving_target.yaml --out results/camera/closed_loop_moving_target \
   --set outputs.video=true
 echo "video of the multibody moving-target insertion through two cameras: results/camera/closed_loop_moving_target/video.mp4"
+for scenario in fixed_target_plus_y fixed_target_minus_y moving_target realtime_100hz_tcp; do
+  bash scripts/run_on_emulator.sh scenarios/bench/$scenario.yaml --out results/bench/$scenario
+done
+$stylet bench-compare results/bench/fixed_target_plus_y results/multibody/closed_loop_fixed_target_plus_y \
+  results/bench/fixed_target_minus_y results/multibody/closed_loop_fixed_target_minus_y \
+  results/bench/moving_target results/multibody/closed_loop_moving_target \
+  results/bench/realtime_100hz_tcp results/multibody/closed_loop_moving_target --max-difference-mm 1

@@ -162,6 +162,17 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
        {"configure: done", "activate: done", "release: done", "deactivate: done", "cleanup: done"})
     EXPECT_NE(events.find(transition), std::string::npos) << transition << "\n" << events;
   expectIntactLog(dir / "bench", b["steps"].get<int>());
+  // stylet bench-compare says the same, from the run folders.
+  fs::copy_file(emulator.csv(), dir / "bench" / "emulator.csv");
+  const auto compared = runStylet("bench-compare " + (dir / "bench").string() + " " +
+                                  (dir / "direct").string() + " --max-difference-mm 1");
+  EXPECT_EQ(compared.exit_code, 0) << compared.output;
+  EXPECT_NE(compared.output.find(" yes "), std::string::npos) << compared.output;
+  fs::remove(dir / "bench" / "emulator.csv");
+  const auto missing =
+      runStylet("bench-compare " + (dir / "bench").string() + " " + (dir / "direct").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("emulator.csv: cannot be read"), std::string::npos) << missing.output;
 }
 
 struct FaultCase {

@@ -1,0 +1,110 @@
+#include "apps/compare/bench_comparison_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/exit_codes.hpp"
+#include "apps/io/command_input_error.hpp"
+#include "apps/video/run_log.hpp"
+#include "apps/video/shape_frames.hpp"
+
+namespace stylet {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json readSummary(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  if (!in) throw CommandInputError((run / "summary.json").string() + ": cannot be read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw CommandInputError((run / "summary.json").string() + ": " + e.what());
+  }
+}
+
+Eigen::Vector3d position(const nlohmann::json& summary, const fs::path& run) {
+  const auto& p = summary.at("final_position_mm");
+  if (!p.is_array() || p.size() != 3)
+    throw CommandInputError((run / "summary.json").string() + ": no final_position_mm");
+  return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+}
+
+// The tip of the plant behind the emulator at device time time_s (the row nearest it in emulator.csv).
+Eigen::Vector3d trueTipAt(const fs::path& csv, double time_s) {
+  std::ifstream in(csv);
+  if (!in)
+    throw CommandInputError(csv.string() +
+                            ": cannot be read (run the bench scenario with scripts/run_on_emulator.sh)");
+  std::string line;
+  std::getline(in, line);
+  double best = INFINITY;
+  Eigen::Vector3d tip = Eigen::Vector3d::Constant(NAN);
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (v.size() != 15) continue;  // the last row of a killed emulator may be cut off
+    if (std::abs(v[0] - time_s) < best) {
+      best = std::abs(v[0] - time_s);
+      tip = {v[12], v[13], v[14]};
+    }
+  }
+  if (!tip.allFinite() || best > 0.1)
+    throw CommandInputError(csv.string() + ": no row near the bench run's last step at " +
+                            std::to_string(time_s) + " s");
+  return tip;
+}
+
+}  // namespace
+
+int runBenchComparisonCommand(const BenchComparisonOptions& options) {
+  if (options.run_folders.empty() || options.run_folders.size() % 2 != 0) {
+    std::cerr << "error: give run folders in pairs: BENCH_RUN SIM_RUN ...\n";
+    return kExitBadInput;
+  }
+  int code = kExitOk;
+  std::printf("%-26s %-9s %14s %14s %18s %18s %11s %7s\n", "bench run", "same .so", "bench err mm",
+              "sim err mm", "tracked tip - sim", "true tip - sim mm", "jitter p99", "misses");
+  try {
+    for (std::size_t i = 0; i < options.run_folders.size(); i += 2) {
+      const fs::path bench = options.run_folders[i], sim = options.run_folders[i + 1];
+      const nlohmann::json b = readSummary(bench), s = readSummary(sim);
+      const std::vector<LoggedStep> steps = readRunLog(bench / "log.csv");
+      if (steps.empty()) throw CommandInputError((bench / "log.csv").string() + ": no steps");
+      const Eigen::Vector3d sim_tip = position(s, sim);
+      const double tracked = (position(b, bench) - sim_tip).norm();
+      const double truth = (trueTipAt(bench / "emulator.csv", steps.back().time_s) - sim_tip).norm();
+      const bool same =
+          b.value("plugins_sha256", nlohmann::json::object()).value("controller", nlohmann::json()) ==
+              s.value("plugins_sha256", nlohmann::json::object()).value("controller", nlohmann::json()) &&
+          !b["plugins_sha256"]["controller"].is_null();
+      const auto& rt = b.value("realtime", nlohmann::json::object());
+      const double jitter = rt.contains("loop_jitter_ms") ? rt["loop_jitter_ms"].value("p99", NAN) : NAN;
+      std::printf("%-26s %-9s %14.3f %14.3f %18.3f %18.3f %8.3f ms %7d\n", bench.filename().string().c_str(),
+                  same ? "yes" : "NO", b.value("final_error_mm", NAN), s.value("final_error_mm", NAN),
+                  tracked, truth, jitter, rt.value("deadline_misses", 0));
+      if (!same || (options.max_difference_mm > 0.0 && !(truth <= options.max_difference_mm)))
+        code = kExitRunStopped;
+    }
+  } catch (const CommandInputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const RunDataError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "error: a summary.json without the expected fields: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return code;
+}
+
+}  // namespace stylet
