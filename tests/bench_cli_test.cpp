@@ -331,3 +331,33 @@ TEST(BenchCli, BadBenchInputIsNamed) {
 
 }  // namespace
 }  // namespace stylet
+
+namespace stylet {
+namespace {
+
+TEST(RealtimeCli, WallClockPacingRunsASimulatedPlantInRealTimeAndReportsItsJitter) {
+  const fs::path out = freshDir("realtime_wall_clock");
+  const auto r = runStylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                           " --set steps=20 --set realtime.pacing=wall_clock --set realtime.sched_fifo_priority=10 "
+                           "--set outputs.plots=false");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary(out);
+  EXPECT_EQ(s["realtime"]["pacing"], "wall_clock");
+  EXPECT_GE(s["wall_time_s"].get<double>(), 0.95);  // 20 periods of 50 ms
+  EXPECT_EQ(s["realtime"]["loop_jitter_ms"]["steps"], 20);
+  EXPECT_EQ(s["realtime"]["deadline_misses"], 0);
+  const std::string scheduling = s["realtime"]["scheduling"];
+  EXPECT_TRUE(scheduling == "SCHED_FIFO priority 10" || scheduling.rfind("refused: ", 0) == 0) << scheduling;
+  EXPECT_NE(readFile(out / "events.log").find("scheduling: "), std::string::npos);
+  // Without pacing the same run takes a fraction of that.
+  const fs::path fast = freshDir("realtime_none");
+  ASSERT_EQ(runStylet("run scenarios/paper/fixed_target_1.yaml --out " + fast.string() +
+                      " --set steps=20 --set outputs.plots=false")
+                .exit_code,
+            0);
+  EXPECT_EQ(summary(fast)["realtime"]["pacing"], "none");
+  EXPECT_LT(summary(fast)["wall_time_s"].get<double>(), 0.5 * s["wall_time_s"].get<double>());
+}
+
+}  // namespace
+}  // namespace stylet
