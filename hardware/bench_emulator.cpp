@@ -1,5 +1,10 @@
 #include "hardware/bench_emulator.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -74,6 +79,11 @@ struct BenchEmulator::Impl {
   // The plant's thread: a step every state period at absolute deadlines; the plant is advanced outside the
   // lock, so the firmware is never kept waiting by it.
   void runPhysics() {
+    // Below the firmware's loop: as on a microcontroller, where the link's interrupts preempt the control
+    // task, the plant's computation never holds back a STATE or an ACK (raising niceness needs no privilege).
+    sched_param normal{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);  // never real-time, even if the loop is
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
     const double period = 1e-3 * s.device.state_period_ms;
     double physics_s = start_s;  // how far the plant has come, on the host's clock
     try {
@@ -95,9 +105,13 @@ struct BenchEmulator::Impl {
         plant.writeCommand(command);
         plant.advance(dt);
         const Measurement after = plant.readMeasurement();
-        const std::lock_guard<std::mutex> lock(mutex);
-        actuators.finishStep(after);
-        logRow();
+        ActuatorTruth truth;
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          actuators.finishStep(after);
+          truth = actuators.truth();
+        }
+        logRow(truth);  // outside the lock: a slow disk must not hold back the firmware
       }
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(mutex);
@@ -180,9 +194,8 @@ struct BenchEmulator::Impl {
     actuators.setTensionGain(overshoot != nullptr ? overshoot->value : 1.0);
     actuators.stallMotor(active(FaultKind::motor_stall) != nullptr);
   }
-  void logRow() {
+  void logRow(const ActuatorTruth& t) {
     if (log == nullptr) return;
-    const ActuatorTruth& t = actuators.truth();
     std::fprintf(log, "%.6f,%d,%u,%.6g,%.6f,%.6f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", t.time_s,
                  enabled_now.load() ? 1 : 0, faults_now.load(), t.setpoint_speed_mm_per_s,
                  t.motor_position_mm, t.stage_position_mm, t.setpoint_tension_N[0], t.setpoint_tension_N[1],

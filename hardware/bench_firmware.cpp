@@ -163,8 +163,13 @@ void BenchFirmware::tick(std::uint64_t now_us) {
   if (tension_over && (faults_ & SBP_FAULT_TENSION_LIMIT) == 0)
     latch(SBP_FAULT_TENSION_LIMIT, now_us, "a load cell reads above the tension limit");
   if (now_us < next_state_us_) return;
-  next_state_us_ = (next_state_us_ == 0 ? now_us : next_state_us_) + 1000ull * description_.state_period_ms;
-  if (next_state_us_ <= now_us) next_state_us_ = now_us + 1000ull * description_.state_period_ms;
+  // On a fixed grid, as a hardware timer would: a late tick skips the slots it missed but keeps the phase,
+  // and the state is stamped with its slot (when it was due), so a late send is seen as late, never as the
+  // next slot's state arriving early.
+  const std::uint64_t period_us = 1000ull * description_.state_period_ms;
+  if (next_state_us_ == 0) next_state_us_ = now_us;
+  const std::uint64_t slot_us = next_state_us_ + period_us * ((now_us - next_state_us_) / period_us);
+  next_state_us_ = slot_us + period_us;
   sbp_frame out;
   if (state_frozen_) {  // the state task hung: the same message again
     sbp_make_state(&out, sequence_++, &frozen_state_);
@@ -172,7 +177,7 @@ void BenchFirmware::tick(std::uint64_t now_us) {
     return;
   }
   sbp_state state{};
-  state.device_time_us = now_us;
+  state.device_time_us = slot_us;
   state.state_counter = ++state_counter_;
   state.stage_position_um = readings.stage_position_um;
   state.stage_speed_um_per_s = readings.stage_speed_um_per_s;

@@ -191,6 +191,16 @@ TEST_F(FirmwareTest, SendsStateEveryPeriodAndRepeatsItWhenFrozen) {
   EXPECT_EQ(lastState().device_time_us, 20'000u);
 }
 
+TEST_F(FirmwareTest, ALateTickKeepsTheStateGridsPhase) {
+  firmware.tick(0);
+  firmware.tick(12'000);  // late: the 5 ms slot is gone; the 10 ms one goes out now, stamped 10 ms
+  EXPECT_EQ(firmware.nextStateDueUs(), 15'000u);
+  EXPECT_EQ(received.size(), 2u);
+  EXPECT_EQ(lastState().device_time_us, 10'000u);
+  firmware.tick(15'000);
+  EXPECT_EQ(lastState().device_time_us, 15'000u);
+}
+
 TEST_F(FirmwareTest, ANewSessionWhileEnabledStopsTheActuators) {
   request(SBP_ENABLE, 0);
   command(3000, 10, 90'000, 2);

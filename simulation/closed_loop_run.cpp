@@ -1,5 +1,6 @@
 #include "simulation/closed_loop_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -115,7 +116,8 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
   std::optional<Command> previous_command;
   int overruns_in_a_row = 0;
   // Paced runs measure their jitter against the schedule origin + k Ts: the loop's start when the host paces
-  // itself, the arrival of the first measurement when the device paces the loop.
+  // itself; when the device paces the loop, the earliest start seen so far (each step's start less k Ts), so
+  // jitter is how much later than the best case a step began, not an offset from one lucky first sample.
   const bool hardware_paced = !settings.wall_clock_pacing && plant.capabilities().hardware;
   const bool paced = settings.wall_clock_pacing || hardware_paced;
   const double t0 = monotonicSeconds();
@@ -138,7 +140,8 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     } catch (const std::exception& e) {
       return finish(k, true, std::string("plant measurement failed: ") + e.what());
     }
-    if (k == 0 && hardware_paced) origin_s = record.truth.host_time_s - t0;
+    if (hardware_paced)
+      origin_s = k == 0 ? record.wall_time_s : std::min(origin_s, record.wall_time_s - k * ts);
     if (paced && k > 0) record.loop_jitter_s = record.wall_time_s - (origin_s + k * ts);
     if (auto problem = safety.checkMeasurement(record.truth)) {
       notify(record);
@@ -220,7 +223,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
         record.overrun ? LimitedCommand{command, false} : safety.limit(command, ts);
     record.command = limited.command;
     record.command.sequence = static_cast<std::uint64_t>(k) + 1;
-    record.command.valid_until_s = record.truth.time_s + kCommandLifetimePeriods * ts;
+    record.command.valid_until_s = record.truth.time_s + limiter.limits().command_lifetime_periods * ts;
     record.clamped = limited.clamped;
     record.deadline_missed = paced && monotonicSeconds() - t0 > origin_s + (k + 1) * ts;
     if (auto problem = notify(record)) return finish(k, true, *problem);

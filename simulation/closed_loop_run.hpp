@@ -69,10 +69,6 @@ inline ClosedLoopSettings loopSettings(double sample_time_s, int steps) {
   return settings;
 }
 
-/// A command stays valid this many loop periods past the measurement it answers: a plant never holds a
-/// command after the host has missed one whole period beyond the expected one.
-constexpr double kCommandLifetimePeriods = 2.0;
-
 struct ClosedLoopOutcome {
   int steps_completed = 0;
   bool stopped_early = false;

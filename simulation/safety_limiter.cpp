@@ -24,6 +24,7 @@ SafetyLimiter::SafetyLimiter(const SafetyLimits& limits) : limits_(limits) {
   need(l.tension_tolerance_N > 0.0, "tension_tolerance_N > 0");
   need(l.tension_disagreement_s >= 0.0, "tension_disagreement_s >= 0");
   need(l.max_consecutive_overruns >= 1, "max_consecutive_overruns >= 1");
+  need(l.command_lifetime_periods >= 1.0, "command_lifetime_periods >= 1");
   if (!problems.empty()) throw std::invalid_argument("safety limits: need " + problems);
 }
 

@@ -28,6 +28,9 @@ struct SafetyLimits {
   double tension_tolerance_N = 1.0;      ///< measured vs commanded tension, beyond it for
   double tension_disagreement_s = 0.25;  ///< this long: a safe stop
   int max_consecutive_overruns = 3;      ///< controller updates past the deadline in a row before a safe stop
+  /// A command stays valid this many loop periods past the measurement it answers; the plant (the device)
+  /// stops on its own when no newer one came by then.
+  double command_lifetime_periods = 2.0;
 };
 
 struct LimitedCommand {

@@ -48,7 +48,8 @@ add_dependencies(plugin_loader_test ${STYLET_TEST_PLUGINS} stylet_controller_bil
 stylet_add_test(cli_test cli_test.cpp stylet_app)
 stylet_add_test(robustness_cli_test robustness_cli_test.cpp stylet_app)
 stylet_add_realtime_test(bench_cli_test bench_cli_test.cpp stylet_app)
-target_compile_definitions(bench_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
+target_compile_definitions(bench_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+                           $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(bench_cli_test stylet)
 stylet_add_test(camera_cli_test camera_cli_test.cpp stylet_app)
 target_compile_definitions(camera_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
@@ -56,7 +57,7 @@ add_dependencies(camera_cli_test stylet)
 target_compile_definitions(robustness_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
 add_dependencies(robustness_cli_test stylet ${STYLET_TEST_PLUGINS})
-target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>" STYLET_PROJECT_VERSION="${PROJECT_VERSION}"
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
 add_dependencies(cli_test stylet ${STYLET_TEST_PLUGINS})
 

@@ -134,6 +134,12 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
   EXPECT_EQ(b["plugins_sha256"]["controller"].get<std::string>().size(), 64u);
   EXPECT_NE(d["plugins_sha256"]["plant_driver"], b["plugins_sha256"]["plant_driver"]);
   EXPECT_LT(d["final_error_mm"].get<double>(), 0.5);
+#ifdef STYLET_SANITIZED
+  // Under the sanitizers the multibody plant may be slower than real time; the emulator is then no real-time
+  // bench, and its results no measure of one (the normal build asserts them).
+  if (emulator_log.find("slower than real time") != std::string::npos)
+    GTEST_SKIP() << "the sanitized multibody plant fell behind real time: " << emulator_log;
+#endif
   EXPECT_LT(b["final_error_mm"].get<double>(), 0.5);
   // The true tip (the plant behind the emulator) ends within 1 mm of the simulated run's.
   const std::vector<EmulatorRow> rows = emulatorRows(emulator.csv());
@@ -248,7 +254,12 @@ TEST(BenchCli, WhenTheHostDiesTheDevicesWatchdogReleasesTheTendons) {
   const auto started = test::shell("(" + std::string(STYLET_BINARY) + " " + runOn(emulator, dir / "run") +
                                    " >/dev/null 2>&1 & echo $! > " + (dir / "host.pid").string() + ")");
   ASSERT_EQ(started.exit_code, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  const auto loggedRows = [&] {
+    std::ifstream in(dir / "run" / "log.csv");
+    return std::count(std::istreambuf_iterator<char>(in), {}, '\n') - 1;
+  };
+  for (int i = 0; i < 200 && loggedRows() < 25; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const pid_t host = std::stoi(readFile(dir / "host.pid"));
   ASSERT_EQ(kill(host, SIGKILL), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
@@ -337,9 +348,10 @@ namespace {
 
 TEST(RealtimeCli, WallClockPacingRunsASimulatedPlantInRealTimeAndReportsItsJitter) {
   const fs::path out = freshDir("realtime_wall_clock");
-  const auto r = runStylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
-                           " --set steps=20 --set realtime.pacing=wall_clock --set realtime.sched_fifo_priority=10 "
-                           "--set outputs.plots=false");
+  const auto r =
+      runStylet("run scenarios/paper/fixed_target_1.yaml --out " + out.string() +
+                " --set steps=20 --set realtime.pacing=wall_clock --set realtime.sched_fifo_priority=10 "
+                "--set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = summary(out);
   EXPECT_EQ(s["realtime"]["pacing"], "wall_clock");

@@ -106,7 +106,7 @@ TEST(Cli, PluginsListsWhatItFoundAndWhyItRefusedOthers) {
 TEST(Cli, VersionNamesTheCommitAndTheSummaryRecordsIt) {
   const Result v = runStylet("--version");
   EXPECT_EQ(v.exit_code, 0);
-  EXPECT_NE(v.output.find("stylet 0.5.0 (commit "), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("stylet " STYLET_PROJECT_VERSION " (commit "), std::string::npos) << v.output;
   EXPECT_NE(v.output.find("plugin ABI 4"), std::string::npos) << v.output;
   const fs::path out = freshDir("version");
   ASSERT_EQ(
@@ -115,7 +115,7 @@ TEST(Cli, VersionNamesTheCommitAndTheSummaryRecordsIt) {
           .exit_code,
       0);
   const auto s = summary(out);
-  EXPECT_EQ(s["stylet_version"], "0.5.0");
+  EXPECT_EQ(s["stylet_version"], STYLET_PROJECT_VERSION);
   EXPECT_GE(s["stylet_git_commit"].get<std::string>().size(), 7u);
   EXPECT_DOUBLE_EQ(s["controller_prediction_step_s"].get<double>(), 0.05);
   const Result none = runStylet("");

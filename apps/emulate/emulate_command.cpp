@@ -11,6 +11,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "hardware/bench_emulator.hpp"
 #include "realtime/monotonic_clock.hpp"
+#include "realtime/realtime_setup.hpp"
 
 namespace stylet {
 namespace {
@@ -52,6 +53,8 @@ int runEmulateCommand(const EmulateOptions& options) {
   EmulatorSettings settings = scenario.emulator;
   settings.log_file = options.log_file;
   std::signal(SIGPIPE, SIG_IGN);  // a host that closes its socket is an event, not the emulator's end
+  if (scenario.emulator_sched_fifo_priority > 0)  // before the plant's thread exists, which then leaves it
+    say("scheduling: " + applyRealtimeSetup(scenario.emulator_sched_fifo_priority, false).scheduling);
   try {
     startPlant(*plant.plant);
     BenchEmulator emulator(*plant.plant, settings, say);

@@ -349,6 +349,12 @@ void addSafetyKeys(std::vector<KeySpec>& k) {
                "A controller update past safety.controller_deadline_s holds the previous command "
                "for one period; more than this many in a row stop the run safely.");
   k.push_back(atLeast(overruns, 1));
+  KeySpec lifetime =
+      key("safety.command_lifetime_periods", ValueKind::number, "", "2",
+          "Each command is valid this many loop periods past the measurement it answers; a driver "
+          "(and the bench's firmware) stops on its own when no newer one came by then.");
+  lifetime.maximum = 100;
+  k.push_back(atLeast(lifetime, 1));
 }
 
 // realtime: pacing the loop by the wall clock, and the scheduling it runs with.
@@ -420,6 +426,12 @@ void addEmulatorKeys(std::vector<KeySpec>& k) {
   k.push_back(nonNegative(e + "tracker.direction_noise_rad", ValueKind::number, "rad",
                           y(d.tip_direction_noise_rad),
                           "Standard deviation of the reported direction, per axis."));
+  KeySpec fifo =
+      nonNegative(e + "sched_fifo_priority", ValueKind::integer, "", "0",
+                  "Run the emulated firmware's loop under SCHED_FIFO at this priority (0: no); its plant "
+                  "thread stays a normal, lower-priority one. A refusal is reported.");
+  fifo.maximum = 99;
+  k.push_back(fifo);
   KeySpec seed = key(e + "seed", ValueKind::integer, "", "1",
                      "Seed of the noise, the link corruption and random fault times.");
   k.push_back(atLeast(seed, 0));

@@ -50,8 +50,9 @@ struct Scenario {
   bool wall_clock_pacing = false;  ///< realtime.pacing: wall_clock
   int sched_fifo_priority = 0;     ///< 0: the scheduler is left alone
   bool lock_memory = false;
-  std::string emulator_plant_scenario;  ///< for `stylet emulate`; empty: none given
-  EmulatorSettings emulator;            ///< the emulated device, actuators, tracker and faults
+  std::string emulator_plant_scenario;   ///< for `stylet emulate`; empty: none given
+  EmulatorSettings emulator;             ///< the emulated device, actuators, tracker and faults
+  int emulator_sched_fifo_priority = 0;  ///< the emulated firmware loop's SCHED_FIFO priority; 0: none
   bool plots = true;
   bool video = false;  ///< shapes.csv every step and video.mp4 at the end
   int shape_every_steps = 10;

@@ -375,6 +375,7 @@ void readEmulator(const YAML::Node& resolved, const YAML::Node& root, ScenarioVa
   x.tip_noise_mm = t["noise_mm"].as<double>();
   x.tip_direction_noise_rad = t["direction_noise_rad"].as<double>();
   x.seed = m.seed = e["seed"].as<std::uint64_t>();
+  s.emulator_sched_fifo_priority = e["sched_fifo_priority"].as<int>();
   if (m.device.min_speed_um_per_s >= m.device.max_speed_um_per_s)
     v.fail(lookup(root, "emulator.device.min_speed_mm_per_s"), "emulator.device.min_speed_mm_per_s",
            "must be below emulator.device.max_speed_mm_per_s");
@@ -413,6 +414,7 @@ void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
   s.safety.tension_tolerance_N = safety["tension_tolerance_N"].as<double>();
   s.safety.tension_disagreement_s = safety["tension_disagreement_s"].as<double>();
   s.safety.max_consecutive_overruns = safety["max_consecutive_overruns"].as<int>();
+  s.safety.command_lifetime_periods = safety["command_lifetime_periods"].as<double>();
   const YAML::Node realtime = resolved["realtime"];
   s.wall_clock_pacing = realtime["pacing"].as<std::string>() == "wall_clock";
   s.sched_fifo_priority = realtime["sched_fifo_priority"].as<int>();
