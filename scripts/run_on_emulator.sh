@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --fault) emulator_args+=(--fault "$2"); shift 2 ;;
-    --set) run_args+=(--set "$2"); shift 2 ;;
+    --set) run_args+=(--set "$2"); emulator_args+=(--set "$2"); shift 2 ;;  # the same scenario for both
     *) echo "run_on_emulator.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
