@@ -1,37 +1,66 @@
 #!/usr/bin/env bash
-# Convergence study of the multibody plant: runs a scenario (default: the default insertion) once as given and
-# once with each numerical setting tightened, and prints how far the final tip moved. Extra arguments are
-# passed to every run (e.g. --set 'open_loop.profile=[[0, 20, 7, 0, 0]]').
+# Convergence study of the multibody plant, one discretisation parameter at a time: the scenario (default: the
+# default insertion) at the default value and at successive refinements by a constant ratio, all else at its
+# default. For each parameter it prints the final tip at every level, the changes between levels, the observed
+# order of convergence p = log(d1 / d2) / log(r) from each three consecutive levels, and the Richardson estimate
+# of the default's error, d1 r^p / (r^p - 1) (d1: the change from the default to the first refinement). Extra
+# arguments go to every run, e.g. --set 'open_loop.profile=[[0, 20, 7, 0, 0]]' for 7 N.
 # Usage: scripts/convergence_study.sh [scenario.yaml] [--set key=value ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenario=scenarios/multibody/default_insertion.yaml
 if (($#)) && [[ $1 != --* ]]; then scenario=$1; shift; fi
-stylet=build/bin/stylet
+stylet=${STYLET:-build/bin/stylet}
 out=$(mktemp -d /tmp/stylet_convergence.XXXXXX)
 trap 'rm -rf "$out"' EXIT
-refinements=(
-  "baseline|"
-  "increment 0.5 -> 0.25 mm|--set plant.solver.max_increment_mm=0.25"
-  "increment 0.5 -> 0.125 mm|--set plant.solver.max_increment_mm=0.125"
-  "tissue stations per link 2 -> 4|--set plant.solver.samples_per_link=4"
-  "Newton tolerance 1e-8 -> 1e-11 rad|--set plant.solver.angle_tolerance_rad=1e-11"
-  "shaft links 24 x 10 mm -> 48 x 5 mm|--set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5"
-  "tip penalty 2000 -> 20000 N/mm|--set plant.tissue.tip_lateral_stiffness_N_per_mm=20000"
-  "guide stiffness 20 -> 200 N/mm^2|--set plant.tissue.guide_stiffness_N_per_mm2=200"
-  "all of the above at once|--set plant.solver.max_increment_mm=0.125 --set plant.solver.samples_per_link=4 --set plant.solver.angle_tolerance_rad=1e-11 --set plant.stylet.shaft_link_count=48 --set plant.stylet.shaft_link_length_mm=5 --set plant.tissue.tip_lateral_stiffness_N_per_mm=20000 --set plant.tissue.guide_stiffness_N_per_mm2=200"
+
+# name | ratio r | the settings of each level, separated by ';' (the first is the default)
+parameters=(
+  "increment max_increment_mm 0.5 / 2^k|2|plant.solver.max_increment_mm=0.5;plant.solver.max_increment_mm=0.25;plant.solver.max_increment_mm=0.125;plant.solver.max_increment_mm=0.0625"
+  "shaft links 24 x 10 mm / 2^k|2|plant.stylet.shaft_link_count=24 plant.stylet.shaft_link_length_mm=10;plant.stylet.shaft_link_count=48 plant.stylet.shaft_link_length_mm=5;plant.stylet.shaft_link_count=96 plant.stylet.shaft_link_length_mm=2.5;plant.stylet.shaft_link_count=192 plant.stylet.shaft_link_length_mm=1.25"
+  "tissue stations per link 2 x 2^k|2|plant.solver.samples_per_link=2;plant.solver.samples_per_link=4;plant.solver.samples_per_link=8"
+  "tip penalty 2000 N/mm x 2^k|2|plant.tissue.tip_lateral_stiffness_N_per_mm=2000;plant.tissue.tip_lateral_stiffness_N_per_mm=4000;plant.tissue.tip_lateral_stiffness_N_per_mm=8000"
+  "guide stiffness 20 N/mm^2 x 2^k|2|plant.tissue.guide_stiffness_N_per_mm2=20;plant.tissue.guide_stiffness_N_per_mm2=40;plant.tissue.guide_stiffness_N_per_mm2=80"
+  "Newton tolerance 1e-8 rad / 100^k|100|plant.solver.angle_tolerance_rad=1e-8;plant.solver.angle_tolerance_rad=1e-10;plant.solver.angle_tolerance_rad=1e-12"
 )
-printf '%-40s %32s %12s %10s\n' "setting" "final tip [mm]" "change_mm" "wall_s"
-for i in "${!refinements[@]}"; do
-  name=${refinements[$i]%%|*}
-  read -r -a args <<< "${refinements[$i]#*|}"
-  # A sweep with no --vary is one run; its sweep.csv row has the final tip (columns 6-8) and wall time (11).
-  "$stylet" sweep "$scenario" --out "$out/$i" --set outputs.plots=false "${args[@]}" "$@" > /dev/null 2>&1 || true
-  if [[ ! -f $out/$i/sweep.csv ]]; then echo "$name: the run did not start (stylet sweep $scenario ${args[*]})"; continue; fi
-  awk -F, -v name="$name" 'NR == FNR { if (FNR == 2) { x = $6; y = $7; z = $8 } next }
-    FNR == 2 {
-      if ($2 != "ok") { printf "%-40s FAILED: %s\n", name, $NF; exit }
-      d = sqrt(($6 - x) ^ 2 + ($7 - y) ^ 2 + ($8 - z) ^ 2)
-      printf "%-40s (%9.4f, %9.4f, %9.4f) %12.4f %10.2f\n", name, $6, $7, $8, d, $11 }' \
-    "$out/0/sweep.csv" "$out/$i/sweep.csv"
+
+# The final tip of one run: "x y z wall_s", or "FAILED reason".
+final_tip() {
+  local dir=$1
+  shift
+  local args=()
+  for setting in "$@"; do args+=(--set "$setting"); done
+  "$stylet" sweep "$scenario" --out "$dir" --set outputs.plots=false "${args[@]}" "${extra[@]}" > /dev/null 2>&1 || true
+  if [[ ! -f $dir/sweep.csv ]]; then echo "FAILED the run did not start"; return; fi
+  # A sweep without --vary is one run; its row has the state (2), the final tip (6-8) and the wall time (11).
+  awk -F, 'FNR == 2 { if ($2 != "ok") print "FAILED " $NF; else print $6, $7, $8, $11 }' "$dir/sweep.csv"
+}
+
+extra=("$@")
+echo "scenario: $scenario ${extra[*]}"
+for p in "${!parameters[@]}"; do
+  IFS='|' read -r name ratio levels <<< "${parameters[$p]}"
+  IFS=';' read -r -a level_settings <<< "$levels"
+  results=()
+  for l in "${!level_settings[@]}"; do
+    read -r -a settings <<< "${level_settings[$l]}"
+    results+=("$(final_tip "$out/$p.$l" "${settings[@]}")")
+  done
+  printf '%s\n' "${results[@]}" | awk -v name="$name" -v r="$ratio" '
+    { if ($1 == "FAILED") failed = failed " level " NR - 1 ": " $0; x[NR] = $1; y[NR] = $2; z[NR] = $3; w[NR] = $4; n = NR }
+    END {
+      printf "\n%s (ratio %s)\n", name, r
+      if (failed != "") { print "  " failed; exit }
+      for (i = 1; i <= n; ++i) printf "  level %d: tip (%.4f, %.4f, %.4f) mm, %.2f s\n", i - 1, x[i], y[i], z[i], w[i]
+      for (i = 1; i < n; ++i) d[i] = sqrt((x[i + 1] - x[i]) ^ 2 + (y[i + 1] - y[i]) ^ 2 + (z[i + 1] - z[i]) ^ 2)
+      for (i = 1; i < n; ++i) printf "  change level %d -> %d: %.4f mm\n", i - 1, i, d[i]
+      for (i = 1; i + 1 < n; ++i) {
+        if (d[i + 1] <= 1e-6 || d[i] <= 1e-6) { printf "  order from levels %d-%d: changes at the solver tolerance\n", i - 1, i + 1; continue }
+        p = log(d[i] / d[i + 1]) / log(r)
+        printf "  order from levels %d-%d: p = %.2f\n", i - 1, i + 1, p
+        if (i == 1) first_p = p
+      }
+      if (first_p > 0.1) printf "  Richardson error of the default: %.4f mm\n", d[1] * r ^ first_p / (r ^ first_p - 1)
+      else if (n > 2) printf "  Richardson error of the default: not in the asymptotic range (change %.4f mm)\n", d[1]
+    }'
 done

@@ -28,7 +28,15 @@ namespace fs = std::filesystem;
 // A short fixed target toward tendon 1: 60 mm deep in 4 s.
 const std::string kBench = "scenarios/bench/fixed_target_plus_y.yaml";
 const std::string kSimulated = "scenarios/multibody/closed_loop_fixed_target_plus_y.yaml";
+#ifdef STYLET_SANITIZED
+// The sanitized build is no real-time build: a solve may take longer than a period there, so commands live
+// longer and the controller gets more time; the normal build runs with the scenario's limits.
+const std::string kShort =
+    " --set duration_s=4 --set reference.target_mm=[0,4,60] --set outputs.plots=false"
+    " --set safety.command_lifetime_periods=10 --set safety.controller_deadline_s=0.4";
+#else
 const std::string kShort = " --set duration_s=4 --set reference.target_mm=[0,4,60] --set outputs.plots=false";
+#endif
 
 std::string readFile(const fs::path& file) {
   std::ifstream in(file);
