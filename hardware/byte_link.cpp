@@ -83,8 +83,11 @@ std::size_t ByteLink::read(std::uint8_t* buffer, std::size_t capacity, double ti
   const ssize_t got = ::read(fd_, buffer, capacity);
   if (got > 0) return static_cast<std::size_t>(got);
   if (got < 0 && (errno == EAGAIN || errno == EINTR)) return 0;
-  throw LinkError(name_ +
-                  (got == 0 ? ": the other side closed the link" : ": read failed: " + lastSystemError()));
+  // A terminal whose other end went away reads EIO (a hang-up) rather than end of file.
+  if (got == 0 || errno == EIO || errno == ECONNRESET)
+    throw LinkError(name_ + ": the other side closed the link" +
+                    (got == 0 ? "" : " (" + lastSystemError() + ")"));
+  throw LinkError(name_ + ": read failed: " + lastSystemError());
 }
 
 void ByteLink::write(const std::uint8_t* bytes, std::size_t size, double timeout_s) {
