@@ -236,9 +236,10 @@ void waitForFile(const fs::path& file) {
 
 TEST(Signals, CtrlCStopsARunAtAStepWithItsLogAndExit130) {
   const fs::path out = freshDir("sigint");
-  const pid_t pid = start(
-      {"run", "scenarios/multibody/default_insertion.yaml", "--set", "duration_s=600", "--out", out.string()},
-      out.parent_path() / "stylet_robust_sigint.log");
+  // Paced in real time, so the run is surely going when the signal comes (unpaced it can finish first).
+  const pid_t pid = start({"run", "scenarios/multibody/default_insertion.yaml", "--set", "duration_s=8",
+                           "--set", "realtime.pacing=wall_clock", "--out", out.string()},
+                          out.parent_path() / "stylet_robust_sigint.log");
   waitForFile(out / "log.csv");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);

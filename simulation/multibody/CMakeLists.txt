@@ -1,9 +1,14 @@
-# The Simbody stylet in the tissue spring field. Only stylet_chain.cpp includes Simbody.
+# The multibody stylet in the tissue spring field. Only stylet_chain.cpp includes Simbody (the Simbody model
+# of the chain, which the tests check the closed-form kinematics against).
 find_package(Simbody 3.7 REQUIRED CONFIG)
 
 add_library(stylet_multibody STATIC
   tissue_channel.cpp
   tendon_route.cpp
+  chain_kinematics.cpp
+  chain_loads.cpp
+  chain_force_derivatives.cpp
+  chain_tangent_solver.cpp
   stylet_chain.cpp
   quasi_static_stylet.cpp
   quasi_static_forces.cpp
@@ -21,3 +26,7 @@ set_source_files_properties(stylet_chain.cpp PROPERTIES COMPILE_OPTIONS
 stylet_add_test(tissue_channel_test tissue_channel_test.cpp stylet_multibody)
 stylet_add_test(tendon_route_test tendon_route_test.cpp stylet_multibody)
 stylet_add_test(multibody_plant_test multibody_plant_test.cpp stylet_multibody)
+stylet_add_test(chain_kinematics_test chain_kinematics_test.cpp stylet_multibody)
+stylet_add_test(chain_force_derivatives_test chain_force_derivatives_test.cpp stylet_multibody)
+stylet_add_test(chain_tangent_solver_test chain_tangent_solver_test.cpp stylet_multibody)
+stylet_add_test(quasi_static_stylet_test quasi_static_stylet_test.cpp stylet_multibody)

@@ -52,7 +52,7 @@ void MultibodyPlant::release() {
 }
 
 bool MultibodyPlant::readShape(PlantShape& shape) {
-  const StyletChain& chain = stylet_.chain();
+  const ChainKinematics& chain = stylet_.chain();
   const StyletGeometry& g = stylet_.geometry();
   shape.clear();
   shape.centerline_mm = stylet_.centerline();

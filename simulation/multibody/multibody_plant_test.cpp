@@ -91,7 +91,8 @@ TEST(MultibodyPlant, OneTendonBendsThePathTowardItInItsPlane) {
   // Tendon 0 bends like the mapping's tendon 0: curvature (1, 0), i.e. the tip turns toward +y.
   const auto path = insert(Eigen::Vector3d(4.0, 0, 0), 100.0);
   EXPECT_GT(path.back().y(), 3.0);
-  for (const auto& p : path) EXPECT_LT(std::abs(p.x()), 1e-9);
+  // In the plane to the solver's accuracy: its 1e-8 rad angle tolerance at levers of ~100 mm is 1e-6 mm.
+  for (const auto& p : path) EXPECT_LT(std::abs(p.x()), 1e-6);
 }
 
 TEST(MultibodyPlant, CurvatureGrowsWithTension) {

@@ -35,19 +35,10 @@ QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_trav
 
 void QuasiStaticStylet::addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
   tissue_force_N_ += force;
-  addForce(link, point, force);
+  loads_.add(link, point, force);
 }
 
-void QuasiStaticStylet::addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
-  if (link < 0) return;  // the base is prescribed; it takes the reaction
-  wrenches_.force_N[link] += force;
-  wrenches_.moment_N_mm[link] += (point - chain_.linkOrigin(link)).cross(force);
-}
-
-void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stations) {
-  chain_.setConfiguration(inc.base_z, q_);
-  wrenches_.clear();
-  tissue_force_N_.setZero();
+void QuasiStaticStylet::addTendonForces(const Increment& inc, bool with_tangent) {
   for (int j = 0; j < 3; ++j) {
     const auto& route = tendon_routes_[j];
     via_world_.resize(route.size());
@@ -57,77 +48,104 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stat
     }
     computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j),
                              tendon_forces_);
-    for (std::size_t k = 0; k < route.size(); ++k)
-      addForce(route[k].link, via_world_[k], tendon_forces_.force_N[k]);
+    for (const TendonSegment& segment : tendon_forces_.segments) {
+      // A segment between two holes of one link pulls that rigid link on itself: no net force or moment.
+      const int a = route[segment.from].link, b = route[segment.to].link;
+      if (a == b) continue;
+      const Eigen::Vector3d &pa = via_world_[segment.from], &pb = via_world_[segment.to];
+      const Eigen::Vector3d pull = segment.tension_N * segment.direction;
+      loads_.add(a, pa, pull);
+      loads_.add(b, pb, -pull);
+      if (!with_tangent) continue;
+      // T e turns with the segment: d(T e)/d(pb - pa) = T/L (I - e e^T) (the capstan losses' own change with
+      // the route is left out; it is zero without friction).
+      const Eigen::Matrix3d turn =
+          segment.tension_N / segment.length_mm *
+          (Eigen::Matrix3d::Identity() - segment.direction * segment.direction.transpose());
+      force_derivatives_.addPositionDependence(a, pa, b, pb, turn);
+      force_derivatives_.addPositionDependence(a, pa, a, pa, -turn);
+      force_derivatives_.addPositionDependence(b, pb, b, pb, -turn);
+      force_derivatives_.addPositionDependence(b, pb, a, pa, turn);
+    }
   }
+}
+
+void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool with_tangent) {
+  chain_.setConfiguration(inc.base_z, q_);
+  loads_.clear();
+  if (with_tangent) force_derivatives_.clear();
+  tissue_force_N_.setZero();
+  addTendonForces(inc, with_tangent);
+  const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   const int tip_link = chain_.linkCount() - 1;
   const Eigen::Vector3d tip_station(0, 0, chain_.linkLengthMm(tip_link));
   const Eigen::Vector3d tip = chain_.stationPosition(tip_link, tip_station);
   const Eigen::Vector3d tip_direction = chain_.linkRotation(tip_link).col(2);
-  const Eigen::Vector3d cut_direction = (inc.start_direction + tip_direction).normalized();
+  const Eigen::Vector3d heading_sum = inc.start_direction + tip_direction;
+  const Eigen::Vector3d cut_direction = heading_sum.normalized();
+  // d(cut direction)/d(tip direction).
+  const Eigen::Matrix3d cut_lateral = identity - cut_direction * cut_direction.transpose();
+  const Eigen::Matrix3d cut_turn = cut_lateral / heading_sum.norm();
   const double tissue_k = tissue_.lateralStiffnessPerLength();
   const double window_mm = 5.0 + 2.0 * settings_.max_increment_mm;
-  if (collect_stations) station_links_.clear(), station_points_.clear(), station_stiffness_.clear();
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     const Sample& s = samples_[i];
     const Eigen::Vector3d p = chain_.stationPosition(s.link, s.station);
-    Eigen::Matrix3d stiffness;
-    if (s.arc_from_tip_mm < inc.inserted_mm) {
-      const double arc = inc.inserted_mm - s.arc_from_tip_mm;
-      Eigen::Vector3d closest, tangent;
-      if (inc.cutting && arc > inc.cut_mm) {  // in the part cut during this increment
-        closest = channel_.front() + std::max(0.0, (p - channel_.front()).dot(cut_direction)) * cut_direction;
-        tangent = cut_direction;
-      } else {
-        const auto projection = channel_.project(p, arc, window_mm);
-        closest = projection.point_mm;
-        tangent = projection.tangent;
+    if (!(s.arc_from_tip_mm < inc.inserted_mm)) {  // behind the tissue surface: template and guide hold it
+      const Eigen::Matrix3d guide = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm *
+                                    Eigen::Vector3d(1, 1, 0).asDiagonal().toDenseMatrix();
+      addTissueForce(s.link, p, -guide * p);
+      if (with_tangent) force_derivatives_.addPositionDependence(s.link, p, s.link, p, -guide);
+      continue;
+    }
+    const double arc = inc.inserted_mm - s.arc_from_tip_mm;
+    const double k = tissue_k * s.weight_mm;
+    // -k (p - closest) is minus the gradient of k/2 dist(p, channel)^2, continuous across the channel's
+    // vertices (a projector built from one segment's tangent would jump there and stall Newton).
+    Eigen::Vector3d closest;
+    Eigen::Matrix3d spring;                 // d(force)/dp
+    if (inc.cutting && arc > inc.cut_mm) {  // in the part cut during this increment: the cutting line
+      const double along = (p - channel_.front()).dot(cut_direction);
+      closest = channel_.front() + std::max(0.0, along) * cut_direction;
+      spring = along > 0 ? Eigen::Matrix3d(-k * cut_lateral) : Eigen::Matrix3d(-k * identity);
+      if (with_tangent && along > 0) {
+        const Eigen::Matrix3d turning =
+            k * (along * identity + cut_direction * (p - channel_.front()).transpose()) * cut_turn;
+        force_derivatives_.addDirectionDependence(s.link, p, tip_link, tip_direction, turning);
       }
-      const double k = tissue_k * s.weight_mm;
-      // -k (p - closest) is minus the gradient of k/2 dist(p, channel)^2, continuous across the channel's
-      // vertices (a projector built from one segment's tangent would jump there and stall Newton).
-      // Damping and friction act across and along the stylet's own axis, which is smooth in q.
-      const Eigen::Vector3d axis = chain_.linkRotation(s.link).col(2);
-      const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - axis * axis.transpose();
-      Eigen::Vector3d force = -k * (p - closest);
-      force -= inc.damping_per_length * s.weight_mm * (across * (p - previous_sample_positions_[i]));
-      force -= inc.motion * tissue_.axial_friction_N_per_mm * s.weight_mm * axis;
-      addTissueForce(s.link, p, force);
-      stiffness = (k + inc.damping_per_length * s.weight_mm) *
-                  (Eigen::Matrix3d::Identity() - tangent * tangent.transpose());
-    } else {  // behind the tissue surface: template and guide hold it on the z axis
-      const double k = tissue_.guide_stiffness_N_per_mm2 * s.weight_mm;
-      addTissueForce(s.link, p, -k * Eigen::Vector3d(p.x(), p.y(), 0.0));
-      stiffness = k * Eigen::Vector3d(1, 1, 0).asDiagonal().toDenseMatrix();
+    } else {
+      const auto projection = channel_.project(p, arc, window_mm);
+      closest = projection.point_mm;
+      // Lateral to the nearest segment even where a vertex is nearest: the polyline's kinks are its own, not
+      // the channel's, and a sample flipping in and out of a vertex's thin wedge would stall Newton.
+      spring = -k * (identity - projection.tangent * projection.tangent.transpose());
     }
-    if (collect_stations) {
-      station_links_.push_back(s.link);
-      station_points_.push_back(s.station);
-      station_stiffness_.push_back(stiffness);
-    }
+    // Damping and friction act across and along the stylet's own axis, which is smooth in q.
+    const Eigen::Vector3d axis = chain_.linkRotation(s.link).col(2);
+    const Eigen::Matrix3d across = identity - axis * axis.transpose();
+    const double damping = inc.damping_per_length * s.weight_mm;
+    const double friction = inc.motion * tissue_.axial_friction_N_per_mm * s.weight_mm;
+    const Eigen::Vector3d moved = p - previous_sample_positions_[i];
+    addTissueForce(s.link, p, -k * (p - closest) - damping * (across * moved) - friction * axis);
+    if (!with_tangent) continue;
+    force_derivatives_.addPositionDependence(s.link, p, s.link, p, spring - damping * across);
+    const Eigen::Matrix3d turning =
+        damping * (axis.dot(moved) * identity + axis * moved.transpose()) - friction * identity;
+    force_derivatives_.addDirectionDependence(s.link, p, s.link, axis, turning);
   }
   if (inc.cutting) {
-    const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - cut_direction * cut_direction.transpose();
-    addTissueForce(tip_link, tip,
-                   -tissue_.tip_lateral_stiffness_N_per_mm * (lateral * (tip - channel_.front())));
+    const Eigen::Vector3d r = tip - channel_.front();
+    const double k = tissue_.tip_lateral_stiffness_N_per_mm;
+    addTissueForce(tip_link, tip, -k * (cut_lateral * r));
     addTissueForce(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
-    if (collect_stations) {
-      station_links_.push_back(tip_link);
-      station_points_.push_back(tip_station);
-      station_stiffness_.push_back(tissue_.tip_lateral_stiffness_N_per_mm * lateral);
-      // The cutting line turns with the tip: d(cut direction)/dq = P (J_tip - J_tip_link_start) / (|n| l),
-      // n = start heading + tip heading. Its effect on the penalty force couples strongly (k times the lever
-      // of the articulated section), so the matrix carries it (the last two stations, see
-      // factorGaussNewtonMatrix).
-      station_links_.push_back(tip_link);
-      station_points_.push_back(Eigen::Vector3d::Zero());
-      station_stiffness_.push_back(Eigen::Matrix3d::Zero());
-      const Eigen::Vector3d r = tip - channel_.front();
-      const double n = (inc.start_direction + tip_direction).norm();
-      cutting_line_coupling_ =
-          tissue_.tip_lateral_stiffness_N_per_mm / (n * chain_.linkLengthMm(tip_link)) *
-          (cut_direction.dot(r) * Eigen::Matrix3d::Identity() + cut_direction * r.transpose()) * lateral;
-      has_cutting_line_coupling_ = true;
+    if (with_tangent) {
+      force_derivatives_.addPositionDependence(tip_link, tip, tip_link, tip, -k * cut_lateral);
+      // The cutting line turns with the tip; its pull on the tip couples strongly (k times the lever of the
+      // articulated section). Not symmetric: the cutting line is not a potential.
+      const Eigen::Matrix3d turning =
+          k * (cut_direction.dot(r) * identity + cut_direction * r.transpose()) * cut_turn -
+          tissue_.cutting_force_N * identity;
+      force_derivatives_.addDirectionDependence(tip_link, tip, tip_link, tip_direction, turning);
     }
   } else {
     // At rest or retracting the tip sits in its own channel. Within a tip diameter of the front the uncut
@@ -139,18 +157,13 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool collect_stat
       // Lateral only, about the channel's last segment continued (within a millimetre of the front the
       // channel's own bend is negligible, and an axial pull here would fight the stage).
       const Eigen::Vector3d axis = pathDirection(), front = channel_.front();
-      const Eigen::Matrix3d lateral = Eigen::Matrix3d::Identity() - axis * axis.transpose();
-      const double k = hold * tissue_.tip_lateral_stiffness_N_per_mm;
-      addTissueForce(tip_link, tip, -k * (lateral * (tip - front)));
-      if (collect_stations) {
-        station_links_.push_back(tip_link);
-        station_points_.push_back(tip_station);
-        station_stiffness_.push_back(k * lateral);
-      }
+      const Eigen::Matrix3d lateral =
+          hold * tissue_.tip_lateral_stiffness_N_per_mm * (identity - axis * axis.transpose());
+      addTissueForce(tip_link, tip, -(lateral * (tip - front)));
+      if (with_tangent) force_derivatives_.addPositionDependence(tip_link, tip, tip_link, tip, -lateral);
     }
-    if (collect_stations) has_cutting_line_coupling_ = false;
   }
-  chain_.generalizedForces(wrenches_, generalized_);
+  loads_.generalizedForces(chain_, generalized_);
   residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
 }
 

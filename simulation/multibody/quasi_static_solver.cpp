@@ -1,5 +1,5 @@
-// The Newton solve of one increment's equilibrium: Gauss-Newton matrix (reused across increments while they
-// converge fast), backtracking, the finite-difference fallback, and step halving (docs/multibody.md, the
+// The Newton solve of one increment's equilibrium: the tangent (reused across increments while they converge
+// fast), backtracking, the finite-difference fallback, and step halving (docs/multibody.md, the
 // solver).
 
 #include <Eigen/Cholesky>
@@ -41,24 +41,29 @@ void QuasiStaticStylet::solveSubdividing(double new_travel_mm, double duration_s
   solveSubdividing(new_travel_mm, 0.5 * duration_s, middle_N, to_N, depth + 1);
 }
 
-void QuasiStaticStylet::factorGaussNewtonMatrix() {
-  chain_.stationJacobians(station_links_, station_points_, jacobian_);
-  hessian_ = joint_stiffness_.asDiagonal();
-  for (std::size_t k = 0; k < station_links_.size(); ++k) {
-    // A station on link i moves with joints 0..i only.
-    const Eigen::Index columns = 3 * (station_links_[k] + 1);
-    const auto block = jacobian_.block(3 * static_cast<Eigen::Index>(k), 0, 3, columns);
-    hessian_.topLeftCorner(columns, columns).noalias() += block.transpose() * station_stiffness_[k] * block;
+void QuasiStaticStylet::assembleDenseTangent() {
+  const Eigen::Index n = q_.size();
+  tangent_.setZero(n, n);
+  force_derivatives_.addTo(chain_, tangent_, &joint_load_stiffness_);
+  tangent_ = -tangent_;  // dR/dq = K - dQ/dq
+  tangent_.diagonal() += joint_stiffness_;
+}
+
+void QuasiStaticStylet::factorTangent() {
+  loads_.jointLoadStiffness(chain_, joint_load_stiffness_);
+  // The recursion along the chain in O(links); a dense LU where it does not apply.
+  tangent_is_recursive_ =
+      recursive_tangent_.factor(chain_, force_derivatives_, joint_load_stiffness_, joint_stiffness_);
+  if (!tangent_is_recursive_) {
+    assembleDenseTangent();
+    tangent_lu_.compute(tangent_);
+    ++statistics_.dense_tangent_factorizations;
   }
-  if (has_cutting_line_coupling_) {
-    // Stations: ..., tip, start of the tip link. d(penalty force)/dq gains C (J_tip - J_start); the
-    // residual's matrix gains -J_tip^T C (J_tip - J_start). Not symmetric: the cutting line is not a
-    // potential.
-    const Eigen::Index rows = jacobian_.rows();
-    const Eigen::MatrixXd tip = jacobian_.middleRows(rows - 6, 3), start = jacobian_.bottomRows(3);
-    hessian_.noalias() -= tip.transpose() * cutting_line_coupling_ * (tip - start);
-  }
-  gauss_newton_.compute(hessian_);
+  ++statistics_.tangent_factorizations;
+}
+
+Eigen::VectorXd QuasiStaticStylet::solveTangent(const Eigen::VectorXd& rhs) const {
+  return tangent_is_recursive_ ? recursive_tangent_.solve(rhs) : Eigen::VectorXd(tangent_lu_.solve(rhs));
 }
 
 void QuasiStaticStylet::factorFiniteDifferenceJacobian(const Increment& inc) {
@@ -73,73 +78,159 @@ void QuasiStaticStylet::factorFiniteDifferenceJacobian(const Increment& inc) {
   }
   residual_ = base_residual;
   exact_newton_.compute(jacobian);
+  ++statistics_.finite_difference_jacobians;
+}
+
+std::pair<double, double> QuasiStaticStylet::tangentDifference(double travel_mm, double duration_s) {
+  const Increment inc = prepareIncrement(stage_travel_mm_ + travel_mm, duration_s);
+  const Eigen::VectorXd q_start = q_;
+  evaluateResidual(inc, true);
+  factorTangent();
+  // The tangent as Newton uses it: the recursion's product with each unit vector, or the dense matrix.
+  Eigen::MatrixXd analytic = tangent_;
+  if (tangent_is_recursive_) {
+    analytic.resize(q_.size(), q_.size());
+    for (Eigen::Index j = 0; j < q_.size(); ++j)
+      analytic.col(j) = recursive_tangent_.multiply(Eigen::VectorXd::Unit(q_.size(), j));
+  }
+  double difference = 0.0;
+  constexpr double kStepRad = 1e-6;
+  for (Eigen::Index j = 0; j < q_.size(); ++j) {
+    q_(j) = q_start(j) + kStepRad;
+    evaluateResidual(inc, false);
+    const Eigen::VectorXd plus = residual_;
+    q_(j) = q_start(j) - kStepRad;
+    evaluateResidual(inc, false);
+    q_(j) = q_start(j);
+    difference = std::max(difference,
+                          ((plus - residual_) / (2 * kStepRad) - analytic.col(j)).lpNorm<Eigen::Infinity>());
+  }
+  evaluateResidual(inc, false);
+  chain_.setConfiguration(baseZ(stage_travel_mm_), q_);
+  matrix_is_fresh_ = false;
+  return {difference, analytic.lpNorm<Eigen::Infinity>()};
 }
 
 void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) {
   const Increment inc = prepareIncrement(new_travel_mm, duration_s);
-  bool use_exact = false;
-  double last_step = 0.0;
+  const Eigen::VectorXd q_start = q_;
+  const double travel_mm = new_travel_mm - stage_travel_mm_;
+  const bool tensions_change = tensions_N_ != equilibrium_tensions_N_;
+  // A predictor: along a steady insertion q changes smoothly, so the last increment's change, scaled to
+  // this one's travel, starts Newton close to the solution (the equilibrium itself does not depend on it).
+  const double ratio = last_increment_travel_mm_ != 0.0 ? travel_mm / last_increment_travel_mm_ : 0.0;
+  if (!tensions_change && ratio > 0.0 && ratio <= 1.0 + 1e-9) q_ += ratio * last_increment_change_;
+  // Damped Newton on the exact tangent. A step is accepted by the natural monotonicity test (Deuflhard):
+  // the next Newton correction, computed with the same factorization, must be shorter than this one. The
+  // test is in joint angles, so it is not ruled by the stiff tip penalty as the residual's norm would be.
+  // A factorization is kept while the corrections it gives shrink fast enough that the iterations still
+  // needed cost less than a new one (the previous increment's too, if that one converged in three
+  // iterations); a failing test with a stale factorization refactors first and halves the step only with a
+  // fresh one. If halving fails, exact Newton with a finite-difference Jacobian of the residual (the last
+  // resort, counted in the statistics).
+  constexpr double kMaxStepRad = 0.05;          // a trust region: joint angles change little per increment
+  constexpr double kGatherAboveStepRad = 1e-3;  // far from the solution each accepted step refactors
+  constexpr double kMaxContraction = 0.5;
+  constexpr double kChordIterationsPerFactorization = 8;
+  constexpr double kMinDamping = 1.0 / 256;
+  bool use_exact = false, fresh = !matrix_is_fresh_;
+  evaluateResidual(inc, fresh);
+  const double first_norm = residual_.norm();
+  if (fresh) factorTangent();
+  const auto solve = [&](const Eigen::VectorXd& residual) {
+    return use_exact ? Eigen::VectorXd(exact_newton_.solve(-residual)) : solveTangent(-residual);
+  };
+  const auto refactor = [&](bool gathered) {  // a new tangent at q_
+    if (!gathered) evaluateResidual(inc, true);
+    factorTangent();
+    fresh = true;
+  };
+  Eigen::VectorXd correction = solve(residual_), q_trial;
+  double step = correction.lpNorm<Eigen::Infinity>();
   int iteration = 0;
-  // Modified Newton: the Gauss-Newton matrix of the increment's first iteration, refreshed while steps are
-  // large (far from the solution the tendon forces' own stiffness, left out of it, matters) or slow. A step
-  // that makes the residual worse is halved (backtracking). If that fails, or convergence stays slow (strong
-  // tendon and cutting-direction coupling), exact Newton with a finite-difference Jacobian of the residual.
-  constexpr int kExactNewtonAfter = 12;
-  constexpr double kMaxStepRad = 0.05;  // a trust region: joint angles change little per increment
-  Eigen::VectorXd q_before = q_, direction = Eigen::VectorXd::Zero(q_.size());
-  double norm_before = std::numeric_limits<double>::infinity(), alpha = 1.0, first_norm = 0.0;
-  // The previous increment's matrix is reused while it keeps converging fast (docs/multibody.md, the solver).
-  bool need_matrix = !matrix_is_fresh_, refresh_exact = false;
-  for (; iteration < settings_.max_iterations; ++iteration) {
-    const bool build =
-        !use_exact && (need_matrix || last_step > 1e-3 || (iteration > 0 && iteration % 8 == 0));
-    evaluateResidual(inc, build);
-    double norm = residual_.norm();
-    if (iteration == 0) first_norm = norm;
-    if (norm > norm_before) {
-      if (alpha > 1.0 / 256) {
-        alpha *= 0.5;
-        q_ = q_before + alpha * direction;
-        need_matrix = need_matrix || build;
+  bool converged = step < settings_.angle_tolerance_rad;
+  while (!converged && iteration < settings_.max_iterations && std::isfinite(step)) {
+    ++iteration;
+    double damping = std::min(1.0, kMaxStepRad / step);
+    const bool gather = step > kGatherAboveStepRad;
+    double next_step = 0.0, norm = residual_.norm();
+    Eigen::VectorXd next_correction;
+    // Accepted when the next correction is shorter, or the residual smaller: where a spring switches
+    // region the tangent jumps and the first test alone would refuse a step that nearly solves the problem.
+    const auto acceptable = [&](double d, double next) {
+      return next <= (1.0 - d / 4) * step || next < settings_.angle_tolerance_rad ||
+             residual_.norm() <= (1.0 - d / 4) * norm;
+    };
+    for (;;) {
+      q_trial = q_ + damping * correction;
+      std::swap(q_, q_trial);
+      evaluateResidual(inc, gather);
+      next_correction = solve(residual_);
+      next_step = next_correction.lpNorm<Eigen::Infinity>();
+      std::swap(q_, q_trial);
+      if (acceptable(damping, next_step)) break;
+      if (!fresh) {  // the factorization is from an earlier point: a new one here, and the step again
+        refactor(false);
+        norm = residual_.norm();
+        correction = solve(residual_);
+        step = correction.lpNorm<Eigen::Infinity>();
+        damping = std::min(1.0, kMaxStepRad / step);
         continue;
       }
-      // Backtracking failed: the matrix is too poor. Back to the best point, with the exact Jacobian.
-      q_ = q_before;
+      if (damping > kMinDamping) {
+        damping *= 0.5;
+        continue;
+      }
+      break;
+    }
+    if (!acceptable(damping, next_step)) {
+      if (use_exact) break;  // even the finite-difference Jacobian does not descend: give up
       evaluateResidual(inc, false);
-      norm = norm_before;
-      refresh_exact = true;
-    }
-    if (iteration == kExactNewtonAfter && !use_exact) refresh_exact = true;
-    if (refresh_exact) {
-      use_exact = true;
-      refresh_exact = false;
       factorFiniteDifferenceJacobian(inc);
-    } else if (build) {
-      factorGaussNewtonMatrix();
+      use_exact = true;
+      correction = solve(residual_);
+      step = correction.lpNorm<Eigen::Infinity>();
+      converged = step < settings_.angle_tolerance_rad;
+      continue;
     }
-    need_matrix = false;
-    if (build) matrix_is_fresh_ = true;
-    direction = use_exact ? Eigen::VectorXd(exact_newton_.solve(-residual_))
-                          : Eigen::VectorXd(gauss_newton_.solve(-residual_));
-    last_step = direction.lpNorm<Eigen::Infinity>();
-    if (!std::isfinite(last_step)) break;
-    if (last_step > kMaxStepRad) direction *= kMaxStepRad / last_step;
-    q_before = q_;
-    norm_before = norm;
-    alpha = 1.0;
-    q_ += direction;
-    if (last_step < settings_.angle_tolerance_rad) break;
+    q_ = q_trial;  // accepted; residual_ is the trial's
+    if (next_step < settings_.angle_tolerance_rad) {
+      correction = next_correction;
+      converged = true;
+      break;
+    }
+    // A factorization costs about as much as 8 residuals (the recursion along the chain; more with the
+    // dense fallback).
+    const double contraction = next_step / step;
+    const double chord_iterations_left =
+        std::log(settings_.angle_tolerance_rad / next_step) / std::log(std::max(contraction, 1e-300));
+    if (!use_exact && (damping < 1.0 || contraction > kMaxContraction ||
+                       chord_iterations_left > kChordIterationsPerFactorization)) {
+      refactor(gather);
+      next_correction = solve(residual_);
+      next_step = next_correction.lpNorm<Eigen::Infinity>();
+    } else {
+      fresh = false;
+    }
+    correction = next_correction;
+    step = next_step;
+    converged = step < settings_.angle_tolerance_rad;
   }
+  if (converged && std::isfinite(step)) q_ += correction;  // the last, tiny correction
+  const double last_step = step;
   constexpr int kReuseWhileIterationsAtMost = 3;
-  if (iteration + 1 > kReuseWhileIterationsAtMost || use_exact) matrix_is_fresh_ = false;
+  matrix_is_fresh_ = iteration <= kReuseWhileIterationsAtMost && !use_exact;
   ++statistics_.increments;
   statistics_.newton_iterations += iteration + 1;
-  if (!(last_step < settings_.angle_tolerance_rad) || !q_.allFinite()) {
-    throw std::runtime_error(
-        "multibody stylet: no equilibrium at stage travel " + std::to_string(new_travel_mm) + " mm after " +
-        std::to_string(iteration) + " Newton iterations (last step " + std::to_string(last_step) +
-        " rad, residual " + std::to_string(norm_before) + " of " + std::to_string(first_norm) + " N mm)");
+  if (!converged || !q_.allFinite()) {
+    throw std::runtime_error("multibody stylet: no equilibrium at stage travel " +
+                             std::to_string(new_travel_mm) + " mm after " + std::to_string(iteration) +
+                             " Newton iterations (last correction " + std::to_string(last_step) +
+                             " rad, residual " + std::to_string(residual_.norm()) + " of " +
+                             std::to_string(first_norm) + " N mm)");
   }
+  last_increment_change_ = q_ - q_start;
+  last_increment_travel_mm_ = tensions_change ? 0.0 : travel_mm;
   stage_travel_mm_ = new_travel_mm;
   chain_.setConfiguration(inc.base_z, q_);
   if (inc.cutting) {

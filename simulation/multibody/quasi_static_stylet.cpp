@@ -65,6 +65,12 @@ std::vector<std::pair<double, double>> gaussLegendreRule(int n) {
   return rule;
 }
 
+std::vector<double> linkLengths(const StyletGeometry& g) {
+  std::vector<double> lengths(g.shaft_link_count, g.shaft_link_length_mm);
+  lengths.insert(lengths.end(), g.articulated_link_count, g.articulated_pitch_mm);
+  return lengths;
+}
+
 }  // namespace
 
 QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const TissueParameters& tissue,
@@ -72,7 +78,7 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
     : geometry_((validate(geometry, tissue, settings), geometry)),
       tissue_(tissue),
       settings_(settings),
-      chain_(geometry),
+      chain_(linkLengths(geometry)),
       channel_(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()) {
   const int links = chain_.linkCount();
   joint_stiffness_.resize(chain_.angleCount());
@@ -114,7 +120,8 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
       tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, length - setback)});
     }
   }
-  wrenches_.resize(links);
+  loads_.resize(links);
+  force_derivatives_.resize(links);
   reset();
 }
 
@@ -122,6 +129,8 @@ void QuasiStaticStylet::reset() {
   q_ = Eigen::VectorXd::Zero(chain_.angleCount());
   matrix_is_fresh_ = false;
   stage_travel_mm_ = 0.0;
+  last_increment_change_ = Eigen::VectorXd::Zero(chain_.angleCount());
+  last_increment_travel_mm_ = 0.0;
   tensions_N_.setZero();
   equilibrium_tensions_N_.setZero();
   statistics_ = {};

@@ -8,7 +8,8 @@
 /// template/guide, axial friction, the cutting force and the uncut tissue that keeps the tip on its
 /// cutting line. The cutting line starts at the cut front along the mean of the tip headings at the start
 /// and end of the increment (the chord of the arc the tip cuts). Each equilibrium is found by Newton
-/// iterations with a Gauss-Newton matrix (exact for the springs, tendon geometric stiffness left out).
+/// iterations on the exact tangent (springs, tendon and load geometric stiffness, the turning cutting line)
+/// in closed-form kinematics (ChainKinematics, which the tests check against Simbody).
 /// Units: mm, N, s, rad. World frame: the tip at t = 0 is the origin, insertion along +z.
 
 #include <Eigen/Cholesky>
@@ -18,8 +19,11 @@
 #include <memory>
 #include <vector>
 
+#include "simulation/multibody/chain_force_derivatives.hpp"
+#include "simulation/multibody/chain_kinematics.hpp"
+#include "simulation/multibody/chain_loads.hpp"
+#include "simulation/multibody/chain_tangent_solver.hpp"
 #include "simulation/multibody/multibody_parameters.hpp"
-#include "simulation/multibody/stylet_chain.hpp"
 #include "simulation/multibody/tendon_route.hpp"
 #include "simulation/multibody/tissue_channel.hpp"
 
@@ -28,6 +32,9 @@ namespace stylet {
 struct QuasiStaticStatistics {
   long increments = 0;
   long newton_iterations = 0;
+  long tangent_factorizations = 0;
+  long dense_tangent_factorizations = 0;  ///< of those, where the recursion along the chain did not apply
+  long finite_difference_jacobians = 0;   ///< the fallback when Newton on the tangent stalls
 };
 
 class QuasiStaticStylet {
@@ -56,7 +63,7 @@ class QuasiStaticStylet {
   std::vector<Eigen::Vector3d> centerline() const;
   /// Tendon j's via points in the world at the last equilibrium, base first.
   std::vector<Eigen::Vector3d> tendonRoute(int tendon) const;
-  const StyletChain& chain() const { return chain_; }
+  const ChainKinematics& chain() const { return chain_; }
   const StyletGeometry& geometry() const { return geometry_; }
   /// Twist [rad] of each articulated link about its axis relative to the last shaft link.
   std::vector<double> articulatedTwist() const;
@@ -64,6 +71,10 @@ class QuasiStaticStylet {
   /// friction and cutting force on the stylet (tendon forces are internal to stylet and stage).
   double insertionForce() const;
   const QuasiStaticStatistics& statistics() const { return statistics_; }
+  /// For the tests: the largest difference between the analytic tangent and central differences of the
+  /// residual [N mm/rad], at the present angles for a next increment of travel_mm over duration_s, and the
+  /// largest tangent entry for scale. Leaves the state as it was.
+  std::pair<double, double> tangentDifference(double travel_mm, double duration_s);
   double insertedLengthMm() const { return tissue_.pre_inserted_depth_mm + stage_travel_mm_; }
 
  private:
@@ -86,14 +97,15 @@ class QuasiStaticStylet {
     double damping_per_length = 0;
   };
   Increment prepareIncrement(double new_travel_mm, double duration_s) const;
-  void addForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
-  /// addForce for forces from outside the stylet (tissue, guide, friction, cutting), summed for
-  /// insertionForce.
+  /// A force from outside the stylet (tissue, guide, friction, cutting), also summed for insertionForce.
   void addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
-  /// residual_ = K q - J^T F at q_; with collect_stations also the spring stations of the Gauss-Newton
-  /// matrix.
-  void evaluateResidual(const Increment& increment, bool collect_stations);
-  void factorGaussNewtonMatrix();
+  void addTendonForces(const Increment& increment, bool with_tangent);
+  /// residual_ = K q - J^T F at q_; with_tangent also gathers how the forces change with q.
+  void evaluateResidual(const Increment& increment, bool with_tangent);
+  /// Factors dR/dq = K - dQ/dq from what the last evaluateResidual(.., true) gathered.
+  void factorTangent();
+  void assembleDenseTangent();
+  Eigen::VectorXd solveTangent(const Eigen::VectorXd& rhs) const;
   void factorFiniteDifferenceJacobian(const Increment& increment);
   void solveIncrement(double new_travel_mm, double duration_s);
   /// solveIncrement with the tensions going from_N -> to_N; on failure the step (travel and tension change)
@@ -105,7 +117,7 @@ class QuasiStaticStylet {
   StyletGeometry geometry_;
   TissueParameters tissue_;
   QuasiStaticSettings settings_;
-  StyletChain chain_;
+  ChainKinematics chain_;
   TissueChannel channel_;
   Eigen::VectorXd q_, joint_stiffness_;
   Eigen::Vector3d tensions_N_ = Eigen::Vector3d::Zero();
@@ -113,22 +125,25 @@ class QuasiStaticStylet {
   Eigen::Vector3d equilibrium_tensions_N_ =
       Eigen::Vector3d::Zero();  ///< the tensions q_ is in equilibrium with
   double stage_travel_mm_ = 0.0;
+  /// The last increment's change of q and its stage travel (0: no usable change, e.g. tensions changed);
+  /// the next increment of the same travel starts from their extrapolation.
+  Eigen::VectorXd last_increment_change_;
+  double last_increment_travel_mm_ = 0.0;
   std::vector<Sample> samples_;
   std::vector<Eigen::Vector3d> previous_sample_positions_;
   std::array<std::vector<ViaPoint>, 3> tendon_routes_;
   QuasiStaticStatistics statistics_;
   // Workspace reused across increments.
-  LinkWrenches wrenches_;
+  ChainLoads loads_;
+  ChainForceDerivatives force_derivatives_;
+  std::vector<Eigen::Matrix3d> joint_load_stiffness_;
   TendonRouteForces tendon_forces_;
   std::vector<Eigen::Vector3d> via_world_;
-  Eigen::MatrixXd jacobian_, hessian_;
-  std::vector<int> station_links_;
-  std::vector<Eigen::Vector3d> station_points_;
-  std::vector<Eigen::Matrix3d> station_stiffness_;  ///< lateral stiffness of each Gauss-Newton station
-  Eigen::Matrix3d cutting_line_coupling_ = Eigen::Matrix3d::Zero();
-  bool has_cutting_line_coupling_ = false;
-  bool matrix_is_fresh_ = false;  ///< gauss_newton_ may serve the next increment
-  Eigen::PartialPivLU<Eigen::MatrixXd> gauss_newton_;
+  bool matrix_is_fresh_ = false;  ///< the factorization may serve the next increment
+  ChainTangentSolver recursive_tangent_;
+  bool tangent_is_recursive_ = false;
+  Eigen::MatrixXd tangent_;  ///< the dense tangent, where the recursion does not apply
+  Eigen::PartialPivLU<Eigen::MatrixXd> tangent_lu_;
   Eigen::PartialPivLU<Eigen::MatrixXd> exact_newton_;
   Eigen::VectorXd generalized_, residual_;
 };

@@ -8,6 +8,7 @@ namespace stylet {
 void computeTendonRouteForces(const std::vector<Eigen::Vector3d>& via, double proximal_tension_N,
                               double friction_coefficient, TendonRouteForces& out) {
   out.force_N.assign(via.size(), Eigen::Vector3d::Zero());
+  out.segments.clear();
   out.length_mm = 0.0;
   double tension = proximal_tension_N;
   Eigen::Vector3d previous_direction = Eigen::Vector3d::Zero();
@@ -24,6 +25,7 @@ void computeTendonRouteForces(const std::vector<Eigen::Vector3d>& via, double pr
     // The segment pulls its two ends toward each other.
     out.force_N[previous_point] += tension * direction;
     out.force_N[k] -= tension * direction;
+    out.segments.push_back({previous_point, k, tension, length, direction});
     out.length_mm += length;
     previous_direction = direction;
     previous_point = k;

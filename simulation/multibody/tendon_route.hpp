@@ -6,14 +6,24 @@
 /// exp(-mu alpha). Units: mm, N, rad.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 namespace stylet {
+
+struct TendonSegment {
+  std::size_t from, to;  ///< via point indices (coincident points are skipped)
+  double tension_N;      ///< in this segment, after the capstan losses before it
+  double length_mm;
+  Eigen::Vector3d direction;  ///< unit, from -> to
+};
 
 struct TendonRouteForces {
   double length_mm = 0.0;
   double distal_tension_N = 0.0;         ///< what reaches the anchor
   std::vector<Eigen::Vector3d> force_N;  ///< on each via point; the first is the proximal end's reaction
+  /// Each segment pulls its two ends toward each other with its tension: force_N is their sum.
+  std::vector<TendonSegment> segments;
 };
 
 /// Forces the tendon puts on its via points (world coordinates). Consecutive coincident points are skipped.
