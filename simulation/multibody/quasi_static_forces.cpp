@@ -20,8 +20,7 @@ constexpr double kTipHoldLengthMm = 1.0;  // about the stylet's diameter
 
 }  // namespace
 
-QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_travel_mm,
-                                                                 double duration_s) const {
+QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_travel_mm, double duration_s) {
   Increment inc;
   inc.start_direction = tipDirection();
   inc.base_z = baseZ(new_travel_mm);
@@ -30,6 +29,7 @@ QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_trav
   inc.cutting = inc.inserted_mm > inc.cut_mm + 1e-9;
   inc.motion = new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
   inc.damping_per_length = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
+  placeSamples(inc.inserted_mm);
   return inc;
 }
 
@@ -125,7 +125,8 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool with_tangent
     const Eigen::Matrix3d across = identity - axis * axis.transpose();
     const double damping = inc.damping_per_length * s.weight_mm;
     const double friction = inc.motion * tissue_.axial_friction_N_per_mm * s.weight_mm;
-    const Eigen::Vector3d moved = p - previous_sample_positions_[i];
+    const Eigen::Vector3d moved =
+        p - (previous_link_origin_[s.link] + previous_link_rotation_[s.link] * s.station);
     addTissueForce(s.link, p, -k * (p - closest) - damping * (across * moved) - friction * axis);
     if (!with_tangent) continue;
     force_derivatives_.addPositionDependence(s.link, p, s.link, p, spring - damping * across);

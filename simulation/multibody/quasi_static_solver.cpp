@@ -240,8 +240,7 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     const Eigen::Vector3d front = channel_.front();
     channel_.append(front + std::max(0.0, (tipPosition() - front).dot(cut_direction)) * cut_direction);
   }
-  for (std::size_t i = 0; i < samples_.size(); ++i)
-    previous_sample_positions_[i] = chain_.stationPosition(samples_[i].link, samples_[i].station);
+  rememberLinkPoses();
 }
 
 }  // namespace stylet

@@ -82,26 +82,33 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
       channel_(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()) {
   const int links = chain_.linkCount();
   joint_stiffness_.resize(chain_.angleCount());
+  const StyletGeometry& g = geometry_;
+  const double h = g.shaft_link_length_mm, pitch = g.articulated_pitch_mm;
   for (int i = 0; i < links; ++i) {
-    const bool shaft = i < geometry_.shaft_link_count;
-    // A joint stands for the beam between link centres; the first articulated joint is a ceramic joint of
-    // the articulated section, so its stiffness must not depend on how finely the shaft is cut.
-    const double spacing = shaft ? geometry_.shaft_link_length_mm : geometry_.articulated_pitch_mm;
-    const double ei =
-        shaft ? geometry_.shaft_bending_stiffness_N_mm2 : geometry_.articulated_bending_stiffness_N_mm2;
-    const double gj =
-        shaft ? geometry_.shaft_torsion_stiffness_N_mm2 : geometry_.articulated_torsion_stiffness_N_mm2;
-    joint_stiffness_.segment<3>(3 * i) << ei / spacing, ei / spacing, gj / spacing;
-  }
-  const double total = geometry_.totalLengthMm();
-  for (int i = 0; i < links; ++i) {
-    const double length = chain_.linkLengthMm(i);
-    for (const auto& [node, weight] : gaussLegendreRule(settings_.samples_per_link)) {
-      const double along = 0.5 * (node + 1.0) * length;
-      samples_.push_back(
-          {i, Eigen::Vector3d(0, 0, along), total - chain_.linkStartMm(i) - along, 0.5 * weight * length});
+    // A joint stands for the beam between the centres of its two links: its compliance is the sum of the
+    // half links' (length / EI). The base joint has only the first link's half (the clamp is rigid). The
+    // first articulated joint is a ceramic joint of the articulated section, one pitch of it, in series with
+    // the last shaft link's half; without that half the shaft would miss h/2 of its bending at the
+    // junction, an error of the order of the link length.
+    double bending_compliance = 0.0, torsion_compliance = 0.0;  // [1/(N mm)]
+    const auto add = [&](double length_mm, bool shaft) {
+      bending_compliance +=
+          length_mm / (shaft ? g.shaft_bending_stiffness_N_mm2 : g.articulated_bending_stiffness_N_mm2);
+      torsion_compliance +=
+          length_mm / (shaft ? g.shaft_torsion_stiffness_N_mm2 : g.articulated_torsion_stiffness_N_mm2);
+    };
+    if (i < g.shaft_link_count) {
+      add(i == 0 ? 0.5 * h : h, true);
+    } else if (i == g.shaft_link_count) {
+      add(0.5 * h, true);
+      add(pitch, false);
+    } else {
+      add(pitch, false);
     }
+    joint_stiffness_.segment<3>(3 * i) << 1.0 / bending_compliance, 1.0 / bending_compliance,
+        1.0 / torsion_compliance;
   }
+  gauss_rule_ = gaussLegendreRule(settings_.samples_per_link);
   for (int j = 0; j < 3; ++j) {
     const double angle =
         2.0 * std::numbers::pi * j / 3.0 - geometry_.tendon_angle_offset_rad + std::numbers::pi / 2;
@@ -136,9 +143,41 @@ void QuasiStaticStylet::reset() {
   statistics_ = {};
   channel_ = TissueChannel(Eigen::Vector3d(0, 0, -tissue_.pre_inserted_depth_mm), Eigen::Vector3d::Zero());
   chain_.setConfiguration(baseZ(0.0), q_);
-  previous_sample_positions_.clear();
-  for (const Sample& s : samples_)
-    previous_sample_positions_.push_back(chain_.stationPosition(s.link, s.station));
+  rememberLinkPoses();
+  placeSamples(insertedLengthMm());
+}
+
+void QuasiStaticStylet::rememberLinkPoses() {
+  previous_link_origin_.resize(chain_.linkCount());
+  previous_link_rotation_.resize(chain_.linkCount());
+  for (int i = 0; i < chain_.linkCount(); ++i) {
+    previous_link_origin_[i] = chain_.linkOrigin(i);
+    previous_link_rotation_[i] = chain_.linkRotation(i);
+  }
+}
+
+void QuasiStaticStylet::placeSamples(double inserted_mm) {
+  // Gauss points on each link, and on each side of the tissue surface separately where a link crosses it:
+  // the springs jump there (guide to tissue), and a rule across the jump would be first order in the spacing.
+  samples_.clear();
+  const double total = geometry_.totalLengthMm();
+  const auto place = [&](int link, double from_mm, double to_mm) {
+    for (const auto& [node, weight] : gauss_rule_) {
+      const double along = from_mm + 0.5 * (node + 1.0) * (to_mm - from_mm);
+      samples_.push_back({link, Eigen::Vector3d(0, 0, along), total - chain_.linkStartMm(link) - along,
+                          0.5 * weight * (to_mm - from_mm)});
+    }
+  };
+  for (int i = 0; i < chain_.linkCount(); ++i) {
+    const double length = chain_.linkLengthMm(i);
+    const double surface_mm = total - chain_.linkStartMm(i) - inserted_mm;  // along the link
+    if (surface_mm > 1e-9 && surface_mm < length - 1e-9) {
+      place(i, 0.0, surface_mm);
+      place(i, surface_mm, length);
+    } else {
+      place(i, 0.0, length);
+    }
+  }
 }
 
 void QuasiStaticStylet::setTensions(const Eigen::Vector3d& tensions_N) {
@@ -205,9 +244,16 @@ void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
                              std::to_string(geometry_.totalLengthMm()) + " mm)");
   if (insertedLengthMm() + travel_mm < 0)
     throw std::runtime_error("multibody stylet: retracted out of the tissue");
+  const double start = stage_travel_mm_;
+  if (travel_mm != 0.0 && tensions_N_ != equilibrium_tensions_N_) {
+    // The tensions change at the start of the step (a zero-order hold, as the host commands them): the
+    // stylet bends in place against the uncut tissue first, then cuts at constant tensions. Bending
+    // within the first increment instead would cut that increment along a half-bent heading, an error of
+    // the order of the increment in the whole path.
+    solveSubdividing(start, 0.0, equilibrium_tensions_N_, tensions_N_, 0);
+  }
   const int increments =
       std::max(1, static_cast<int>(std::ceil(std::abs(travel_mm) / settings_.max_increment_mm - 1e-9)));
-  const double start = stage_travel_mm_;
   for (int k = 1; k <= increments; ++k) {
     solveSubdividing(start + travel_mm * k / increments, duration_s / increments, equilibrium_tensions_N_,
                      tensions_N_, 0);

@@ -96,7 +96,10 @@ class QuasiStaticStylet {
     double motion = 0;  ///< sign of the stage travel
     double damping_per_length = 0;
   };
-  Increment prepareIncrement(double new_travel_mm, double duration_s) const;
+  /// Also places the tissue samples for the increment's inserted length.
+  Increment prepareIncrement(double new_travel_mm, double duration_s);
+  void placeSamples(double inserted_mm);
+  void rememberLinkPoses();
   /// A force from outside the stylet (tissue, guide, friction, cutting), also summed for insertionForce.
   void addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
   void addTendonForces(const Increment& increment, bool with_tangent);
@@ -129,8 +132,11 @@ class QuasiStaticStylet {
   /// the next increment of the same travel starts from their extrapolation.
   Eigen::VectorXd last_increment_change_;
   double last_increment_travel_mm_ = 0.0;
-  std::vector<Sample> samples_;
-  std::vector<Eigen::Vector3d> previous_sample_positions_;
+  std::vector<std::pair<double, double>> gauss_rule_;  ///< nodes on [-1, 1] and weights
+  std::vector<Sample> samples_;                        ///< placed for the present increment
+  /// The links' poses at the last equilibrium (the tissue damping's reference).
+  std::vector<Eigen::Vector3d> previous_link_origin_;
+  std::vector<Eigen::Matrix3d> previous_link_rotation_;
   std::array<std::vector<ViaPoint>, 3> tendon_routes_;
   QuasiStaticStatistics statistics_;
   // Workspace reused across increments.
