@@ -5,7 +5,7 @@
 namespace stylet {
 namespace {
 
-constexpr double kMinPivotRcond = 1e-12;
+constexpr double kMinPivotRatio = 1e-12;
 
 }  // namespace
 
@@ -58,7 +58,9 @@ bool ChainTangentSolver::factor(const ChainKinematics& chain, const ChainForceDe
     Eigen::Matrix3d pivot = joint.stiffness.asDiagonal();
     pivot -= joint.within + t.transpose() * joint.force_per_angle + a.transpose() * (later_load * t);
     joint.pivot.compute(pivot);
-    if (!(joint.pivot.rcond() > kMinPivotRcond)) return false;
+    // A cheap singularity guard (rcond's estimate costs two more solves): the LU's pivots' spread.
+    const Eigen::Vector3d pivots = joint.pivot.matrixLU().diagonal().cwiseAbs();
+    if (!(pivots.minCoeff() > kMinPivotRatio * pivots.maxCoeff())) return false;
     joint.gain = joint.pivot.solve(t.transpose() * (phi + joint.to_previous) +
                                    a.transpose() * (joint.load.transpose() * angular + later_load));
     transmitted = phi + joint.force_per_angle * joint.gain;

@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <limits>
 
 namespace stylet {
 
@@ -28,19 +27,31 @@ TissueChannel::Projection TissueChannel::project(const Eigen::Vector3d& p, doubl
   std::size_t last =
       std::min<std::size_t>(static_cast<std::size_t>(upper - arc_mm_.begin()), points_.size() - 1);
   if (last <= first) last = std::min(first + 1, points_.size() - 1), first = last - 1;
-  Projection best{points_[first], Eigen::Vector3d::UnitZ()};
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = first; i < last; ++i) {
+  // The distance to the segments falls and rises once along a channel much wider in curvature radius than
+  // the offsets it holds: descend from the segment at the expected arc in each direction, within the window.
+  const auto closestOn = [&](std::size_t i, double& distance) {
     const Eigen::Vector3d a = points_[i], segment = points_[i + 1] - points_[i];
     const double length = arc_mm_[i + 1] - arc_mm_[i];
     const Eigen::Vector3d tangent = segment / length;
     const double along = std::clamp((p - a).dot(tangent), 0.0, length);
     const Eigen::Vector3d closest = a + along * tangent;
-    const double distance = (p - closest).squaredNorm();
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = {closest, tangent};
-    }
+    distance = (p - closest).squaredNorm();
+    return Projection{closest, tangent};
+  };
+  const auto at = std::upper_bound(arc_mm_.begin(), arc_mm_.end(), expected_arc_mm);
+  const std::size_t start = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(at - arc_mm_.begin() - 1, 0)), first, last - 1);
+  double best_distance = 0.0, distance = 0.0;
+  Projection best = closestOn(start, best_distance);
+  for (std::size_t i = start + 1; i < last; ++i) {
+    const Projection candidate = closestOn(i, distance);
+    if (!(distance < best_distance)) break;
+    best = candidate, best_distance = distance;
+  }
+  for (std::size_t i = start; i-- > first;) {
+    const Projection candidate = closestOn(i, distance);
+    if (!(distance < best_distance)) break;
+    best = candidate, best_distance = distance;
   }
   return best;
 }

@@ -40,6 +40,11 @@ TEST(TissueChannel, ProjectionFindsTheNearestSegmentOfACurve) {
   const Eigen::Vector3d outward(-std::cos(0.5), 0, std::sin(0.5));
   const auto projection = channel.project(on_arc + 0.5 * outward, 50.0, 5.0);
   EXPECT_NEAR((projection.point_mm - on_arc).norm(), 0.0, 1e-3);
+  // A guess of the arc off by 4 mm either way, within the window, finds the same point.
+  for (const double guess : {46.0, 54.0}) {
+    EXPECT_NEAR((channel.project(on_arc + 0.5 * outward, guess, 5.0).point_mm - on_arc).norm(), 0.0, 1e-3)
+        << guess;
+  }
 }
 
 }  // namespace
