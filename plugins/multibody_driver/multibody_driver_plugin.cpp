@@ -92,39 +92,51 @@ void declareGeometryKeys(sdk::KeyTable& k) {
 void declareTissueKeys(sdk::KeyTable& k) {
   const TissueParameters d;
   const std::string t = "tissue.";
-  k.number(t + "young_modulus_N_mm2", "N/mm^2", yamlNumber(d.young_modulus_N_mm2), "SimuGel, E ~ 0.19 MPa.")
+  k.number(t + "young_modulus_N_mm2", "N/mm^2", yamlNumber(d.young_modulus_N_mm2),
+           "Source: the paper's phantom (Kheradmand et al., Sec. V: SimuGel 3, E = 0.19 MPa). "
+           "scripts/tissue_study.sh runs 0.02-0.19 (a soft, prostate-like tissue to the phantom).")
       .above(0.0)
       .atMost(1e5);
   k.number(t + "lateral_stiffness_factor", "", yamlNumber(d.lateral_stiffness_factor),
-           "Lateral spring per unit length k = factor E: a Winkler modulus of order E for a thin rod in an "
-           "elastic medium; 1.3 gives k = 0.25 N/mm^2.")
+           "Lateral spring per unit length k = factor E. Chosen: a Winkler modulus of order E for a thin rod "
+           "in an elastic medium (Vesic's beam-on-half-space modulus, doubled for a rod embedded on both "
+           "sides, gives about 0.7 E for the 1.3 mm stylet in the phantom); 1.3 gives k = 0.25 N/mm^2, the "
+           "first value tried, not fitted (c ends 5.5 % above the paper's).")
       .above(0.0)
       .atMost(1e3);
   k.number(t + "lateral_damping_N_s_per_mm2", "N s/mm^2", yamlNumber(d.lateral_damping_N_s_per_mm2),
-           "Viscous part of the lateral springs per unit length (backward Euler per increment).")
+           "Viscous part of the lateral springs per unit length (backward Euler per increment). Chosen: 0, "
+           "gel treated as elastic at insertion speeds.")
       .atLeast(0.0)
       .atMost(1e6);
-  k.number(
-       t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
-       "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting line "
-       "(numerical: raise it in the convergence study).")
+  k.number(t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
+           "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting "
+           "line. "
+           "Numerical, not physical: large against the tissue springs; scripts/convergence_study.sh reports "
+           "the default's distance from the rigid limit (0.027 mm at 7 N).")
       .above(0.0)
       .atMost(1e9);
   k.number(t + "guide_stiffness_N_per_mm2", "N/mm^2", yamlNumber(d.guide_stiffness_N_per_mm2),
-           "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface.")
+           "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface. "
+           "Numerical: a penalty for a rigid guide (0.034 mm from the rigid limit at 7 N, "
+           "scripts/convergence_study.sh).")
       .above(0.0)
       .atMost(1e9);
   k.number(t + "axial_friction_N_per_mm", "N/mm", yamlNumber(d.axial_friction_N_per_mm),
-           "Axial friction along the inserted length (about 1 N at 200 mm in gel).")
+           "Axial friction along the inserted length. Chosen, not measured: about 1 N at 200 mm, the order "
+           "of a thin needle's insertion force in soft gel; it only sets the insertion force, not the path.")
       .atLeast(0.0)
       .atMost(1e3);
-  k.number(t + "cutting_force_N", "N", yamlNumber(d.cutting_force_N), "Cutting force at the tip.")
+  k.number(t + "cutting_force_N", "N", yamlNumber(d.cutting_force_N),
+           "Cutting force at the tip, against its heading. Chosen, "
+           "not measured (with the friction it sets the insertion force).")
       .atLeast(0.0)
       .atMost(1e3);
   k.number(
        t + "pre_inserted_depth_mm", "mm", yamlNumber(d.pre_inserted_depth_mm),
        "Stylet already in tissue at t = 0 (straight, as after placing the needle); the tip at t = 0 is the "
-       "origin, the tissue surface lies at z = -this.")
+       "origin, the tissue surface lies at z = -this. Chosen: the articulated section (40 mm) starts in "
+       "tissue.")
       .atLeast(0.0)
       .atMost(1e4);
 }
