@@ -161,6 +161,31 @@ void declareSolverKeys(sdk::KeyTable& k) {
       .atMost(100000);
 }
 
+void declareDynamicsKeys(sdk::KeyTable& k) {
+  const DynamicSettings d;
+  k.choice(
+      "multibody.formulation", {"quasi_static", "dynamic"}, "quasi_static",
+      "quasi_static: one equilibrium per stage increment (fast, the default); dynamic: Simbody integrates "
+      "the same stylet with inertia (link masses from nitinol tubes, in tonnes for mm-N-s), the "
+      "cross-check of the quasi-static assumption (0.1-0.3x real time; docs/multibody.md). The dynamic "
+      "formulation needs tissue.lateral_damping_N_s_per_mm2 = 0.");
+  const std::string n = "dynamics.";
+  k.number(n + "mass_scale", "", yamlNumber(d.mass_scale),
+           "Multiplies every link's mass and inertia (dynamic formulation): larger runs faster and further "
+           "from the real stylet.")
+      .above(0.0)
+      .atMost(1e9);
+  k.number(n + "damping_time_s", "s", yamlNumber(d.damping_time_s),
+           "Joint damping c = this x joint stiffness, per joint angle (dynamic formulation; Rayleigh, "
+           "stiffness-proportional; chosen to damp the bending modes above ~1e4 rad/s).")
+      .atLeast(0.0)
+      .atMost(1e3);
+  k.number(n + "accuracy", "", yamlNumber(d.accuracy),
+           "Relative error tolerance of the dynamic formulation's integrator (CPodes BDF).")
+      .above(0.0)
+      .atMost(0.1);
+}
+
 StyletGeometry readGeometry(const sdk::Config& c) {
   StyletGeometry g;
   const std::string s = "stylet.";
@@ -206,6 +231,12 @@ std::unique_ptr<PlantDriver> makeMultibodyPlant(const sdk::Config& config) {
   settings.solver.max_iterations = static_cast<int>(config.integer("solver.max_iterations"));
   settings.measured_direction =
       config.text("measured_direction") == "path" ? MeasuredDirection::path : MeasuredDirection::tip_link;
+  settings.formulation = config.text("multibody.formulation") == "dynamic"
+                             ? MultibodyFormulation::dynamic
+                             : MultibodyFormulation::quasi_static;
+  settings.dynamics.mass_scale = config.number("dynamics.mass_scale");
+  settings.dynamics.damping_time_s = config.number("dynamics.damping_time_s");
+  settings.dynamics.accuracy = config.number("dynamics.accuracy");
   try {
     return std::make_unique<MultibodyPlant>(settings);
   } catch (const std::invalid_argument& e) {
@@ -226,13 +257,14 @@ class MultibodyDriver final : public PlantDriverPlugin {
         "tracker's estimate from successive tip positions); tip_link, the tip link's axis, which also "
         "swings with tension at rest.");
     declareSolverKeys(keys);
+    declareDynamicsKeys(keys);
   }
 };
 
 }  // namespace
 }  // namespace stylet
 
-STYLET_DRIVER_PLUGIN(
-    stylet::MultibodyDriver, "multibody",
-    "Simbody articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static", "4.0.0",
-    stylet::kSimulatorCapabilities)
+STYLET_DRIVER_PLUGIN(stylet::MultibodyDriver, "multibody",
+                     "Articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static "
+                     "or Simbody dynamics",
+                     "4.1.0", stylet::kSimulatorCapabilities)

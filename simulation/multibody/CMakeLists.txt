@@ -1,5 +1,6 @@
-# The multibody stylet in the tissue spring field. Only stylet_chain.cpp includes Simbody (the Simbody model
-# of the chain, which the tests check the closed-form kinematics against).
+# The multibody stylet in the tissue spring field. Only stylet_chain.cpp (the Simbody model of the chain, which
+# the tests check the closed-form kinematics against) and dynamic_stylet.cpp (the dynamic cross-check) include
+# Simbody.
 find_package(Simbody 3.7 REQUIRED CONFIG)
 
 add_library(stylet_multibody STATIC
@@ -10,6 +11,7 @@ add_library(stylet_multibody STATIC
   chain_force_derivatives.cpp
   chain_tangent_solver.cpp
   stylet_chain.cpp
+  dynamic_stylet.cpp
   quasi_static_stylet.cpp
   quasi_static_forces.cpp
   quasi_static_solver.cpp
@@ -20,7 +22,7 @@ target_link_libraries(stylet_multibody PUBLIC stylet_simulation PRIVATE SimTKsim
 # translation unit compiled with -DNDEBUG crashes in realizeTopology. Keep optimisation, drop NDEBUG.
 # Simbody 3.7's index types make == ambiguous under C++20's rewritten comparisons: this file is C++17.
 # GCC 12 reads Simbody's strided Row::operator[] as out of bounds once sanitizers change the inlining.
-set_source_files_properties(stylet_chain.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(stylet_chain.cpp dynamic_stylet.cpp PROPERTIES COMPILE_OPTIONS
                             "-UNDEBUG;-DEIGEN_NO_DEBUG;-std=c++17;-Wno-array-bounds")
 
 stylet_add_test(tissue_channel_test tissue_channel_test.cpp stylet_multibody)
@@ -30,3 +32,4 @@ stylet_add_test(chain_kinematics_test chain_kinematics_test.cpp stylet_multibody
 stylet_add_test(chain_force_derivatives_test chain_force_derivatives_test.cpp stylet_multibody)
 stylet_add_test(chain_tangent_solver_test chain_tangent_solver_test.cpp stylet_multibody)
 stylet_add_test(quasi_static_stylet_test quasi_static_stylet_test.cpp stylet_multibody)
+stylet_add_test(dynamic_stylet_test dynamic_stylet_test.cpp stylet_multibody)

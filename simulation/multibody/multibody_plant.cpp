@@ -7,10 +7,17 @@ namespace stylet {
 
 MultibodyPlant::MultibodyPlant(const MultibodyPlantSettings& settings)
     : stylet_(settings.geometry, settings.tissue, settings.solver),
-      measure_path_direction_(settings.measured_direction == MeasuredDirection::path) {}
+      measure_path_direction_(settings.measured_direction == MeasuredDirection::path) {
+  if (settings.formulation == MultibodyFormulation::dynamic) {
+    if (settings.tissue.lateral_damping_N_s_per_mm2 != 0.0)
+      throw std::invalid_argument("the dynamic formulation needs tissue.lateral_damping_N_s_per_mm2 = 0");
+    dynamics_ = std::make_unique<DynamicStylet>(stylet_, settings.dynamics);
+  }
+}
 
 void MultibodyPlant::reset() {
   stylet_.reset();
+  if (dynamics_) dynamics_->reset();
   time_s_ = 0.0;
   insertion_speed_mm_per_s_ = 0.0;
 }
@@ -39,7 +46,10 @@ void MultibodyPlant::advance(double duration_s) {
   if (!(std::isfinite(duration_s) && duration_s >= 0.0))
     throw PlantError("multibody plant: bad advance duration");
   try {
-    stylet_.advance(insertion_speed_mm_per_s_ * duration_s, duration_s);
+    if (dynamics_)
+      dynamics_->advance(insertion_speed_mm_per_s_ * duration_s, duration_s);
+    else
+      stylet_.advance(insertion_speed_mm_per_s_ * duration_s, duration_s);
   } catch (const std::exception& e) {
     throw PlantError(e.what());
   }

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "simulation/multibody/dynamic_stylet.hpp"
 #include "simulation/multibody/quasi_static_stylet.hpp"
 #include "simulation/plant_driver.hpp"
 
@@ -16,8 +17,15 @@ enum class MeasuredDirection {
   tip_link,  ///< the tip link's axis, which also swings with tension at rest
 };
 
+enum class MultibodyFormulation {
+  quasi_static,  ///< one equilibrium per stage increment
+  dynamic,       ///< Simbody integrates the same stylet with inertia (the cross-check)
+};
+
 struct MultibodyPlantSettings {
   MeasuredDirection measured_direction = MeasuredDirection::path;
+  MultibodyFormulation formulation = MultibodyFormulation::quasi_static;
+  DynamicSettings dynamics;
   StyletGeometry geometry;
   TissueParameters tissue;
   QuasiStaticSettings solver;
@@ -41,6 +49,7 @@ class MultibodyPlant final : public PlantDriver {
 
  private:
   QuasiStaticStylet stylet_;
+  std::unique_ptr<DynamicStylet> dynamics_;  ///< the dynamic formulation, integrating stylet_
   double time_s_ = 0.0;
   double insertion_speed_mm_per_s_ = 0.0;
   bool measure_path_direction_ = true;

@@ -231,6 +231,10 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
   }
   last_increment_change_ = q_ - q_start;
   last_increment_travel_mm_ = tensions_change ? 0.0 : travel_mm;
+  acceptIncrement(inc, new_travel_mm);
+}
+
+void QuasiStaticStylet::acceptIncrement(const Increment& inc, double new_travel_mm) {
   stage_travel_mm_ = new_travel_mm;
   chain_.setConfiguration(inc.base_z, q_);
   if (inc.cutting) {
@@ -241,6 +245,41 @@ void QuasiStaticStylet::solveIncrement(double new_travel_mm, double duration_s) 
     channel_.append(front + std::max(0.0, (tipPosition() - front).dot(cut_direction)) * cut_direction);
   }
   rememberLinkPoses();
+}
+
+}  // namespace stylet
+
+namespace stylet {
+
+void QuasiStaticStylet::beginExternalIncrement(double new_travel_mm, double duration_s) {
+  if (tissue_.lateral_damping_N_s_per_mm2 != 0.0)
+    throw std::invalid_argument("the dynamic formulation needs plant.tissue.lateral_damping_N_s_per_mm2 = 0");
+  external_increment_ = prepareIncrement(new_travel_mm, duration_s);
+  external_end_travel_mm_ = new_travel_mm;
+  accepted_q_ = q_;
+}
+
+const Eigen::VectorXd& QuasiStaticStylet::externalForces(const Eigen::VectorXd& q, double travel_mm) {
+  // The increment's channel and cutting line, the stage where it is now.
+  Increment now = external_increment_;
+  now.base_z = baseZ(travel_mm);
+  now.inserted_mm = tissue_.pre_inserted_depth_mm + travel_mm;
+  now.cutting = now.inserted_mm > now.cut_mm + 1e-9;
+  placeSamples(now.inserted_mm);
+  q_ = q;
+  evaluateResidual(now, false);
+  q_ = accepted_q_;
+  return generalized_;
+}
+
+void QuasiStaticStylet::endExternalIncrement(const Eigen::VectorXd& q) {
+  if (q.size() != q_.size() || !q.allFinite())
+    throw std::runtime_error("multibody stylet: the dynamic state is not finite");
+  q_ = q;
+  placeSamples(external_increment_.inserted_mm);
+  acceptIncrement(external_increment_, external_end_travel_mm_);
+  equilibrium_tensions_N_ = tensions_N_;
+  ++statistics_.increments;
 }
 
 }  // namespace stylet

@@ -65,12 +65,26 @@ class QuasiStaticStylet {
   std::vector<Eigen::Vector3d> tendonRoute(int tendon) const;
   const ChainKinematics& chain() const { return chain_; }
   const StyletGeometry& geometry() const { return geometry_; }
+  const QuasiStaticSettings& settings() const { return settings_; }
   /// Twist [rad] of each articulated link about its axis relative to the last shaft link.
   std::vector<double> articulatedTwist() const;
   /// Axial force [N] the stage pushes with at the last equilibrium: minus the z part of every tissue, guide,
   /// friction and cutting force on the stylet (tendon forces are internal to stylet and stage).
   double insertionForce() const;
   const QuasiStaticStatistics& statistics() const { return statistics_; }
+  /// For an integrator of the same stylet's dynamics (DynamicStylet): an increment toward stage travel
+  /// new_travel_mm from the last accepted state, with the channel and the cutting line fixed over it as in
+  /// the quasi-static solve.
+  void beginExternalIncrement(double new_travel_mm, double duration_s);
+  /// The generalized forces [N mm] of the tendons, tissue, guide, friction and cutting (not the joint
+  /// springs) at angles q [rad] with the stage at travel_mm, within the increment.
+  const Eigen::VectorXd& externalForces(const Eigen::VectorXd& q, double travel_mm);
+  /// Ends the increment at angles q: the stylet takes them and the channel grows, as after a solve.
+  void endExternalIncrement(const Eigen::VectorXd& q);
+  /// Joint stiffness [N mm/rad], three per joint (two bending, one torsion).
+  const Eigen::VectorXd& jointStiffness() const { return joint_stiffness_; }
+  const Eigen::VectorXd& jointAngles() const { return q_; }
+  const Eigen::Vector3d& equilibriumTensions() const { return equilibrium_tensions_N_; }
   /// For the tests: the largest difference between the analytic tangent and central differences of the
   /// residual [N mm/rad], at the present angles for a next increment of travel_mm over duration_s, and the
   /// largest tangent entry for scale. Leaves the state as it was.
@@ -111,6 +125,8 @@ class QuasiStaticStylet {
   Eigen::VectorXd solveTangent(const Eigen::VectorXd& rhs) const;
   void factorFiniteDifferenceJacobian(const Increment& increment);
   void solveIncrement(double new_travel_mm, double duration_s);
+  /// The stylet at q_ ends the increment at new_travel_mm: the channel grows, the poses are remembered.
+  void acceptIncrement(const Increment& increment, double new_travel_mm);
   /// solveIncrement with the tensions going from_N -> to_N; on failure the step (travel and tension change)
   /// is taken in halves, up to 6 times.
   void solveSubdividing(double new_travel_mm, double duration_s, const Eigen::Vector3d& from_N,
@@ -128,6 +144,9 @@ class QuasiStaticStylet {
   Eigen::Vector3d equilibrium_tensions_N_ =
       Eigen::Vector3d::Zero();  ///< the tensions q_ is in equilibrium with
   double stage_travel_mm_ = 0.0;
+  Increment external_increment_;
+  double external_end_travel_mm_ = 0.0;
+  Eigen::VectorXd accepted_q_;
   /// The last increment's change of q and its stage travel (0: no usable change, e.g. tensions changed);
   /// the next increment of the same travel starts from their extrapolation.
   Eigen::VectorXd last_increment_change_;
