@@ -61,6 +61,12 @@ void declareGeometryKeys(sdk::KeyTable& k) {
        "thickness); in the shaft the tendons pass at the joints.")
       .atLeast(0.0)
       .atMost(0.49);
+  k.boolean(
+      s + "junction_disk", d.junction_disk ? "true" : "false",
+      "A routing disk at the shaft's end (via_point_setback_fraction x pitch before the first articulated "
+      "joint) brings the tendons to their articulated radius there, so that joint bends with the others; "
+      "false: the tendons leave the axis after it (the first round's routing; that joint takes no "
+      "tendon moment).");
   k.numberOrVector3(
        s + "tendon_radius_mm", "mm", yamlVector(d.tendon_radius_mm),
        "Channel radius of each tendon in the articulated section (routing-disk holes); give three to "
@@ -73,6 +79,11 @@ void declareGeometryKeys(sdk::KeyTable& k) {
        "alpha).")
       .atLeast(0.0)
       .atMost(10.0);
+  k.boolean(s + "tendon_friction_hysteresis", d.tendon_friction_hysteresis ? "true" : "false",
+            "Capstan losses that follow the tendon's sliding: while its tension rises it loses tension "
+            "distally (exp(-mu alpha) per turn), while it falls the distal tension exceeds the commanded one "
+            "(exp(+mu alpha)): the same command bends less after pulling than after releasing. false: always "
+            "the pulling losses.");
   k.number(
        s + "tendon_angle_offset_rad", "rad", yamlNumber(d.tendon_angle_offset_rad),
        "theta_e: tendon j bends the tip like the mapping's tendon j (direction 2 pi j / 3 - theta_e in the "
@@ -127,6 +138,13 @@ void declareTissueKeys(sdk::KeyTable& k) {
            "of a thin needle's insertion force in soft gel; it only sets the insertion force, not the path.")
       .atLeast(0.0)
       .atMost(1e3);
+  k.number(t + "coulomb_friction_coefficient", "", yamlNumber(d.coulomb_friction_coefficient),
+           "Coulomb friction on top of the constant part: mu times each tissue spring's lateral (normal) "
+           "force, along the stylet against its sliding (regularised over 0.01 mm of travel per increment), "
+           "so steering and stiffer tissue raise the insertion force. 0: the first round's constant friction "
+           "alone. Not measured; needle-gel friction coefficients are of order 0.1-0.5.")
+      .atLeast(0.0)
+      .atMost(10.0);
   k.number(t + "cutting_force_N", "N", yamlNumber(d.cutting_force_N),
            "Cutting force at the tip, against its heading. Chosen, "
            "not measured (with the friction it sets the insertion force).")
@@ -201,6 +219,8 @@ StyletGeometry readGeometry(const sdk::Config& c) {
   g.via_point_setback_fraction = c.number(s + "via_point_setback_fraction");
   g.tendon_radius_mm = toVector3(c.vector3(s + "tendon_radius_mm"));
   g.tendon_friction_coefficient = toVector3(c.vector3(s + "tendon_friction_coefficient"));
+  g.tendon_friction_hysteresis = c.boolean(s + "tendon_friction_hysteresis");
+  g.junction_disk = c.boolean(s + "junction_disk");
   g.tendon_angle_offset_rad = c.number(s + "tendon_angle_offset_rad");
   g.outer_radius_mm = c.number(s + "outer_radius_mm");
   g.disk_radius_mm = c.number(s + "disk_radius_mm");
@@ -217,6 +237,7 @@ TissueParameters readTissue(const sdk::Config& c) {
   t.guide_stiffness_N_per_mm2 = c.number(p + "guide_stiffness_N_per_mm2");
   t.axial_friction_N_per_mm = c.number(p + "axial_friction_N_per_mm");
   t.cutting_force_N = c.number(p + "cutting_force_N");
+  t.coulomb_friction_coefficient = c.number(p + "coulomb_friction_coefficient");
   t.pre_inserted_depth_mm = c.number(p + "pre_inserted_depth_mm");
   return t;
 }

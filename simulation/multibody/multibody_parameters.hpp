@@ -24,9 +24,17 @@ struct StyletGeometry {
   /// tendons pass at the shaft joints).
   double via_point_setback_fraction = 0.2;
 
+  /// A routing disk at the shaft's end brings the tendons to their articulated radius before the first
+  /// articulated joint (false: they leave the axis after it, and that joint takes no tendon moment).
+  bool junction_disk = false;
+
   /// Tendon j's channel radius in the articulated section and its capstan friction coefficient.
   Eigen::Vector3d tendon_radius_mm = Eigen::Vector3d::Constant(0.6);
   Eigen::Vector3d tendon_friction_coefficient = Eigen::Vector3d::Zero();
+  /// Capstan losses follow the tendon's sliding: pulling (the tension rising) it slides toward the actuator
+  /// and loses tension distally, releasing it slides back and the distal tension exceeds the commanded one.
+  /// false: always the pulling losses (no hysteresis).
+  bool tendon_friction_hysteresis = false;
   /// theta_e: tendon j bends the tip like the mapping's tendon j, direction 2 pi j / 3 - theta_e in the
   /// (kappa_x, kappa_y) plane, i.e. its channel lies at that angle + pi / 2 about the stylet axis.
   double tendon_angle_offset_rad = 0.0;
@@ -50,7 +58,10 @@ struct TissueParameters {
   double tip_lateral_stiffness_N_per_mm = 2000.0;  ///< uncut tissue against sideways motion of the tip
   double guide_stiffness_N_per_mm2 = 20.0;         ///< template and needle guide, per unit length
   double axial_friction_N_per_mm = 0.005;          ///< along the inserted length
-  double cutting_force_N = 0.3;                    ///< at the tip
+  /// Coulomb friction on top: mu times each tissue spring's (lateral, normal) force, along the stylet
+  /// against its sliding (regularised: tanh(travel per increment / 0.01 mm)). 0: none.
+  double coulomb_friction_coefficient = 0.0;
+  double cutting_force_N = 0.3;  ///< at the tip
   /// Stylet length already in tissue at t = 0, in a straight pre-cut channel along z. The world origin is
   /// the tip at t = 0, so the tissue surface (template face) lies at z = -pre_inserted_depth_mm.
   double pre_inserted_depth_mm = 45.0;

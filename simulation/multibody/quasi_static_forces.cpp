@@ -16,7 +16,9 @@
 namespace stylet {
 namespace {
 
-constexpr double kTipHoldLengthMm = 1.0;  // about the stylet's diameter
+constexpr double kTipHoldLengthMm = 1.0;     // about the stylet's diameter
+constexpr double kStickSlipTravelMm = 0.01;  // below this travel per increment Coulomb friction fades
+constexpr double kNormalForceFloorN = 1e-3;  // smooths |F| within 1 mN of 0 (the Coulomb friction is C1)
 
 }  // namespace
 
@@ -28,6 +30,7 @@ QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_trav
   inc.cut_mm = channel_.lengthMm();
   inc.cutting = inc.inserted_mm > inc.cut_mm + 1e-9;
   inc.motion = new_travel_mm > stage_travel_mm_ ? 1.0 : (new_travel_mm < stage_travel_mm_ ? -1.0 : 0.0);
+  inc.sliding = std::tanh((new_travel_mm - stage_travel_mm_) / kStickSlipTravelMm);
   inc.damping_per_length = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
   placeSamples(inc.inserted_mm);
   return inc;
@@ -47,7 +50,7 @@ void QuasiStaticStylet::addTendonForces(const Increment& inc, bool with_tangent)
                                         : chain_.stationPosition(route[k].link, route[k].station);
     }
     computeTendonRouteForces(via_world_, tensions_N_(j), geometry_.tendon_friction_coefficient(j),
-                             tendon_forces_);
+                             tendon_forces_, tendon_sliding_(j));
     for (const TendonSegment& segment : tendon_forces_.segments) {
       // A segment between two holes of one link pulls that rigid link on itself: no net force or moment.
       const int a = route[segment.from].link, b = route[segment.to].link;
@@ -103,15 +106,16 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool with_tangent
     // -k (p - closest) is minus the gradient of k/2 dist(p, channel)^2, continuous across the channel's
     // vertices (a projector built from one segment's tangent would jump there and stall Newton).
     Eigen::Vector3d closest;
-    Eigen::Matrix3d spring;                 // d(force)/dp
+    Eigen::Matrix3d spring;                                    // d(force)/dp
+    Eigen::Matrix3d spring_turning = Eigen::Matrix3d::Zero();  // d(force)/d(tip direction)
     if (inc.cutting && arc > inc.cut_mm) {  // in the part cut during this increment: the cutting line
       const double along = (p - channel_.front()).dot(cut_direction);
       closest = channel_.front() + std::max(0.0, along) * cut_direction;
       spring = along > 0 ? Eigen::Matrix3d(-k * cut_lateral) : Eigen::Matrix3d(-k * identity);
       if (with_tangent && along > 0) {
-        const Eigen::Matrix3d turning =
+        spring_turning =
             k * (along * identity + cut_direction * (p - channel_.front()).transpose()) * cut_turn;
-        force_derivatives_.addDirectionDependence(s.link, p, tip_link, tip_direction, turning);
+        force_derivatives_.addDirectionDependence(s.link, p, tip_link, tip_direction, spring_turning);
       }
     } else {
       const auto projection = channel_.project(p, arc, window_mm);
@@ -127,11 +131,26 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool with_tangent
     const double friction = inc.motion * tissue_.axial_friction_N_per_mm * s.weight_mm;
     const Eigen::Vector3d moved =
         p - (previous_link_origin_[s.link] + previous_link_rotation_[s.link] * s.station);
-    addTissueForce(s.link, p, -k * (p - closest) - damping * (across * moved) - friction * axis);
+    const Eigen::Vector3d normal_force = -k * (p - closest);
+    // Coulomb: mu |normal force| along the axis against the sliding, |F| smoothed at 0.
+    const double coulomb = inc.sliding * tissue_.coulomb_friction_coefficient;
+    const double normal_norm =
+        std::sqrt(normal_force.squaredNorm() + kNormalForceFloorN * kNormalForceFloorN);
+    const double normal_N = normal_norm - kNormalForceFloorN;
+    addTissueForce(s.link, p,
+                   normal_force - damping * (across * moved) - (friction + coulomb * normal_N) * axis);
     if (!with_tangent) continue;
-    force_derivatives_.addPositionDependence(s.link, p, s.link, p, spring - damping * across);
-    const Eigen::Matrix3d turning =
-        damping * (axis.dot(moved) * identity + axis * moved.transpose()) - friction * identity;
+    Eigen::Matrix3d position = spring - damping * across;
+    if (coulomb != 0.0) {
+      const Eigen::RowVector3d along_normal = normal_force.transpose() / normal_norm;  // d|F|/dF
+      position -= coulomb * axis * (along_normal * spring);
+      if (!spring_turning.isZero(0.0))
+        force_derivatives_.addDirectionDependence(s.link, p, tip_link, tip_direction,
+                                                  -coulomb * axis * (along_normal * spring_turning));
+    }
+    force_derivatives_.addPositionDependence(s.link, p, s.link, p, position);
+    const Eigen::Matrix3d turning = damping * (axis.dot(moved) * identity + axis * moved.transpose()) -
+                                    (friction + coulomb * normal_N) * identity;
     force_derivatives_.addDirectionDependence(s.link, p, s.link, axis, turning);
   }
   if (inc.cutting) {

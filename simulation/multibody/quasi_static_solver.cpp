@@ -94,7 +94,7 @@ std::pair<double, double> QuasiStaticStylet::tangentDifference(double travel_mm,
       analytic.col(j) = recursive_tangent_.multiply(Eigen::VectorXd::Unit(q_.size(), j));
   }
   double difference = 0.0;
-  constexpr double kStepRad = 1e-6;
+  constexpr double kStepRad = 1e-7;
   for (Eigen::Index j = 0; j < q_.size(); ++j) {
     q_(j) = q_start(j) + kStepRad;
     evaluateResidual(inc, false);

@@ -30,7 +30,8 @@ void validate(const StyletGeometry& g, const TissueParameters& t, const QuasiSta
           "via point setback fraction must be in [0, 0.5)");
   require(std::isfinite(g.tendon_angle_offset_rad), "tendon angle offset must be finite");
   require(t.young_modulus_N_mm2 > 0 && t.lateral_stiffness_factor > 0, "tissue stiffness must be > 0");
-  require(t.lateral_damping_N_s_per_mm2 >= 0 && t.axial_friction_N_per_mm >= 0 && t.cutting_force_N >= 0,
+  require(t.lateral_damping_N_s_per_mm2 >= 0 && t.axial_friction_N_per_mm >= 0 && t.cutting_force_N >= 0 &&
+              t.coulomb_friction_coefficient >= 0,
           "tissue damping, friction and cutting force must be >= 0");
   require(t.tip_lateral_stiffness_N_per_mm > 0 && t.guide_stiffness_N_per_mm2 > 0,
           "tip and guide stiffnesses must be > 0");
@@ -124,6 +125,14 @@ QuasiStaticStylet::QuasiStaticStylet(const StyletGeometry& geometry, const Tissu
       const double setback =
           i < geometry_.shaft_link_count ? 0.0 : geometry_.via_point_setback_fraction * length;
       tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, setback)});
+      if (geometry_.junction_disk && i == geometry_.shaft_link_count - 1) {
+        // A routing disk at the shaft's end: the tendon reaches the articulated channel's radius before the
+        // first articulated joint, which then takes the tendon's moment like the others.
+        const double disk_setback = geometry_.via_point_setback_fraction * geometry_.articulated_pitch_mm;
+        tendon_routes_[j].push_back(
+            {i, geometry_.tendon_radius_mm(j) * radial + Eigen::Vector3d(0, 0, length - disk_setback)});
+        continue;
+      }
       tendon_routes_[j].push_back({i, radius * radial + Eigen::Vector3d(0, 0, length - setback)});
     }
   }
@@ -140,6 +149,7 @@ void QuasiStaticStylet::reset() {
   last_increment_travel_mm_ = 0.0;
   tensions_N_.setZero();
   equilibrium_tensions_N_.setZero();
+  tendon_sliding_.setOnes();
   statistics_ = {};
   channel_ = TissueChannel(Eigen::Vector3d(0, 0, -tissue_.pre_inserted_depth_mm), Eigen::Vector3d::Zero());
   chain_.setConfiguration(baseZ(0.0), q_);
@@ -245,6 +255,13 @@ void QuasiStaticStylet::advance(double travel_mm, double duration_s) {
   if (insertedLengthMm() + travel_mm < 0)
     throw std::runtime_error("multibody stylet: retracted out of the tissue");
   const double start = stage_travel_mm_;
+  if (geometry_.tendon_friction_hysteresis) {
+    // A tendon slides the way its tension last changed; at a constant tension it stays as it was.
+    for (int j = 0; j < 3; ++j) {
+      if (tensions_N_(j) != equilibrium_tensions_N_(j))
+        tendon_sliding_(j) = tensions_N_(j) > equilibrium_tensions_N_(j) ? 1.0 : -1.0;
+    }
+  }
   if (travel_mm != 0.0 && tensions_N_ != equilibrium_tensions_N_) {
     // The tensions change at the start of the step (a zero-order hold, as the host commands them): the
     // stylet bends in place against the uncut tissue first, then cuts at constant tensions. Bending

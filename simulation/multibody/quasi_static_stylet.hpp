@@ -107,7 +107,8 @@ class QuasiStaticStylet {
     Eigen::Vector3d start_direction;  ///< tip heading at the start
     double base_z = 0, inserted_mm = 0, cut_mm = 0;
     bool cutting = false;
-    double motion = 0;  ///< sign of the stage travel
+    double motion = 0;   ///< sign of the stage travel
+    double sliding = 0;  ///< the Coulomb friction's regularised sign of the stage travel
     double damping_per_length = 0;
   };
   /// Also places the tissue samples for the increment's inserted length.
@@ -140,6 +141,8 @@ class QuasiStaticStylet {
   TissueChannel channel_;
   Eigen::VectorXd q_, joint_stiffness_;
   Eigen::Vector3d tensions_N_ = Eigen::Vector3d::Zero();
+  /// Per tendon +1 pulled, -1 released: the direction it last slid (tendon_friction_hysteresis).
+  Eigen::Vector3d tendon_sliding_ = Eigen::Vector3d::Ones();
   Eigen::Vector3d tissue_force_N_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d equilibrium_tensions_N_ =
       Eigen::Vector3d::Zero();  ///< the tensions q_ is in equilibrium with

@@ -26,6 +26,33 @@ TEST(QuasiStaticStylet, TangentIsTheDerivativeOfTheResidualAtRestCuttingAndRetra
   expectExactTangent(stylet, -0.3, 0.025, "retracting");
 }
 
+TEST(QuasiStaticStylet, TangentStaysExactWithCoulombFriction) {
+  TissueParameters tissue;
+  tissue.coulomb_friction_coefficient = 0.3;
+  QuasiStaticStylet stylet(StyletGeometry{}, tissue, QuasiStaticSettings{});
+  stylet.setTensions(Eigen::Vector3d(0.0, 6.0, 2.0));
+  for (int k = 0; k < 30; ++k) stylet.advance(0.5, 0.025);
+  expectExactTangent(stylet, 0.5, 0.025, "cutting with Coulomb friction");
+  expectExactTangent(stylet, -0.3, 0.025, "retracting with Coulomb friction");
+}
+
+TEST(QuasiStaticStylet, CoulombFrictionGrowsWithTheNormalForce) {
+  // The insertion force after 60 mm: Coulomb friction adds mu times the tissue springs' normal forces, so it
+  // adds nothing to a straight insertion, something to a steered one, and twice as much at twice the mu.
+  const auto insertionForce = [](double mu, double tension_N) {
+    TissueParameters tissue;
+    tissue.coulomb_friction_coefficient = mu;
+    QuasiStaticStylet stylet(StyletGeometry{}, tissue, QuasiStaticSettings{});
+    stylet.setTensions(Eigen::Vector3d(tension_N, 0.0, 0.0));
+    for (int k = 0; k < 60; ++k) stylet.advance(1.0, 0.05);
+    return stylet.insertionForce();
+  };
+  EXPECT_NEAR(insertionForce(0.3, 0.0), insertionForce(0.0, 0.0), 1e-9);
+  const double added = insertionForce(0.3, 7.0) - insertionForce(0.0, 7.0);
+  EXPECT_GT(added, 1e-3);
+  EXPECT_NEAR(insertionForce(0.6, 7.0) - insertionForce(0.0, 7.0), 2.0 * added, 0.02 * added);
+}
+
 TEST(QuasiStaticStylet, DefaultInsertionNeedsNoFiniteDifferenceJacobianOrDenseFallback) {
   QuasiStaticStylet stylet(StyletGeometry{}, TissueParameters{}, QuasiStaticSettings{});
   stylet.setTensions(Eigen::Vector3d(7.0, 0.0, 0.0));
@@ -58,8 +85,10 @@ namespace {
 // The articulated section's curvature [1/mm] under tension_N on tendon 0 with (almost) no tissue: the angle
 // between successive articulated links' axes over the pitch, joints 2.. of the section (the first takes no
 // tendon moment: the tendon leaves the shaft's axis there).
-double freeSpaceCurvature(double tension_N, double bending_stiffness_N_mm2, double tendon_radius_mm) {
+double freeSpaceCurvature(double tension_N, double bending_stiffness_N_mm2, double tendon_radius_mm,
+                          bool junction_disk = false, int first_joint_offset = 1) {
   StyletGeometry geometry;
+  geometry.junction_disk = junction_disk;
   geometry.articulated_bending_stiffness_N_mm2 = bending_stiffness_N_mm2;
   geometry.tendon_radius_mm = Eigen::Vector3d::Constant(tendon_radius_mm);
   TissueParameters tissue;
@@ -73,7 +102,7 @@ double freeSpaceCurvature(double tension_N, double bending_stiffness_N_mm2, doub
   const ChainKinematics& chain = stylet.chain();
   double curvature = 0.0;
   int joints = 0;
-  for (int i = geometry.shaft_link_count + 1; i < chain.linkCount(); ++i, ++joints) {
+  for (int i = geometry.shaft_link_count + first_joint_offset; i < chain.linkCount(); ++i, ++joints) {
     const double angle =
         std::acos(std::clamp(chain.linkRotation(i - 1).col(2).dot(chain.linkRotation(i).col(2)), -1.0, 1.0));
     curvature += angle / geometry.articulated_pitch_mm;
@@ -87,6 +116,39 @@ TEST(QuasiStaticStylet, FreeSpaceCurvatureIsTensionTimesRadiusOverBendingStiffne
   // Halving EI doubles it, doubling the radius doubles it.
   EXPECT_NEAR(freeSpaceCurvature(tension_N, ei / 2, r) / freeSpaceCurvature(tension_N, ei, r), 2.0, 4e-3);
   EXPECT_NEAR(freeSpaceCurvature(tension_N, ei, 2 * r) / freeSpaceCurvature(tension_N, ei, r), 2.0, 4e-3);
+}
+
+TEST(QuasiStaticStylet, AJunctionDiskGivesTheFirstArticulatedJointItsMoment) {
+  // Without the disk the tendon leaves the axis after the first articulated joint: that joint's bend is
+  // only what the others pass on; with it, the section bends as one (the first joint in series with half a
+  // shaft link, 11 % more compliant, 1.4 % on the mean).
+  const double tension_N = 0.2, ei = 980.0, r = 0.6;
+  const double all_joints_with_disk = freeSpaceCurvature(tension_N, ei, r, true, 0);
+  const double all_joints_without = freeSpaceCurvature(tension_N, ei, r, false, 0);
+  const double others = freeSpaceCurvature(tension_N, ei, r, false, 1);
+  EXPECT_LT(all_joints_without, 0.95 * others);                                      // the first joint lags
+  EXPECT_NEAR(all_joints_with_disk, tension_N * r / ei, 0.02 * tension_N * r / ei);  // it does not
+  EXPECT_NEAR(freeSpaceCurvature(tension_N, ei, r, true, 1), tension_N * r / ei, 2e-3 * tension_N * r / ei);
+}
+
+TEST(QuasiStaticStylet, CapstanHysteresisBendsMoreAfterReleasingThanAfterPulling) {
+  // The same 4 N command reached by pulling from 0 and by releasing from 7 N, then 40 mm of insertion: with
+  // friction following the sliding, the released tendon keeps more tension at the tip and steers more.
+  const auto lateralTip = [](bool hysteresis, double from_N) {
+    StyletGeometry geometry;
+    geometry.tendon_friction_coefficient = Eigen::Vector3d::Constant(0.1);
+    geometry.tendon_friction_hysteresis = hysteresis;
+    QuasiStaticStylet stylet(geometry, TissueParameters{}, QuasiStaticSettings{});
+    stylet.setTensions(Eigen::Vector3d(from_N, 0.0, 0.0));
+    stylet.advance(0.0, 0.0);
+    stylet.setTensions(Eigen::Vector3d(4.0, 0.0, 0.0));
+    for (int k = 0; k < 40; ++k) stylet.advance(1.0, 0.05);
+    return stylet.tipPosition().y();
+  };
+  const double pulled = lateralTip(true, 0.0), released = lateralTip(true, 7.0);
+  EXPECT_GT(released, 1.05 * pulled);
+  EXPECT_NEAR(lateralTip(false, 0.0), lateralTip(false, 7.0), 1e-9);  // without it: no memory
+  EXPECT_NEAR(lateralTip(false, 0.0), pulled, 1e-9);                  // pulling is the old behaviour
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 namespace stylet {
 
 void computeTendonRouteForces(const std::vector<Eigen::Vector3d>& via, double proximal_tension_N,
-                              double friction_coefficient, TendonRouteForces& out) {
+                              double friction_coefficient, TendonRouteForces& out, double sliding) {
   out.force_N.assign(via.size(), Eigen::Vector3d::Zero());
   out.segments.clear();
   out.length_mm = 0.0;
@@ -20,7 +20,7 @@ void computeTendonRouteForces(const std::vector<Eigen::Vector3d>& via, double pr
     const Eigen::Vector3d direction = segment / length;
     if (previous_direction.squaredNorm() > 0.0 && friction_coefficient > 0.0) {
       const double turn = std::acos(std::clamp(previous_direction.dot(direction), -1.0, 1.0));
-      tension *= std::exp(-friction_coefficient * turn);
+      tension *= std::exp(-sliding * friction_coefficient * turn);
     }
     // The segment pulls its two ends toward each other.
     out.force_N[previous_point] += tension * direction;

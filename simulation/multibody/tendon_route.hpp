@@ -2,8 +2,8 @@
 /// @file
 /// A tendon as a polyline through via points, pulled at its proximal end with a commanded tension (the
 /// bench's load-cell-controlled tendon units) and anchored at its last point. Friction along the route
-/// follows the capstan law: past a via point that turns the tendon by alpha, the tension drops by
-/// exp(-mu alpha). Units: mm, N, rad.
+/// follows the capstan law: past a via point that turns the tendon by alpha, the tension changes by
+/// exp(-+mu alpha), falling while the tendon is pulled, rising while it is released. Units: mm, N, rad.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -27,7 +27,10 @@ struct TendonRouteForces {
 };
 
 /// Forces the tendon puts on its via points (world coordinates). Consecutive coincident points are skipped.
+/// sliding: +1 while the tendon is pulled (it slides toward the actuator and loses tension distally,
+/// exp(-mu alpha) per turn), -1 while it is released (it slides back: exp(+mu alpha), the capstan equation's
+/// other branch).
 void computeTendonRouteForces(const std::vector<Eigen::Vector3d>& via_points_mm, double proximal_tension_N,
-                              double friction_coefficient, TendonRouteForces& out);
+                              double friction_coefficient, TendonRouteForces& out, double sliding = 1.0);
 
 }  // namespace stylet

@@ -39,5 +39,15 @@ TEST(TendonRoute, CapstanFrictionLowersTheTensionPastEachTurn) {
   EXPECT_NEAR(out.force_N[3].norm(), out.distal_tension_N, 1e-12);
 }
 
+TEST(TendonRoute, ReleasedTendonGainsTensionPastEachTurn) {
+  // The capstan equation's other branch: sliding back, friction holds the distal end, T exp(+mu alpha).
+  TendonRouteForces pulled, released;
+  const std::vector<Eigen::Vector3d> route = {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}};
+  computeTendonRouteForces(route, 4.0, 0.2, pulled, 1.0);
+  computeTendonRouteForces(route, 4.0, 0.2, released, -1.0);
+  EXPECT_NEAR(released.distal_tension_N, 4.0 * std::exp(0.2 * M_PI), 1e-12);
+  EXPECT_NEAR(released.distal_tension_N * pulled.distal_tension_N, 16.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace stylet
