@@ -4,14 +4,10 @@
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "controller/cross_matrix.hpp"
+
 namespace stylet {
 namespace {
-
-Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // Even functions of x evaluated from x^2 so that they stay smooth (and differentiable) at x = 0:
 // sinc(x) = sin x / x, cosc(x) = (1 - cos x) / x^2, sinc3(x) = (x - sin x) / x^3.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "controller/cross_matrix.hpp"
+
 namespace stylet {
 
 void ChainForceDerivatives::resize(int link_count) {
@@ -17,16 +19,6 @@ void ChainForceDerivatives::clear() {
     pair_slot_[static_cast<std::size_t>(pair.force_link) * link_count_ + pair.link] = -1;
   pairs_.clear();
 }
-
-namespace {
-
-Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-}  // namespace
 
 // With X_p = [-[p]x, I] (pointVelocityMap) the term is X_a^T D X_b, written out by blocks.
 void ChainForceDerivatives::addPositionDependence(int force_link, const Eigen::Vector3d& force_point,

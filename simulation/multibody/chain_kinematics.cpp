@@ -5,16 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "controller/cross_matrix.hpp"
+
 namespace stylet {
-namespace {
-
-Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-}  // namespace
 
 Eigen::Matrix<double, 3, 6> pointVelocityMap(const Eigen::Vector3d& point) {
   Eigen::Matrix<double, 3, 6> map;
