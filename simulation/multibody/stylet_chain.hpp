@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// The stylet's kinematic chain in Simbody: a base on a prescribed slider along z (the insertion stage) and
-/// links joined by spherical (Gimbal) joints; link frames, station Jacobians and generalized forces, all in mm
-/// and N. The reference the closed-form ChainKinematics is tested against (chain_kinematics_test.cpp). With
-/// dynamic_stylet.cpp the only unit that includes Simbody, so the rest of the build stays fast.
+/// links joined by spherical (Gimbal) joints; link frames, station Jacobians and generalized forces, all in
+/// mm and N. The reference the closed-form ChainKinematics is tested against (chain_kinematics_test.cpp).
+/// With dynamic_stylet.cpp the only unit that includes Simbody, so the rest of the build stays fast.
 
 #include <Eigen/Core>
 #include <memory>
