@@ -183,6 +183,7 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool with_tangent
       if (with_tangent) force_derivatives_.addPositionDependence(tip_link, tip, tip_link, tip, -lateral);
     }
   }
+  loads_.add(tip_link, tip, tip_load_N_);  // constant: its stiffness is the loads' geometric one
   loads_.generalizedForces(chain_, generalized_);
   residual_ = joint_stiffness_.cwiseProduct(q_) - generalized_;
 }

@@ -190,6 +190,11 @@ void QuasiStaticStylet::placeSamples(double inserted_mm) {
   }
 }
 
+void QuasiStaticStylet::setTipLoad(const Eigen::Vector3d& force_N) {
+  if (!force_N.allFinite()) throw std::invalid_argument("the tip load must be finite");
+  tip_load_N_ = force_N;
+}
+
 void QuasiStaticStylet::setTensions(const Eigen::Vector3d& tensions_N) {
   if (!tensions_N.allFinite() || (tensions_N.array() < 0).any())
     throw std::invalid_argument("tendon tensions must be finite and >= 0 N");

@@ -46,6 +46,8 @@ class QuasiStaticStylet {
   void reset();
   /// Tendon tensions [N] from now on (held until changed).
   void setTensions(const Eigen::Vector3d& tensions_N);
+  /// A constant external force [N] on the tip (a contact, a test load; not counted in insertionForce).
+  void setTipLoad(const Eigen::Vector3d& force_N);
   /// Moves the stage by travel_mm (negative retracts) over duration_s, in increments of at most
   /// max_increment_mm, finding the equilibrium after each. With no travel it re-solves once (a tension
   /// change at rest). Throws std::runtime_error if an equilibrium is not found.
@@ -141,6 +143,7 @@ class QuasiStaticStylet {
   TissueChannel channel_;
   Eigen::VectorXd q_, joint_stiffness_;
   Eigen::Vector3d tensions_N_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tip_load_N_ = Eigen::Vector3d::Zero();
   /// Per tendon +1 pulled, -1 released: the direction it last slid (tendon_friction_hysteresis).
   Eigen::Vector3d tendon_sliding_ = Eigen::Vector3d::Ones();
   Eigen::Vector3d tissue_force_N_ = Eigen::Vector3d::Zero();

@@ -153,3 +153,43 @@ TEST(QuasiStaticStylet, CapstanHysteresisBendsMoreAfterReleasingThanAfterPulling
 
 }  // namespace
 }  // namespace stylet
+
+namespace stylet {
+namespace {
+
+// Hetenyi's semi-infinite beam on an elastic (Winkler) foundation k [N/mm^2] with a lateral force P at its
+// free end: y(0) = 2 P beta / k and the end's slope 2 P beta^2 / k, beta = (k / 4 EI)^(1/4). Here: the shaft
+// alone (one short articulated link as stiff as the shaft: each articulated joint stands for a whole pitch of
+// the section, an extra half pitch at the junction that a uniform beam does not have) 200 mm deep in tissue
+// (beta L = 10), 2.5 mm links against 1 / beta = 19.5 mm, nothing holding the tip.
+TEST(QuasiStaticStylet, ShaftInTissueIsHetenyisBeamOnAnElasticFoundation) {
+  StyletGeometry geometry;
+  geometry.shaft_link_count = 104;
+  geometry.shaft_link_length_mm = 2.5;
+  geometry.articulated_link_count = 1;
+  geometry.articulated_pitch_mm = 0.5;
+  geometry.articulated_bending_stiffness_N_mm2 = geometry.shaft_bending_stiffness_N_mm2;
+  geometry.articulated_torsion_stiffness_N_mm2 = geometry.shaft_torsion_stiffness_N_mm2;
+  TissueParameters tissue;
+  tissue.pre_inserted_depth_mm = 200.0;
+  tissue.tip_lateral_stiffness_N_per_mm = 1e-12;
+  QuasiStaticSettings settings;
+  settings.samples_per_link = 4;
+  QuasiStaticStylet stylet(geometry, tissue, settings);
+  const double force_N = 0.01;
+  stylet.setTipLoad(Eigen::Vector3d(0.0, force_N, 0.0));
+  stylet.advance(0.0, 0.0);
+  const double k = tissue.lateralStiffnessPerLength(), ei = geometry.shaft_bending_stiffness_N_mm2;
+  const double beta = std::pow(k / (4.0 * ei), 0.25);
+  const double deflection_mm = 2.0 * force_N * beta / k, slope = 2.0 * force_N * beta * beta / k;
+  const double measured_mm = stylet.tipPosition().y();
+  EXPECT_NEAR(measured_mm, deflection_mm, 0.01 * deflection_mm);
+  EXPECT_NEAR(stylet.tipDirection().y(), slope, 0.02 * slope);
+  // Linear in the load.
+  stylet.setTipLoad(Eigen::Vector3d(0.0, 2.0 * force_N, 0.0));
+  stylet.advance(0.0, 0.0);
+  EXPECT_NEAR(stylet.tipPosition().y(), 2.0 * measured_mm, 1e-3 * measured_mm);
+}
+
+}  // namespace
+}  // namespace stylet
