@@ -139,6 +139,7 @@ void checkHostConsistency(const YAML::Node& root, YAML::Node resolved, const Sce
     if (steps < 1 || steps > 1e8)
       v.fail(lookup(root, "duration_s"), "duration_s", "gives fewer than 1 or more than 1e8 steps");
     resolved["steps"] = static_cast<long long>(steps);
+    resolved.remove("duration_s");  // the saved resolved scenario must load again: steps alone
   }
   const std::string lo = "safety.min_insertion_speed_mm_per_s", hi = "safety.max_insertion_speed_mm_per_s";
   if (!(lookup(resolved, lo).as<double>() < lookup(resolved, hi).as<double>()))

@@ -116,6 +116,10 @@ TEST(ScenarioLoader, DurationGivesSteps) {
   const fs::path file = fs::temp_directory_path() / "stylet_duration_test.yaml";
   std::ofstream(file)
       << "sample_time_s: 0.1\nduration_s: 2.0\nreference: {type: fixed, target_mm: [0, 0, 10]}\n";
+  const Scenario scenario = loadScenario(file.string());
+  EXPECT_EQ(scenario.steps, 20);
+  // What a run saves beside its results runs again, the same.
+  std::ofstream(file) << emitYaml(scenario.resolved);
   EXPECT_EQ(loadScenario(file.string()).steps, 20);
   fs::remove(file);
 }

@@ -127,6 +127,19 @@ void declareTissueKeys(sdk::KeyTable& k) {
            "the default's distance from the rigid limit (0.027 mm at 7 N).")
       .above(0.0)
       .atMost(1e9);
+  k.choice(
+      t + "tip_model", {"cutting_line", "force_balance"}, "cutting_line",
+      "What sets the direction the tip cuts in. cutting_line: its own heading (the mean over each "
+      "increment), the tip held there by tip_lateral_stiffness_N_per_mm (the first round's rule). "
+      "force_balance: the cut leaves the heading by the angle at which the uncut tissue's resistance to "
+      "off-axis cutting (tip_off_axis_stiffness_factor_mm2 x E, N/rad) balances the lateral force on the "
+      "tip, so stiff and soft tissue deflect the cut differently (docs/multibody.md).");
+  k.number(t + "tip_off_axis_stiffness_factor_mm2", "mm^2", yamlNumber(d.tip_off_axis_stiffness_factor_mm2),
+           "force_balance: the lateral force per radian [N/rad] the tip cuts off its own axis is this x E. "
+           "Chosen, of order d^2 for the d = 1.3 mm tip: the punch stiffness ~E d of an elastic medium "
+           "under the tip, over a tip about d long. Not measured; scripts/tip_model_study.sh varies it.")
+      .above(0.0)
+      .atMost(1e9);
   k.number(t + "guide_stiffness_N_per_mm2", "N/mm^2", yamlNumber(d.guide_stiffness_N_per_mm2),
            "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface. "
            "Numerical: a penalty for a rigid guide (0.034 mm from the rigid limit at 7 N, "
@@ -234,6 +247,9 @@ TissueParameters readTissue(const sdk::Config& c) {
   t.lateral_stiffness_factor = c.number(p + "lateral_stiffness_factor");
   t.lateral_damping_N_s_per_mm2 = c.number(p + "lateral_damping_N_s_per_mm2");
   t.tip_lateral_stiffness_N_per_mm = c.number(p + "tip_lateral_stiffness_N_per_mm");
+  t.tip_model =
+      c.text(p + "tip_model") == "force_balance" ? TipCutModel::force_balance : TipCutModel::cutting_line;
+  t.tip_off_axis_stiffness_factor_mm2 = c.number(p + "tip_off_axis_stiffness_factor_mm2");
   t.guide_stiffness_N_per_mm2 = c.number(p + "guide_stiffness_N_per_mm2");
   t.axial_friction_N_per_mm = c.number(p + "axial_friction_N_per_mm");
   t.cutting_force_N = c.number(p + "cutting_force_N");
@@ -288,4 +304,4 @@ class MultibodyDriver final : public PlantDriverPlugin {
 STYLET_DRIVER_PLUGIN(stylet::MultibodyDriver, "multibody",
                      "Articulated stylet (spherical joints, tendons) in a tissue spring field, quasi-static "
                      "or Simbody dynamics",
-                     "4.1.0", stylet::kSimulatorCapabilities)
+                     "4.2.0", stylet::kSimulatorCapabilities)

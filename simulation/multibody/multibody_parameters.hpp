@@ -49,6 +49,15 @@ struct StyletGeometry {
   int linkCount() const { return shaft_link_count + articulated_link_count; }
 };
 
+/// What sets the direction the tip cuts in.
+enum class TipCutModel {
+  /// The tip cuts along its own heading (the mean over each increment); a stiff penalty holds it there.
+  cutting_line,
+  /// The cut leaves the tip's heading by the angle at which the uncut tissue's resistance to off-axis
+  /// cutting balances the lateral force on the tip: angle = lateral force / (factor E).
+  force_balance,
+};
+
 /// The tissue block behind the template, and the guide that holds the stylet straight before it.
 struct TissueParameters {
   double young_modulus_N_mm2 = 0.19;  ///< SimuGel, E ~ 0.19 MPa
@@ -56,8 +65,11 @@ struct TissueParameters {
   double lateral_stiffness_factor = 1.3;
   double lateral_damping_N_s_per_mm2 = 0.0;        ///< viscous part of the lateral springs, per unit length
   double tip_lateral_stiffness_N_per_mm = 2000.0;  ///< uncut tissue against sideways motion of the tip
-  double guide_stiffness_N_per_mm2 = 20.0;         ///< template and needle guide, per unit length
-  double axial_friction_N_per_mm = 0.005;          ///< along the inserted length
+  TipCutModel tip_model = TipCutModel::cutting_line;
+  /// force_balance: the lateral force [N] per radian the tip cuts off its own axis is this times E.
+  double tip_off_axis_stiffness_factor_mm2 = 1.69;
+  double guide_stiffness_N_per_mm2 = 20.0;  ///< template and needle guide, per unit length
+  double axial_friction_N_per_mm = 0.005;   ///< along the inserted length
   /// Coulomb friction on top: mu times each tissue spring's (lateral, normal) force, along the stylet
   /// against its sliding (regularised: tanh(travel per increment / 0.01 mm)). 0: none.
   double coulomb_friction_coefficient = 0.0;
@@ -67,6 +79,9 @@ struct TissueParameters {
   double pre_inserted_depth_mm = 45.0;
 
   double lateralStiffnessPerLength() const { return lateral_stiffness_factor * young_modulus_N_mm2; }
+  double tipOffAxisStiffnessNPerRad() const {
+    return tip_off_axis_stiffness_factor_mm2 * young_modulus_N_mm2;
+  }
 };
 
 /// Quasi-static equilibrium per insertion increment, by Newton iterations on the joint angles.

@@ -1,6 +1,6 @@
 // The forces on the stylet at one configuration and the residual of its equilibrium: joint stiffness,
 // tendons, tissue springs toward the cut channel, the template guide, axial friction, the cutting force and
-// the uncut tissue that holds the tip on its cutting line (docs/multibody.md, the model).
+// the uncut tissue that holds the tip on its cutting line or balances its off-axis cut (docs/multibody.md).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -34,6 +34,11 @@ QuasiStaticStylet::Increment QuasiStaticStylet::prepareIncrement(double new_trav
   inc.damping_per_length = duration_s > 0 ? tissue_.lateral_damping_N_s_per_mm2 / duration_s : 0.0;
   placeSamples(inc.inserted_mm);
   return inc;
+}
+
+bool QuasiStaticStylet::cutsByForceBalance(double along_mm) const {
+  return tissue_.tip_model == TipCutModel::force_balance &&
+         along_mm * tissue_.tip_lateral_stiffness_N_per_mm > tissue_.tipOffAxisStiffnessNPerRad();
 }
 
 void QuasiStaticStylet::addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
@@ -155,17 +160,28 @@ void QuasiStaticStylet::evaluateResidual(const Increment& inc, bool with_tangent
   }
   if (inc.cutting) {
     const Eigen::Vector3d r = tip - channel_.front();
-    const double k = tissue_.tip_lateral_stiffness_N_per_mm;
-    addTissueForce(tip_link, tip, -k * (cut_lateral * r));
+    const Eigen::Vector3d lateral = cut_lateral * r;
+    const double along = cut_direction.dot(r);
+    // The cutting line's penalty, or the force balance's off-axis stiffness over the length cut so far in
+    // this increment: the force is then k_phi times the angle the tip cuts at, whatever the increment. The
+    // penalty stays the rigid limit where the tip has cut too little for that angle to mean anything.
+    double k = tissue_.tip_lateral_stiffness_N_per_mm;
+    const bool balance = cutsByForceBalance(along);
+    if (balance) k = tissue_.tipOffAxisStiffnessNPerRad() / along;
+    addTissueForce(tip_link, tip, -k * lateral);
     addTissueForce(tip_link, tip, -tissue_.cutting_force_N * tip_direction);
     if (with_tangent) {
-      force_derivatives_.addPositionDependence(tip_link, tip, tip_link, tip, -k * cut_lateral);
+      Eigen::Matrix3d position = -k * cut_lateral;
       // The cutting line turns with the tip; its pull on the tip couples strongly (k times the lever of the
       // articulated section). Not symmetric: the cutting line is not a potential.
-      const Eigen::Matrix3d turning =
-          k * (cut_direction.dot(r) * identity + cut_direction * r.transpose()) * cut_turn -
-          tissue_.cutting_force_N * identity;
-      force_derivatives_.addDirectionDependence(tip_link, tip, tip_link, tip_direction, turning);
+      Eigen::Matrix3d turning = k * (along * identity + cut_direction * r.transpose());
+      if (balance) {  // k itself falls as the tip cuts further along
+        position += (k / along) * lateral * cut_direction.transpose();
+        turning += (k / along) * lateral * r.transpose();
+      }
+      force_derivatives_.addPositionDependence(tip_link, tip, tip_link, tip, position);
+      force_derivatives_.addDirectionDependence(tip_link, tip, tip_link, tip_direction,
+                                                turning * cut_turn - tissue_.cutting_force_N * identity);
     }
   } else {
     // At rest or retracting the tip sits in its own channel. Within a tip diameter of the front the uncut

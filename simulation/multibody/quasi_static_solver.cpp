@@ -238,11 +238,19 @@ void QuasiStaticStylet::acceptIncrement(const Increment& inc, double new_travel_
   stage_travel_mm_ = new_travel_mm;
   chain_.setConfiguration(inc.base_z, q_);
   if (inc.cutting) {
-    // The cut follows the cutting line; the tip's small sideways offset from it is elastic deformation
-    // of uncut tissue, not cut (appending it would let the offset accumulate once per increment).
     const Eigen::Vector3d cut_direction = (inc.start_direction + tipDirection()).normalized();
-    const Eigen::Vector3d front = channel_.front();
-    channel_.append(front + std::max(0.0, (tipPosition() - front).dot(cut_direction)) * cut_direction);
+    const Eigen::Vector3d front = channel_.front(), offset = tipPosition() - front;
+    const double along = std::max(0.0, offset.dot(cut_direction));
+    if (cutsByForceBalance(along)) {
+      // Toward the tip, off the heading by force / stiffness, and as long as the stylet advanced along its
+      // heading: the channel's arc keeps pace with the inserted length (the whole chord would outgrow it
+      // by 1 / cos(angle) per increment, 3 % where a bang-bang controller zigzags the cut by 0.25 rad).
+      channel_.append(front + along * offset.normalized());
+    } else {
+      // The cut follows the cutting line; the tip's small sideways offset from the penalty is elastic
+      // deformation of uncut tissue, not cut (appending it would let it accumulate once per increment).
+      channel_.append(front + along * cut_direction);
+    }
   }
   rememberLinkPoses();
 }

@@ -33,7 +33,8 @@ void validate(const StyletGeometry& g, const TissueParameters& t, const QuasiSta
   require(t.lateral_damping_N_s_per_mm2 >= 0 && t.axial_friction_N_per_mm >= 0 && t.cutting_force_N >= 0 &&
               t.coulomb_friction_coefficient >= 0,
           "tissue damping, friction and cutting force must be >= 0");
-  require(t.tip_lateral_stiffness_N_per_mm > 0 && t.guide_stiffness_N_per_mm2 > 0,
+  require(t.tip_lateral_stiffness_N_per_mm > 0 && t.guide_stiffness_N_per_mm2 > 0 &&
+              t.tip_off_axis_stiffness_factor_mm2 > 0,
           "tip and guide stiffnesses must be > 0");
   require(t.pre_inserted_depth_mm >= 0 && t.pre_inserted_depth_mm < g.totalLengthMm(),
           "pre-inserted depth must be >= 0 mm and shorter than the stylet");

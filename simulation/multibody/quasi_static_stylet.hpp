@@ -7,9 +7,11 @@
 /// lateral tissue springs toward the cut channel (with optional damping, as a backward-Euler term), the
 /// template/guide, axial friction, the cutting force and the uncut tissue that keeps the tip on its
 /// cutting line. The cutting line starts at the cut front along the mean of the tip headings at the start
-/// and end of the increment (the chord of the arc the tip cuts). Each equilibrium is found by Newton
-/// iterations on the exact tangent (springs, tendon and load geometric stiffness, the turning cutting line)
-/// in closed-form kinematics (ChainKinematics, which the tests check against Simbody).
+/// and end of the increment (the chord of the arc the tip cuts); with TipCutModel::force_balance the cut
+/// leaves it by the angle the tip's lateral force and the tissue's off-axis resistance balance at. Each
+/// equilibrium is found by Newton iterations on the exact tangent (springs, tendon and load geometric
+/// stiffness, the turning cutting line) in closed-form kinematics (ChainKinematics, which the tests check
+/// against Simbody).
 /// Units: mm, N, s, rad. World frame: the tip at t = 0 is the origin, insertion along +z.
 
 #include <Eigen/Cholesky>
@@ -117,6 +119,9 @@ class QuasiStaticStylet {
   Increment prepareIncrement(double new_travel_mm, double duration_s);
   void placeSamples(double inserted_mm);
   void rememberLinkPoses();
+  /// Whether the tip, along_mm into this increment's cut, cuts off its heading by the force balance (else
+  /// the cutting line's penalty holds it: the rule, or the rigid limit of a cut too short for an angle).
+  bool cutsByForceBalance(double along_mm) const;
   /// A force from outside the stylet (tissue, guide, friction, cutting), also summed for insertionForce.
   void addTissueForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& force);
   void addTendonForces(const Increment& increment, bool with_tangent);

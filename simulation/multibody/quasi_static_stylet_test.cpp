@@ -193,3 +193,91 @@ TEST(QuasiStaticStylet, ShaftInTissueIsHetenyisBeamOnAnElasticFoundation) {
 
 }  // namespace
 }  // namespace stylet
+
+namespace stylet {
+namespace {
+
+TissueParameters forceBalanceTissue(double factor_mm2) {
+  TissueParameters tissue;
+  tissue.tip_model = TipCutModel::force_balance;
+  tissue.tip_off_axis_stiffness_factor_mm2 = factor_mm2;
+  return tissue;
+}
+
+// The tip after inserting length_mm in increments of increment_mm at tension_N on tendon 0.
+Eigen::Vector3d tipAfterInsertion(const TissueParameters& tissue, double tension_N, double length_mm,
+                                  double increment_mm) {
+  QuasiStaticSettings settings;
+  settings.max_increment_mm = increment_mm;
+  QuasiStaticStylet stylet(StyletGeometry{}, tissue, settings);
+  stylet.setTensions(Eigen::Vector3d(tension_N, 0.0, 0.0));
+  stylet.advance(length_mm, length_mm / 20.0);
+  return stylet.tipPosition();
+}
+
+TEST(QuasiStaticStylet, TangentStaysExactWithTheTipForceBalance) {
+  QuasiStaticStylet stylet(StyletGeometry{}, forceBalanceTissue(1.69), QuasiStaticSettings{});
+  stylet.setTensions(Eigen::Vector3d(6.0, 0.0, 1.0));
+  for (int k = 0; k < 30; ++k) stylet.advance(0.5, 0.025);
+  expectExactTangent(stylet, 0.5, 0.025, "cutting with the tip force balance");
+  expectExactTangent(stylet, 0.0, 0.025, "at rest with the tip force balance");
+}
+
+TEST(QuasiStaticStylet, TipForceBalanceTendsToTheCuttingLineAsTheTissueResistsOffAxisCutting) {
+  const Eigen::Vector3d cutting_line = tipAfterInsertion(TissueParameters{}, 5.0, 40.0, 0.5);
+  // The tendon bends the articulated section more than the tissue lets its tip turn: the tip pushes toward
+  // the bend, and the less the tissue resists cutting off the tip's axis, the more the cut turns.
+  double previous_y = cutting_line.y();
+  for (const double factor : {3e3, 3e2, 3e1, 3e0}) {
+    const Eigen::Vector3d tip = tipAfterInsertion(forceBalanceTissue(factor), 5.0, 40.0, 0.5);
+    EXPECT_GT(tip.y(), previous_y + 1e-3) << factor;
+    previous_y = tip.y();
+  }
+  // Toward the cutting line as 1 / stiffness.
+  const double stiff = (tipAfterInsertion(forceBalanceTissue(3e3), 5.0, 40.0, 0.5) - cutting_line).norm();
+  const double ten_times_softer =
+      (tipAfterInsertion(forceBalanceTissue(3e2), 5.0, 40.0, 0.5) - cutting_line).norm();
+  EXPECT_NEAR(ten_times_softer / stiff, 10.0, 2.0);
+  // Stiffer than the penalty over an increment, the penalty's rigid limit takes over: the cutting line.
+  EXPECT_LT((tipAfterInsertion(forceBalanceTissue(1e7), 5.0, 40.0, 0.5) - cutting_line).norm(), 1e-9);
+  // Without tension or load nothing pushes the tip sideways: the cut stays straight.
+  EXPECT_LT(tipAfterInsertion(forceBalanceTissue(1.69), 0.0, 40.0, 0.5).head<2>().norm(), 1e-9);
+}
+
+TEST(QuasiStaticStylet, TipForceBalancePathConvergesAsTheIncrementShrinks) {
+  // The cut's angle off the tip's heading is force / stiffness whatever the increment (a rate form): the
+  // path converges, at first order. A tip spring anchored per increment would shift the cut by the same
+  // offset in every increment instead, and the path would grow with the number of increments.
+  const TissueParameters tissue = forceBalanceTissue(1.69);
+  const Eigen::Vector3d coarse = tipAfterInsertion(tissue, 5.0, 40.0, 0.5);
+  const Eigen::Vector3d medium = tipAfterInsertion(tissue, 5.0, 40.0, 0.25);
+  const Eigen::Vector3d fine = tipAfterInsertion(tissue, 5.0, 40.0, 0.125);
+  const double first = (medium - coarse).norm(), second = (fine - medium).norm();
+  EXPECT_GT(first, 1e-4);  // a measurable discretisation error, or the ratio below means nothing
+  const double order = std::log2(first / second);
+  EXPECT_GT(order, 0.7);
+  EXPECT_LT(order, 2.5);
+  EXPECT_LT(second, 0.05);
+}
+
+TEST(QuasiStaticStylet, TipForceBalanceTurnsTheCutTowardALateralTipLoad) {
+  const auto sidewaysAfter20Mm = [](const TissueParameters& tissue, double load_N) {
+    QuasiStaticStylet stylet(StyletGeometry{}, tissue, QuasiStaticSettings{});
+    stylet.setTipLoad(Eigen::Vector3d(load_N, 0.0, 0.0));
+    stylet.advance(20.0, 1.0);
+    // The cut leaves the tip's heading toward the load.
+    if (tissue.tip_model == TipCutModel::force_balance) {
+      EXPECT_GT(std::copysign(1.0, load_N) * (stylet.pathDirection().x() - stylet.tipDirection().x()), 0.0);
+    }
+    return stylet.tipPosition().x();
+  };
+  const double pushed = sidewaysAfter20Mm(forceBalanceTissue(1.69), 0.02);
+  EXPECT_GT(pushed, 0.05);
+  EXPECT_NEAR(sidewaysAfter20Mm(forceBalanceTissue(1.69), -0.02), -pushed, 1e-9);               // symmetric
+  EXPECT_NEAR(sidewaysAfter20Mm(forceBalanceTissue(1.69), 0.01), 0.5 * pushed, 0.02 * pushed);  // linear
+  // The cutting line holds the tip against the same load (2000 N/mm): the cut hardly moves.
+  EXPECT_LT(sidewaysAfter20Mm(TissueParameters{}, 0.02), 0.01 * pushed);
+}
+
+}  // namespace
+}  // namespace stylet
