@@ -260,6 +260,42 @@ TEST(QuasiStaticStylet, TipForceBalancePathConvergesAsTheIncrementShrinks) {
   EXPECT_LT(second, 0.05);
 }
 
+TEST(QuasiStaticStylet, TipForceBalanceSteersAtTheBeamOnAnElasticFoundationsSteadyCurvature) {
+  // A uniform stylet deep in tissue, a constant lateral force P on its tip. In steady state the channel bends
+  // at a constant curvature kappa and the stylet's offset from it, w(x) behind the tip, is Hetenyi's decaying
+  // solution of EI w'''' + k w = 0 with w(0) = 0 (the tip is at the front it cuts), a moment-free tip
+  // (w''(0) = -kappa) and the tip's shear EI w'''(0) = P - k_phi w'(0), w'(0) being the angle the tip cuts
+  // off its heading. So w = B exp(-beta x) sin(beta x), B = P / (2 EI beta^3 + k_phi beta), and
+  // kappa = 2 beta P / (2 EI beta^2 + k_phi): straight for the cutting line, P / (EI beta) for a free tip.
+  StyletGeometry geometry;
+  geometry.shaft_link_count = 104;
+  geometry.shaft_link_length_mm = 2.5;
+  geometry.articulated_link_count = 1;
+  geometry.articulated_pitch_mm = 0.5;
+  geometry.articulated_bending_stiffness_N_mm2 = geometry.shaft_bending_stiffness_N_mm2;
+  geometry.articulated_torsion_stiffness_N_mm2 = geometry.shaft_torsion_stiffness_N_mm2;
+  QuasiStaticSettings settings;
+  settings.samples_per_link = 4;
+  TissueParameters tissue = forceBalanceTissue(1.0);
+  tissue.pre_inserted_depth_mm = 100.0;  // 5 / beta
+  const double k = tissue.lateralStiffnessPerLength(), ei = geometry.shaft_bending_stiffness_N_mm2;
+  const double beta = std::pow(k / (4.0 * ei), 0.25), load_N = 0.05;
+  // k_phi from a hundredth to ten times the stylet's own share, 2 EI beta^2.
+  for (const double share : {0.01, 1.0, 10.0}) {
+    const double k_phi = share * 2.0 * ei * beta * beta;
+    tissue.tip_off_axis_stiffness_factor_mm2 = k_phi / tissue.young_modulus_N_mm2;
+    QuasiStaticStylet stylet(geometry, tissue, settings);
+    stylet.setTipLoad(Eigen::Vector3d(0.0, load_N, 0.0));
+    const auto pathAngle = [&] { return std::atan2(stylet.pathDirection().y(), stylet.pathDirection().z()); };
+    stylet.advance(100.0, 5.0);  // to the steady state, 5 / beta on
+    const double before = pathAngle();
+    stylet.advance(40.0, 2.0);
+    const double curvature = (pathAngle() - before) / 40.0;
+    const double expected = 2.0 * beta * load_N / (2.0 * ei * beta * beta + k_phi);
+    EXPECT_NEAR(curvature, expected, 0.01 * expected) << share;
+  }
+}
+
 TEST(QuasiStaticStylet, TipForceBalanceTurnsTheCutTowardALateralTipLoad) {
   const auto sidewaysAfter20Mm = [](const TissueParameters& tissue, double load_N) {
     QuasiStaticStylet stylet(StyletGeometry{}, tissue, QuasiStaticSettings{});
