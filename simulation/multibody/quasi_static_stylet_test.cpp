@@ -157,12 +157,10 @@ TEST(QuasiStaticStylet, CapstanHysteresisBendsMoreAfterReleasingThanAfterPulling
 namespace stylet {
 namespace {
 
-// Hetenyi's semi-infinite beam on an elastic (Winkler) foundation k [N/mm^2] with a lateral force P at its
-// free end: y(0) = 2 P beta / k and the end's slope 2 P beta^2 / k, beta = (k / 4 EI)^(1/4). Here: the shaft
-// alone (one short articulated link as stiff as the shaft: each articulated joint stands for a whole pitch of
-// the section, an extra half pitch at the junction that a uniform beam does not have) 200 mm deep in tissue
-// (beta L = 10), 2.5 mm links against 1 / beta = 19.5 mm, nothing holding the tip.
-TEST(QuasiStaticStylet, ShaftInTissueIsHetenyisBeamOnAnElasticFoundation) {
+// The shaft alone, as a uniform beam of 2.5 mm links (one short articulated link as stiff as the shaft: each
+// articulated joint stands for a whole pitch of the section, an extra half pitch at the junction that a
+// uniform beam does not have).
+StyletGeometry uniformStylet() {
   StyletGeometry geometry;
   geometry.shaft_link_count = 104;
   geometry.shaft_link_length_mm = 2.5;
@@ -170,6 +168,15 @@ TEST(QuasiStaticStylet, ShaftInTissueIsHetenyisBeamOnAnElasticFoundation) {
   geometry.articulated_pitch_mm = 0.5;
   geometry.articulated_bending_stiffness_N_mm2 = geometry.shaft_bending_stiffness_N_mm2;
   geometry.articulated_torsion_stiffness_N_mm2 = geometry.shaft_torsion_stiffness_N_mm2;
+  return geometry;
+}
+
+// Hetenyi's semi-infinite beam on an elastic (Winkler) foundation k [N/mm^2] with a lateral force P at its
+// free end: y(0) = 2 P beta / k and the end's slope 2 P beta^2 / k, beta = (k / 4 EI)^(1/4). Here: the
+// uniform stylet 200 mm deep in tissue (beta L = 10), 2.5 mm links against 1 / beta = 19.5 mm, nothing
+// holding the tip.
+TEST(QuasiStaticStylet, ShaftInTissueIsHetenyisBeamOnAnElasticFoundation) {
+  const StyletGeometry geometry = uniformStylet();
   TissueParameters tissue;
   tissue.pre_inserted_depth_mm = 200.0;
   tissue.tip_lateral_stiffness_N_per_mm = 1e-12;
@@ -267,13 +274,7 @@ TEST(QuasiStaticStylet, TipForceBalanceSteersAtTheBeamOnAnElasticFoundationsStea
   // (w''(0) = -kappa) and the tip's shear EI w'''(0) = P - k_phi w'(0), w'(0) being the angle the tip cuts
   // off its heading. So w = B exp(-beta x) sin(beta x), B = P / (2 EI beta^3 + k_phi beta), and
   // kappa = 2 beta P / (2 EI beta^2 + k_phi): straight for the cutting line, P / (EI beta) for a free tip.
-  StyletGeometry geometry;
-  geometry.shaft_link_count = 104;
-  geometry.shaft_link_length_mm = 2.5;
-  geometry.articulated_link_count = 1;
-  geometry.articulated_pitch_mm = 0.5;
-  geometry.articulated_bending_stiffness_N_mm2 = geometry.shaft_bending_stiffness_N_mm2;
-  geometry.articulated_torsion_stiffness_N_mm2 = geometry.shaft_torsion_stiffness_N_mm2;
+  const StyletGeometry geometry = uniformStylet();
   QuasiStaticSettings settings;
   settings.samples_per_link = 4;
   TissueParameters tissue = forceBalanceTissue(1.0);
