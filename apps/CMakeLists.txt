@@ -46,13 +46,37 @@ add_library(stylet_app STATIC
   sweep/sweep_command.cpp
   run/scenario_runner.cpp
   emulate/emulate_command.cpp
+  command/scenario_batch.cpp
+  command/plant_guard.cpp
+  run/run_command.cpp
+  scenario/validate_command.cpp
+  plugins/plugins_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
 target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
+# The command line: one file per subcommand registers its options. CLI11 is header-only and slow to compile:
+# it is precompiled once for these files and appears nowhere else.
+add_library(stylet_cli STATIC
+  cli/command_list.cpp
+  cli/run_cli.cpp
+  cli/validate_cli.cpp
+  cli/calibrate_cli.cpp
+  cli/compare_cli.cpp
+  cli/sweep_cli.cpp
+  cli/camera_calibrate_cli.cpp
+  cli/video_cli.cpp
+  cli/track_cli.cpp
+  cli/emulate_cli.cpp
+  cli/bench_compare_cli.cpp
+  cli/plugins_cli.cpp
+  cli/schema_cli.cpp)
+target_link_libraries(stylet_cli PUBLIC stylet_app CLI11::CLI11 PRIVATE stylet_warnings)
+target_precompile_headers(stylet_cli PRIVATE <CLI/CLI.hpp>)
+
 add_executable(stylet stylet_main.cpp)
-target_link_libraries(stylet PRIVATE stylet_app CLI11::CLI11 stylet_warnings)
+target_link_libraries(stylet PRIVATE stylet_cli stylet_warnings)
 # The plugins are runtime dependencies: build them with the command.
 add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody stylet_driver_bench)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,42 +8,6 @@
 #include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
-namespace {
-
-// Tries each step of leaving the run; every failure is kept, since a plant that cannot reach its safe state
-// must be reported, never ignored.
-std::string shutDown(PlantDriver& plant, const std::function<void(const std::string&)>& event) {
-  std::string problems;
-  const auto attempt = [&](const char* what, auto&& call) {
-    try {
-      call();
-      if (event) event(std::string(what) + ": done");
-    } catch (const std::exception& e) {
-      problems += std::string(problems.empty() ? "" : "; ") + what + " failed: " + e.what();
-      if (event) event(std::string(what) + " failed: " + e.what());
-    }
-  };
-  attempt("release", [&] { plant.release(); });
-  attempt("deactivate", [&] { plant.deactivate(); });
-  attempt("cleanup", [&] { plant.cleanup(); });
-  return problems;
-}
-
-// Takes the plant through configure, reset (only a plant that resets itself), activate; each transition is
-// an event. Returns the device's limits, if it reports any.
-std::optional<DeviceLimits> start(PlantDriver& plant, const std::function<void(const std::string&)>& event) {
-  const auto step = [&](const char* what, auto&& call) {
-    call();
-    if (event) event(std::string(what) + ": done");
-  };
-  step("configure", [&] { plant.configure(); });
-  if (plant.capabilities().can_reset) step("reset", [&] { plant.reset(); });
-  const std::optional<DeviceLimits> limits = plant.deviceLimits();
-  step("activate", [&] { plant.activate(); });
-  return limits;
-}
-
-}  // namespace
 
 std::optional<std::string> timingProblem(const ControllerTiming& timing, double loop_period_s) {
   std::ostringstream why;
@@ -71,10 +35,17 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
                                 const ReferenceTrajectory& reference, TipSensor& sensor,
                                 const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
                                 StepObserver& observer) {
+  SafePlant safe(plant, limiter.limits(), settings.event);
+  return runClosedLoop(safe, controller, reference, sensor, settings, observer);
+}
+
+ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
+                                const ReferenceTrajectory& reference, TipSensor& sensor,
+                                const ClosedLoopSettings& settings, StepObserver& observer) {
   const auto& event = settings.event;
   const auto finish = [&](int steps, bool stopped, std::string reason) {
     if (stopped && event) event("stopping: " + reason);
-    const std::string problems = shutDown(plant, event);
+    const std::string problems = plant.shutDown();
     if (!problems.empty()) {
       reason += (reason.empty() ? "" : "; ") + problems;
       stopped = true;
@@ -89,14 +60,8 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
   PlantShape shape;
   std::optional<Measurement> last_valid;
   double last_valid_time_s = 0.0, last_valid_latency_s = 0.0;
-  SafetySupervisor safety(limiter.limits());
   try {
-    if (const std::optional<DeviceLimits> device = start(plant, event)) {
-      const std::string changed = safety.tighten(*device);
-      if (event)
-        event("device limits applied: " +
-              (changed.empty() ? std::string("none lower than the host's") : changed));
-    }
+    plant.start();
     controller.reset();
     sensor.reset();
   } catch (const std::exception& e) {
@@ -111,8 +76,8 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
       return std::string("recording step ") + std::to_string(record.step) + " failed: " + e.what();
     }
   };
-  const double deadline_s = limiter.limits().controller_deadline_s;
-  const int max_overruns = limiter.limits().max_consecutive_overruns;
+  const double deadline_s = plant.limits().controller_deadline_s;
+  const int max_overruns = plant.limits().max_consecutive_overruns;
   std::optional<Command> previous_command;
   int overruns_in_a_row = 0;
   // Paced runs measure their jitter against the schedule origin + k Ts: the loop's start when the host paces
@@ -135,15 +100,15 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     record.step = k;
     record.wall_time_s = monotonicSeconds() - t0;
     try {
-      record.truth = plant.readMeasurement();
-      if (sensor.needsShape()) plant.readShape(shape);
+      record.truth = plant.read();
+      if (sensor.needsShape()) plant.driver().readShape(shape);
     } catch (const std::exception& e) {
       return finish(k, true, std::string("plant measurement failed: ") + e.what());
     }
     if (hardware_paced)
       origin_s = k == 0 ? record.wall_time_s : std::min(origin_s, record.wall_time_s - k * ts);
     if (paced && k > 0) record.loop_jitter_s = record.wall_time_s - (origin_s + k * ts);
-    if (auto problem = safety.checkMeasurement(record.truth)) {
+    if (auto problem = plant.checkMeasurement(record.truth)) {
       notify(record);
       return finish(k, true, *problem);
     }
@@ -195,7 +160,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
     record.solve_time_us = wall_s * 1e6;
-    if (auto problem = safety.checkCommand(command)) {
+    if (auto problem = plant.checkCommand(command)) {
       notify(record);
       return finish(k, true, *problem);
     }
@@ -219,17 +184,13 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
     } else {
       overruns_in_a_row = 0;
     }
-    const LimitedCommand limited =
-        record.overrun ? LimitedCommand{command, false} : safety.limit(command, ts);
-    record.command = limited.command;
-    record.command.sequence = static_cast<std::uint64_t>(k) + 1;
-    record.command.valid_until_s = record.truth.time_s + limiter.limits().command_lifetime_periods * ts;
+    const LimitedCommand limited = record.overrun ? LimitedCommand{command, false} : plant.limit(command, ts);
+    record.command = plant.stamp(limited.command, record.truth.time_s, ts);
     record.clamped = limited.clamped;
     record.deadline_missed = paced && monotonicSeconds() - t0 > origin_s + (k + 1) * ts;
     if (auto problem = notify(record)) return finish(k, true, *problem);
     try {
-      plant.writeCommand(record.command);
-      safety.noteSent(record.command);
+      plant.send(record.command);
       previous_command = record.command;
       plant.advance(ts);
     } catch (const std::exception& e) {

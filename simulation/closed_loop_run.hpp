@@ -13,8 +13,8 @@
 
 #include "simulation/plant_driver.hpp"
 #include "simulation/reference_trajectory.hpp"
+#include "simulation/safe_plant.hpp"
 #include "simulation/safety_limiter.hpp"
-#include "simulation/safety_supervisor.hpp"
 #include "simulation/tip_controller.hpp"
 #include "simulation/tip_sensor.hpp"
 
@@ -89,6 +89,12 @@ std::optional<std::string> timingProblem(const ControllerTiming& timing, double 
 /// The step the reference preview is sampled at.
 double previewStepS(const ControllerTiming& timing, double loop_period_s);
 
+/// Runs the loop through the host's safety layer: the plant is started, limited and shut down by `plant`.
+ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
+                                const ReferenceTrajectory& reference, TipSensor& sensor,
+                                const ClosedLoopSettings& settings, StepObserver& observer);
+
+/// The same, with a SafePlant made of the driver and the limiter's limits (events to settings.event).
 ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
                                 const ReferenceTrajectory& reference, TipSensor& sensor,
                                 const SafetyLimiter& limiter, const ClosedLoopSettings& settings,

@@ -68,25 +68,4 @@ class PlantDriver {
   virtual std::optional<DeviceLimits> deviceLimits() { return std::nullopt; }
 };
 
-/// Takes a plant from creation to accepting commands: configure, reset (only a plant that can reset itself;
-/// the host never resets hardware), activate.
-inline void startPlant(PlantDriver& plant) {
-  plant.configure();
-  if (plant.capabilities().can_reset) plant.reset();
-  plant.activate();
-}
-
-/// For error paths: releases the plant and says what happened, "tensions released, insertion stopped" or why
-/// the release failed. Never throws.
-inline std::string releaseAndDescribe(PlantDriver& plant) noexcept {
-  try {
-    plant.release();
-    return "tensions released, insertion stopped";
-  } catch (const std::exception& e) {
-    return std::string("release failed: ") + e.what() + "; the plant may not be in its safe state";
-  } catch (...) {
-    return "release failed; the plant may not be in its safe state";
-  }
-}
-
 }  // namespace stylet

@@ -47,6 +47,9 @@ add_dependencies(plugin_loader_test ${STYLET_TEST_PLUGINS} stylet_controller_bil
 
 stylet_add_test(cli_test cli_test.cpp stylet_app)
 stylet_add_test(robustness_cli_test robustness_cli_test.cpp stylet_app)
+stylet_add_test(safe_plant_cli_test safe_plant_cli_test.cpp stylet_app)
+target_compile_definitions(safe_plant_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
+add_dependencies(safe_plant_cli_test stylet)
 stylet_add_realtime_test(bench_cli_test bench_cli_test.cpp stylet_app)
 target_compile_definitions(bench_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)

@@ -327,6 +327,40 @@ TEST(BenchCli, AfterADroppedLinkTheLatchedWatchdogNeedsAPersonsRearm) {
   EXPECT_NE(emulator_log.find("re-armed: "), std::string::npos) << emulator_log;
 }
 
+// Subcommands with no business moving hardware refuse the bench driver unless a person passes the flag.
+TEST(BenchCli, CompareCalibrateAndSweepRefuseHardwareWithoutTheFlag) {
+  const fs::path dir = freshDir("bench_refused", true);
+  const std::string device = " --set plant.device=/nonexistent/tty";
+  for (const std::string& line :
+       {"compare tests/hardware_scenarios/bench_open_loop.yaml --out " + (dir / "compare").string() + device,
+        "calibrate tests/hardware_scenarios/bench_calibration.yaml --out " + (dir / "calibrate").string() +
+            device,
+        "sweep " + kBench + " --vary controller.horizon=[10,20] --out " + (dir / "sweep").string() +
+            device}) {
+    const auto r = runStylet(line);
+    EXPECT_EQ(r.exit_code, 2) << line << "\n" << r.output;
+    EXPECT_NE(r.output.find("the plant is hardware"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("pass --allow-hardware"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("cannot open"), std::string::npos) << "the device was opened: " << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "compare")) << "a refused compare claims no folder";
+}
+
+// With the flag, an open-loop profile on the bench runs through the host's safety layer: the supervisor stops
+// it where it leaves the workspace, and the device ends released.
+TEST(BenchCli, AnAllowedCompareOnTheBenchIsStoppedWhereTheProfileLeavesTheWorkspace) {
+  const fs::path dir = freshDir("bench_compare", true);
+  Emulator emulator(dir / "emulator");
+  const auto r = runStylet("compare tests/hardware_scenarios/bench_open_loop.yaml --allow-hardware --out " +
+                           (dir / "run").string() + " --set plant.device=" + emulator.device());
+  const std::string emulator_log = emulator.stop();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("stopped safely: bench_open_loop: tip at"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("left the workspace box"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(tensions released, insertion stopped)"), std::string::npos) << r.output;
+  EXPECT_NE(emulator_log.find("refused 0"), std::string::npos) << "every command was valid: " << emulator_log;
+}
+
 TEST(BenchCli, BadBenchInputIsNamed) {
   const fs::path dir = freshDir("bench_bad_input", true);
   auto r = runStylet("run " + kBench + " --out " + (dir / "a").string() + kShort);

@@ -14,6 +14,8 @@
 #include <stdexcept>
 
 #include "apps/calibrate/trajectory_csv.hpp"
+#include "apps/command/plant_guard.hpp"
+#include "apps/command/scenario_batch.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
@@ -22,6 +24,7 @@
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "controller/calibration_fit.hpp"
+#include "simulation/safe_plant.hpp"
 
 namespace stylet {
 namespace {
@@ -56,15 +59,36 @@ CalibrationSettings readSettings(const YAML::Node& c) {
   return s;
 }
 
-// One planar insertion per tendon and level, the tip sampled every spacing_mm of stage travel.
-std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const CalibrationSettings& s) {
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+// A level the host would clamp would be recorded as a level it is not: refused before anything moves.
+void checkAgainstLimits(const CalibrationSettings& s, const SafetyLimits& limits) {
+  for (double level : s.levels_N) {
+    if (level > limits.max_tension_N)
+      throw std::invalid_argument("calibration.tension_levels_N: " + number(level) +
+                                  " N is above safety.max_tension_N = " + number(limits.max_tension_N) +
+                                  " N (raise the limit in the scenario to calibrate beyond it)");
+  }
+  if (s.speed_mm_per_s > limits.max_insertion_speed_mm_per_s)
+    throw std::invalid_argument("calibration.insertion_speed_mm_per_s: " + number(s.speed_mm_per_s) +
+                                " mm/s is above safety.max_insertion_speed_mm_per_s = " +
+                                number(limits.max_insertion_speed_mm_per_s) + " mm/s");
+}
+
+// One planar insertion per tendon and level through the host's safety layer, the plant reset before each,
+// the tip sampled every spacing_mm of stage travel.
+std::vector<CalibrationPath> runInsertions(SafePlant& plant, const CalibrationSettings& s) {
   const bool show_progress = isatty(fileno(stderr)) != 0;  // a log file gets no carriage-return updates
   std::vector<CalibrationPath> paths;
   if (!plant.capabilities().can_reset)
     throw std::runtime_error(
         "calibration insertions need a plant that resets itself between them; record the "
         "paths on the bench and give them with --trajectories");
-  startPlant(plant);
+  plant.start();
   const double dt = s.spacing_mm / s.speed_mm_per_s;
   const int samples = static_cast<int>(std::floor(s.insertion_mm / s.spacing_mm + 1e-9));
   for (int tendon : s.tendons) {
@@ -77,17 +101,20 @@ std::vector<CalibrationPath> runInsertions(PlantDriver& plant, const Calibration
       command.tendon_tensions_N(tendon) = level;
       CalibrationPath path{tendon, level, {}};
       for (int k = 0; k <= samples; ++k) {
-        if (k * s.spacing_mm >= s.skip_depth_mm - 1e-9)
-          path.points_mm.push_back(plant.readMeasurement().tip_position_mm);
+        const Measurement measured = plant.readChecked();
+        if (k * s.spacing_mm >= s.skip_depth_mm - 1e-9) path.points_mm.push_back(measured.tip_position_mm);
         if (k == samples) break;
-        plant.writeCommand(command);
-        plant.advance(dt);
+        if (plant.step(command, measured, dt).clamped)  // the device's own limits are lower
+          throw SafetyStop("the safety layer clamped the calibration command (tendon " +
+                           std::to_string(tendon + 1) + " at " + number(level) +
+                           " N): the path would not be at its level");
       }
-      plant.release();  // a failure here throws: the caller reports it
+      plant.driver().release();  // a failure here throws: the caller reports it
       paths.push_back(std::move(path));
     }
   }
   if (show_progress) std::fprintf(stderr, "\n");
+  if (const std::string problems = plant.shutDown(); !problems.empty()) throw PlantError(problems);
   return paths;
 }
 
@@ -228,17 +255,12 @@ void writeResults(const std::filesystem::path& dir, const Scenario& scenario, co
 }  // namespace
 
 int runCalibrateCommand(const CalibrateOptions& options) {
-  Scenario scenario;
-  try {
-    scenario = loadScenario(options.scenario_file, options.overrides);
-  } catch (const ScenarioError& e) {
-    for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
+  std::vector<Scenario> scenarios;
+  std::vector<RunFolder> no_folders;  // claimed once the fit has succeeded, so a failed one leaves the last
+  if (!prepareScenarioBatch({{options.scenario_file}, options.overrides, "", "calibrate", {"calibration"}},
+                            scenarios, no_folders))
     return kExitBadInput;
-  }
-  if (scenario.mode != "calibration") {
-    std::cerr << "error: " << scenario.source_file << ": mode: expected calibration for `stylet calibrate`\n";
-    return kExitBadInput;
-  }
+  const Scenario& scenario = scenarios.front();
   {
     std::error_code ec;
     if (std::filesystem::exists(options.out_dir, ec) && !std::filesystem::is_directory(options.out_dir, ec)) {
@@ -249,6 +271,7 @@ int runCalibrateCommand(const CalibrateOptions& options) {
   CalibrationSettings settings;
   try {
     settings = readSettings(scenario.resolved["calibration"]);
+    if (options.trajectories_csv.empty()) checkAgainstLimits(settings, scenario.safety);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << scenario.source_file << ": " << e.what() << "\n";
     return kExitBadInput;
@@ -261,13 +284,16 @@ int runCalibrateCommand(const CalibrateOptions& options) {
       source = options.trajectories_csv;
     } else {
       LoadedPlant plant = loadScenarioPlant(scenario);
+      if (auto refusal = hardwareRefusal(*plant.plant, "calibrate", options.allow_hardware)) {
+        std::cerr << "error: " << scenario.source_file << ": " << *refusal << "\n";
+        return kExitBadInput;
+      }
       source = std::filesystem::path(plant.file).filename().string();
+      SafePlant safe(*plant.plant, scenario.safety);
       try {
-        paths = runInsertions(*plant.plant, settings);
+        paths = runInsertions(safe, settings);
       } catch (const std::exception& e) {
-        std::cerr << "error: " << scenario.name << ": the plant failed: " << e.what() << " ("
-                  << releaseAndDescribe(*plant.plant) << ")\n";
-        return interruptionRequested() ? interruptionExitCode() : kExitRunStopped;
+        return reportPlantStop(scenario.name, e, safe);
       }
     }
   } catch (const std::exception& e) {

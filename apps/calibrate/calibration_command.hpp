@@ -14,6 +14,7 @@ struct CalibrateOptions {
   std::string trajectories_csv;  ///< empty: run the scenario's plant
   std::string out_dir;
   std::vector<std::string> overrides;
+  bool allow_hardware = false;  ///< --allow-hardware: a person means to move a non-simulated plant
 };
 
 /// Returns the process exit code (0 ok, 1 the plant failed, 2 bad input); reports go to stdout/stderr.

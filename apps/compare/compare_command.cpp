@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/command/plant_guard.hpp"
+#include "apps/command/scenario_batch.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
@@ -16,6 +18,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "plugins/plugin_config.hpp"
 #include "simulation/geometric_plant.hpp"
+#include "simulation/safe_plant.hpp"
 
 namespace stylet {
 namespace {
@@ -25,6 +28,7 @@ constexpr double kMinimumDepthForPercentMm = 10.0;
 
 struct CompareResult {
   double inserted_mm = 0, final_error_mm = 0, final_percent = 0, max_error_mm = 0, max_percent = 0;
+  int clamped_steps = 0;
 };
 
 void writePlots(const std::filesystem::path& dir, const std::string& name) {
@@ -51,9 +55,10 @@ void writePlots(const std::filesystem::path& dir, const std::string& name) {
   if (!problem.empty()) std::cerr << "warning: " << name << ": no plots: " << problem << "\n";
 }
 
-CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::filesystem::path& dir) {
-  startPlant(plant);
-  const Measurement start = plant.readMeasurement();
+// The plant runs the profile through the host's safety layer; the geometric model gets the commands as sent.
+CompareResult compareOne(const Scenario& s, SafePlant& plant, const std::filesystem::path& dir) {
+  plant.start();
+  const Measurement start = plant.read();
   GeometricPlantSettings geometric_settings;
   geometric_settings.discretization = Discretization::exact;
   geometric_settings.input = PlantInput::tendon_tensions;
@@ -73,7 +78,7 @@ CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::files
   csv.stream().precision(10);
   CompareResult r;
   for (int step = 0;; ++step) {
-    const Measurement a = plant.readMeasurement(), b = geometric.readMeasurement();
+    const Measurement a = plant.readChecked(), b = geometric.readMeasurement();
     const double depth = a.stage_position_mm;
     const double error = (a.tip_position_mm - b.tip_position_mm).norm();
     const double percent = std::abs(depth) > 1e-9 ? 100.0 * error / std::abs(depth) : 0.0;
@@ -86,13 +91,12 @@ CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::files
     if (std::abs(depth) >= kMinimumDepthForPercentMm) r.max_percent = std::max(r.max_percent, percent);
     if (step == s.steps) break;
     if (interruptionRequested()) throw std::runtime_error(interruptionText());
-    const Command command = profile.commandAt(a.time_s);
-    plant.writeCommand(command);
-    geometric.writeCommand(command);
-    plant.advance(s.sample_time_s);
+    const LimitedCommand sent = plant.step(profile.commandAt(a.time_s), a, s.sample_time_s);
+    if (sent.clamped) ++r.clamped_steps;
+    geometric.writeCommand(sent.command);
     geometric.advance(s.sample_time_s);
   }
-  plant.release();
+  if (const std::string problems = plant.shutDown(); !problems.empty()) throw PlantError(problems);
   csv.close();
   if (s.plots) writePlots(dir, s.name);
   return r;
@@ -102,59 +106,47 @@ CompareResult compareOne(const Scenario& s, PlantDriver& plant, const std::files
 
 int runCompareCommand(const CompareOptions& options) {
   std::vector<Scenario> scenarios;
-  bool ok = true;
-  for (const auto& file : options.scenario_files) {
+  std::vector<RunFolder> folders;
+  if (!prepareScenarioBatch({options.scenario_files, options.overrides, "", "compare", {"open_loop"}},
+                            scenarios, folders))
+    return kExitBadInput;
+  // Every plant is loaded (and refused, if it is hardware nobody asked for) before a folder is claimed.
+  std::vector<LoadedPlant> plants;
+  for (const Scenario& s : scenarios) {
     try {
-      scenarios.push_back(loadScenario(file, options.overrides));
-      if (scenarios.back().mode != "open_loop") {
-        std::cerr << "error: " << file << ": mode: expected open_loop for `stylet compare`\n";
-        ok = false;
-      }
-    } catch (const ScenarioError& e) {
-      for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
-      ok = false;
+      plants.push_back(loadScenarioPlant(s));
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    if (auto refusal = hardwareRefusal(*plants.back().plant, "compare", options.allow_hardware)) {
+      std::cerr << "error: " << s.source_file << ": " << *refusal << "\n";
+      return kExitBadInput;
     }
   }
-  if (!ok) return kExitBadInput;
-  if (auto problem = duplicateNameProblem(scenarios)) {
-    std::cerr << "error: " << *problem << "\n";
-    return kExitBadInput;
-  }
-  std::vector<RunFolder> folders;
-  try {
-    for (const Scenario& s : scenarios)
-      folders.emplace_back(scenarios.size() > 1 ? std::filesystem::path(options.out_dir) / s.name
-                                                : std::filesystem::path(options.out_dir));
-  } catch (const RunFolderError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  if (!claimRunFolders(scenarios, options.out_dir, folders)) return kExitBadInput;
   std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm",
               "final_error_%", "max_error_mm", "max_error_%");
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
     const std::filesystem::path& dir = folders[i].path();
-    LoadedPlant plant;
-    try {
-      plant = loadScenarioPlant(s);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
+    LoadedPlant& plant = plants[i];
     CompareResult r;
+    SafePlant safe(*plant.plant, s.safety);
     try {
-      r = compareOne(s, *plant.plant, dir);
+      r = compareOne(s, safe, dir);
     } catch (const ConfigError& e) {
       std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "error: " << s.name << ": " << e.what() << " (" << releaseAndDescribe(*plant.plant)
-                << ")\n";
-      return interruptionRequested() ? interruptionExitCode() : kExitRunStopped;
+      return reportPlantStop(s.name, e, safe);
     }
     std::printf("%-30s %11.1f %14.3f %13.2f %12.3f %13.2f\n", s.name.c_str(), r.inserted_mm, r.final_error_mm,
                 r.final_percent, r.max_error_mm, r.max_percent);
     std::fflush(stdout);
+    if (r.clamped_steps > 0)
+      std::cerr << "warning: " << s.name << ": the host's safety limits clamped " << r.clamped_steps << " of "
+                << s.steps << " commands of the profile; both models got the clamped ones\n";
   }
   std::cerr << "results in " << options.out_dir
             << " (max_error_% over depths >= " << kMinimumDepthForPercentMm << " mm)\n";

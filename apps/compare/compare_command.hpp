@@ -15,6 +15,7 @@ struct CompareOptions {
   std::vector<std::string> scenario_files;
   std::string out_dir;
   std::vector<std::string> overrides;
+  bool allow_hardware = false;  ///< --allow-hardware: a person means to move a non-simulated plant
 };
 
 /// Returns the exit code (0 ok, 1 a plant failed, 2 bad input).

@@ -12,6 +12,7 @@
 #include "hardware/bench_emulator.hpp"
 #include "realtime/monotonic_clock.hpp"
 #include "realtime/realtime_setup.hpp"
+#include "simulation/plant_lifecycle.hpp"
 
 namespace stylet {
 namespace {

@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 
+#include "apps/command/plant_guard.hpp"
+#include "apps/command/scenario_batch.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
@@ -121,16 +123,30 @@ int runSweepCommand(const SweepOptions& options) {
     return kExitBadInput;
   }
   // Every combination is checked before anything runs, so a bad value stops the sweep before its first run;
-  // they are loaded again one at a time to run, so a large sweep holds one scenario in memory.
+  // they are loaded again one at a time to run, so a large sweep holds one scenario in memory. The plant of
+  // each driver a combination names is loaded once: a sweep has no business moving hardware.
+  std::string checked_driver;
   for (std::size_t i = 0; i < *count; ++i) {
     try {
-      if (loadCombination(options, *grid, i).mode == "calibration") {
+      const Scenario s = loadCombination(options, *grid, i);
+      if (s.mode == "calibration") {
         std::cerr << "error: " << options.scenario_file
                   << ": mode is calibration: run it with `stylet calibrate`\n";
         return kExitBadInput;
       }
+      if (s.plant_driver != checked_driver) {
+        checked_driver = s.plant_driver;
+        const LoadedPlant plant = loadScenarioPlant(s);
+        if (auto refusal = hardwareRefusal(*plant.plant, "sweep", options.allow_hardware)) {
+          std::cerr << "error: " << s.source_file << ": " << *refusal << "\n";
+          return kExitBadInput;
+        }
+      }
     } catch (const ScenarioError& e) {
-      for (const auto& problem : e.problems()) std::cerr << "error: " << problem << "\n";
+      reportScenarioError(e);
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << options.scenario_file << ": " << e.what() << "\n";
       return kExitBadInput;
     }
     if (interruptionRequested()) return interruptionExitCode();

@@ -12,6 +12,7 @@ struct SweepOptions {
   std::string scenario_file;
   std::vector<std::string> variations;  ///< "key=[v1, v2, ...]", see SweepGrid
   std::vector<std::string> overrides;   ///< "key=value", applied to every run
+  bool allow_hardware = false;          ///< --allow-hardware: a person means to move a non-simulated plant
   std::string out_dir;
   bool force = false;  ///< run more than kMaxSweepCombinations combinations
 };

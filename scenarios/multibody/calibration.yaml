@@ -3,6 +3,8 @@
 # c is fitted on 1-7 N (the bench's range); the higher levels show where kappa = c tau stops holding.
 description: Per-tendon kappa = c tau of the default multibody stylet in SimuGel
 mode: calibration
+safety:
+  max_tension_N: 50  # the levels beyond the bench's 7 N, on the simulated plant only
 plant:
   driver: multibody
 calibration:
