@@ -30,10 +30,6 @@ class TendonCurvatureCurve final {
   /// The tension [N] that gives curvature_per_mm >= 0.
   double tension(double curvature_per_mm) const;
 
-  bool isLinear() const { return tensions_N_.size() == 2; }
-  const std::vector<double>& sampleTensions() const { return tensions_N_; }
-  const std::vector<double>& sampleCurvatures() const { return curvatures_per_mm_; }
-
  private:
   TendonCurvatureCurve(std::vector<double> tensions_N, std::vector<double> curvatures_per_mm);
   std::size_t segmentFor(double tension_N) const;

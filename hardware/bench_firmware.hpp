@@ -54,7 +54,6 @@ class BenchFirmware {
   void handleCommand(const sbp_frame& frame, std::uint64_t now_us);
   void acknowledge(const sbp_frame& frame, std::uint8_t result);
   void latch(std::uint32_t fault, std::uint64_t now_us, const std::string& why);
-  void sendState(std::uint64_t now_us);
   void send(const sbp_frame& frame);
 
   BenchDeviceDescription description_;

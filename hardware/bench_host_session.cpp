@@ -49,7 +49,6 @@ void BenchHostSession::send(const sbp_frame& frame) {
 }
 
 void BenchHostSession::handle(const sbp_frame& frame, double now_s) {
-  last_frame_s_ = now_s;
   if (frame.type == SBP_STATE) {
     ReceivedState received;
     if (sbp_read_state(&frame, &received.state) != 0) return;

@@ -48,15 +48,13 @@ class BenchHostSession {
   void pump(double timeout_s);
   /// The newest STATE (by its counter), if any came.
   const std::optional<ReceivedState>& latestState() const { return latest_; }
-  /// Host time of the last frame of any kind, and of the last STATE whose counter moved.
-  double lastFrameHostS() const { return last_frame_s_; }
   /// Host time of the last STATE frame, repeated counter or not.
   double lastStateFrameHostS() const { return last_state_frame_s_; }
+  /// Host time of the last STATE whose counter moved.
   double lastFreshStateHostS() const { return last_fresh_state_s_; }
   const sbp_decoder& decoder() const { return decoder_; }
   /// Frames dropped for a bad CRC, length or version within the last window_s.
   int recentBadFrames(double window_s) const;
-  const std::string& linkName() const { return link_->name(); }
 
  private:
   void send(const sbp_frame& frame);
@@ -67,7 +65,7 @@ class BenchHostSession {
   sbp_decoder decoder_{};
   std::uint16_t sequence_ = 0;
   std::uint32_t session_ = 0;
-  double last_sent_s_ = 0.0, last_frame_s_ = 0.0, last_fresh_state_s_ = 0.0, last_state_frame_s_ = 0.0;
+  double last_sent_s_ = 0.0, last_fresh_state_s_ = 0.0, last_state_frame_s_ = 0.0;
   std::optional<sbp_device_info> info_;
   std::optional<ReceivedState> latest_;
   // The most recent acknowledgements, by sequence (a small ring: only the last few matter).

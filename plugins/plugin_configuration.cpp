@@ -77,6 +77,7 @@ const stylet_config* PluginConfiguration::view() const {
   c_config_.values = c_values_.data();
   c_config_.yaml = yaml.c_str();
   c_config_.loop_period_s = loop_period_s;
+  c_config_.value_size = sizeof(stylet_config_value);
   return &c_config_;
 }
 

@@ -19,7 +19,6 @@ class PixelNoise final {
   /// Back to the first frame of the seed.
   void reset();
   void apply(RgbImage& image);
-  double stdLevels() const { return std_levels_; }
 
  private:
   double std_levels_;

@@ -36,7 +36,6 @@ class VideoEncoder final {
   void addFrame(const RgbImage& frame);
   /// Flushes, writes the trailer and moves the file into place. Throws VideoError.
   void finish();
-  int framesWritten() const { return frames_; }
 
  private:
   struct Codec;

@@ -16,7 +16,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
-bash scripts/build.sh
+bash scripts/build.sh stylet  # the command and its plugins: no test is compiled here
 stylet=build/bin/stylet
 $stylet run scenarios/paper/*.yaml --out results/paper
 $stylet run scenarios/multibody/default_insertion.yaml scenarios/multibody/closed_loop_*.yaml --out results/multibody

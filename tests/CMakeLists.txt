@@ -64,6 +64,10 @@ target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
 add_dependencies(cli_test stylet ${STYLET_TEST_PLUGINS})
 
+# The SDK's headers, as units.
+stylet_add_test(sdk_key_table_test sdk/key_table_test.cpp stylet_plugin_sdk)
+stylet_add_test(sdk_config_test sdk/config_test.cpp stylet_plugin_sdk)
+
 # The SDK as a plugin author gets it: install, build the examples out of tree, run them (tests/sdk).
 add_test(NAME Sdk.ExamplesBuildOutOfTreeAgainstTheInstalledPackageAndRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_examples_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -111,7 +111,7 @@ std::vector<KeySpec> topLevelKeys() {
       choice("mode", {"closed_loop", "open_loop", "calibration"}, "closed_loop",
              "closed_loop: the controller plugin steers the plant toward the reference; open_loop: the "
              "plant plays open_loop.profile (no controller, reference or sensor; `stylet run`, "
-             "`stylet compare`, `stylet convergence`); calibration: the calibration section "
+             "`stylet compare`); calibration: the calibration section "
              "(`stylet calibrate`)."));
   KeySpec duration = key("duration_s", ValueKind::number, "s", "",
                          "Alternative to steps: steps = round(duration_s / Ts). Give one of the two.");

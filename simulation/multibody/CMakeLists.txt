@@ -1,6 +1,6 @@
-# The multibody stylet in the tissue spring field. Only stylet_chain.cpp (the Simbody model of the chain, which
-# the tests check the closed-form kinematics against) and dynamic_stylet.cpp (the dynamic cross-check) include
-# Simbody.
+# The multibody stylet in the tissue spring field. Only dynamic_stylet.cpp (the dynamic cross-check) includes
+# Simbody in the shipped library; stylet_chain.cpp (the Simbody Gimbal chain the tests check the closed-form
+# kinematics against) is a test-only library.
 find_package(Simbody 3.7 REQUIRED CONFIG)
 
 add_library(stylet_multibody STATIC
@@ -10,7 +10,6 @@ add_library(stylet_multibody STATIC
   chain_loads.cpp
   chain_force_derivatives.cpp
   chain_tangent_solver.cpp
-  stylet_chain.cpp
   dynamic_stylet.cpp
   quasi_static_stylet.cpp
   quasi_static_forces.cpp
@@ -28,7 +27,11 @@ set_source_files_properties(stylet_chain.cpp dynamic_stylet.cpp PROPERTIES COMPI
 stylet_add_test(tissue_channel_test tissue_channel_test.cpp stylet_multibody)
 stylet_add_test(tendon_route_test tendon_route_test.cpp stylet_multibody)
 stylet_add_test(multibody_plant_test multibody_plant_test.cpp stylet_multibody)
-stylet_add_test(chain_kinematics_test chain_kinematics_test.cpp stylet_multibody)
+# The Simbody reference chain, for the kinematics test only.
+add_library(stylet_simbody_reference_chain STATIC EXCLUDE_FROM_ALL stylet_chain.cpp)
+target_link_libraries(stylet_simbody_reference_chain PUBLIC stylet_multibody PRIVATE SimTKsimbody SimTKmath SimTKcommon
+                      stylet_warnings)
+stylet_add_test(chain_kinematics_test chain_kinematics_test.cpp stylet_simbody_reference_chain)
 stylet_add_test(chain_force_derivatives_test chain_force_derivatives_test.cpp stylet_multibody)
 stylet_add_test(chain_tangent_solver_test chain_tangent_solver_test.cpp stylet_multibody)
 stylet_add_test(quasi_static_stylet_test quasi_static_stylet_test.cpp stylet_multibody)

@@ -7,7 +7,7 @@
 /// quasi-static stylet's own force code for its generalized forces. Each increment of stage travel is
 /// integrated with the channel and the cutting line fixed, and ends, like a quasi-static solve, by the
 /// channel growing. Expected slow (the modes reach 1e5-1e6 rad/s); optional mass scaling trades fidelity for
-/// speed. Only this file and stylet_chain.cpp include Simbody. Units: mm, N, s, rad, t (tonne).
+/// speed. The only file of the shipped library that includes Simbody. Units: mm, N, s, rad, t (tonne).
 
 #include <memory>
 

@@ -12,10 +12,18 @@
  *     `uint32_t struct_size`, set by whoever allocates it to the sizeof of its own header's version. The
  * other side reads and writes only members lying wholly within struct_size (STYLET_HAS_MEMBER) and treats the
  *     others as absent. The host zero-fills what it allocates.
- *  5. Key tables are read with the stride config_key_size, and only the members within it.
+ *  5. Every array of structs the ABI passes carries its stride, and is read with it, only the members within
+ *     it: key tables (config_key_size), configuration values (stylet_config.value_size, since 4.2; a 4.0 or
+ *     4.1 host leaves it absent: the stride is then sizeof(stylet_config_value) of 4.0), shape bodies
+ *     (body_size). Arrays of plain numbers (points, tensions, twists) have a stated width instead.
  *  6. No C++ exception crosses these functions: every entry returns a status or NULL with a reason. Strings a
  *     plugin returns stay valid until the next call on the same instance (static ones for the library's
  * life).
+ *
+ *  7. STYLET_PLUGIN_API_VERSION_MINOR counts what 4.x added: a minor version only appends members (rule 2)
+ *     and optional functions, each marked "added in 4.N" where it is declared. A plugin built against any
+ *     4.x header loads in every 4.x host; each side finds what the other lacks by struct_size. 4.1: the
+ *     driver's device_limits. 4.2: stylet_config.value_size.
  *
  * Units: mm, s, rad, N. Time in measurements and commands is the driver's (device) clock.
  */
@@ -30,6 +38,7 @@ extern "C" {
 #endif
 
 #define STYLET_PLUGIN_ABI_VERSION 4u
+#define STYLET_PLUGIN_API_VERSION_MINOR 2u
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 /* True when the struct at ptr (with its struct_size) holds `member` of `type` whole. */
@@ -99,6 +108,9 @@ typedef struct stylet_config {
   const stylet_config_value* values;
   const char* yaml;     /* the same resolved section as YAML text */
   double loop_period_s; /* the host calls update() (controllers) or advance() (drivers) this often */
+  /* Added in 4.2: sizeof(stylet_config_value) of the host's header, the stride of values (rule 5). */
+  uint32_t value_size;
+  uint32_t reserved;
 } stylet_config;
 
 /* ---- Data exchanged every control period ---- */
