@@ -51,6 +51,8 @@ add_library(stylet_app STATIC
   run/run_command.cpp
   scenario/validate_command.cpp
   plugins/plugins_command.cpp
+  run/summary_file.cpp
+  summarize/summarize_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
 target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
@@ -70,6 +72,7 @@ add_library(stylet_cli STATIC
   cli/track_cli.cpp
   cli/emulate_cli.cpp
   cli/bench_compare_cli.cpp
+  cli/summarize_cli.cpp
   cli/plugins_cli.cpp
   cli/schema_cli.cpp)
 target_link_libraries(stylet_cli PUBLIC stylet_app CLI11::CLI11 PRIVATE stylet_warnings)

@@ -34,6 +34,10 @@ $stylet run scenarios/camera/closed_loop_fixed_target_*.yaml --out results/camer
 $stylet run scenarios/camera/closed_loop_moving_target.yaml --out results/camera/closed_loop_moving_target \
   --set outputs.video=true
 echo "video of the multibody moving-target insertion through two cameras: results/camera/closed_loop_moving_target/video.mp4"
+# The headline table of the README, from the runs' own summary.json (scripts/update_readme_figures.sh puts it in).
+$stylet summarize results/paper/* results/multibody/default_insertion results/multibody/closed_loop_* \
+  results/camera/closed_loop_* > results/headline.md
+echo "headline table: results/headline.md"
 for scenario in fixed_target_plus_y fixed_target_minus_y moving_target realtime_100hz_tcp; do
   bash scripts/run_on_emulator.sh scenarios/bench/$scenario.yaml --out results/bench/$scenario
 done

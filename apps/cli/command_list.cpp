@@ -13,6 +13,7 @@ void addCommands(CLI::App& app, int& exit_code) {
   addTrackCommand(app, exit_code);
   addEmulateCommand(app, exit_code);
   addBenchCompareCommand(app, exit_code);
+  addSummarizeCommand(app, exit_code);
   addPluginsCommand(app, exit_code);
   addSchemaCommand(app, exit_code);
 }

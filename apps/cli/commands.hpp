@@ -20,6 +20,7 @@ void addVideoCommand(CLI::App& app, int& exit_code);
 void addTrackCommand(CLI::App& app, int& exit_code);
 void addEmulateCommand(CLI::App& app, int& exit_code);
 void addBenchCompareCommand(CLI::App& app, int& exit_code);
+void addSummarizeCommand(CLI::App& app, int& exit_code);
 void addPluginsCommand(CLI::App& app, int& exit_code);
 void addSchemaCommand(CLI::App& app, int& exit_code);
 

@@ -9,6 +9,7 @@
 
 #include "apps/exit_codes.hpp"
 #include "apps/io/command_input_error.hpp"
+#include "apps/run/summary_file.hpp"
 #include "apps/video/run_log.hpp"
 #include "apps/video/shape_frames.hpp"
 
@@ -16,16 +17,6 @@ namespace stylet {
 namespace {
 
 namespace fs = std::filesystem;
-
-nlohmann::json readSummary(const fs::path& run) {
-  std::ifstream in(run / "summary.json");
-  if (!in) throw CommandInputError((run / "summary.json").string() + ": cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw CommandInputError((run / "summary.json").string() + ": " + e.what());
-  }
-}
 
 Eigen::Vector3d position(const nlohmann::json& summary, const fs::path& run) {
   const auto& p = summary.at("final_position_mm");
@@ -76,7 +67,7 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
   try {
     for (std::size_t i = 0; i < options.run_folders.size(); i += 2) {
       const fs::path bench = options.run_folders[i], sim = options.run_folders[i + 1];
-      const nlohmann::json b = readSummary(bench), s = readSummary(sim);
+      const nlohmann::json b = readRunSummary(bench), s = readRunSummary(sim);
       const std::vector<LoggedStep> steps = readRunLog(bench / "log.csv");
       if (steps.empty()) throw CommandInputError((bench / "log.csv").string() + ": no steps");
       const Eigen::Vector3d sim_tip = position(s, sim);
