@@ -313,3 +313,30 @@ TEST(Cli, MultibodyRunLogsTheInsertionForceAndStopsSafelyAtItsLimit) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(summary(out).contains("max_insertion_force_N"));
 }
+
+namespace {
+
+TEST(Cli, SummarizeTabulatesFinishedRunsFromTheirSummaries) {
+  const fs::path out = freshDir("summarize");
+  const Result run = runStylet(
+      "run scenarios/paper/fixed_target_1.yaml scenarios/multibody/default_insertion.yaml "
+      "--set outputs.plots=false --out " +
+      out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Result table = runStylet("summarize " + (out / "fixed_target_1").string() + " " +
+                                 (out / "default_insertion").string() + " --title 'Two runs'");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_EQ(table.output.rfind("Two runs\n\n| run | state | final error mm | paper |", 0), 0u)
+      << table.output;
+  const double final_error = summary(out / "fixed_target_1")["final_error_mm"].get<double>();
+  char expected[64];
+  std::snprintf(expected, sizeof(expected), "| fixed_target_1 | finished | %.4f | 0.144 |", final_error);
+  EXPECT_NE(table.output.find(expected), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find("| default_insertion | finished | - | - | - |"), std::string::npos)
+      << table.output;
+  const Result missing = runStylet("summarize " + out.string());  // the parent holds no summary.json
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("summary.json: cannot be read"), std::string::npos) << missing.output;
+}
+
+}  // namespace

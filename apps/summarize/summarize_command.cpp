@@ -34,8 +34,9 @@ int runSummarizeCommand(const SummarizeOptions& options) {
     return kExitBadInput;
   }
   if (!options.title.empty()) std::cout << options.title << "\n\n";
-  std::cout << "| run | state | final error mm | paper | max error mm | paper | median solve us | max tension N "
-               "| real-time factor |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "| run | state | final error mm | paper | max error mm | paper | median solve us | max tension N "
+         "| real-time factor |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const nlohmann::json& s : summaries) {
     const nlohmann::json paper = at(s, "paper");
     std::cout << "| " << at(s, "scenario").get<std::string>() << " | " << at(s, "state").get<std::string>()
