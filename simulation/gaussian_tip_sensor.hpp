@@ -13,6 +13,16 @@ struct GaussianSensorSettings {
   double position_noise_std_mm = 0.0;    ///< per axis
   double direction_noise_std_rad = 0.0;  ///< per axis, direction renormalised afterwards
   std::uint64_t seed = 1;
+
+  /// Its `sensor` keys (apps/scenario/settings_keys.hpp); defaults are the initialisers above.
+  template <typename Keys>
+  static void declareKeys(Keys& k) {
+    using S = GaussianSensorSettings;
+    k.number("position_noise_std_mm", &S::position_noise_std_mm, "mm", "Per-axis position noise.").atLeast(0);
+    k.number("direction_noise_std_rad", &S::direction_noise_std_rad, "rad", "Per-axis direction noise.")
+        .atLeast(0);
+    k.integer("seed", &S::seed, "", "Random seed; equal seeds give equal runs.").atLeast(0);
+  }
 };
 
 class GaussianTipSensor final : public TipSensor {

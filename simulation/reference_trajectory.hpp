@@ -30,6 +30,71 @@ struct ReferenceSpec {
   std::vector<double> times_s;                                 ///< waypoints_csv
   std::vector<Eigen::Vector3d> points_mm;                      ///< waypoints_csv
   double end_time_s = std::numeric_limits<double>::infinity();  ///< hold after this
+  std::string file;  ///< waypoints_csv: the CSV times_s and points_mm are read from
+
+  /// Its `reference` keys (apps/scenario/settings_keys.hpp); defaults are the initialisers above.
+  template <typename Keys>
+  static void declareKeys(Keys& k) {
+    using S = ReferenceSpec;
+    using T = ReferenceType;
+    const std::string type = "reference.type";
+    k.enumChoice("type", &S::type,
+                 {{"fixed", T::fixed},
+                  {"line", T::line},
+                  {"helix", T::helix},
+                  {"sinusoid", T::sinusoid},
+                  {"polyline", T::polyline},
+                  {"csv", T::waypoints_csv},
+                  {"arc", T::arc}},
+                 "Kind of reference path.")
+        .required();
+    k.vector3(
+         "target_mm", &S::target_mm, "mm",
+         "The fixed target (fixed), or where the arc ends (arc: the constant-curvature arc from start_mm "
+         "tangent to start_direction, travelled at speed_mm_per_s, then held).")
+        .required()
+        .when(type, {"fixed", "arc"});
+    k.vector3("start_mm", &S::start_mm, "mm", "Where the path starts (t = 0).")
+        .when(type, {"line", "helix", "sinusoid", "arc"});
+    k.vector3("start_direction", &S::start_direction, "", "Tangent at the start.").when(type, {"arc"});
+    k.vector3("velocity_mm_per_s", &S::velocity_mm_per_s, "mm/s", "p_ref(t) = start + t velocity.")
+        .when(type, {"line"});
+    k.number("axial_speed_mm_per_s", &S::axial_speed_mm_per_s, "mm/s", "Speed along z.")
+        .when(type, {"sinusoid"});
+    k.number(
+         "radius_mm", &S::radius_mm, "mm",
+         "Helix radius; curvature r/(r^2 + (pitch/2 pi)^2). The helix axis is tilted by atan(2 pi r / pitch) "
+         "from z so that the path starts tangent to z.")
+        .atLeast(0)
+        .when(type, {"helix"});
+    k.number("pitch_mm", &S::pitch_mm, "mm", "Advance along the axis per turn.")
+        .above(0)
+        .when(type, {"helix"});
+    k.vector2("amplitude_mm", &S::amplitude_mm, "mm",
+              "x and y amplitudes A of A (1 - cos(2 pi w / wavelength)), w = depth past straight_depth_mm.")
+        .when(type, {"sinusoid"});
+    k.vector2("wavelength_mm", &S::wavelength_mm, "mm", "x and y wavelengths.")
+        .above(0)
+        .when(type, {"sinusoid"});
+    k.number("straight_depth_mm", &S::straight_depth_mm, "mm", "Straight run before the waves.")
+        .atLeast(0)
+        .when(type, {"sinusoid"});
+    k.rows("waypoints_mm", &S::waypoints_mm, 3, "mm",
+           "Corners of the polyline, travelled at speed_mm_per_s from the first.",
+           [](const double* row, std::vector<Eigen::Vector3d>& points) {
+             points.emplace_back(row[0], row[1], row[2]);
+           })
+        .required()
+        .rowMeaning("[x, y, z] points")
+        .when(type, {"polyline"});
+    k.number("speed_mm_per_s", &S::speed_mm_per_s, "mm/s", "Speed along the path.")
+        .above(0)
+        .when(type, {"helix", "polyline", "arc"});
+    k.file("file", &S::file, "CSV of timed waypoints: rows time_s,x_mm,y_mm,z_mm, linearly interpolated.")
+        .required()
+        .when(type, {"csv"});
+    k.number("end_time_s", &S::end_time_s, "s", "After this the reference holds still.").atLeast(0);
+  }
 };
 
 class ReferenceTrajectory final {

@@ -31,6 +31,57 @@ struct SafetyLimits {
   /// A command stays valid this many loop periods past the measurement it answers; the plant (the device)
   /// stops on its own when no newer one came by then.
   double command_lifetime_periods = 2.0;
+
+  /// The scenario's `safety` keys, a line a member; defaults are the initialisers above
+  /// (apps/scenario/settings_keys.hpp).
+  template <typename Keys>
+  static void declareKeys(Keys& k) {
+    using S = SafetyLimits;
+    k.number("max_tension_N", &S::max_tension_N, "N", "Host clamp on every commanded tension.").above(0);
+    k.number("max_insertion_speed_mm_per_s", &S::max_insertion_speed_mm_per_s, "mm/s", "Host clamp on u_s.");
+    k.number("min_insertion_speed_mm_per_s", &S::min_insertion_speed_mm_per_s, "mm/s", "Host clamp on u_s.");
+    k.number("max_depth_mm", &S::max_depth_mm, "mm",
+             "The run stops safely when the tip z or stage travel exceeds this.")
+        .above(0);
+    k.number("max_insertion_force_N", &S::max_insertion_force_N, "N",
+             "The run stops safely when the plant's measured insertion force exceeds this (plants that "
+             "measure it, e.g. multibody).")
+        .above(0);
+    k.number(
+         "controller_deadline_s", &S::controller_deadline_s, "s",
+         "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; 0 = none.")
+        .atLeast(0)
+        .derivedDefault();
+    k.number(
+         "max_solver_failure_fraction", &S::max_solver_failure_fraction, "",
+         "A run in which the controller reports no converged solution on more than this share of its steps "
+         "ends as failed (exit 1), even though each command was usable.")
+        .within(0, 1);
+    k.number("max_tension_rate_N_per_s", &S::max_tension_rate_N_per_s, "N/s",
+             "Host limit on how fast a commanded tension may change from one command to the next.")
+        .above(0);
+    k.vector3("workspace_min_mm", &S::workspace_min_mm, "mm",
+              "Lower corner of the box the tip must stay in; outside it the run stops safely.");
+    k.vector3("workspace_max_mm", &S::workspace_max_mm, "mm", "Upper corner of the tip's workspace box.");
+    k.number("tension_tolerance_N", &S::tension_tolerance_N, "N",
+             "Measured and commanded tensions (plants that measure them) may differ by this much...")
+        .above(0);
+    k.number(
+         "tension_disagreement_s", &S::tension_disagreement_s, "s",
+         "...for at most this long; longer (a stuck load cell, an overshooting tension loop) stops the run "
+         "safely.")
+        .atLeast(0);
+    k.integer(
+         "max_consecutive_overruns", &S::max_consecutive_overruns, "",
+         "A controller update past safety.controller_deadline_s holds the previous command for one period; "
+         "more than this many in a row stop the run safely.")
+        .atLeast(1);
+    k.number(
+         "command_lifetime_periods", &S::command_lifetime_periods, "",
+         "Each command is valid this many loop periods past the measurement it answers; a driver (and the "
+         "bench's firmware) stops on its own when no newer one came by then.")
+        .within(1, 100);
+  }
 };
 
 struct LimitedCommand {

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/calibrate/calibration_settings.hpp"
 #include "apps/calibrate/trajectory_csv.hpp"
 #include "apps/command/plant_guard.hpp"
 #include "apps/command/scenario_batch.hpp"
@@ -33,30 +34,16 @@ namespace {
 constexpr double kStraightCurvaturePerMm = 1e-6;
 constexpr std::size_t kMinimumPathPoints = 4;
 
-struct CalibrationSettings {
-  std::vector<double> levels_N;
+// The tendons to calibrate, 0-based, from their numbers 1-3.
+std::vector<int> tendonIndices(const CalibrationSettings& s) {
   std::vector<int> tendons;
-  double insertion_mm = 150, speed_mm_per_s = 20, spacing_mm = 5, skip_depth_mm = 0;
-  double fit_max_tension_N = INFINITY, linearity_tolerance = 0.05;
-};
-
-CalibrationSettings readSettings(const YAML::Node& c) {
-  CalibrationSettings s;
-  for (const auto& v : c["tension_levels_N"]) s.levels_N.push_back(v.as<double>());
-  for (const auto& v : c["tendons"]) {
-    const double number = v.as<double>();
+  for (double number : s.tendon_numbers) {
     const int tendon = static_cast<int>(std::lround(number)) - 1;
-    if (number != tendon + 1.0 || std::find(s.tendons.begin(), s.tendons.end(), tendon) != s.tendons.end())
+    if (number != tendon + 1.0 || std::find(tendons.begin(), tendons.end(), tendon) != tendons.end())
       throw std::invalid_argument("calibration.tendons: expected distinct whole numbers 1, 2 or 3");
-    s.tendons.push_back(tendon);
+    tendons.push_back(tendon);
   }
-  s.insertion_mm = c["insertion_mm"].as<double>();
-  s.speed_mm_per_s = c["insertion_speed_mm_per_s"].as<double>();
-  s.spacing_mm = c["sample_spacing_mm"].as<double>();
-  s.skip_depth_mm = c["skip_depth_mm"].as<double>();
-  s.fit_max_tension_N = c["fit_max_tension_N"].as<double>();
-  s.linearity_tolerance = c["linearity_tolerance"].as<double>();
-  return s;
+  return tendons;
 }
 
 std::string number(double value) {
@@ -91,7 +78,7 @@ std::vector<CalibrationPath> runInsertions(SafePlant& plant, const CalibrationSe
   plant.start();
   const double dt = s.spacing_mm / s.speed_mm_per_s;
   const int samples = static_cast<int>(std::floor(s.insertion_mm / s.spacing_mm + 1e-9));
-  for (int tendon : s.tendons) {
+  for (int tendon : tendonIndices(s)) {
     for (double level : s.levels_N) {
       if (interruptionRequested()) throw std::runtime_error(interruptionText());
       if (show_progress) std::fprintf(stderr, "\rcalibrating: tendon %d at %.2f N   ", tendon + 1, level);
@@ -268,9 +255,9 @@ int runCalibrateCommand(const CalibrateOptions& options) {
       return kExitBadInput;
     }
   }
-  CalibrationSettings settings;
+  const CalibrationSettings& settings = scenario.calibration;
   try {
-    settings = readSettings(scenario.resolved["calibration"]);
+    tendonIndices(settings);
     if (options.trajectories_csv.empty()) checkAgainstLimits(settings, scenario.safety);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << scenario.source_file << ": " << e.what() << "\n";

@@ -176,51 +176,6 @@ void checkPluginAccepts(const NamedPlugin& plugin, const std::string& section, c
   }
 }
 
-Eigen::Vector3d vector3(const YAML::Node& node) {
-  return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
-}
-
-ReferenceSpec referenceSpec(const YAML::Node& r) {
-  ReferenceSpec spec;
-  const std::string type = r["type"].as<std::string>();
-  spec.end_time_s = r["end_time_s"].as<double>();
-  if (type == "fixed") {
-    spec.type = ReferenceType::fixed;
-    spec.target_mm = vector3(r["target_mm"]);
-  } else if (type == "line") {
-    spec.type = ReferenceType::line;
-    spec.start_mm = vector3(r["start_mm"]);
-    spec.velocity_mm_per_s = vector3(r["velocity_mm_per_s"]);
-  } else if (type == "helix") {
-    spec.type = ReferenceType::helix;
-    spec.start_mm = vector3(r["start_mm"]);
-    spec.speed_mm_per_s = r["speed_mm_per_s"].as<double>();
-    spec.radius_mm = r["radius_mm"].as<double>();
-    spec.pitch_mm = r["pitch_mm"].as<double>();
-  } else if (type == "sinusoid") {
-    spec.type = ReferenceType::sinusoid;
-    spec.start_mm = vector3(r["start_mm"]);
-    spec.axial_speed_mm_per_s = r["axial_speed_mm_per_s"].as<double>();
-    spec.amplitude_mm = {r["amplitude_mm"][0].as<double>(), r["amplitude_mm"][1].as<double>()};
-    spec.wavelength_mm = {r["wavelength_mm"][0].as<double>(), r["wavelength_mm"][1].as<double>()};
-    spec.straight_depth_mm = r["straight_depth_mm"].as<double>();
-  } else if (type == "arc") {
-    spec.type = ReferenceType::arc;
-    spec.start_mm = vector3(r["start_mm"]);
-    spec.start_direction = vector3(r["start_direction"]);
-    spec.target_mm = vector3(r["target_mm"]);
-    spec.speed_mm_per_s = r["speed_mm_per_s"].as<double>();
-  } else if (type == "polyline") {
-    spec.type = ReferenceType::polyline;
-    for (const auto& point : r["waypoints_mm"]) spec.waypoints_mm.push_back(vector3(point));
-    spec.speed_mm_per_s = r["speed_mm_per_s"].as<double>();
-  } else {
-    spec.type = ReferenceType::waypoints_csv;
-    readWaypointsCsv(r["file"].as<std::string>(), spec.times_s, spec.points_mm);
-  }
-  return spec;
-}
-
 // The host's keys plus the keys the scenario's plugins declare, and a note per plugin section.
 ScenarioSchema scenarioSchemaFor(const NamedPlugin& plant, const NamedPlugin& controller,
                                  std::map<std::string, std::string>& notes) {
@@ -238,29 +193,24 @@ ScenarioSchema scenarioSchemaFor(const NamedPlugin& plant, const NamedPlugin& co
   return ScenarioSchema(std::move(keys));
 }
 
-void readOpenLoopProfile(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v,
-                         Scenario& s) {
-  for (const auto& row : resolved["open_loop"]["profile"]) {
-    s.open_loop_profile.push_back(
-        {row[0].as<double>(), row[1].as<double>(),
-         Eigen::Vector3d(row[2].as<double>(), row[3].as<double>(), row[4].as<double>())});
-  }
+// The checks of the host's settings that span keys or read files; the values themselves were filled from
+// their keys (readHostSettings).
+void checkOpenLoopProfile(const YAML::Node& root, ScenarioValidator& v, const Scenario& s) {
   try {
     OpenLoopProfile check(s.open_loop_profile);
   } catch (const std::exception& e) {
     v.fail(lookup(root, "open_loop.profile"), "open_loop.profile", e.what());
-    throw ScenarioError(v.problems);
   }
-  s.reference.type = ReferenceType::fixed;  // unused: open-loop runs report no tracking error
 }
 
-void readReference(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
+void checkReference(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
   try {
-    s.reference = referenceSpec(resolved["reference"]);
+    if (s.reference.type == ReferenceType::waypoints_csv)
+      readWaypointsCsv(s.reference.file, s.reference.times_s, s.reference.points_mm);
     ReferenceTrajectory check(s.reference);  // polyline and table consistency
   } catch (const std::exception& e) {
     v.fail(lookup(root, "reference"), "reference", e.what());
-    throw ScenarioError(v.problems);
+    return;
   }
   // Shown in summaries when the controller has them (the bilinear MPC does).
   const YAML::Node c = resolved["controller"];
@@ -280,39 +230,9 @@ void checkCompareMapping(const YAML::Node& resolved, const YAML::Node& root, Sce
   }
 }
 
-void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
-  CameraSensorSettings& c = s.camera_sensor;
-  c.views = sensor["views"].as<int>();
-  // A file key left empty is absent from the resolved scenario.
-  const auto file = [&](const char* key) {
-    return sensor[key] ? sensor[key].as<std::string>() : std::string();
-  };
-  c.true_camera_file = file("true_camera_file");
-  c.camera_file = file("camera_file");
-  c.frame_rate_hz = sensor["frame_rate_hz"].as<double>();
-  c.latency_frames = sensor["latency_frames"].as<int>();
-  c.exposure_subframes = sensor["exposure_subframes"].as<int>();
-  c.exposure_s = sensor["exposure_s"].as<double>();
-  c.pixel_noise_std = sensor["pixel_noise_std"].as<double>();
-  c.seed = sensor["seed"].as<std::uint64_t>();
-  c.max_lost_s = sensor["max_lost_s"].as<double>();
-  c.plane.point_mm = vector3(sensor["plane_point_mm"]);
-  c.plane.normal = vector3(sensor["plane_normal"]);
-  c.entry_point_mm = vector3(sensor["entry_point_mm"]);
-  c.insertion_direction = vector3(sensor["insertion_direction"]);
+void checkCameraSensor(const YAML::Node& root, ScenarioValidator& v, CameraSensorSettings& c) {
   if (!(c.insertion_direction.norm() > 1e-9))
     v.fail(lookup(root, "sensor.insertion_direction"), "sensor.insertion_direction", "must not be zero");
-  c.needle_radius_mm = sensor["needle_radius_mm"].as<double>();
-  const YAML::Node t = sensor["tracker"];
-  const Eigen::Vector3d weights = vector3(t["channel_weights"]);
-  c.tracker.channel_weights = {weights.x(), weights.y(), weights.z()};
-  c.tracker.channel_offset = t["channel_offset"].as<double>();
-  c.tracker.threshold = t["threshold"].as<double>();
-  c.tracker.opening_radius_px = t["opening_radius_px"].as<int>();
-  c.tracker.min_area_px = t["min_area_px"].as<int>();
-  c.tracker.max_gap_px = t["max_gap_px"].as<double>();
-  c.tracker.border_margin_px = t["border_margin_px"].as<double>();
-  c.tracker.axis_length_px = t["axis_length_px"].as<double>();
   if (!(c.plane.normal.norm() > 1e-9))
     v.fail(lookup(root, "sensor.plane_normal"), "sensor.plane_normal", "must not be zero");
   c.plane.normal.normalize();
@@ -322,8 +242,9 @@ void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, Scenario
   if (auto problem = trackerSettingsProblem(c.tracker))
     v.fail(lookup(root, "sensor.tracker"), "sensor.tracker", *problem);
   // The camera files are read now, so that a broken one is reported with the scenario's other problems.
-  for (const char* key : {"true_camera_file", "camera_file"}) {
-    const std::string name = file(key);
+  for (const auto& [key, name] :
+       {std::pair<const char*, const std::string&>{"true_camera_file", c.true_camera_file},
+        {"camera_file", c.camera_file}}) {
     if (name.empty()) continue;
     const std::string path = std::string("sensor.") + key;
     try {
@@ -338,50 +259,16 @@ void readCameraSensor(const YAML::Node& sensor, const YAML::Node& root, Scenario
   }
 }
 
-void readSensor(const YAML::Node& sensor, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
-  s.sensor_type = sensor["type"].as<std::string>();
-  if (s.sensor_type == "gaussian") {
-    s.gaussian_sensor.position_noise_std_mm = sensor["position_noise_std_mm"].as<double>();
-    s.gaussian_sensor.direction_noise_std_rad = sensor["direction_noise_std_rad"].as<double>();
-    s.gaussian_sensor.seed = sensor["seed"].as<std::uint64_t>();
-  }
-  if (s.sensor_type == "camera") readCameraSensor(sensor, root, v, s);
-}
-
-// The emulator's section: the device it reports, its actuators and tracker, and its faults (checked here, so
-// a misspelt fault is found with the scenario's other problems).
-void readEmulator(const YAML::Node& resolved, const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
-  const YAML::Node e = resolved["emulator"];
-  if (e["plant_scenario"]) s.emulator_plant_scenario = e["plant_scenario"].as<std::string>();
+// The emulator's faults are parsed here (with the emulator's seed for random times), so a misspelt fault is
+// found with the scenario's other problems.
+void checkEmulator(const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
   EmulatorSettings& m = s.emulator;
-  const YAML::Node d = e["device"], a = e["actuators"], t = e["tracker"];
-  const auto micro = [](const YAML::Node& n) { return std::llround(1e3 * n.as<double>()); };
-  m.device.max_tension_mN = static_cast<std::uint32_t>(micro(d["max_tension_N"]));
-  m.device.max_speed_um_per_s = static_cast<std::int32_t>(micro(d["max_speed_mm_per_s"]));
-  m.device.min_speed_um_per_s = static_cast<std::int32_t>(micro(d["min_speed_mm_per_s"]));
-  m.device.max_depth_um = static_cast<std::int32_t>(micro(d["max_depth_mm"]));
-  m.device.watchdog_ms = d["watchdog_ms"].as<std::uint16_t>();
-  m.device.state_period_ms = d["state_period_ms"].as<std::uint16_t>();
-  ActuatorDynamics& x = m.dynamics;
-  x.tension_bandwidth_hz = a["tension_bandwidth_hz"].as<double>();
-  x.tension_rate_limit_N_per_s = a["tension_rate_limit_N_per_s"].as<double>();
-  x.load_cell_noise_N = a["load_cell_noise_N"].as<double>();
-  x.load_cell_resolution_N = a["load_cell_resolution_N"].as<double>();
-  x.max_speed_mm_per_s = a["max_speed_mm_per_s"].as<double>();
-  x.encoder_resolution_mm = a["encoder_resolution_mm"].as<double>();
-  x.backlash_mm = a["backlash_mm"].as<double>();
-  x.stall_detect_s = a["stall_detect_s"].as<double>();
-  x.tip_rate_hz = t["rate_hz"].as<double>();
-  x.tip_latency_s = t["latency_s"].as<double>();
-  x.tip_noise_mm = t["noise_mm"].as<double>();
-  x.tip_direction_noise_rad = t["direction_noise_rad"].as<double>();
-  x.seed = m.seed = e["seed"].as<std::uint64_t>();
-  s.emulator_sched_fifo_priority = e["sched_fifo_priority"].as<int>();
+  m.dynamics.seed = m.seed;
   if (m.device.min_speed_um_per_s >= m.device.max_speed_um_per_s)
     v.fail(lookup(root, "emulator.device.min_speed_mm_per_s"), "emulator.device.min_speed_mm_per_s",
            "must be below emulator.device.max_speed_mm_per_s");
-  const std::string faults = e["faults"] ? e["faults"].as<std::string>() : "";
   std::mt19937_64 random(m.seed);
+  const std::string& faults = s.emulator_faults;
   std::size_t begin = 0;
   while (begin <= faults.size()) {
     std::size_t end = faults.find(',', begin);
@@ -397,37 +284,6 @@ void readEmulator(const YAML::Node& resolved, const YAML::Node& root, ScenarioVa
       }
     }
     begin = end + 1;
-  }
-}
-
-void readSafetyOutputsAndPaper(const YAML::Node& resolved, Scenario& s) {
-  const YAML::Node safety = resolved["safety"];
-  s.safety.max_tension_N = safety["max_tension_N"].as<double>();
-  s.safety.max_insertion_speed_mm_per_s = safety["max_insertion_speed_mm_per_s"].as<double>();
-  s.safety.min_insertion_speed_mm_per_s = safety["min_insertion_speed_mm_per_s"].as<double>();
-  s.safety.max_depth_mm = safety["max_depth_mm"].as<double>();
-  s.safety.controller_deadline_s = safety["controller_deadline_s"].as<double>();
-  s.safety.max_insertion_force_N = safety["max_insertion_force_N"].as<double>();
-  s.safety.max_solver_failure_fraction = safety["max_solver_failure_fraction"].as<double>();
-  s.safety.max_tension_rate_N_per_s = safety["max_tension_rate_N_per_s"].as<double>();
-  s.safety.workspace_min_mm = vector3(safety["workspace_min_mm"]);
-  s.safety.workspace_max_mm = vector3(safety["workspace_max_mm"]);
-  s.safety.tension_tolerance_N = safety["tension_tolerance_N"].as<double>();
-  s.safety.tension_disagreement_s = safety["tension_disagreement_s"].as<double>();
-  s.safety.max_consecutive_overruns = safety["max_consecutive_overruns"].as<int>();
-  s.safety.command_lifetime_periods = safety["command_lifetime_periods"].as<double>();
-  const YAML::Node realtime = resolved["realtime"];
-  s.wall_clock_pacing = realtime["pacing"].as<std::string>() == "wall_clock";
-  s.sched_fifo_priority = realtime["sched_fifo_priority"].as<int>();
-  s.lock_memory = realtime["lock_memory"].as<bool>();
-  s.plots = resolved["outputs"]["plots"].as<bool>();
-  s.video = resolved["outputs"]["video"].as<bool>();
-  s.shape_every_steps = resolved["outputs"]["shape_every_steps"].as<int>();
-  s.max_shape_points = resolved["outputs"]["max_shape_points"].as<long>();
-  if (const YAML::Node paper = resolved["paper"]) {
-    if (paper["final_error_mm"]) s.paper_final_error_mm = paper["final_error_mm"].as<double>();
-    if (paper["max_error_mm"]) s.paper_max_error_mm = paper["max_error_mm"].as<double>();
-    if (paper["figure"]) s.paper_figure = paper["figure"].as<std::string>();
   }
 }
 
@@ -451,9 +307,11 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   const YAML::Node mode_node = lookup(root, "mode");
   const std::string mode_given = mode_node && mode_node.IsScalar() ? mode_node.Scalar() : "closed_loop";
   const bool closed_loop_given = mode_given == "closed_loop";
-  const NamedPlugin plant = namedPlugin(root, "plant.driver", "geometric", PluginKind::driver, v, true);
-  const NamedPlugin controller =
-      namedPlugin(root, "controller.plugin", "bilinear_mpc", PluginKind::controller, v, closed_loop_given);
+  const Scenario defaults;
+  const NamedPlugin plant =
+      namedPlugin(root, "plant.driver", defaults.plant_driver, PluginKind::driver, v, true);
+  const NamedPlugin controller = namedPlugin(root, "controller.plugin", defaults.controller_plugin,
+                                             PluginKind::controller, v, closed_loop_given);
   if (!v.problems.empty()) throw ScenarioError(v.problems);
   std::map<std::string, std::string> notes;
   const ScenarioSchema schema = scenarioSchemaFor(plant, controller, notes);
@@ -486,21 +344,18 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   }
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
-  if (open_loop) readOpenLoopProfile(resolved, root, v, s);
-  if (closed_loop) readReference(resolved, root, v, s);
-  s.name = resolved["name"].as<std::string>();
-  s.description = resolved["description"].as<std::string>();
-  s.steps = resolved["steps"].as<int>();
-  if (closed_loop) readSensor(resolved["sensor"], root, v, s);
-  readEmulator(resolved, root, v, s);
-  if (!v.problems.empty()) throw ScenarioError(v.problems);
-  readSafetyOutputsAndPaper(resolved, s);
+  readHostSettings(resolved, s);
+  s.source_file = file;
+  if (open_loop) checkOpenLoopProfile(root, v, s);
+  if (closed_loop) checkReference(resolved, root, v, s);
+  if (closed_loop && s.sensor_type == "camera") checkCameraSensor(root, v, s.camera_sensor);
+  checkEmulator(root, v, s);
   try {
     SafetyLimiter check(s.safety);
   } catch (const std::invalid_argument& e) {
     v.fail(lookup(root, "safety"), "safety", e.what());
-    throw ScenarioError(v.problems);
   }
+  if (!v.problems.empty()) throw ScenarioError(v.problems);
   s.resolved = resolved;
   return s;
 }

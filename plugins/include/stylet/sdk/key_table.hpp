@@ -84,6 +84,11 @@ class KeyTable {
   KeyBuilder integer(const std::string& path, const std::string& default_yaml, const std::string& doc) {
     return add(STYLET_KEY_INTEGER, path, "", default_yaml, doc);
   }
+  /// An integer counted in a unit ("ms", "px").
+  KeyBuilder integer(const std::string& path, const std::string& unit, const std::string& default_yaml,
+                     const std::string& doc) {
+    return add(STYLET_KEY_INTEGER, path, unit, default_yaml, doc);
+  }
   KeyBuilder text(const std::string& path, const std::string& default_yaml, const std::string& doc) {
     return add(STYLET_KEY_TEXT, path, "", default_yaml, doc);
   }
@@ -100,6 +105,10 @@ class KeyTable {
     KeyBuilder b = add(STYLET_KEY_CHOICE, path, "", default_yaml, doc);
     keys_.back().choices = keep(joined);
     return b;
+  }
+  KeyBuilder vector2(const std::string& path, const std::string& unit, const std::string& default_yaml,
+                     const std::string& doc) {
+    return add(STYLET_KEY_VECTOR2, path, unit, default_yaml, doc);
   }
   KeyBuilder vector3(const std::string& path, const std::string& unit, const std::string& default_yaml,
                      const std::string& doc) {
