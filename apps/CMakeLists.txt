@@ -52,6 +52,7 @@ add_library(stylet_app STATIC
   scenario/validate_command.cpp
   plugins/plugins_command.cpp
   run/summary_file.cpp
+  sensing/tip_sensor_registry.cpp
   summarize/summarize_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)

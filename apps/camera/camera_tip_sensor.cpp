@@ -219,4 +219,34 @@ std::unique_ptr<CameraTipSensor> makeCameraTipSensor(const CameraSensorSettings&
   return std::make_unique<CameraTipSensor>(settings, truth, believed);
 }
 
+bool checkCameraSensorSettings(
+    CameraSensorSettings& c,
+    const std::function<void(const std::string& key, const std::string& what)>& problem) {
+  bool ok = true;
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    problem(key, what);
+    ok = false;
+  };
+  if (!(c.insertion_direction.norm() > 1e-9)) fail("sensor.insertion_direction", "must not be zero");
+  if (!(c.plane.normal.norm() > 1e-9)) fail("sensor.plane_normal", "must not be zero");
+  c.plane.normal.normalize();
+  if (c.exposure_subframes > 1 && !(c.exposure_s > 0.0))
+    fail("sensor.exposure_s", "must be above 0 with exposure_subframes > 1");
+  if (auto why = trackerSettingsProblem(c.tracker)) fail("sensor.tracker", *why);
+  for (const auto& [key, name] :
+       {std::pair<const char*, const std::string&>{"sensor.true_camera_file", c.true_camera_file},
+        {"sensor.camera_file", c.camera_file}}) {
+    if (name.empty()) continue;
+    try {
+      const CameraFile cameras = readCameraFile(name);
+      if (static_cast<int>(cameras.cameras.size()) < c.views)
+        fail(key, name + " has " + std::to_string(cameras.cameras.size()) + " camera(s); sensor.views = " +
+                      std::to_string(c.views) + " needs " + std::to_string(c.views));
+    } catch (const CameraFileError& e) {
+      fail(key, e.what());
+    }
+  }
+  return ok;
+}
+
 }  // namespace stylet

@@ -6,6 +6,7 @@
 /// cameras the tracker believes in (a calibrated camera file, or the true cameras). A lost tip is an invalid
 /// reading, never a guess.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -140,5 +141,12 @@ class CameraTipSensor final : public TipSensor {
 /// Loads the cameras a camera sensor needs (files or the bench's defaults) and makes it. Throws
 /// std::runtime_error naming the file and the problem.
 std::unique_ptr<CameraTipSensor> makeCameraTipSensor(const CameraSensorSettings& settings);
+
+/// Checks the settings across keys and reads their camera files, so a broken one is reported with the
+/// scenario's other problems: each problem to `problem(key, what)`. Normalises the plane's normal. False when
+/// there was a problem.
+bool checkCameraSensorSettings(
+    CameraSensorSettings& settings,
+    const std::function<void(const std::string& key, const std::string& what)>& problem);
 
 }  // namespace stylet

@@ -14,7 +14,6 @@
 #include "apps/video/video_command.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "realtime/realtime_setup.hpp"
-#include "simulation/gaussian_tip_sensor.hpp"
 
 namespace stylet {
 namespace {
@@ -134,10 +133,9 @@ class ShapeFramesTrace final : public StepObserver {
   std::unique_ptr<ShapeFramesWriter> writer_;
 };
 
+// Open-loop runs have no sensor of their own: the plant's truth is logged as measured.
 std::unique_ptr<TipSensor> makeTipSensor(const Scenario& s) {
-  if (s.sensor_type == "gaussian") return std::make_unique<GaussianTipSensor>(s.gaussian_sensor);
-  if (s.sensor_type == "camera") return makeCameraTipSensor(s.camera_sensor);
-  return std::make_unique<IdealTipSensor>();
+  return s.sensor ? s.sensor->make() : std::make_unique<IdealTipSensor>();
 }
 
 void writeSummary(const std::filesystem::path& file, const Scenario& s, const LoadedPlugins& plugins,
@@ -314,7 +312,7 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   ClosedLoopSettings settings;
   settings.sample_time_s = scenario.sample_time_s;
   settings.steps = scenario.steps;
-  if (scenario.sensor_type == "camera") settings.max_sensor_loss_s = scenario.camera_sensor.max_lost_s;
+  if (scenario.sensor) settings.max_sensor_loss_s = scenario.sensor->maxLostS();
   settings.stop_request = [] {
     return interruptionRequested() ? std::optional<std::string>(interruptionText()) : std::nullopt;
   };

@@ -8,6 +8,7 @@
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/scenario/settings_keys.hpp"
+#include "apps/sensing/tip_sensor_registry.hpp"
 
 namespace stylet {
 namespace {
@@ -20,14 +21,6 @@ const SettingsKeys<Scenario>& scenarioKeys() {
 }
 const SettingsKeys<ReferenceSpec>& referenceKeys() {
   static const SettingsKeys<ReferenceSpec> keys("reference", "mode", kClosedLoop);
-  return keys;
-}
-const SettingsKeys<GaussianSensorSettings>& gaussianSensorKeys() {
-  static const SettingsKeys<GaussianSensorSettings> keys("sensor", "sensor.type", {"gaussian"});
-  return keys;
-}
-const SettingsKeys<CameraSensorSettings>& cameraSensorKeys() {
-  static const SettingsKeys<CameraSensorSettings> keys("sensor", "sensor.type", {"camera"});
   return keys;
 }
 const SettingsKeys<SafetyLimits>& safetyKeys() {
@@ -106,8 +99,7 @@ std::vector<KeySpec> hostScenarioKeys() {
   std::vector<KeySpec> k;
   append(k, scenarioKeys());
   append(k, referenceKeys());
-  append(k, gaussianSensorKeys());
-  append(k, cameraSensorKeys());
+  for (KeySpec& spec : tipSensorKeys()) k.push_back(std::move(spec));
   append(k, safetyKeys());
   append(k, emulatorKeys());
   append(k, calibrationKeys());
@@ -124,8 +116,6 @@ std::vector<KeySpec> hostScenarioKeys() {
 void readHostSettings(const YAML::Node& resolved, Scenario& s) {
   scenarioKeys().readInto(resolved, s);
   referenceKeys().readInto(resolved, s.reference);
-  gaussianSensorKeys().readInto(resolved, s.gaussian_sensor);
-  cameraSensorKeys().readInto(resolved, s.camera_sensor);
   safetyKeys().readInto(resolved, s.safety);
   emulatorKeys().readInto(resolved, s.emulator);
   calibrationKeys().readInto(resolved, s.calibration);
@@ -138,11 +128,10 @@ std::vector<std::string> hostDefaultsThatDiffer() {
   };
   add(scenarioKeys());
   add(referenceKeys());
-  add(gaussianSensorKeys());
-  add(cameraSensorKeys());
   add(safetyKeys());
   add(emulatorKeys());
   add(calibrationKeys());
+  for (const std::string& path : tipSensorDefaultsThatDiffer()) differ.push_back(path);
   return differ;
 }
 

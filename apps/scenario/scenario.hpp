@@ -4,16 +4,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "apps/calibrate/calibration_settings.hpp"
-#include "apps/camera/camera_tip_sensor.hpp"
+#include "apps/sensing/tip_sensor_registry.hpp"
 #include "hardware/bench_emulator.hpp"
 #include "plugins/plugin_configuration.hpp"
-#include "simulation/gaussian_tip_sensor.hpp"
 #include "simulation/open_loop_profile.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
@@ -31,8 +31,9 @@ class ScenarioError : public std::runtime_error {
 };
 
 /// A scenario as the host reads it. Its own keys are declared below, a line a member (defaults: the
-/// initialisers); the sections with a settings struct of their own (reference, sensors, safety, emulator,
-/// calibration) declare theirs beside their members (apps/scenario/host_scenario_keys.cpp gathers them).
+/// initialisers); the sections with a settings struct of their own (reference, safety, emulator, calibration)
+/// declare theirs beside their members (apps/scenario/host_scenario_keys.cpp gathers them), and each sensor
+/// its own (apps/sensing/tip_sensor_registry.cpp).
 struct Scenario {
   std::string source_file;
   std::string name, description;
@@ -49,9 +50,8 @@ struct Scenario {
   PluginConfiguration controller_config;  ///< the resolved `controller` section, given to the controller
   std::string input_space, reference_mode;
   ReferenceSpec reference;
-  std::string sensor_type = "ideal";  ///< ideal, gaussian or camera
-  GaussianSensorSettings gaussian_sensor;
-  CameraSensorSettings camera_sensor;
+  std::string sensor_type;                         ///< sensor.type, closed loops only
+  std::shared_ptr<const ConfiguredSensor> sensor;  ///< closed loops: makes the run's tip sensor
   SafetyLimits safety;
   bool wall_clock_pacing = false;  ///< realtime.pacing: wall_clock
   int sched_fifo_priority = 0;     ///< 0: the scheduler is left alone
@@ -88,11 +88,6 @@ struct Scenario {
            "Driver plugin: a name (libstylet_driver_<name>.so on the plugin path) or a path to a .so.");
     k.text("controller.plugin", &S::controller_plugin,
            "Controller plugin: a name (libstylet_controller_<name>.so) or a path to a .so.")
-        .when(mode_key, {"closed_loop"});
-    k.choice(
-         "sensor.type", &S::sensor_type, {"ideal", "gaussian", "camera"},
-         "What the controller sees of the tip: the truth, the truth with Gaussian noise, or the bench camera "
-         "(rendered frames and the tip tracker).")
         .when(mode_key, {"closed_loop"});
     k.enumChoice(
         "realtime.pacing", &S::wall_clock_pacing, {{"auto", false}, {"wall_clock", true}},

@@ -9,13 +9,13 @@
 #include <random>
 #include <set>
 
-#include "apps/camera/camera_file.hpp"
 #include "apps/io/run_folder.hpp"
 #include "apps/scenario/host_scenario_keys.hpp"
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/scenario/scenario_validator.hpp"
 #include "apps/scenario/yaml_tree.hpp"
+#include "apps/sensing/tip_sensor_registry.hpp"
 #include "plugins/plugin_config.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "plugins/strict_yaml.hpp"
@@ -230,35 +230,6 @@ void checkCompareMapping(const YAML::Node& resolved, const YAML::Node& root, Sce
   }
 }
 
-void checkCameraSensor(const YAML::Node& root, ScenarioValidator& v, CameraSensorSettings& c) {
-  if (!(c.insertion_direction.norm() > 1e-9))
-    v.fail(lookup(root, "sensor.insertion_direction"), "sensor.insertion_direction", "must not be zero");
-  if (!(c.plane.normal.norm() > 1e-9))
-    v.fail(lookup(root, "sensor.plane_normal"), "sensor.plane_normal", "must not be zero");
-  c.plane.normal.normalize();
-  if (c.exposure_subframes > 1 && !(c.exposure_s > 0.0))
-    v.fail(lookup(root, "sensor.exposure_s"), "sensor.exposure_s",
-           "must be above 0 with exposure_subframes > 1");
-  if (auto problem = trackerSettingsProblem(c.tracker))
-    v.fail(lookup(root, "sensor.tracker"), "sensor.tracker", *problem);
-  // The camera files are read now, so that a broken one is reported with the scenario's other problems.
-  for (const auto& [key, name] :
-       {std::pair<const char*, const std::string&>{"true_camera_file", c.true_camera_file},
-        {"camera_file", c.camera_file}}) {
-    if (name.empty()) continue;
-    const std::string path = std::string("sensor.") + key;
-    try {
-      const CameraFile cameras = readCameraFile(name);
-      if (static_cast<int>(cameras.cameras.size()) < c.views)
-        v.fail(lookup(root, path), path,
-               name + " has " + std::to_string(cameras.cameras.size()) + " camera(s); sensor.views = " +
-                   std::to_string(c.views) + " needs " + std::to_string(c.views));
-    } catch (const CameraFileError& e) {
-      v.fail(lookup(root, path), path, e.what());
-    }
-  }
-}
-
 // The emulator's faults are parsed here (with the emulator's seed for random times), so a misspelt fault is
 // found with the scenario's other problems.
 void checkEmulator(const YAML::Node& root, ScenarioValidator& v, Scenario& s) {
@@ -348,7 +319,13 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   s.source_file = file;
   if (open_loop) checkOpenLoopProfile(root, v, s);
   if (closed_loop) checkReference(resolved, root, v, s);
-  if (closed_loop && s.sensor_type == "camera") checkCameraSensor(root, v, s.camera_sensor);
+  if (closed_loop) {
+    s.sensor = configureTipSensor(resolved, [&](const std::string& key, const std::string& what) {
+      const YAML::Node node = lookup(root, key);
+      v.fail(node ? node : lookup(root, "sensor"), key, what);
+    });
+    s.sensor_type = resolved["sensor"]["type"].as<std::string>();
+  }
   checkEmulator(root, v, s);
   try {
     SafetyLimiter check(s.safety);
