@@ -308,7 +308,8 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   const ReferenceTrajectory reference(scenario.reference);
   const std::unique_ptr<TipSensor> sensor = makeTipSensor(scenario);
   const SafetyLimiter limiter(scenario.safety);
-  StepLog log(out_dir / "log.csv");
+  RunMetrics metrics;
+  StepLog log(out_dir / "log.csv", metrics);
   ClosedLoopSettings settings;
   settings.sample_time_s = scenario.sample_time_s;
   settings.steps = scenario.steps;
@@ -341,7 +342,7 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   closeOrStop(report.outcome, [&] { log.close(); });
   closeOrStop(report.outcome, [&] { events.close(); });
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.statistics = log.statistics();
+  report.statistics = metrics.statistics();
   report.median_solve_us = percentile(report.statistics.solve_times_us, 0.5);
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
   judge(scenario, report);

@@ -1,51 +1,27 @@
 #pragma once
 /// @file
-/// Writes log.csv as the run goes (a row per step, flushed) and gathers the figures of summary.json.
+/// Writes log.csv as the run goes (a row per step, flushed), then hands the step on (to the run's metrics).
 
 #include <filesystem>
-#include <map>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "apps/io/checked_output.hpp"
 #include "simulation/closed_loop_run.hpp"
+#include "simulation/run_metrics.hpp"
 
 namespace stylet {
-
-struct RunStatistics {
-  int rows = 0;
-  double final_error_mm = 0.0, max_error_mm = 0.0, rms_error_mm = 0.0, max_tension_N = 0.0;
-  Eigen::Vector3d final_position_mm = Eigen::Vector3d::Zero();
-  std::vector<double> solve_times_us;
-  std::map<std::string, int> solver_status_counts;
-  int solver_failures = 0, unreachable_steps = 0, clamped_steps = 0;
-  double simulated_time_s = 0.0;
-  std::optional<double> max_insertion_force_N;  ///< when the plant measures it
-  /// The sensor's own error: each new valid reading against the true tip when it was acquired (a camera's
-  /// tracking error, without its latency).
-  double rms_sensing_error_mm = 0.0, max_sensing_error_mm = 0.0;
-  int sensed_rows = 0, sensor_invalid_rows = 0;
-  std::vector<double> loop_jitter_s;  ///< paced runs, from step 1: lateness against the schedule
-  int deadline_misses = 0, overrun_steps = 0;
-};
 
 class StepLog final : public StepObserver {
  public:
   /// Throws OutputError if the file cannot be created.
-  explicit StepLog(const std::filesystem::path& csv_path);
+  StepLog(const std::filesystem::path& csv_path, StepObserver& next);
   /// Writes and flushes the row; throws OutputError when the file cannot take it.
   void onStep(const StepRecord& record) override;
   /// Flushes and closes, checked.
   void close() { csv_.close(); }
-  const RunStatistics& statistics() const { return stats_; }
 
  private:
   CheckedFile csv_;
-  RunStatistics stats_;
-  double squared_error_sum_ = 0.0, sensing_squared_sum_ = 0.0, first_time_s_ = 0.0;
+  StepObserver& next_;
 };
-
-double percentile(std::vector<double> values, double fraction);
 
 }  // namespace stylet

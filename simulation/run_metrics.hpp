@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// The figures of a run (errors, tensions, solve times, solver statuses, the sensor's own error, real-time
+/// behaviour), gathered step by step from the run loop's records: the summary, benchmarks and bindings all
+/// get them from here, without writing a file.
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "simulation/closed_loop_run.hpp"
+
+namespace stylet {
+
+struct RunStatistics {
+  int rows = 0;
+  double final_error_mm = 0.0, max_error_mm = 0.0, rms_error_mm = 0.0, max_tension_N = 0.0;
+  Eigen::Vector3d final_position_mm = Eigen::Vector3d::Zero();
+  std::vector<double> solve_times_us;
+  std::map<std::string, int> solver_status_counts;
+  int solver_failures = 0, unreachable_steps = 0, clamped_steps = 0;
+  double simulated_time_s = 0.0;
+  std::optional<double> max_insertion_force_N;  ///< when the plant measures it
+  /// The sensor's own error: each new valid reading against the true tip when it was acquired (a camera's
+  /// tracking error, without its latency).
+  double rms_sensing_error_mm = 0.0, max_sensing_error_mm = 0.0;
+  int sensed_rows = 0, sensor_invalid_rows = 0;
+  std::vector<double> loop_jitter_s;  ///< paced runs, from step 1: lateness against the schedule
+  int deadline_misses = 0, overrun_steps = 0;
+};
+
+/// Gathers RunStatistics from every step it observes.
+class RunMetrics final : public StepObserver {
+ public:
+  void onStep(const StepRecord& record) override;
+  const RunStatistics& statistics() const { return stats_; }
+
+ private:
+  RunStatistics stats_;
+  double squared_error_sum_ = 0.0, sensing_squared_sum_ = 0.0, first_time_s_ = 0.0;
+};
+
+/// The value below which `fraction` (0..1) of the values lie, linearly interpolated; 0 for none.
+double percentile(std::vector<double> values, double fraction);
+
+}  // namespace stylet
