@@ -8,7 +8,7 @@ add_library(stylet::plugin_sdk ALIAS stylet_plugin_sdk)
 install(TARGETS stylet_plugin_sdk EXPORT styletTargets)
 install(DIRECTORY include/stylet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_library(stylet_plugin_support STATIC plugin_config.cpp strict_yaml.cpp abi_conversion.cpp plant_driver_plugin.cpp)
+add_library(stylet_plugin_support STATIC plugin_config.cpp calibration_file.cpp strict_yaml.cpp abi_conversion.cpp plant_driver_plugin.cpp)
 target_link_libraries(stylet_plugin_support PUBLIC stylet_simulation stylet_plugin_sdk yaml-cpp::yaml-cpp PRIVATE stylet_warnings)
 
 add_library(stylet_plugin_loader STATIC plugin_loader.cpp plugin_configuration.cpp)
@@ -32,3 +32,4 @@ stylet_add_plugin(driver geometric SOURCES geometric_driver/geometric_driver_plu
 stylet_add_plugin(driver multibody SOURCES multibody_driver/multibody_driver_plugin.cpp
                   LIBS stylet_plugin_support stylet_multibody)
 stylet_add_plugin(driver bench SOURCES bench_driver/bench_driver_plugin.cpp LIBS stylet_bench_link stylet_plugin_sdk)
+stylet_add_test(calibration_file_test calibration_file_test.cpp stylet_plugin_support)

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Configuration pieces the shipped plugins share: the tension-mapping keys (declared once, read from the
-/// resolved configuration) and calibration files. Errors name the key path or the file.
+/// resolved configuration, with an optional calibration file). Errors name the key path or the file.
 
 #include <Eigen/Core>
 #include <stdexcept>
@@ -9,13 +9,10 @@
 #include <stylet/plugin_sdk.hpp>
 
 #include "controller/tension_mapping.hpp"
+#include "plugins/calibration_file.hpp"
+#include "plugins/config_error.hpp"
 
 namespace stylet {
-
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Declares the mapping keys below `prefix` ("mapping."): c per tendon, theta_e, the tension limit and
 /// an optional calibration file. `whose` names the model in the docs.
@@ -24,9 +21,6 @@ void declareMappingKeys(sdk::KeyTable& keys, const std::string& prefix, const st
 /// Reads the keys declareMappingKeys declared; `section` names them in errors ("controller.mapping").
 TensionMappingParameters readTensionMapping(const sdk::Config& config, const std::string& prefix,
                                             const std::string& section);
-
-/// A calibration file (format: stylet-calibration/1). Throws ConfigError naming the file.
-std::array<TendonCurvatureCurve, 3> readCalibrationFile(const std::string& file);
 
 Eigen::Vector3d toVector3(const std::array<double, 3>& v);
 

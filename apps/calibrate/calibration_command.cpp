@@ -25,6 +25,7 @@
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "controller/calibration_fit.hpp"
+#include "plugins/calibration_file.hpp"
 #include "simulation/safe_plant.hpp"
 
 namespace stylet {
@@ -197,25 +198,25 @@ void writeResults(const std::filesystem::path& dir, const Scenario& scenario, co
   }
   fits.close();
   // The file needs all three tendons; an uncalibrated one takes the mean of the others (and says so).
-  CheckedFile yaml_file(dir / "calibration.yaml");
-  std::ostream& yaml = yaml_file.stream();
-  yaml.precision(8);
-  yaml << "# written by stylet calibrate from " << source << " (scenario " << scenario.source_file << ")\n"
-       << "format: stylet-calibration/1\ntendons:\n";
+  std::array<CalibrationFileTendon, 3> tendons;
   for (int tendon = 0; tendon < 3; ++tendon) {
     const auto found =
         std::find_if(results.begin(), results.end(), [&](auto& r) { return r.tendon == tendon; });
+    std::ostringstream comment;
+    comment.precision(8);
     if (found == results.end()) {
-      yaml << "  - curvature_per_tension_per_mm_N: " << c_sum / static_cast<double>(results.size())
-           << "  # not calibrated: mean of the others\n";
+      tendons[tendon] = {c_sum / static_cast<double>(results.size()), "not calibrated: mean of the others"};
       std::cerr << "note: tendon " << tendon + 1
                 << " was not calibrated; the file gives it the others' mean c\n";
     } else {
-      yaml << "  - curvature_per_tension_per_mm_N: " << found->fit.slope << "  # R^2 " << found->fit.r_squared
-           << ", linear up to " << found->linear_up_to_N << " N\n";
+      comment << "R^2 " << found->fit.r_squared << ", linear up to " << found->linear_up_to_N << " N";
+      tendons[tendon] = {found->fit.slope, comment.str()};
     }
   }
-  yaml_file.close();
+  writeFileAtomically(dir / "calibration.yaml",
+                      calibrationFileText("written by stylet calibrate from " + source + " (scenario " +
+                                              scenario.source_file + ")",
+                                          tendons));
 
   CheckedFile gp_file(dir / "calibration.gp");
   std::ostream& gp = gp_file.stream();
