@@ -55,6 +55,19 @@ bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scena
   return request.out_dir.empty() || claimRunFolders(scenarios, request.out_dir, folders);
 }
 
+bool loadEachScenario(const std::vector<Scenario>& scenarios,
+                      const std::function<void(const Scenario&)>& load) {
+  for (const Scenario& s : scenarios) {
+    try {
+      load(s);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 bool claimRunFolders(const std::vector<Scenario>& scenarios, const std::string& out_dir,
                      std::vector<RunFolder>& folders) {
   const bool several = scenarios.size() > 1;

@@ -5,6 +5,7 @@
 /// command takes and that their names are distinct, and claim their run folders (an unusable --out is bad
 /// input with nothing written). Problems go to stderr as "error: FILE:LINE:COLUMN: KEY: ...".
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scena
 /// one cannot be used.
 bool claimRunFolders(const std::vector<Scenario>& scenarios, const std::string& out_dir,
                      std::vector<RunFolder>& folders);
+
+/// Runs `load` for each scenario in turn (loading its plugins or its plant, before any folder is claimed); a
+/// failure is bad input: "error: FILE: why" on stderr and false, the later scenarios untouched.
+bool loadEachScenario(const std::vector<Scenario>& scenarios,
+                      const std::function<void(const Scenario&)>& load);
 
 /// Prints a scenario's problems on stderr, one "error: " line each.
 void reportScenarioError(const ScenarioError& error);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "apps/command/plant_guard.hpp"
 #include "apps/command/scenario_batch.hpp"
@@ -112,18 +113,12 @@ int runCompareCommand(const CompareOptions& options) {
     return kExitBadInput;
   // Every plant is loaded (and refused, if it is hardware nobody asked for) before a folder is claimed.
   std::vector<LoadedPlant> plants;
-  for (const Scenario& s : scenarios) {
-    try {
-      plants.push_back(loadScenarioPlant(s));
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    if (auto refusal = hardwareRefusal(*plants.back().plant, "compare", options.allow_hardware)) {
-      std::cerr << "error: " << s.source_file << ": " << *refusal << "\n";
-      return kExitBadInput;
-    }
-  }
+  const bool loaded = loadEachScenario(scenarios, [&](const Scenario& s) {
+    plants.push_back(loadScenarioPlant(s));
+    if (auto refusal = hardwareRefusal(*plants.back().plant, "compare", options.allow_hardware))
+      throw std::runtime_error(*refusal);
+  });
+  if (!loaded) return kExitBadInput;
   if (!claimRunFolders(scenarios, options.out_dir, folders)) return kExitBadInput;
   std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm",
               "final_error_%", "max_error_mm", "max_error_%");

@@ -36,15 +36,9 @@ int runRunCommand(const RunOptions& options) {
           folders))
     return kExitBadInput;
   std::vector<LoadedPlugins> plugins;
-  for (const auto& s : scenarios) {
-    try {
-      plugins.push_back(loadScenarioPlugins(s));
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
-  }
-  if (!claimRunFolders(scenarios, options.out_dir, folders)) return kExitBadInput;
+  if (!loadEachScenario(scenarios, [&](const Scenario& s) { plugins.push_back(loadScenarioPlugins(s)); }) ||
+      !claimRunFolders(scenarios, options.out_dir, folders))
+    return kExitBadInput;
   int exit_code = kExitOk;
   int name_width = 28;  // wide enough for the longest name, so the columns line up
   for (const auto& s : scenarios) name_width = std::max(name_width, static_cast<int>(s.name.size()));

@@ -14,20 +14,15 @@ int runValidateCommand(const std::vector<std::string>& scenario_files,
   std::vector<RunFolder> no_folders;
   if (!prepareScenarioBatch({scenario_files, overrides, "", "validate", {}}, scenarios, no_folders))
     return kExitBadInput;
-  for (const auto& s : scenarios) {
-    try {
-      // The plugins may reject their configuration too; calibration scenarios use only the plant.
-      if (s.mode == "calibration") {
-        loadScenarioPlant(s);
-      } else {
-        loadScenarioPlugins(s);
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << s.source_file << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
+  // The plugins may reject their configuration too; calibration scenarios use only the plant.
+  const bool loaded = loadEachScenario(scenarios, [](const Scenario& s) {
+    if (s.mode == "calibration")
+      loadScenarioPlant(s);
+    else
+      loadScenarioPlugins(s);
     std::cout << s.source_file << ": ok (" << s.name << ", " << s.steps << " steps)\n";
-  }
+  });
+  if (!loaded) return kExitBadInput;
   return kExitOk;
 }
 
