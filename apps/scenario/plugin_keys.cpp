@@ -55,6 +55,17 @@ std::vector<double> numbersOf(const YAML::Node& node, stylet_key_type type) {
   return numbers;
 }
 
+// The node at a dotted path below `section`, found through const lookups (which never insert, so the tree
+// needs no copy); an undefined node when absent. Only copies are made: assigning yaml-cpp nodes would rebind
+// the tree's own.
+YAML::Node nodeAt(const YAML::Node& section, const std::string& path, std::size_t start = 0) {
+  if (!section || !section.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const std::size_t dot = path.find('.', start);
+  const YAML::Node child =
+      section[path.substr(start, dot == std::string::npos ? std::string::npos : dot - start)];
+  return dot == std::string::npos ? child : nodeAt(child, path, dot + 1);
+}
+
 }  // namespace
 
 std::vector<KeySpec> keySpecsOf(const std::vector<PluginKey>& keys, const std::string& section,
@@ -86,30 +97,23 @@ std::vector<KeySpec> keySpecsOf(const std::vector<PluginKey>& keys, const std::s
 }
 
 PluginConfiguration configurationOf(const YAML::Node& resolved_section, const std::vector<PluginKey>& keys,
-                                    double loop_period_s) {
+                                    double loop_period_s, bool with_yaml_text) {
   PluginConfiguration config;
   config.loop_period_s = loop_period_s;
   for (const PluginKey& k : keys) {
-    YAML::Node node = YAML::Clone(resolved_section);
-    std::size_t start = 0;
-    while (node && node.IsMap()) {
-      const std::size_t dot = k.path.find('.', start);
-      node = node[k.path.substr(start, dot == std::string::npos ? std::string::npos : dot - start)];
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
-    if (!node || !node.IsDefined() || node.IsNull()) continue;
+    const YAML::Node leaf = nodeAt(resolved_section, k.path);
+    if (!leaf || !leaf.IsDefined() || leaf.IsNull()) continue;
     PluginConfigValue value;
     value.path = k.path;
     value.type = k.type;
     if (k.type == STYLET_KEY_TEXT || k.type == STYLET_KEY_CHOICE || k.type == STYLET_KEY_FILE) {
-      value.text = node.Scalar();
+      value.text = leaf.Scalar();
     } else {
-      value.numbers = numbersOf(node, k.type);
+      value.numbers = numbersOf(leaf, k.type);
     }
     config.values.push_back(std::move(value));
   }
-  if (resolved_section) {
+  if (resolved_section && with_yaml_text) {
     YAML::Emitter out;
     out << resolved_section;
     config.yaml = out.c_str();

@@ -19,9 +19,10 @@ std::vector<KeySpec> keySpecsOf(const std::vector<PluginKey>& keys, const std::s
                                 const std::string& only_when_key = "",
                                 const std::vector<std::string>& only_when_values = {});
 
-/// The values of `keys` in a resolved section (absent keys without a default are left out).
+/// The values of `keys` in a resolved section (absent keys without a default are left out), and the section
+/// as YAML text unless with_yaml_text is false.
 PluginConfiguration configurationOf(const YAML::Node& resolved_section, const std::vector<PluginKey>& keys,
-                                    double loop_period_s);
+                                    double loop_period_s, bool with_yaml_text = true);
 
 /// The geometric model's mapping keys that `stylet compare` reads from compare.mapping.
 const std::vector<PluginKey>& compareMappingKeys();

@@ -102,15 +102,15 @@ class SettingsKeys final {
                         std::vector<std::string> when_values = {})
       : section_(std::move(section)), when_key_(std::move(when_key)), when_values_(std::move(when_values)) {
     Settings::declareKeys(*this);
+    keys_ = readKeyTable(table_.data(), table_.size(), sizeof(stylet_config_key));
   }
 
   /// The keys as scenario keys (full paths).
   std::vector<KeySpec> specs() const {
-    const std::vector<PluginKey> keys = readKeyTable(table_.data(), table_.size(), sizeof(stylet_config_key));
     std::vector<KeySpec> specs;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      KeySpec spec = keySpecsOf({keys[i]}, "").front();
-      spec.path = fullPath(keys[i].path);
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      KeySpec spec = keySpecsOf({keys_[i]}, "").front();
+      spec.path = fullPath(keys_[i].path);
       const HostKeyExtras& extras = extras_[i];
       const bool own_condition = !extras.only_when_key.empty();
       spec.only_when_key = own_condition ? extras.only_when_key : when_key_;
@@ -129,9 +129,8 @@ class SettingsKeys final {
     return settings;
   }
   void readInto(const YAML::Node& resolved_root, Settings& settings) const {
-    const std::vector<PluginKey> keys = readKeyTable(table_.data(), table_.size(), sizeof(stylet_config_key));
     const YAML::Node section = section_.empty() ? resolved_root : resolved_root[section_];
-    const PluginConfiguration values = configurationOf(section, keys, 0.0);
+    const PluginConfiguration values = configurationOf(section, keys_, 0.0, false);
     const sdk::Config config(values.view());
     for (const Binding& binding : bindings_)
       if (config.has(binding.path)) binding.read(config, settings);
@@ -320,6 +319,7 @@ class SettingsKeys final {
   sdk::KeyTable table_;
   std::vector<HostKeyExtras> extras_;
   std::vector<Binding> bindings_;
+  std::vector<PluginKey> keys_;  ///< the table as the host reads plugins' tables
 };
 
 }  // namespace stylet
