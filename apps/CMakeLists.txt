@@ -59,9 +59,10 @@ add_dependencies(stylet_app stylet_version_source)
 target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
-# The command line: one file per subcommand registers its options. CLI11 is header-only and slow to compile:
-# it is precompiled once for these files and appears nowhere else.
+# The command line: one file per subcommand registers its arguments through cli/command_line.hpp; CLI11 is
+# header-only and slow to compile, and cli/command_line.cpp is the only file that includes it.
 add_library(stylet_cli STATIC
+  cli/command_line.cpp
   cli/command_list.cpp
   cli/run_cli.cpp
   cli/validate_cli.cpp
@@ -76,8 +77,7 @@ add_library(stylet_cli STATIC
   cli/summarize_cli.cpp
   cli/plugins_cli.cpp
   cli/schema_cli.cpp)
-target_link_libraries(stylet_cli PUBLIC stylet_app CLI11::CLI11 PRIVATE stylet_warnings)
-target_precompile_headers(stylet_cli PRIVATE <CLI/CLI.hpp>)
+target_link_libraries(stylet_cli PUBLIC stylet_app PRIVATE CLI11::CLI11 stylet_warnings)
 
 add_executable(stylet stylet_main.cpp)
 target_link_libraries(stylet PRIVATE stylet_cli stylet_warnings)

@@ -1,21 +1,20 @@
 #include "apps/cli/commands.hpp"
-#include "apps/cli/common_options.hpp"
 #include "apps/compare/bench_comparison_command.hpp"
 
 namespace stylet {
 
-void addBenchCompareCommand(CLI::App& app, int& exit_code) {
+void addBenchCompareCommand(CommandLine& cli) {
   auto o = std::make_shared<BenchComparisonOptions>();
-  CLI::App* bench_compare = app.add_subcommand(
+  Subcommand bench_compare = cli.add(
       "bench-compare", "Bench runs (through the emulator) against the same scenarios simulated directly");
-  bench_compare->add_option("runs", o->run_folders, "Run folders in pairs: BENCH_RUN SIM_RUN ...")
-      ->required()
-      ->check(CLI::ExistingDirectory);
+  bench_compare.option("runs", o->run_folders, "Run folders in pairs: BENCH_RUN SIM_RUN ...")
+      .required()
+      .existingDirectory();
   bench_compare
-      ->add_option("--max-difference-mm", o->max_difference_mm,
-                   "Exit 1 when a true final tip is further than this from the simulated one")
-      ->check(CLI::NonNegativeNumber);
-  bench_compare->callback([o, &exit_code] { exit_code = runBenchComparisonCommand(*o); });
+      .option("--max-difference-mm", o->max_difference_mm,
+              "Exit 1 when a true final tip is further than this from the simulated one")
+      .nonNegative();
+  bench_compare.runs([o] { return runBenchComparisonCommand(*o); });
 }
 
 }  // namespace stylet

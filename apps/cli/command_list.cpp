@@ -2,20 +2,20 @@
 
 namespace stylet {
 
-void addCommands(CLI::App& app, int& exit_code) {
-  addRunCommand(app, exit_code);
-  addValidateCommand(app, exit_code);
-  addCalibrateCommand(app, exit_code);
-  addCompareCommand(app, exit_code);
-  addSweepCommand(app, exit_code);
-  addCameraCalibrateCommand(app, exit_code);
-  addVideoCommand(app, exit_code);
-  addTrackCommand(app, exit_code);
-  addEmulateCommand(app, exit_code);
-  addBenchCompareCommand(app, exit_code);
-  addSummarizeCommand(app, exit_code);
-  addPluginsCommand(app, exit_code);
-  addSchemaCommand(app, exit_code);
+void addCommands(CommandLine& cli) {
+  addRunCommand(cli);
+  addValidateCommand(cli);
+  addCalibrateCommand(cli);
+  addCompareCommand(cli);
+  addSweepCommand(cli);
+  addCameraCalibrateCommand(cli);
+  addVideoCommand(cli);
+  addTrackCommand(cli);
+  addEmulateCommand(cli);
+  addBenchCompareCommand(cli);
+  addSummarizeCommand(cli);
+  addPluginsCommand(cli);
+  addSchemaCommand(cli);
 }
 
 }  // namespace stylet

@@ -1,15 +1,17 @@
 #include <iostream>
 
 #include "apps/cli/commands.hpp"
-#include "apps/cli/common_options.hpp"
+#include "apps/exit_codes.hpp"
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario_schema.hpp"
 
 namespace stylet {
 
-void addSchemaCommand(CLI::App& app, int&) {
-  app.add_subcommand("schema", "Print every scenario key with type, unit and default (Markdown)")
-      ->callback([] { std::cout << schemaMarkdown(documentedScenarioKeys()); });
+void addSchemaCommand(CommandLine& cli) {
+  cli.add("schema", "Print every scenario key with type, unit and default (Markdown)").runs([] {
+    std::cout << schemaMarkdown(documentedScenarioKeys());
+    return kExitOk;
+  });
 }
 
 }  // namespace stylet

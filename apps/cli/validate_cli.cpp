@@ -1,21 +1,17 @@
 #include "apps/cli/commands.hpp"
-#include "apps/cli/common_options.hpp"
 #include "apps/scenario/validate_command.hpp"
 
 namespace stylet {
 
-void addValidateCommand(CLI::App& app, int& exit_code) {
+void addValidateCommand(CommandLine& cli) {
   struct Options {
     std::vector<std::string> files, overrides;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* validate = app.add_subcommand("validate", "Check scenarios and their plugins without running");
-  validate->add_option("scenarios", options->files, "Scenario YAML files")
-      ->required()
-      ->check(CLI::ExistingFile);
-  addOverridesOption(*validate, options->overrides);
-  validate->callback(
-      [options, &exit_code] { exit_code = runValidateCommand(options->files, options->overrides); });
+  auto o = std::make_shared<Options>();
+  Subcommand validate = cli.add("validate", "Check scenarios and their plugins without running");
+  validate.option("scenarios", o->files, "Scenario YAML files").required().existingFile();
+  addOverridesOption(validate, o->overrides);
+  validate.runs([o] { return runValidateCommand(o->files, o->overrides); });
 }
 
 }  // namespace stylet

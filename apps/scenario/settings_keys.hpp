@@ -304,10 +304,12 @@ class SettingsKeys final {
                            reader(c, name, std::invoke(access, s));
                          },
                          [access](const Settings& a, const Settings& b) {
-                           if constexpr (kCompare)
+                           if constexpr (kCompare) {
                              return static_cast<bool>(std::invoke(access, a) == std::invoke(access, b));
-                           else
+                           } else {
+                             (void)access, (void)a, (void)b;
                              return true;
+                           }
                          }});
     extras_.push_back({});
     return HostKeyBuilder(key, extras_, extras_.size() - 1);
