@@ -244,9 +244,9 @@ void writeResults(const std::filesystem::path& dir, const Scenario& scenario, co
 
 int runCalibrateCommand(const CalibrateOptions& options) {
   std::vector<Scenario> scenarios;
-  std::vector<RunFolder> no_folders;  // claimed once the fit has succeeded, so a failed one leaves the last
-  if (!prepareScenarioBatch({{options.scenario_file}, options.overrides, "", "calibrate", {"calibration"}},
-                            scenarios, no_folders))
+  // The folder is claimed once the fit has succeeded, so a failed calibration leaves the last one's.
+  if (!prepareScenarioBatch({{options.scenario_file}, options.overrides, "calibrate", {"calibration"}},
+                            scenarios))
     return kExitBadInput;
   const Scenario& scenario = scenarios.front();
   {

@@ -27,8 +27,7 @@ void reportScenarioError(const ScenarioError& error) {
   for (const auto& problem : error.problems()) std::cerr << "error: " << problem << "\n";
 }
 
-bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scenario>& scenarios,
-                          std::vector<RunFolder>& folders) {
+bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scenario>& scenarios) {
   bool ok = true;
   for (const auto& file : request.files) {
     try {
@@ -52,7 +51,7 @@ bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scena
     std::cerr << "error: " << *problem << "\n";
     return false;
   }
-  return request.out_dir.empty() || claimRunFolders(scenarios, request.out_dir, folders);
+  return true;
 }
 
 bool loadEachScenario(const std::vector<Scenario>& scenarios,

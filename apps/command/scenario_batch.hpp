@@ -2,8 +2,9 @@
 /// @file
 /// The step every scenario subcommand begins with, written once: load every scenario (so one broken file
 /// stops everything before anything runs, and every problem is reported), check that each has a mode the
-/// command takes and that their names are distinct, and claim their run folders (an unusable --out is bad
-/// input with nothing written). Problems go to stderr as "error: FILE:LINE:COLUMN: KEY: ...".
+/// command takes and that their names are distinct, load what each needs, and claim their run folders (an
+/// unusable --out is bad input with nothing written). Problems go to stderr as "error: FILE:LINE:COLUMN: KEY:
+/// ...".
 
 #include <functional>
 #include <optional>
@@ -18,16 +19,14 @@ namespace stylet {
 struct ScenarioBatchRequest {
   std::vector<std::string> files;
   std::vector<std::string> overrides;  ///< "key.path=value", applied to every file
-  /// Run folders: OUT for one scenario, OUT/NAME for several. Empty: the command claims its own.
-  std::string out_dir;
-  std::string command;             ///< the subcommand, for messages ("run", "compare")
-  std::vector<std::string> modes;  ///< the scenario modes the command takes; empty: any
+  std::string command;                 ///< the subcommand, for messages ("run", "compare")
+  std::vector<std::string> modes;      ///< the scenario modes the command takes; empty: any
 };
 
-/// True when every scenario loaded, has a mode the command takes and a distinct name, and every folder was
-/// claimed; otherwise the problems are on stderr and nothing has run or been written (exit 2).
-bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scenario>& scenarios,
-                          std::vector<RunFolder>& folders);
+/// True when every scenario loaded, has a mode the command takes and a distinct name; otherwise the problems
+/// are on stderr and nothing has run or been written (exit 2). The command claims its folders after loading
+/// what the scenarios need (claimRunFolders), so a plugin that fails is bad input with nothing touched.
+bool prepareScenarioBatch(const ScenarioBatchRequest& request, std::vector<Scenario>& scenarios);
 
 /// Claims a run folder per scenario: OUT for one, OUT/NAME for several. False (the problem on stderr) when
 /// one cannot be used.

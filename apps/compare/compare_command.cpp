@@ -107,9 +107,7 @@ CompareResult compareOne(const Scenario& s, SafePlant& plant, const std::filesys
 
 int runCompareCommand(const CompareOptions& options) {
   std::vector<Scenario> scenarios;
-  std::vector<RunFolder> folders;
-  if (!prepareScenarioBatch({options.scenario_files, options.overrides, "", "compare", {"open_loop"}},
-                            scenarios, folders))
+  if (!prepareScenarioBatch({options.scenario_files, options.overrides, "compare", {"open_loop"}}, scenarios))
     return kExitBadInput;
   // Every plant is loaded (and refused, if it is hardware nobody asked for) before a folder is claimed.
   std::vector<LoadedPlant> plants;
@@ -119,6 +117,7 @@ int runCompareCommand(const CompareOptions& options) {
       throw std::runtime_error(*refusal);
   });
   if (!loaded) return kExitBadInput;
+  std::vector<RunFolder> folders;
   if (!claimRunFolders(scenarios, options.out_dir, folders)) return kExitBadInput;
   std::printf("%-30s %11s %14s %13s %12s %13s\n", "scenario", "inserted_mm", "final_error_mm",
               "final_error_%", "max_error_mm", "max_error_%");

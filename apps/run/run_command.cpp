@@ -29,13 +29,12 @@ const char* statusWord(const std::string& state) {
 
 int runRunCommand(const RunOptions& options) {
   std::vector<Scenario> scenarios;
-  std::vector<RunFolder> folders;
   // Plugins are loaded (and configured) before any folder is claimed: a bad plugin is bad input.
-  if (!prepareScenarioBatch(
-          {options.scenario_files, options.overrides, "", "run", {"closed_loop", "open_loop"}}, scenarios,
-          folders))
+  if (!prepareScenarioBatch({options.scenario_files, options.overrides, "run", {"closed_loop", "open_loop"}},
+                            scenarios))
     return kExitBadInput;
   std::vector<LoadedPlugins> plugins;
+  std::vector<RunFolder> folders;
   if (!loadEachScenario(scenarios, [&](const Scenario& s) { plugins.push_back(loadScenarioPlugins(s)); }) ||
       !claimRunFolders(scenarios, options.out_dir, folders))
     return kExitBadInput;

@@ -39,7 +39,7 @@ struct Scenario {
   std::string name, description;
   double sample_time_s = 0.05;
   int steps = 210;
-  std::optional<double> duration_s;  ///< as given; steps is derived from it
+  std::optional<double> duration_s;  ///< the key's member; the loader turns it into steps and drops it
   std::string mode =
       "closed_loop";  ///< closed_loop, open_loop (no controller, reference or sensor), calibration
   bool openLoop() const { return mode == "open_loop"; }

@@ -11,9 +11,7 @@ namespace stylet {
 int runValidateCommand(const std::vector<std::string>& scenario_files,
                        const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
-  std::vector<RunFolder> no_folders;
-  if (!prepareScenarioBatch({scenario_files, overrides, "", "validate", {}}, scenarios, no_folders))
-    return kExitBadInput;
+  if (!prepareScenarioBatch({scenario_files, overrides, "validate", {}}, scenarios)) return kExitBadInput;
   // The plugins may reject their configuration too; calibration scenarios use only the plant.
   const bool loaded = loadEachScenario(scenarios, [](const Scenario& s) {
     if (s.mode == "calibration")
