@@ -7,25 +7,19 @@ add_custom_target(stylet_version_source
   COMMENT "Recording the git commit")
 
 # Files, folders, helper programs and signals, for every command.
-add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/checked_output.cpp io/run_folder.cpp io/sha256.cpp)
+add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/run_folder.cpp io/sha256.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stylet_app_io PRIVATE stylet_warnings)
+target_link_libraries(stylet_app_io PUBLIC stylet_checked_output PRIVATE stylet_warnings)
 
-# Cameras: files, calibration, the camera sensor, videos. OpenCV and OSMesa stay behind these files.
+# The camera commands (camera-calibrate, track, video) and image files. OpenCV and OSMesa stay behind these
+# files and the libraries below.
 add_library(stylet_camera_app STATIC
-  camera/camera_file.cpp
-  camera/calibration_views.cpp
-  camera/camera_calibration_procedure.cpp
-  camera/bench_scene.cpp
-  camera/camera_tip_sensor.cpp
   camera/image_io.cpp
   camera/camera_calibrate_command.cpp
   camera/track_command.cpp
-  video/shape_frames.cpp
   video/run_log.cpp
-  video/video_overlay.cpp
   video/video_command.cpp)
-target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_video stylet_app_io stylet_plugin_support yaml-cpp::yaml-cpp
+target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_camera_setup stylet_sensing stylet_shape_frames stylet_video_overlay stylet_video stylet_app_io
                       PRIVATE ${OpenCV_LIBS} stylet_warnings)
 target_include_directories(stylet_camera_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_library(stylet_app STATIC
@@ -84,8 +78,6 @@ target_link_libraries(stylet PRIVATE stylet_cli stylet_warnings)
 # The plugins are runtime dependencies: build them with the command.
 add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody stylet_driver_bench)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-stylet_add_test(camera_calibration_procedure_test camera/camera_calibration_procedure_test.cpp stylet_camera_app)
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
 stylet_add_test(settings_keys_test scenario/settings_keys_test.cpp stylet_app)

@@ -7,12 +7,12 @@
 
 #include <filesystem>
 
-#include "apps/camera/bench_scene.hpp"
-#include "apps/camera/camera_tip_sensor.hpp"
 #include "render/bench_cameras.hpp"
+#include "render/bench_scene.hpp"
 #include "render/frame_effects.hpp"
 #include "render/osmesa_renderer.hpp"
 #include "render/video_encoder.hpp"
+#include "sensing/camera_tip_sensor.hpp"
 #include "simulation/multibody/multibody_plant.hpp"
 
 namespace stylet {

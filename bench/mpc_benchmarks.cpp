@@ -6,6 +6,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "controller/bilinear_mpc.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "sensing/ideal_tip_sensor.hpp"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {

@@ -12,7 +12,7 @@ endfunction()
 stylet_add_fuzzer(scenario_loader_fuzzer stylet_app)
 stylet_add_fuzzer(csv_readers_fuzzer stylet_app)
 stylet_add_fuzzer(calibration_file_fuzzer stylet_plugin_support)
-stylet_add_fuzzer(camera_file_fuzzer stylet_camera_app)
+stylet_add_fuzzer(camera_file_fuzzer stylet_camera_setup)
 stylet_add_fuzzer(bench_protocol_fuzzer stylet_bench_protocol)
 # The scenario loader inspects and creates the plugins a scenario names.
 add_custom_target(stylet_fuzzers DEPENDS ${STYLET_FUZZERS} stylet_controller_bilinear_mpc stylet_driver_geometric

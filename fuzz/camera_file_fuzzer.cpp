@@ -1,8 +1,8 @@
 // libFuzzer target: any bytes as a camera file (stylet-camera/1). Reading returns cameras that project and
 // write back, or throws CameraFileError naming the file; anything else is a bug.
 
-#include "apps/camera/camera_file.hpp"
 #include "fuzz/fuzz_input_file.hpp"
+#include "tracking/camera_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto file = stylet::fuzz::writeInputFile(data, size, "camera.yaml");

@@ -8,8 +8,8 @@ add_library(stylet::plugin_sdk ALIAS stylet_plugin_sdk)
 install(TARGETS stylet_plugin_sdk EXPORT styletTargets)
 install(DIRECTORY include/stylet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_library(stylet_plugin_support STATIC plugin_config.cpp calibration_file.cpp strict_yaml.cpp abi_conversion.cpp plant_driver_plugin.cpp)
-target_link_libraries(stylet_plugin_support PUBLIC stylet_simulation stylet_plugin_sdk yaml-cpp::yaml-cpp PRIVATE stylet_warnings)
+add_library(stylet_plugin_support STATIC plugin_config.cpp calibration_file.cpp abi_conversion.cpp plant_driver_plugin.cpp)
+target_link_libraries(stylet_plugin_support PUBLIC stylet_simulation stylet_plugin_sdk stylet_strict_yaml PRIVATE stylet_warnings)
 
 add_library(stylet_plugin_loader STATIC plugin_loader.cpp plugin_configuration.cpp)
 target_link_libraries(stylet_plugin_loader PUBLIC stylet_simulation stylet_plugin_sdk PRIVATE stylet_plugin_support stylet_warnings ${CMAKE_DL_LIBS})

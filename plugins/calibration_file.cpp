@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "plugins/strict_yaml.hpp"
+#include "common/strict_yaml.hpp"
 
 namespace stylet {
 namespace {

@@ -1,8 +1,7 @@
-# Plants, references, sensing, safety and the run loop. Knows the controller math, not the plugins.
+# Plants, references, the sensor interface, safety and the run loop. Knows the controller math, not the plugins.
 add_library(stylet_simulation STATIC
   geometric_plant.cpp
   reference_trajectory.cpp
-  gaussian_tip_sensor.cpp
   safety_limiter.cpp
   safety_supervisor.cpp
   plant_lifecycle.cpp
@@ -18,7 +17,6 @@ stylet_add_test(safety_supervisor_test safety_supervisor_test.cpp stylet_simulat
 stylet_add_test(safe_plant_test safe_plant_test.cpp stylet_simulation)
 stylet_add_test(run_metrics_test run_metrics_test.cpp stylet_simulation)
 stylet_add_test(geometric_plant_test geometric_plant_test.cpp stylet_simulation)
-stylet_add_test(gaussian_tip_sensor_test gaussian_tip_sensor_test.cpp stylet_simulation)
 stylet_add_test(open_loop_profile_test open_loop_profile_test.cpp stylet_simulation)
 
 add_subdirectory(multibody)

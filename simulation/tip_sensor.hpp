@@ -2,7 +2,7 @@
 /// @file
 /// What the controller sees of the tip. A tip sensor observes the plant's true measurement and, if it asks,
 /// the plant's shape at a time, and returns its reading with the reading's latency and whether it is valid
-/// (a camera may lose the tip). Ideal and Gaussian sensing are the first implementations.
+/// (a camera may lose the tip). The sensors themselves are in sensing/.
 
 #include <optional>
 
@@ -30,14 +30,6 @@ class TipSensor {
   /// True if observe() needs the plant's shape; otherwise it gets an empty one.
   virtual bool needsShape() const { return false; }
   virtual SensorReading observe(const Measurement& truth, const PlantShape& shape, double time_s) = 0;
-};
-
-/// Passes the truth through, without delay.
-class IdealTipSensor final : public TipSensor {
- public:
-  SensorReading observe(const Measurement& truth, const PlantShape&, double) override {
-    return {truth, 0.0, true, "ideal", true, truth.tip_position_mm};
-  }
 };
 
 }  // namespace stylet

@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "apps/scenario/scenario.hpp"
+#include "sensing/ideal_tip_sensor.hpp"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {

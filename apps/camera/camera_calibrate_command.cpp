@@ -6,13 +6,13 @@
 #include <iostream>
 #include <sstream>
 
-#include "apps/camera/camera_calibration_procedure.hpp"
-#include "apps/camera/camera_file.hpp"
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
-#include "apps/io/checked_output.hpp"
 #include "apps/io/command_input_error.hpp"
+#include "common/checked_output.hpp"
 #include "render/bench_cameras.hpp"
+#include "tracking/camera_calibration_procedure.hpp"
+#include "tracking/camera_file.hpp"
 
 namespace stylet {
 namespace {

@@ -7,12 +7,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "apps/camera/camera_file.hpp"
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
-#include "apps/io/checked_output.hpp"
 #include "apps/io/command_input_error.hpp"
 #include "apps/io/interruption.hpp"
+#include "common/checked_output.hpp"
+#include "tracking/camera_file.hpp"
 
 namespace stylet {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "apps/camera/camera_tip_sensor.hpp"
+#include "sensing/camera_tip_sensor.hpp"
 
 namespace stylet {
 

@@ -5,13 +5,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "apps/camera/bench_scene.hpp"
-#include "apps/camera/camera_file.hpp"
 #include "apps/camera/image_io.hpp"
-#include "apps/io/checked_output.hpp"
+#include "common/checked_output.hpp"
 #include "render/bench_cameras.hpp"
+#include "render/bench_scene.hpp"
 #include "render/osmesa_renderer.hpp"
 #include "render/video_encoder.hpp"
+#include "tracking/camera_file.hpp"
 
 namespace stylet {
 namespace {

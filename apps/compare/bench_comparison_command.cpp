@@ -11,7 +11,6 @@
 #include "apps/io/command_input_error.hpp"
 #include "apps/run/summary_file.hpp"
 #include "apps/video/run_log.hpp"
-#include "apps/video/shape_frames.hpp"
 
 namespace stylet {
 namespace {

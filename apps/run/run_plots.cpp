@@ -1,7 +1,7 @@
 #include "apps/run/run_plots.hpp"
 
-#include "apps/io/checked_output.hpp"
 #include "apps/run/gnuplot.hpp"
+#include "common/checked_output.hpp"
 
 namespace stylet {
 

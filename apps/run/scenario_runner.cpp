@@ -5,15 +5,16 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
 #include "apps/io/sha256.hpp"
 #include "apps/run/run_plots.hpp"
 #include "apps/stylet_version.hpp"
-#include "apps/video/shape_frames.hpp"
 #include "apps/video/video_command.hpp"
+#include "common/checked_output.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "realtime/realtime_setup.hpp"
+#include "render/shape_frames.hpp"
+#include "sensing/ideal_tip_sensor.hpp"
 
 namespace stylet {
 namespace {

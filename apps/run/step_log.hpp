@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "apps/io/checked_output.hpp"
+#include "common/checked_output.hpp"
 #include "simulation/closed_loop_run.hpp"
 #include "simulation/run_metrics.hpp"
 

@@ -16,9 +16,9 @@
 #include "apps/scenario/scenario_validator.hpp"
 #include "apps/scenario/yaml_tree.hpp"
 #include "apps/sensing/tip_sensor_registry.hpp"
+#include "common/strict_yaml.hpp"
 #include "plugins/plugin_config.hpp"
 #include "plugins/plugin_loader.hpp"
-#include "plugins/strict_yaml.hpp"
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {

@@ -1,8 +1,9 @@
 #include "apps/sensing/tip_sensor_registry.hpp"
 
-#include "apps/camera/camera_tip_sensor.hpp"
 #include "apps/scenario/settings_keys.hpp"
-#include "simulation/gaussian_tip_sensor.hpp"
+#include "sensing/camera_tip_sensor.hpp"
+#include "sensing/gaussian_tip_sensor.hpp"
+#include "sensing/ideal_tip_sensor.hpp"
 
 namespace stylet {
 namespace {

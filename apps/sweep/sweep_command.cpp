@@ -10,12 +10,12 @@
 #include "apps/command/plant_guard.hpp"
 #include "apps/command/scenario_batch.hpp"
 #include "apps/exit_codes.hpp"
-#include "apps/io/checked_output.hpp"
 #include "apps/io/interruption.hpp"
 #include "apps/io/run_folder.hpp"
 #include "apps/run/scenario_runner.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/sweep/sweep_grid.hpp"
+#include "common/checked_output.hpp"
 
 namespace stylet {
 namespace {

@@ -5,8 +5,6 @@
 #include <map>
 #include <sstream>
 
-#include "apps/video/shape_frames.hpp"
-
 namespace stylet {
 namespace {
 

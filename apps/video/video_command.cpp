@@ -6,17 +6,17 @@
 #include <filesystem>
 #include <iostream>
 
-#include "apps/camera/bench_scene.hpp"
-#include "apps/camera/camera_file.hpp"
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/command_input_error.hpp"
 #include "apps/video/run_log.hpp"
-#include "apps/video/shape_frames.hpp"
-#include "apps/video/video_overlay.hpp"
 #include "render/bench_cameras.hpp"
+#include "render/bench_scene.hpp"
 #include "render/osmesa_renderer.hpp"
+#include "render/shape_frames.hpp"
 #include "render/video_encoder.hpp"
+#include "render/video_overlay.hpp"
+#include "tracking/camera_file.hpp"
 
 namespace stylet {
 namespace {

@@ -1,10 +1,10 @@
-#include "apps/camera/camera_calibration_procedure.hpp"
+#include "tracking/camera_calibration_procedure.hpp"
 
 #include <gtest/gtest.h>
 
-#include "apps/camera/calibration_views.hpp"
 #include "render/bench_cameras.hpp"
 #include "render/osmesa_renderer.hpp"
+#include "tracking/calibration_views.hpp"
 
 namespace stylet {
 namespace {

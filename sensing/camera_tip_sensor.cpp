@@ -1,14 +1,14 @@
-#include "apps/camera/camera_tip_sensor.hpp"
+#include "sensing/camera_tip_sensor.hpp"
 
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include "apps/camera/bench_scene.hpp"
-#include "apps/camera/camera_file.hpp"
 #include "render/bench_cameras.hpp"
+#include "render/bench_scene.hpp"
 #include "render/frame_effects.hpp"
 #include "render/osmesa_renderer.hpp"
+#include "tracking/camera_file.hpp"
 
 namespace stylet {
 namespace {

@@ -1,4 +1,4 @@
-#include "apps/camera/bench_scene.hpp"
+#include "render/bench_scene.hpp"
 
 namespace stylet {
 namespace {

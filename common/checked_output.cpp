@@ -1,4 +1,4 @@
-#include "apps/io/checked_output.hpp"
+#include "common/checked_output.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

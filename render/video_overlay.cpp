@@ -1,4 +1,4 @@
-#include "apps/video/video_overlay.hpp"
+#include "render/video_overlay.hpp"
 
 #include <algorithm>
 #include <cmath>

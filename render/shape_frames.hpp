@@ -7,18 +7,13 @@
 
 #include <filesystem>
 #include <memory>
-#include <stdexcept>
 #include <vector>
 
-#include "apps/io/checked_output.hpp"
+#include "common/checked_output.hpp"
+#include "common/run_data_error.hpp"
 #include "simulation/plant_shape.hpp"
 
 namespace stylet {
-
-class RunDataError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 class ShapeFramesWriter final {
  public:

@@ -1,4 +1,4 @@
-#include "apps/camera/calibration_views.hpp"
+#include "tracking/calibration_views.hpp"
 
 #include <cmath>
 #include <random>

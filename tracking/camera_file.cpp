@@ -1,4 +1,4 @@
-#include "apps/camera/camera_file.hpp"
+#include "tracking/camera_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "plugins/strict_yaml.hpp"
+#include "common/strict_yaml.hpp"
 
 namespace stylet {
 namespace {

@@ -1,4 +1,4 @@
-#include "plugins/strict_yaml.hpp"
+#include "common/strict_yaml.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 

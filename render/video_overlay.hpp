@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "apps/video/run_log.hpp"
 #include "render/camera_model.hpp"
 #include "render/rgb_image.hpp"
+#include "simulation/logged_step.hpp"
 
 namespace stylet {
 

@@ -1,6 +1,8 @@
-#include "simulation/gaussian_tip_sensor.hpp"
+#include "sensing/gaussian_tip_sensor.hpp"
 
 #include <gtest/gtest.h>
+
+#include "sensing/ideal_tip_sensor.hpp"
 
 namespace stylet {
 namespace {

@@ -1,4 +1,4 @@
-#include "simulation/gaussian_tip_sensor.hpp"
+#include "sensing/gaussian_tip_sensor.hpp"
 
 #include <cmath>
 #include <stdexcept>

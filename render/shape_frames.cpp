@@ -1,4 +1,4 @@
-#include "apps/video/shape_frames.hpp"
+#include "render/shape_frames.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -1,0 +1,9 @@
+# What every layer that reads or writes files shares: the strict YAML reader (duplicate keys and positions,
+# for scenarios, plugin configuration and camera files) and checked output files (every write's error seen).
+add_library(stylet_strict_yaml STATIC strict_yaml.cpp)
+target_include_directories(stylet_strict_yaml PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_strict_yaml PUBLIC yaml-cpp::yaml-cpp PRIVATE stylet_warnings)
+
+add_library(stylet_checked_output STATIC checked_output.cpp)
+target_include_directories(stylet_checked_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_checked_output PRIVATE stylet_warnings)
