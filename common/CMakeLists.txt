@@ -7,3 +7,4 @@ target_link_libraries(stylet_strict_yaml PUBLIC yaml-cpp::yaml-cpp PRIVATE style
 add_library(stylet_checked_output STATIC checked_output.cpp)
 target_include_directories(stylet_checked_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_checked_output PRIVATE stylet_warnings)
+stylet_add_test(strict_yaml_test strict_yaml_test.cpp stylet_strict_yaml)

@@ -2,9 +2,13 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
 
 namespace stylet {
 namespace {
@@ -45,28 +49,76 @@ void findDuplicateKeys(const YAML::Node& node, const std::string& path, const st
 }
 
 // Counts documents without building them, and stops after the second: yaml-cpp 0.7's LoadAll loops forever
-// on some malformed input (upstream issue 1040, fixed after 0.7), so it is not used.
+// on some malformed input (upstream issue 1040, fixed after 0.7), so it is not used. It also counts the nodes
+// the first document holds once every alias is expanded, the way any walk over the loaded tree sees them:
+// a few hundred bytes of nested aliases ("billion laughs") expand to billions of nodes, so the file is
+// refused before anything walks it.
 class DocumentCounter final : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ == 2) second_ = mark;
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    if (documents_ != 1 || too_many_) return;
+    const auto size = anchored_size_.find(anchor);
+    // An alias inside its own anchor has no size yet; the walk's depth limit reports it.
+    add(mark, size == anchored_size_.end() ? 1 : size->second);
   }
-  void OnMapEnd() override {}
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string&) override {
+    leaf(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
   int documents() const { return documents_; }
   const YAML::Mark& secondStart() const { return second_; }
+  /// Where the expanded node count passed kMaxExpandedYamlNodes, if it did.
+  std::optional<YAML::Mark> tooManyNodesAt() const {
+    return too_many_ ? std::optional<YAML::Mark>(too_many_at_) : std::nullopt;
+  }
 
  private:
+  void add(const YAML::Mark& mark, std::uint64_t nodes) {
+    nodes_ += nodes;
+    if (nodes_ > kMaxExpandedYamlNodes && !too_many_) {
+      too_many_ = true;
+      too_many_at_ = mark;
+    }
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (documents_ != 1 || too_many_) return;
+    add(mark, 1);
+    if (anchor != YAML::NullAnchor) anchored_size_[anchor] = 1;
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (documents_ != 1 || too_many_) return;
+    add(mark, 1);
+    open_.push_back({anchor, nodes_});
+  }
+  void close() {
+    if (documents_ != 1 || too_many_ || open_.empty()) return;
+    const auto [anchor, nodes_at_start] = open_.back();
+    open_.pop_back();
+    if (anchor != YAML::NullAnchor) anchored_size_[anchor] = nodes_ - nodes_at_start + 1;
+  }
+
   int documents_ = 0;
   YAML::Mark second_ = YAML::Mark::null_mark();
+  std::uint64_t nodes_ = 0;
+  std::map<YAML::anchor_t, std::uint64_t> anchored_size_;
+  std::vector<std::pair<YAML::anchor_t, std::uint64_t>> open_;
+  bool too_many_ = false;
+  YAML::Mark too_many_at_ = YAML::Mark::null_mark();
 };
 
 }  // namespace
@@ -79,28 +131,51 @@ StrictYamlError::StrictYamlError(std::vector<std::string> problems)
       }()),
       problems_(std::move(problems)) {}
 
+namespace {
+
+// The checks shared by files and texts. `where` names the source in every message.
+YAML::Node loadStrictYaml(const std::string& text, const std::string& where, const std::string& source) {
+  DocumentCounter counter;
+  YAML::Node root;
+  try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    while (counter.documents() < 2 && !counter.tooManyNodesAt() && parser.HandleNextDocument(counter)) {
+    }
+    if (const auto mark = counter.tooManyNodesAt()) {
+      throw StrictYamlError({at(where, *mark) + ": more than " + std::to_string(kMaxExpandedYamlNodes) +
+                             " nodes once its aliases are expanded (nested aliases?)"});
+    }
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw StrictYamlError({at(where, e.mark) + ": not valid YAML: " + e.msg});
+  }
+  std::vector<std::string> problems;
+  if (counter.documents() > 1)
+    problems.push_back(at(where, counter.secondStart()) + ": a second YAML document; the " + source +
+                       " must hold one");
+  findDuplicateKeys(root, "", where, problems);
+  if (!problems.empty()) throw StrictYamlError(problems);
+  return root;
+}
+
+}  // namespace
+
 YAML::Node loadStrictYamlFile(const std::string& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw StrictYamlError({file + ": no such file"});
   if (!std::filesystem::is_regular_file(file, ec)) throw StrictYamlError({file + ": not a regular file"});
+  if (std::filesystem::file_size(file, ec) > kMaxYamlFileBytes)
+    throw StrictYamlError({file + ": larger than " + std::to_string(kMaxYamlFileBytes) + " bytes"});
   std::ifstream in(file);
   if (!in) throw StrictYamlError({file + ": cannot open"});
-  DocumentCounter counter;
-  YAML::Node root;
-  try {
-    YAML::Parser parser(in);
-    while (counter.documents() < 2 && parser.HandleNextDocument(counter)) {
-    }
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw StrictYamlError({at(file, e.mark) + ": not valid YAML: " + e.msg});
-  }
-  std::vector<std::string> problems;
-  if (counter.documents() > 1)
-    problems.push_back(at(file, counter.secondStart()) + ": a second YAML document; the file must hold one");
-  findDuplicateKeys(root, "", file, problems);
-  if (!problems.empty()) throw StrictYamlError(problems);
-  return root;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return loadStrictYaml(text.str(), file, "file");
+}
+
+YAML::Node loadStrictYamlText(const std::string& text, const std::string& where) {
+  return loadStrictYaml(text, where, "value");
 }
 
 }  // namespace stylet

@@ -55,10 +55,12 @@ std::set<std::string> applyOverrides(YAML::Node root, const std::vector<std::str
       continue;
     }
     try {
-      assign(root, path, YAML::Load(assignment.substr(eq + 1)));
+      assign(root, path, loadStrictYamlText(assignment.substr(eq + 1), "--set " + assignment + ": value"));
       overridden.insert(path);
+    } catch (const StrictYamlError& e) {
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
     } catch (const YAML::Exception& e) {
-      problems.push_back("--set " + assignment + ": value is not valid YAML: " + e.msg);
+      problems.push_back("--set " + assignment + ": " + e.msg);
     }
   }
   if (!problems.empty()) throw ScenarioError(problems);
@@ -114,7 +116,7 @@ YAML::Node resolve(const YAML::Node& root, const ScenarioSchema& schema, Scenari
       const YAML::Node parent = section == spec.path ? root : lookup(root, section);
       v.fail(parent ? parent : root, spec.path, "missing; expected " + describeExpected(spec));
     } else if (!spec.default_yaml.empty()) {
-      assign(resolved, spec.path, YAML::Load(spec.default_yaml));
+      assign(resolved, spec.path, loadStrictYamlText(spec.default_yaml, spec.path + "'s default"));
     }
   }
   return resolved;

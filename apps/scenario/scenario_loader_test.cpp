@@ -77,6 +77,25 @@ TEST(ScenarioLoader, OverridesApplyAndAreValidated) {
   EXPECT_THROW(loadScenario("scenarios/paper/fixed_target_1.yaml", {"controller.nope=1"}), ScenarioError);
 }
 
+TEST(ScenarioLoader, AnOverrideWhoseAliasesExpandPastTheBoundIsRefused) {
+  // {a: [10 x], b: [10 x a], ...}: 10^8 nodes in a value of under 300 bytes.
+  std::string value = "{a: &a [x, x, x, x, x, x, x, x, x, x]";
+  for (char level = 'b'; level <= 'h'; ++level) {
+    const char previous = static_cast<char>(level - 1);
+    value += std::string(", ") + level + ": &" + level + " [";
+    for (int i = 0; i < 10; ++i) value += std::string(i ? ", *" : "*") + previous;
+    value += "]";
+  }
+  value += "}";
+  try {
+    loadScenario("scenarios/paper/fixed_target_1.yaml", {"controller.horizon=" + value});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set controller.horizon="), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than 100000 nodes"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioLoader, APluginGivenByPathWorksAsOneGivenByName) {
   const std::string driver = locatePlugin(PluginKind::driver, "multibody").string();
   const std::string controller = locatePlugin(PluginKind::controller, "bilinear_mpc").string();

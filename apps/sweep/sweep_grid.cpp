@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "common/strict_yaml.hpp"
+
 namespace stylet {
 namespace {
 
@@ -26,9 +28,9 @@ SweepGrid::SweepGrid(const std::vector<std::string>& variations) {
     axis.key = variation.substr(0, eq);
     YAML::Node list;
     try {
-      list = YAML::Load(variation.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw std::invalid_argument("--vary " + variation + ": values are not valid YAML: " + e.msg);
+      list = loadStrictYamlText(variation.substr(eq + 1), "--vary " + variation + ": values");
+    } catch (const StrictYamlError& e) {
+      throw std::invalid_argument(e.what());
     }
     if (!list.IsSequence() || list.size() == 0)
       throw std::invalid_argument("--vary " + variation +
