@@ -81,6 +81,7 @@ install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
 stylet_add_test(settings_keys_test scenario/settings_keys_test.cpp stylet_app)
+stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)

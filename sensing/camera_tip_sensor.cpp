@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "render/bench_cameras.hpp"
@@ -18,7 +19,52 @@ struct ShapeSample {
   std::vector<Eigen::Vector3d> centerline_mm;
 };
 
+// Far back along the insertion as the image shows it (from two nearby points: a far point's distorted
+// projection is meaningless), so that the tip is the needle's end farthest from it. None when the camera
+// does not see the insertion direction at the entry point.
+std::optional<Eigen::Vector2d> pixelBehindTheNeedle(const CameraSensorSettings& settings,
+                                                    const Camera& camera) {
+  const auto entry = camera.project(settings.entry_point_mm);
+  const auto ahead =
+      camera.project(settings.entry_point_mm + 10.0 * settings.insertion_direction.normalized());
+  if (!entry || !ahead || (*ahead - *entry).norm() < 1e-6) return std::nullopt;
+  return *entry - 5000.0 * (*ahead - *entry).normalized();
+}
+
 }  // namespace
+
+std::optional<std::string> cameraSetupProblem(const CameraSensorSettings& settings,
+                                              const std::vector<Camera>& true_cameras,
+                                              const std::vector<Camera>& tracker_cameras) {
+  if (settings.views < 1 || settings.views > 2) return "views must be 1 or 2";
+  const std::size_t views = static_cast<std::size_t>(settings.views);
+  if (true_cameras.size() < views || tracker_cameras.size() < views)
+    return std::to_string(views) + " view(s) need as many cameras in the camera files";
+  for (std::size_t i = 0; i < views; ++i) {
+    const CameraIntrinsics& rendered = true_cameras[i].intrinsics;
+    const CameraIntrinsics& believed = tracker_cameras[i].intrinsics;
+    if (rendered.width_px != believed.width_px || rendered.height_px != believed.height_px)
+      return "camera " + std::to_string(i + 1) + " renders " + std::to_string(rendered.width_px) + "x" +
+             std::to_string(rendered.height_px) + " px but the tracker's camera file says " +
+             std::to_string(believed.width_px) + "x" + std::to_string(believed.height_px) + " px";
+    for (const Camera* camera : {&true_cameras[i], &tracker_cameras[i]}) {
+      if (!pixelBehindTheNeedle(settings, *camera))
+        return "camera " + camera->name + " does not see the insertion direction at the entry point " +
+               "(sensor.entry_point_mm, sensor.insertion_direction)";
+    }
+  }
+  return std::nullopt;
+}
+
+CameraSets readCameraSets(const CameraSensorSettings& settings) {
+  CameraSets sets;
+  sets.true_cameras = settings.true_camera_file.empty()
+                          ? std::vector<Camera>{benchTopCamera(), benchSideCamera()}
+                          : readCameraFile(settings.true_camera_file).cameras;
+  sets.tracker_cameras =
+      settings.camera_file.empty() ? sets.true_cameras : readCameraFile(settings.camera_file).cameras;
+  return sets;
+}
 
 struct CameraTipSensor::State {
   std::vector<Camera> true_cameras, tracker_cameras;
@@ -93,30 +139,13 @@ CameraTipSensor::CameraTipSensor(const CameraSensorSettings& settings, std::vect
     : settings_(settings),
       state_(std::make_unique<State>(settings, std::move(true_cameras), std::move(tracker_cameras))) {
   State& s = *state_;
+  if (auto problem = cameraSetupProblem(settings, s.true_cameras, s.tracker_cameras))
+    throw std::invalid_argument("camera sensor: " + *problem);
   const std::size_t views = static_cast<std::size_t>(settings.views);
-  if (settings.views < 1 || settings.views > 2)
-    throw std::invalid_argument("camera sensor: views must be 1 or 2");
-  if (s.true_cameras.size() < views || s.tracker_cameras.size() < views)
-    throw std::invalid_argument("camera sensor: " + std::to_string(views) +
-                                " view(s) need as many cameras in the "
-                                "camera files");
   for (std::size_t i = 0; i < views; ++i) {
-    if (s.true_cameras[i].intrinsics.width_px != s.tracker_cameras[i].intrinsics.width_px ||
-        s.true_cameras[i].intrinsics.height_px != s.tracker_cameras[i].intrinsics.height_px)
-      throw std::invalid_argument("camera sensor: camera " + std::to_string(i + 1) +
-                                  " has a different image size in the true and the tracker's camera file");
     s.renderers.push_back(std::make_unique<OsMesaRenderer>(s.true_cameras[i]));
     s.trackers.emplace_back(settings.tracker);
-    // Far back along the insertion as the image shows it (from two nearby points: a far point's distorted
-    // projection is meaningless), so that the tip is the needle's end farthest from it.
-    const Camera& believed = s.tracker_cameras[i];
-    const auto entry = believed.project(settings.entry_point_mm);
-    const auto ahead =
-        believed.project(settings.entry_point_mm + 10.0 * settings.insertion_direction.normalized());
-    if (!entry || !ahead || (*ahead - *entry).norm() < 1e-6)
-      throw std::invalid_argument("camera sensor: camera " + believed.name +
-                                  " does not see the insertion direction at the entry point");
-    s.behind_px.push_back(*entry - 5000.0 * (*ahead - *entry).normalized());
+    s.behind_px.push_back(*pixelBehindTheNeedle(settings, s.tracker_cameras[i]));
   }
   s.frames.resize(views);
 }
@@ -208,15 +237,9 @@ SensorReading CameraTipSensor::observe(const Measurement& truth, const PlantShap
 }
 
 std::unique_ptr<CameraTipSensor> makeCameraTipSensor(const CameraSensorSettings& settings) {
-  std::vector<Camera> truth;
-  if (settings.true_camera_file.empty()) {
-    truth = {benchTopCamera(), benchSideCamera()};
-  } else {
-    truth = readCameraFile(settings.true_camera_file).cameras;
-  }
-  const std::vector<Camera> believed =
-      settings.camera_file.empty() ? truth : readCameraFile(settings.camera_file).cameras;
-  return std::make_unique<CameraTipSensor>(settings, truth, believed);
+  CameraSets cameras = readCameraSets(settings);
+  return std::make_unique<CameraTipSensor>(settings, std::move(cameras.true_cameras),
+                                           std::move(cameras.tracker_cameras));
 }
 
 bool checkCameraSensorSettings(
@@ -233,18 +256,28 @@ bool checkCameraSensorSettings(
   if (c.exposure_subframes > 1 && !(c.exposure_s > 0.0))
     fail("sensor.exposure_s", "must be above 0 with exposure_subframes > 1");
   if (auto why = trackerSettingsProblem(c.tracker)) fail("sensor.tracker", *why);
+  bool files_read = true;
   for (const auto& [key, name] :
        {std::pair<const char*, const std::string&>{"sensor.true_camera_file", c.true_camera_file},
         {"sensor.camera_file", c.camera_file}}) {
     if (name.empty()) continue;
     try {
       const CameraFile cameras = readCameraFile(name);
-      if (static_cast<int>(cameras.cameras.size()) < c.views)
+      if (static_cast<int>(cameras.cameras.size()) < c.views) {
         fail(key, name + " has " + std::to_string(cameras.cameras.size()) + " camera(s); sensor.views = " +
                       std::to_string(c.views) + " needs " + std::to_string(c.views));
+        files_read = false;
+      }
     } catch (const CameraFileError& e) {
       fail(key, e.what());
+      files_read = false;
     }
+  }
+  // The cameras against the rest of the sensor's settings, as the run will set them up.
+  if (files_read && ok) {
+    const CameraSets cameras = readCameraSets(c);
+    if (auto setup = cameraSetupProblem(c, cameras.true_cameras, cameras.tracker_cameras))
+      fail(c.camera_file.empty() ? "sensor.true_camera_file" : "sensor.camera_file", *setup);
   }
   return ok;
 }

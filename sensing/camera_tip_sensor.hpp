@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,6 +138,22 @@ class CameraTipSensor final : public TipSensor {
   CameraSensorSettings settings_;
   std::unique_ptr<State> state_;
 };
+
+/// The cameras that render the frames and the cameras the tracker believes in, per view.
+struct CameraSets {
+  std::vector<Camera> true_cameras, tracker_cameras;
+};
+
+/// Reads sensor.true_camera_file (or takes the bench's cameras) and sensor.camera_file (or the true ones).
+/// Throws CameraFileError.
+CameraSets readCameraSets(const CameraSensorSettings& settings);
+
+/// What makes these cameras unusable with these settings, as the sensor would find at its set-up: too few
+/// cameras for the views, image sizes that differ between the two files, a camera that does not see the
+/// insertion direction at the entry point.
+std::optional<std::string> cameraSetupProblem(const CameraSensorSettings& settings,
+                                              const std::vector<Camera>& true_cameras,
+                                              const std::vector<Camera>& tracker_cameras);
 
 /// Loads the cameras a camera sensor needs (files or the bench's defaults) and makes it. Throws
 /// std::runtime_error naming the file and the problem.

@@ -293,16 +293,11 @@ class EventLog {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,
-                      bool show_progress) {
-  const std::filesystem::path& out_dir = folder.path();
-  RunReport report;
-  if (!scenario.openLoop()) report.controller_sha256 = sha256OfFile(plugins.controller_file);
-  report.plant_sha256 = sha256OfFile(plugins.plant_file);
-  const bool hardware = plugins.plant->capabilities().hardware;
-  report.pacing = scenario.wall_clock_pacing ? "wall_clock" : hardware ? "device" : "none";
-  report.prediction_step_s = previewStepS(plugins.controller->timing(), scenario.sample_time_s);
-  writeSummary(out_dir / "summary.json", scenario, plugins, report);  // state: running
+namespace {
+
+// The run from its resolved scenario to its judged outcome, into `report`.
+void runAndJudge(const Scenario& scenario, LoadedPlugins& plugins, const std::filesystem::path& out_dir,
+                 bool hardware, bool show_progress, RunReport& report) {
   writeFileAtomically(
       out_dir / "scenario.resolved.yaml",
       "# " + scenario.source_file + " with every default filled in\n" + emitYaml(scenario.resolved));
@@ -347,6 +342,32 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   report.median_solve_us = percentile(report.statistics.solve_times_us, 0.5);
   report.p99_solve_us = percentile(report.statistics.solve_times_us, 0.99);
   judge(scenario, report);
+}
+
+}  // namespace
+
+RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,
+                      bool show_progress) {
+  const std::filesystem::path& out_dir = folder.path();
+  RunReport report;
+  if (!scenario.openLoop()) report.controller_sha256 = sha256OfFile(plugins.controller_file);
+  report.plant_sha256 = sha256OfFile(plugins.plant_file);
+  const bool hardware = plugins.plant->capabilities().hardware;
+  report.pacing = scenario.wall_clock_pacing ? "wall_clock" : hardware ? "device" : "none";
+  report.prediction_step_s = previewStepS(plugins.controller->timing(), scenario.sample_time_s);
+  writeSummary(out_dir / "summary.json", scenario, plugins, report);  // state: running
+  try {
+    runAndJudge(scenario, plugins, out_dir, hardware, show_progress, report);
+  } catch (const OutputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A sensor, file or plugin that fails at set-up (or later, outside the loop's own safe stops): the run
+    // is over, and its summary says so instead of "running".
+    report.state = "failed";
+    report.reason = e.what();
+    writeSummary(out_dir / "summary.json", scenario, plugins, report);
+    return report;
+  }
   writeSummary(out_dir / "summary.json", scenario, plugins, report);
   if (scenario.video && report.state != "interrupted") {
     try {
@@ -362,6 +383,14 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
     report.plot_problem = writeRunPlots(
         out_dir, scenario.name,
         {!scenario.openLoop(), report.has_twist, report.statistics.max_insertion_force_N.has_value()});
+  return report;
+}
+
+RunReport failedRunReport(const Scenario& scenario, const RunFolder& folder, const std::string& reason) {
+  RunReport report;
+  report.state = "failed";
+  report.reason = reason;
+  writeSummary(folder.path() / "summary.json", scenario, LoadedPlugins{}, report);
   return report;
 }
 

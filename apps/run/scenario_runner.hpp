@@ -52,9 +52,13 @@ struct RunReport {
 /// Runs and writes into the claimed folder: summary.json first with state running, then the log and
 /// events.log (lifecycle transitions, device limits, overruns, the stop) as the run goes, the final summary
 /// and the plots. Progress goes to stderr when the run takes over a second. A stop
-/// request (Ctrl-C) ends it at a step boundary as interrupted. Throws OutputError when a result cannot be
-/// written.
+/// request (Ctrl-C) ends it at a step boundary as interrupted. A failure that is not a safe stop of the loop
+/// (a sensor or file that cannot be set up) ends it as failed, with the reason in the report and the summary.
+/// Throws OutputError when a result cannot be written.
 RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const RunFolder& folder,
                       bool show_progress);
+
+/// For a run that could not start (its plugins did not load): summary.json in its folder says failed and why.
+RunReport failedRunReport(const Scenario& scenario, const RunFolder& folder, const std::string& reason);
 
 }  // namespace stylet

@@ -16,6 +16,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "apps/sweep/sweep_grid.hpp"
 #include "common/checked_output.hpp"
+#include "plugins/plugin_loader.hpp"
 
 namespace stylet {
 namespace {
@@ -186,9 +187,16 @@ int runSweepCommand(const SweepOptions& options) {
     for (std::size_t i = 0; i < *count && !interruptionRequested(); ++i) {
       const Scenario s = loadCombination(options, *grid, i);
       const std::string name = runName(i, *count);
-      LoadedPlugins plugins = loadScenarioPlugins(s);
       const RunFolder run_folder(out / "runs" / name);
-      const RunReport r = runScenario(s, plugins, run_folder, false);
+      const RunReport r = [&] {
+        LoadedPlugins plugins;
+        try {
+          plugins = loadScenarioPlugins(s);
+        } catch (const PluginLoadError& e) {
+          return failedRunReport(s, run_folder, e.what());  // this combination fails; the others still run
+        }
+        return runScenario(s, plugins, run_folder, false);
+      }();
       const auto& st = r.statistics;
       const RunRow row{r.state == "finished", !s.openLoop(), st.final_error_mm, st.rms_error_mm,
                        st.max_error_mm};
