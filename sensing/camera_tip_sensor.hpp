@@ -56,7 +56,8 @@ struct CameraSensorSettings {
            "(perfect calibration).");
     k.number("frame_rate_hz", &S::frame_rate_hz, "Hz", "Camera frame rate.").within(0.1, 1000);
     k.integer("latency_frames", &S::latency_frames, "frames",
-              "A frame reaches the controller this many frame periods after its exposure ended.")
+              "A frame reaches the controller this many frame periods after its exposure ended; the latency "
+              "(latency_frames / frame_rate_hz) must be shorter than the run and at most max_lost_s.")
         .within(0, 100);
     k.integer("exposure_subframes", &S::exposure_subframes, "",
               "Motion blur: each frame is the mean of this many renders over the exposure (1: none).")

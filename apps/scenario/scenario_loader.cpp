@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "apps/io/run_folder.hpp"
 #include "apps/scenario/host_scenario_keys.hpp"
@@ -272,6 +273,32 @@ std::string emitYaml(const YAML::Node& node) {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+
+// A reading that arrives only after the run is over, or later than the sensor may go without one, leaves
+// the controller with the tip before t = 0: the run would "finish" having never seen the needle move.
+void checkSensorLatency(const ConfiguredSensor& sensor, const YAML::Node& root, ScenarioValidator& v,
+                        const Scenario& s) {
+  const double latency_s = sensor.latencyS();
+  if (!(latency_s > 0.0)) return;
+  const std::string key = sensor.latencyKey();
+  const YAML::Node node = lookup(root, key);
+  const double run_s = s.steps * s.sample_time_s;
+  std::ostringstream what;
+  what.precision(6);
+  if (latency_s >= run_s) {
+    what << "a latency of " << latency_s << " s is not shorter than the run (" << run_s
+         << " s): the controller would never see the tip move";
+    v.fail(node ? node : lookup(root, "sensor"), key, what.str());
+  } else if (latency_s > sensor.maxLostS()) {
+    what << "a latency of " << latency_s << " s is longer than sensor.max_lost_s (" << sensor.maxLostS()
+         << " s)";
+    v.fail(node ? node : lookup(root, "sensor"), key, what.str());
+  }
+}
+
+}  // namespace
+
 Scenario loadScenario(const std::string& file, const std::vector<std::string>& overrides) {
   YAML::Node root = parseScenarioFile(file);
   ScenarioValidator v(file, applyOverrides(root, overrides));
@@ -327,6 +354,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
       v.fail(node ? node : lookup(root, "sensor"), key, what);
     });
     s.sensor_type = resolved["sensor"]["type"].as<std::string>();
+    if (s.sensor) checkSensorLatency(*s.sensor, root, v, s);
   }
   checkEmulator(root, v, s);
   try {

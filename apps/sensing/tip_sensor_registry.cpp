@@ -19,23 +19,39 @@ struct SensorKind {
 template <typename Settings, typename Make>
 class Configured final : public ConfiguredSensor {
  public:
-  Configured(Settings settings, Make make, double max_lost_s)
-      : settings_(std::move(settings)), make_(make), max_lost_s_(max_lost_s) {}
+  Configured(Settings settings, Make make, double max_lost_s, double latency_s, std::string latency_key)
+      : settings_(std::move(settings)),
+        make_(make),
+        max_lost_s_(max_lost_s),
+        latency_s_(latency_s),
+        latency_key_(std::move(latency_key)) {}
   std::unique_ptr<TipSensor> make() const override { return make_(settings_); }
   double maxLostS() const override { return max_lost_s_; }
+  double latencyS() const override { return latency_s_; }
+  std::string latencyKey() const override { return latency_key_; }
 
  private:
   Settings settings_;
   Make make_;
-  double max_lost_s_;
+  double max_lost_s_, latency_s_;
+  std::string latency_key_;
+};
+
+// How long a sensor may go without a reading [s], and how late its readings are [s] with the key that sets
+// it.
+template <typename Settings>
+struct SensorTiming {
+  std::function<double(const Settings&)> max_lost_s;
+  std::function<double(const Settings&)> latency_s;
+  std::string latency_key;
 };
 
 // A sensor of `name`: its Settings declare the keys; `check` may report problems and adjust the settings
-// (normalise a direction); `make` builds the sensor for a run; `max_lost` gives how long it may go without a
-// reading [s] (none: no bound).
+// (normalise a direction); `make` builds the sensor for a run; `timing` says how long it may go without a
+// reading (none: no bound) and how late its readings are (none: at once).
 template <typename Settings, typename Make, typename Check>
 SensorKind sensorKind(std::string name, std::string doc, Make make, Check check,
-                      std::function<double(const Settings&)> max_lost = {}) {
+                      SensorTiming<Settings> timing = {}) {
   auto keys =
       std::make_shared<const SettingsKeys<Settings>>("sensor", "sensor.type", std::vector<std::string>{name});
   SensorKind kind;
@@ -43,13 +59,16 @@ SensorKind sensorKind(std::string name, std::string doc, Make make, Check check,
   kind.doc = std::move(doc);
   kind.keys = [keys] { return keys->specs(); };
   kind.defaults_that_differ = [keys] { return keys->defaultsThatDiffer(); };
-  kind.configure = [keys, make, check, max_lost](
+  kind.configure = [keys, make, check, timing](
                        const YAML::Node& resolved,
                        const SensorProblem& problem) -> std::shared_ptr<const ConfiguredSensor> {
     Settings settings = keys->read(resolved);
     if (!check(settings, problem)) return nullptr;
-    const double lost_s = max_lost ? max_lost(settings) : std::numeric_limits<double>::infinity();
-    return std::make_shared<Configured<Settings, Make>>(std::move(settings), make, lost_s);
+    const double lost_s =
+        timing.max_lost_s ? timing.max_lost_s(settings) : std::numeric_limits<double>::infinity();
+    const double latency_s = timing.latency_s ? timing.latency_s(settings) : 0.0;
+    return std::make_shared<Configured<Settings, Make>>(std::move(settings), make, lost_s, latency_s,
+                                                        timing.latency_key);
   };
   return kind;
 }
@@ -73,7 +92,9 @@ const std::vector<SensorKind>& sensorKinds() {
       sensorKind<CameraSensorSettings>(
           "camera", "the bench camera (rendered frames and the tip tracker)",
           [](const CameraSensorSettings& s) { return makeCameraTipSensor(s); }, checkCameraSensorSettings,
-          [](const CameraSensorSettings& s) { return s.max_lost_s; }),
+          {[](const CameraSensorSettings& s) { return s.max_lost_s; },
+           [](const CameraSensorSettings& s) { return s.latency_frames / s.frame_rate_hz; },
+           "sensor.latency_frames"}),
   };
   return kinds;
 }

@@ -25,6 +25,9 @@ class ConfiguredSensor {
   virtual std::unique_ptr<TipSensor> make() const = 0;
   /// A sensor without a valid reading for longer than this stops the run safely (infinity: never).
   virtual double maxLostS() const { return std::numeric_limits<double>::infinity(); }
+  /// How long after the truth its readings reach the controller [s]; the key that sets it, if any.
+  virtual double latencyS() const { return 0.0; }
+  virtual std::string latencyKey() const { return {}; }
 };
 
 /// Receives a problem with a sensor's settings: the key (full path) and what is wrong.
