@@ -187,6 +187,11 @@ struct BenchEmulator::Impl {
       std::_Exit(70);
     }
     firmware->freezeState(active(FaultKind::stale_state) != nullptr);
+    const FaultEvent* back = active(FaultKind::clock_back);
+    const FaultEvent* jump = active(FaultKind::clock_jump);
+    firmware->distortClock(
+        active(FaultKind::clock_stop) != nullptr,
+        static_cast<std::int64_t>(1e6 * ((jump ? jump->value : 0.0) - (back ? back->value : 0.0))));
     const std::lock_guard<std::mutex> lock(mutex);
     const FaultEvent* stuck = active(FaultKind::tension_stuck);
     for (int i = 0; i < 3; ++i) actuators.stickLoadCell(i, stuck != nullptr && int(stuck->value) == i + 1);

@@ -1,5 +1,7 @@
 #include "hardware/bench_firmware.hpp"
 
+#include <algorithm>
+
 namespace stylet {
 namespace {
 
@@ -177,7 +179,10 @@ void BenchFirmware::tick(std::uint64_t now_us) {
     return;
   }
   sbp_state state{};
-  state.device_time_us = slot_us;
+  const std::int64_t distorted_us = static_cast<std::int64_t>(slot_us) + clock_offset_us_;
+  state.device_time_us = clock_stopped_ ? last_reported_time_us_
+                                        : static_cast<std::uint64_t>(std::max<std::int64_t>(0, distorted_us));
+  last_reported_time_us_ = state.device_time_us;
   state.state_counter = ++state_counter_;
   state.stage_position_um = readings.stage_position_um;
   state.stage_speed_um_per_s = readings.stage_speed_um_per_s;

@@ -48,6 +48,12 @@ class BenchFirmware {
   std::uint64_t nextStateDueUs() const { return next_state_us_; }
   /// Fault injection: STATE keeps its counter and device time (a firmware whose state task hangs).
   void freezeState(bool frozen) { state_frozen_ = frozen; }
+  /// Fault injection on the device time STATE reports (its own timing is unaffected): held at its last value,
+  /// or shifted by offset_us (negative: back).
+  void distortClock(bool stopped, std::int64_t offset_us) {
+    clock_stopped_ = stopped;
+    clock_offset_us_ = offset_us;
+  }
 
  private:
   void handle(const sbp_frame& frame, std::uint64_t now_us);
@@ -66,6 +72,9 @@ class BenchFirmware {
   std::uint32_t faults_ = 0, commands_applied_ = 0, commands_refused_ = 0;
   std::uint64_t last_host_frame_us_ = 0, valid_until_us_ = 0, next_state_us_ = 0;
   sbp_state frozen_state_{};
+  bool clock_stopped_ = false;
+  std::int64_t clock_offset_us_ = 0;
+  std::uint64_t last_reported_time_us_ = 0;
 };
 
 }  // namespace stylet

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <sstream>
 
 #include "realtime/monotonic_clock.hpp"
 
@@ -60,6 +61,7 @@ void BenchHostSession::handle(const sbp_frame& frame, double now_s) {
     const bool fresh = ahead != 0 && ahead < 0x8000u;
     if (!fresh) return;
     received.host_time_s = now_s;
+    checkClock(received);
     latest_ = received;
     last_fresh_state_s_ = now_s;
   } else if (frame.type == SBP_DEVICE_INFO) {
@@ -70,6 +72,32 @@ void BenchHostSession::handle(const sbp_frame& frame, double now_s) {
     if (sbp_read_ack(&frame, &ack) != 0) return;
     if (ackOf(ack.acked_sequence)) return;  // a duplicated frame's second ACK says nothing new
     acks_[next_ack_++ % 16] = {ack.acked_sequence, ack.result, true};
+  }
+}
+
+// The device's clock paces the host's loop and dates every command's validity: it must move forward with the
+// state counter, and no faster than the host's own clock (a frame may come late, never early).
+void BenchHostSession::checkClock(const ReceivedState& received) {
+  if (!latest_) {
+    last_clock_advance_s_ = received.host_time_s;
+    return;
+  }
+  const std::uint64_t before_us = latest_->state.device_time_us, now_us = received.state.device_time_us;
+  if (now_us > before_us) last_clock_advance_s_ = received.host_time_s;
+  if (clock_problem_) return;
+  std::ostringstream what;
+  if (now_us < before_us) {
+    what << "the device's clock ran backwards, from " << 1e-6 * double(before_us) << " s to "
+         << 1e-6 * double(now_us) << " s";
+    clock_problem_ = what.str();
+    return;
+  }
+  const double device_step_s = 1e-6 * double(now_us - before_us);
+  const double host_step_s = received.host_time_s - latest_->host_time_s;
+  if (device_step_s > host_step_s + clock_jump_tolerance_s_) {
+    what << "the device's clock jumped " << device_step_s << " s ahead while the host's moved " << host_step_s
+         << " s";
+    clock_problem_ = what.str();
   }
 }
 
@@ -111,6 +139,7 @@ void BenchHostSession::pump(double timeout_s) {
 sbp_device_info BenchHostSession::handshake(double timeout_s) {
   info_.reset();
   latest_.reset();
+  clock_problem_.reset();
   ++session_;
   sbp_frame hello;
   const sbp_hello message{SBP_PROTOCOL_VERSION, session_};

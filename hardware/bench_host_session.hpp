@@ -52,6 +52,12 @@ class BenchHostSession {
   double lastStateFrameHostS() const { return last_state_frame_s_; }
   /// Host time of the last STATE whose counter moved.
   double lastFreshStateHostS() const { return last_fresh_state_s_; }
+  /// Host time of the last fresh STATE whose device time moved forward (a stopped clock stops it).
+  double lastClockAdvanceHostS() const { return last_clock_advance_s_; }
+  /// A device clock that ran backwards, or jumped further ahead between two fresh states than the host's
+  /// clock moved plus `clock_jump_tolerance_s`: what and by how much. It stays until the next handshake.
+  const std::optional<std::string>& clockProblem() const { return clock_problem_; }
+  void setClockJumpTolerance(double seconds) { clock_jump_tolerance_s_ = seconds; }
   const sbp_decoder& decoder() const { return decoder_; }
   /// Frames dropped for a bad CRC, length or version within the last window_s.
   int recentBadFrames(double window_s) const;
@@ -59,13 +65,17 @@ class BenchHostSession {
  private:
   void send(const sbp_frame& frame);
   void handle(const sbp_frame& frame, double now_s);
+  void checkClock(const ReceivedState& received);
 
   std::unique_ptr<ByteLink> link_;
   double heartbeat_period_s_;
   sbp_decoder decoder_{};
   std::uint16_t sequence_ = 0;
   std::uint32_t session_ = 0;
-  double last_sent_s_ = 0.0, last_fresh_state_s_ = 0.0, last_state_frame_s_ = 0.0;
+  double last_sent_s_ = 0.0, last_fresh_state_s_ = 0.0, last_state_frame_s_ = 0.0,
+         last_clock_advance_s_ = 0.0;
+  double clock_jump_tolerance_s_ = 0.05;
+  std::optional<std::string> clock_problem_;
   std::optional<sbp_device_info> info_;
   std::optional<ReceivedState> latest_;
   // The most recent acknowledgements, by sequence (a small ring: only the last few matter).

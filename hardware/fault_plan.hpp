@@ -9,6 +9,9 @@
 ///   delay_frames      frames to the host leave VALUE s late (default 0.2)
 ///   duplicate_frames  every chunk either way is delivered twice
 ///   stale_state       STATE repeats its last counter and time (a hung state task)
+///   clock_stop        STATE's counter moves on, its device time stands still (a stopped clock)
+///   clock_back        STATE's device time steps VALUE s back (default 1), its counter moves on
+///   clock_jump        STATE's device time steps VALUE s ahead (default 1), its counter moves on
 ///   tension_stuck     load cell VALUE (tendon 1-3, default 1) holds its reading
 ///   tension_overshoot the tension loop settles at VALUE x the setpoint (default 1.5)
 ///   motor_stall       the stage motor stops moving
@@ -29,6 +32,9 @@ enum class FaultKind {
   delay_frames,
   duplicate_frames,
   stale_state,
+  clock_stop,
+  clock_back,
+  clock_jump,
   tension_stuck,
   tension_overshoot,
   motor_stall,

@@ -33,11 +33,10 @@ Command OpenLoopProfile::commandAt(double time_s) const {
   return command;
 }
 
-Command OpenLoopController::update(const Measurement& measurement, const Eigen::Matrix3Xd&,
-                                   ControllerReport& report) {
+Command OpenLoopController::update(const Measurement&, const Eigen::Matrix3Xd&, ControllerReport& report) {
   report = {};
   report.status_name = "open_loop";
-  return profile_.commandAt(measurement.time_s);
+  return profile_.commandAt(static_cast<double>(updates_++) * sample_time_s_);
 }
 
 }  // namespace stylet

@@ -27,14 +27,25 @@ TEST(OpenLoopProfile, RejectsRowsThatCannotBePlayed) {
   EXPECT_THROW(OpenLoopProfile({{0.0, std::nan(""), {0, 0, 0}}}), std::invalid_argument);
 }
 
-TEST(OpenLoopController, PlaysTheProfileOnThePlantClock) {
-  OpenLoopController controller(stepProfile());
+TEST(OpenLoopController, PlaysTheProfileOnTheRunsClockNotTheDevicesClock) {
+  OpenLoopController controller(stepProfile(), 2.0);
+  controller.reset();
+  // A device that powered up long ago: its clock says 1000 s at the run's first step.
   Measurement m;
-  m.time_s = 6.0;
+  m.time_s = 1000.0;
   ControllerReport report;
-  const Command command = controller.update(m, Eigen::Matrix3Xd::Zero(3, 1), report);
-  EXPECT_EQ(command.tendon_tensions_N, Eigen::Vector3d(0, 6, 0));
+  const Eigen::Matrix3Xd no_reference = Eigen::Matrix3Xd::Zero(3, 1);
+  std::vector<Eigen::Vector3d> played;
+  for (int k = 0; k < 4; ++k, m.time_s += 2.0)
+    played.push_back(controller.update(m, no_reference, report).tendon_tensions_N);
   EXPECT_EQ(report.status_name, "open_loop");
+  // Run times 0, 2, 4, 6 s.
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(played[k], stepProfile().commandAt(2.0 * k).tendon_tensions_N) << k;
+  EXPECT_EQ(played[3], Eigen::Vector3d(0, 6, 0));
+  // A new run starts the profile again.
+  controller.reset();
+  EXPECT_EQ(controller.update(m, no_reference, report).tendon_tensions_N,
+            stepProfile().commandAt(0.0).tendon_tensions_N);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -237,6 +239,9 @@ INSTANTIATE_TEST_SUITE_P(
                       FaultCase{"corrupt_bytes", "corrupt_bytes@1:0.05", "corrupting frames", 0.1},
                       FaultCase{"delay_frames", "delay_frames@1:0.3", "silent", 0.1},
                       FaultCase{"stale_state", "stale_state@1", "stale state", 0.1},
+                      FaultCase{"clock_stop", "clock_stop@1", "clock has not advanced", 0.1},
+                      FaultCase{"clock_back", "clock_back@1:0.5", "clock ran backwards", 0.1},
+                      FaultCase{"clock_jump", "clock_jump@1:0.5", "clock jumped", 0.1},
                       FaultCase{"tension_stuck", "tension_stuck@0:1", "disagree with the commanded", 0.3},
                       FaultCase{"tension_overshoot", "tension_overshoot@0:1.6", "tension limit", 0.3},
                       FaultCase{"motor_stall", "motor_stall@1", "motor stall", 0.1},
@@ -359,6 +364,35 @@ TEST(BenchCli, AnAllowedCompareOnTheBenchIsStoppedWhereTheProfileLeavesTheWorksp
   EXPECT_NE(r.output.find("left the workspace box"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(tensions released, insertion stopped)"), std::string::npos) << r.output;
   EXPECT_NE(emulator_log.find("refused 0"), std::string::npos) << "every command was valid: " << emulator_log;
+}
+
+// The device's clock counts from when it powered up (here 1.5 s before the run): a profile that waits a
+// second must still not have inserted half a second into the run.
+TEST(BenchCli, AnOpenLoopProfileOnTheBenchPlaysOnTheRunsClock) {
+  const fs::path dir = freshDir("bench_compare_clock", true);
+  Emulator emulator(dir / "emulator");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto r =
+      runStylet("compare tests/hardware_scenarios/bench_open_loop_waits.yaml --allow-hardware --out " +
+                (dir / "run").string() + " --set plant.device=" + emulator.device());
+  emulator.stop();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream csv(dir / "run" / "compare.csv");
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.rfind("time_s,stage_mm,", 0), 0u) << line;
+  double last_time_s = -1.0, last_stage_mm = 0.0;
+  while (std::getline(csv, line)) {
+    const double time_s = std::stod(line), stage_mm = std::stod(line.substr(line.find(',') + 1));
+    // The stage may lag its command by a state period or two; before 1 s nothing was commanded.
+    if (time_s <= 1.0) {
+      EXPECT_LT(std::abs(stage_mm), 0.05) << "at run time " << time_s << " s";
+    }
+    last_time_s = time_s, last_stage_mm = stage_mm;
+  }
+  EXPECT_NEAR(last_time_s, 1.5, 1e-9);
+  EXPECT_GT(last_stage_mm, 7.0);  // 20 mm/s from 1 s: about 10 mm at 1.5 s (less the motor's lag)
+  EXPECT_LT(last_stage_mm, 10.5);
 }
 
 TEST(BenchCli, BadBenchInputIsNamed) {

@@ -83,16 +83,17 @@ CompareResult compareOne(const Scenario& s, SafePlant& plant, const std::filesys
     const double depth = a.stage_position_mm;
     const double error = (a.tip_position_mm - b.tip_position_mm).norm();
     const double percent = std::abs(depth) > 1e-9 ? 100.0 * error / std::abs(depth) : 0.0;
-    csv << a.time_s << ',' << depth << ',' << a.tip_position_mm.x() << ',' << a.tip_position_mm.y() << ','
-        << a.tip_position_mm.z() << ',' << b.tip_position_mm.x() << ',' << b.tip_position_mm.y() << ','
-        << b.tip_position_mm.z() << ',' << error << ',' << percent << '\n';
+    csv << step * s.sample_time_s << ',' << depth << ',' << a.tip_position_mm.x() << ','
+        << a.tip_position_mm.y() << ',' << a.tip_position_mm.z() << ',' << b.tip_position_mm.x() << ','
+        << b.tip_position_mm.y() << ',' << b.tip_position_mm.z() << ',' << error << ',' << percent << '\n';
     csv.flush();
     r.inserted_mm = depth, r.final_error_mm = error, r.final_percent = percent;
     r.max_error_mm = std::max(r.max_error_mm, error);
     if (std::abs(depth) >= kMinimumDepthForPercentMm) r.max_percent = std::max(r.max_percent, percent);
     if (step == s.steps) break;
     if (interruptionRequested()) throw std::runtime_error(interruptionText());
-    const LimitedCommand sent = plant.step(profile.commandAt(a.time_s), a, s.sample_time_s);
+    // The profile on the run's clock (the device's counts from when it powered up).
+    const LimitedCommand sent = plant.step(profile.commandAt(step * s.sample_time_s), a, s.sample_time_s);
     if (sent.clamped) ++r.clamped_steps;
     geometric.writeCommand(sent.command);
     geometric.advance(s.sample_time_s);

@@ -217,7 +217,8 @@ LoadedPlugins loadScenarioPlugins(const Scenario& scenario) {
   LoadedPlugins plugins;
   if (scenario.openLoop()) {
     plugins.controller_file = "(open_loop.profile)";
-    plugins.controller = std::make_unique<OpenLoopController>(OpenLoopProfile(scenario.open_loop_profile));
+    plugins.controller = std::make_unique<OpenLoopController>(OpenLoopProfile(scenario.open_loop_profile),
+                                                              scenario.sample_time_s);
   } else {
     plugins.controller_file = locatePlugin(PluginKind::controller, scenario.controller_plugin).string();
     plugins.controller = loadControllerPlugin(plugins.controller_file, scenario.controller_config);

@@ -110,6 +110,7 @@ class BenchDriver final : public sdk::Driver {
       throw Error(STYLET_DEVICE_FAILURE, std::string("configure: ") + e.what());
     }
     session_ = std::make_unique<BenchHostSession>(std::move(link), s_.heartbeat_period_s);
+    session_->setClockJumpTolerance(s_.stale_state_timeout_s);
     try {
       info_ = session_->handshake(s_.handshake_timeout_s);
       if (s_.heartbeat_period_s > 0.25e-3 * info_.watchdog_ms)
@@ -285,6 +286,13 @@ class BenchDriver final : public sdk::Driver {
     if (now - session_->lastFreshStateHostS() > s_.stale_state_timeout_s)
       throw BenchError("stale state: the device's state counter has not moved for " +
                        std::to_string(now - session_->lastFreshStateHostS()) + " s");
+    // Its clock paces advance() and dates each command's validity: stopped, backwards or jumping, the device
+    // has failed (and advance() would wait for a time that never comes).
+    if (now - session_->lastClockAdvanceHostS() > s_.stale_state_timeout_s)
+      throw BenchError("stale state: the device's clock has not advanced for " +
+                       std::to_string(now - session_->lastClockAdvanceHostS()) +
+                       " s while its state counter moves");
+    if (const auto& clock = session_->clockProblem()) throw BenchError("stale state: " + *clock);
     // A frame or two lost to noise is what CRCs are for; many means the link cannot be trusted.
     const int bad = session_->recentBadFrames(0.5);
     if (bad >= 5)
