@@ -289,6 +289,8 @@ std::string BenchEmulator::serve(ByteLink& link, const std::function<bool()>& st
   return why;
 }
 
+std::uint32_t BenchEmulator::hellosReceived() const { return impl_->firmware->hellosReceived(); }
+
 void BenchEmulator::idle(double duration_s) {
   const double end = monotonicSeconds() + duration_s;
   while (monotonicSeconds() < end) impl_->cycle();

@@ -114,6 +114,8 @@ class BenchEmulator {
   std::string serve(ByteLink& link, const std::function<bool()>& stop);
   /// Runs the device with no host connected (its watchdog and physics go on) for duration_s.
   void idle(double duration_s);
+  /// HELLOs the device has received (from any host, over any link).
+  std::uint32_t hellosReceived() const;
 
  private:
   struct Impl;

@@ -67,6 +67,7 @@ void BenchFirmware::handle(const sbp_frame& frame, std::uint64_t now_us) {
     case SBP_HELLO: {
       sbp_hello hello{};
       if (sbp_read_hello(&frame, &hello) != 0) return;
+      ++hellos_received_;
       // A new session: whatever the last host was doing is over, and its command numbering with it.
       has_applied_ = false;
       if (enabled_) {
@@ -129,6 +130,8 @@ void BenchFirmware::handleCommand(const sbp_frame& frame, std::uint64_t now_us) 
   if (!enabled_) return acknowledge(frame, SBP_ACK_REFUSED_DISABLED);
   if (has_applied_ && !newer(frame.sequence, last_applied_)) return acknowledge(frame, SBP_ACK_REFUSED_STALE);
   if (command.valid_until_us <= now_us) return acknowledge(frame, SBP_ACK_REFUSED_STALE);
+  if (command.valid_until_us - now_us > SBP_MAX_COMMAND_VALIDITY_US)
+    return acknowledge(frame, SBP_ACK_REFUSED_LIMIT);
   bool within = command.insertion_speed_um_per_s <= description_.max_speed_um_per_s &&
                 command.insertion_speed_um_per_s >= description_.min_speed_um_per_s;
   for (int i = 0; i < 3; ++i)

@@ -44,6 +44,8 @@ class BenchFirmware {
   const sbp_decoder& decoder() const { return decoder_; }
   std::uint32_t commandsApplied() const { return commands_applied_; }
   std::uint32_t commandsRefused() const { return commands_refused_; }
+  /// HELLOs received so far: a connection whose count has not moved has not begun a session.
+  std::uint32_t hellosReceived() const { return hellos_received_; }
   /// When the next STATE is due (device clock), for a loop that sleeps until then.
   std::uint64_t nextStateDueUs() const { return next_state_us_; }
   /// Fault injection: STATE keeps its counter and device time (a firmware whose state task hangs).
@@ -69,7 +71,7 @@ class BenchFirmware {
   sbp_decoder decoder_{};
   std::uint16_t sequence_ = 0, state_counter_ = 0, last_applied_ = 0;
   bool has_applied_ = false, enabled_ = false, has_command_ = false, state_frozen_ = false;
-  std::uint32_t faults_ = 0, commands_applied_ = 0, commands_refused_ = 0;
+  std::uint32_t faults_ = 0, commands_applied_ = 0, commands_refused_ = 0, hellos_received_ = 0;
   std::uint64_t last_host_frame_us_ = 0, valid_until_us_ = 0, next_state_us_ = 0;
   sbp_state frozen_state_{};
   bool clock_stopped_ = false;

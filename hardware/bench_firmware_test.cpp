@@ -145,6 +145,17 @@ TEST_F(FirmwareTest, TheWatchdogReleasesAndLatchesUntilRearmed) {
   EXPECT_EQ(request(SBP_ENABLE, 112'000), SBP_ACK_ACCEPTED);
 }
 
+TEST_F(FirmwareTest, ACommandValidFurtherAheadThanTheBoundIsRefused) {
+  request(SBP_ENABLE, 0);
+  // Valid forever (what a host that forgot to stamp sends) or for a minute: it would be held that long.
+  EXPECT_EQ(command(4000, 1000, ~std::uint64_t{0}, 2), SBP_ACK_REFUSED_LIMIT);
+  EXPECT_EQ(command(4000, 1000, 1000 + 60'000'000, 3), SBP_ACK_REFUSED_LIMIT);
+  EXPECT_EQ(command(4000, 1000, 1000 + SBP_MAX_COMMAND_VALIDITY_US + 1, 4), SBP_ACK_REFUSED_LIMIT);
+  EXPECT_EQ(actuators.applied, 0);
+  EXPECT_EQ(command(4000, 1000, 1000 + SBP_MAX_COMMAND_VALIDITY_US, 5), SBP_ACK_ACCEPTED);
+  EXPECT_EQ(actuators.setpoint.tension_mN[1], 4000);
+}
+
 TEST_F(FirmwareTest, AnExpiredCommandStopsAndLatches) {
   request(SBP_ENABLE, 0);
   command(4000, 1000, 50'000, 2);

@@ -7,6 +7,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <pty.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <termios.h>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "realtime/monotonic_clock.hpp"
@@ -109,6 +111,41 @@ void ByteLink::write(const std::uint8_t* bytes, std::size_t size, double timeout
   }
 }
 
+namespace {
+
+// "process 1234 (stylet)": who holds a lock, for the message that refuses a second host.
+std::string describeProcess(pid_t pid) {
+  std::string name;
+  if (FILE* comm = std::fopen(("/proc/" + std::to_string(pid) + "/comm").c_str(), "r")) {
+    char buffer[64] = {};
+    if (std::fgets(buffer, sizeof(buffer), comm) != nullptr) name = buffer;
+    std::fclose(comm);
+  }
+  while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
+  return "process " + std::to_string(pid) + (name.empty() ? "" : " (" + name + ")");
+}
+
+// One host per port: a write lock on the device's inode (POSIX record locks hold for root too, and the kernel
+// drops them when the holder exits or closes the port), and TIOCEXCL so that other programs' opens fail.
+void claimExclusively(int fd, const std::string& path) {
+  struct flock lock {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  if (fcntl(fd, F_SETLK, &lock) != 0) {
+    if (errno != EACCES && errno != EAGAIN)
+      throw LinkError(path + ": cannot lock the port: " + lastSystemError());
+    struct flock holder {};
+    holder.l_type = F_WRLCK;
+    holder.l_whence = SEEK_SET;
+    const bool known = fcntl(fd, F_GETLK, &holder) == 0 && holder.l_type != F_UNLCK;
+    throw LinkError(path + ": in use by another host" + (known ? ", " + describeProcess(holder.l_pid) : "") +
+                    "; one host per port");
+  }
+  ioctl(fd, TIOCEXCL);  // best effort: a pseudo-terminal's or a root's open is not refused by it
+}
+
+}  // namespace
+
 bool supportedBaudRate(int baud_rate) {
   for (const BaudRate& b : kBaudRates)
     if (b.rate == baud_rate) return true;
@@ -123,6 +160,7 @@ std::unique_ptr<ByteLink> openSerialPort(const std::string& path, int baud_rate)
   const int fd = open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw LinkError(path + ": cannot open: " + lastSystemError());
   auto link = std::make_unique<ByteLink>(fd, path);
+  claimExclusively(fd, path);
   makeRaw(fd, speed, path);
   tcflush(fd, TCIOFLUSH);  // bytes from before this session are not ours
   return link;
@@ -197,6 +235,11 @@ std::unique_ptr<ByteLink> TcpListener::accept(double timeout_s) {
   const int on = 1;
   setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &on, sizeof(on));
   return std::make_unique<ByteLink>(fd, "tcp client on 127.0.0.1:" + std::to_string(port_));
+}
+
+bool TcpListener::pending() const {
+  pollfd p{fd_, POLLIN, 0};
+  return poll(&p, 1, 0) == 1 && (p.revents & POLLIN) != 0;
 }
 
 PseudoTerminal::PseudoTerminal() {

@@ -39,7 +39,8 @@ class ByteLink {
 };
 
 /// A serial port in raw mode, 8 data bits, no parity, one stop bit, no flow control. Supported baud rates:
-/// 9600 to 4000000 (the termios constants). Throws LinkError.
+/// 9600 to 4000000 (the termios constants). The port is held exclusively while the link lives: a second
+/// opener (another host) gets a LinkError naming the holder's process. Throws LinkError.
 std::unique_ptr<ByteLink> openSerialPort(const std::string& path, int baud_rate);
 /// True for a baud rate openSerialPort supports.
 bool supportedBaudRate(int baud_rate);
@@ -57,6 +58,8 @@ class TcpListener {
   int port() const { return port_; }
   /// The next connection, or nullptr when none came within timeout_s.
   std::unique_ptr<ByteLink> accept(double timeout_s);
+  /// True when a connection waits to be accepted.
+  bool pending() const;
 
  private:
   int fd_ = -1, port_ = 0;

@@ -42,6 +42,9 @@ typedef enum {
 #define SBP_FAULT_MOTOR_STALL 0x0020u
 #define SBP_FAULT_SENSOR 0x0040u          /* a load cell or encoder reading out of range */
 #define SBP_FAULT_COMMAND_EXPIRED 0x0080u /* the last command's valid_until passed */
+/* The furthest ahead of the device's clock a COMMAND's valid_until_us may lie; a command valid longer would
+   be held that long after its host is gone, so the device refuses it (SBP_ACK_REFUSED_LIMIT). */
+#define SBP_MAX_COMMAND_VALIDITY_US 2000000u
 
 /* Bits of SBP_STATE.measured. */
 #define SBP_MEASURED_TIP 0x01u   /* tip_um and tip_direction_ppm hold the bench tracker's tip */
@@ -51,7 +54,7 @@ typedef enum {
 #define SBP_ACK_ACCEPTED 0u
 #define SBP_ACK_REFUSED_DISABLED 1u /* a command while the actuators are off */
 #define SBP_ACK_REFUSED_FAULT 2u    /* a command while a fault is latched */
-#define SBP_ACK_REFUSED_LIMIT 3u    /* beyond the device's limits */
+#define SBP_ACK_REFUSED_LIMIT 3u    /* beyond the device's limits (values, or a validity too far ahead) */
 #define SBP_ACK_REFUSED_STALE 4u    /* sequence not newer than the last applied, or already expired */
 
 typedef struct {

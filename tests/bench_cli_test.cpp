@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "hardware/byte_link.hpp"
 #include "tests/cli_helpers.hpp"
 
 extern char** environ;
@@ -52,8 +53,9 @@ class Emulator {
  public:
   Emulator(const fs::path& dir, const std::string& extra = "") : dir_(dir) {
     fs::create_directories(dir_);
-    const std::string line = std::string(STYLET_BINARY) + " emulate " + kBench + " --pty --log " +
-                             (dir_ / "emulator.csv").string() + " " + extra + " >" +
+    const bool tcp = extra.find("--tcp") != std::string::npos;
+    const std::string line = std::string(STYLET_BINARY) + " emulate " + kBench + (tcp ? "" : " --pty") +
+                             " --log " + (dir_ / "emulator.csv").string() + " " + extra + " >" +
                              (dir_ / "emulator.out").string() + " 2>" + (dir_ / "emulator.err").string();
     // exec: the shell becomes the emulator, so its pid is the emulator's.
     const std::string exec_line = "exec " + line;
@@ -64,6 +66,8 @@ class Emulator {
       const std::string out = readFile(dir_ / "emulator.out");
       if (out.rfind("device: ", 0) == 0 && out.find('\n') != std::string::npos)
         device_ = out.substr(8, out.find('\n') - 8);
+      if (out.rfind("tcp: 127.0.0.1:", 0) == 0 && out.find('\n') != std::string::npos)
+        device_ = out.substr(15, out.find('\n') - 15);  // the port
     }
     EXPECT_FALSE(device_.empty()) << readFile(dir_ / "emulator.err");
   }
@@ -393,6 +397,42 @@ TEST(BenchCli, AnOpenLoopProfileOnTheBenchPlaysOnTheRunsClock) {
   EXPECT_NEAR(last_time_s, 1.5, 1e-9);
   EXPECT_GT(last_stage_mm, 7.0);  // 20 mm/s from 1 s: about 10 mm at 1.5 s (less the motor's lag)
   EXPECT_LT(last_stage_mm, 10.5);
+}
+
+// This test's process holds the port as a first host would; a second host must be refused before it sends
+// anything (its handshake would end the first one's session and take the device).
+TEST(BenchCli, ASecondHostOnTheSamePortIsRefusedNamingTheHolder) {
+  const fs::path dir = freshDir("bench_second_host", true);
+  Emulator emulator(dir / "emulator");
+  {
+    const std::unique_ptr<ByteLink> first_host = openSerialPort(emulator.device(), 115200);
+    const auto r = runStylet("run " + kBench + " --out " + (dir / "second").string() + kShort +
+                             " --set plant.device=" + emulator.device());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("in use by another host, process " + std::to_string(getpid())), std::string::npos)
+        << r.output;
+  }
+  // Released with its holder: the next host gets the port.
+  const auto r = runStylet("run " + kBench + " --out " + (dir / "after").string() + kShort +
+                           " --set plant.device=" + emulator.device());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// A client that connects and says nothing must not keep the emulator from the real host.
+TEST(BenchCli, ASilentTcpClientDoesNotKeepTheEmulatorFromTheRealHost) {
+  const fs::path dir = freshDir("bench_silent_client", true);
+  Emulator emulator(dir / "emulator", "--tcp 0");
+  ASSERT_FALSE(emulator.device().empty());
+  const std::unique_ptr<ByteLink> silent = connectTcp("127.0.0.1", std::stoi(emulator.device()), 1.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the emulator is serving it now
+  const auto r = runStylet(
+      "run " + kBench + " --out " + (dir / "run").string() + kShort +
+      " --set plant.connection=tcp --set plant.host=127.0.0.1 --set plant.port=" + emulator.device());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string emulator_log = emulator.stop();
+  EXPECT_NE(emulator_log.find("host connection dropped: a newer connection came before this one's HELLO"),
+            std::string::npos)
+      << emulator_log;
 }
 
 TEST(BenchCli, BadBenchInputIsNamed) {

@@ -12,7 +12,11 @@ void addEmulateCommand(CommandLine& cli) {
       .required()
       .existingFile();
   emulate.flag("--pty", o->pty, "Serve on a new pseudo-terminal; prints its path");
-  emulate.option("--tcp", o->tcp_port, "Serve on 127.0.0.1:PORT (0: a free port)").range(0, 65535);
+  emulate
+      .option("--tcp", o->tcp_port,
+              "Serve on 127.0.0.1:PORT (0: a free port), one host at a time; a client without HELLO is "
+              "dropped when a newer one connects or after 5 s")
+      .range(0, 65535);
   emulate.option("--fault", o->faults, "Inject a fault: KIND@TIME[+DURATION][:VALUE] (repeat)");
   emulate.option("--log", o->log_file, "Write the device's state (CSV) as it goes");
   emulate.option("--duration", o->duration_s, "Stop after this many seconds (0: never)").nonNegative();

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <random>
+#include <string>
 
 #include "apps/exit_codes.hpp"
 #include "apps/io/interruption.hpp"
@@ -16,6 +17,9 @@
 
 namespace stylet {
 namespace {
+
+// How long a TCP client may stay connected without sending HELLO while no other connection waits.
+constexpr double kSilentClientTimeoutS = 5.0;
 
 void say(const std::string& line) { std::fprintf(stderr, "emulator: %s\n", line.c_str()); }
 
@@ -76,14 +80,35 @@ int runEmulateCommand(const EmulateOptions& options) {
       std::fflush(stdout);
       say("listening on 127.0.0.1:" + std::to_string(listener.port()));
       int sessions = 0;
+      std::unique_ptr<ByteLink> next;  // a connection that came while a silent one was served
       while (!stop() && (options.sessions == 0 || sessions < options.sessions)) {
-        if (std::unique_ptr<ByteLink> link = listener.accept(0.0)) {
-          say("host connected");
-          say("host session ended: " + emulator.serve(*link, stop));
-          ++sessions;
-        } else {
+        std::unique_ptr<ByteLink> link = next ? std::move(next) : listener.accept(0.0);
+        if (!link) {
           emulator.idle(0.002);  // the device runs on with no host: watchdog, physics
+          continue;
         }
+        say("host connected");
+        // One client at a time, but a client that sends no HELLO does not keep the device from a real host:
+        // it is dropped when a newer connection comes, or after kSilentClientTimeoutS.
+        const std::uint32_t hellos = emulator.hellosReceived();
+        const double connected_s = monotonicSeconds();
+        std::string dropped;
+        const auto session_over = [&] {
+          if (stop()) return true;
+          if (emulator.hellosReceived() != hellos) return false;
+          if (listener.pending()) dropped = "a newer connection came before this one's HELLO";
+          if (monotonicSeconds() - connected_s > kSilentClientTimeoutS)
+            dropped = "no HELLO within " + std::to_string(kSilentClientTimeoutS) + " s";
+          return !dropped.empty();
+        };
+        const std::string ended = emulator.serve(*link, session_over);
+        if (!dropped.empty()) {
+          say("host connection dropped: " + dropped);
+          if (listener.pending()) next = listener.accept(0.0);
+          continue;
+        }
+        say("host session ended: " + ended);
+        ++sessions;
       }
     }
     plant.plant->release();
