@@ -7,7 +7,6 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <pty.h>
-#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <termios.h>
@@ -126,7 +125,9 @@ std::string describeProcess(pid_t pid) {
 }
 
 // One host per port: a write lock on the device's inode (POSIX record locks hold for root too, and the kernel
-// drops them when the holder exits or closes the port), and TIOCEXCL so that other programs' opens fail.
+// drops them when the holder exits or closes the port). Not TIOCEXCL: root ignores it, and on a
+// pseudo-terminal it outlives the holder's close while the master lives, so every later host that is not
+// root would get EBUSY from an emulator's port.
 void claimExclusively(int fd, const std::string& path) {
   struct flock lock {};
   lock.l_type = F_WRLCK;
@@ -141,7 +142,6 @@ void claimExclusively(int fd, const std::string& path) {
     throw LinkError(path + ": in use by another host" + (known ? ", " + describeProcess(holder.l_pid) : "") +
                     "; one host per port");
   }
-  ioctl(fd, TIOCEXCL);  // best effort: a pseudo-terminal's or a root's open is not refused by it
 }
 
 }  // namespace

@@ -102,6 +102,9 @@ class BenchDriver final : public sdk::Driver {
       throw Error(STYLET_INVALID_CONFIG,
                   "configure: device: no serial port given (--set plant.device=/dev/ttyACM0, or the path "
                   "`stylet emulate --pty` printed)");
+    // Any earlier link closes first: the port's lock belongs to the process, and closing an old descriptor of
+    // the same port after the new one is open would drop it.
+    session_.reset();
     std::unique_ptr<ByteLink> link;
     try {
       link = s_.connection == "serial" ? openSerialPort(s_.device, s_.baud_rate)
