@@ -256,26 +256,29 @@ bool checkCameraSensorSettings(
   if (c.exposure_subframes > 1 && !(c.exposure_s > 0.0))
     fail("sensor.exposure_s", "must be above 0 with exposure_subframes > 1");
   if (auto why = trackerSettingsProblem(c.tracker)) fail("sensor.tracker", *why);
-  bool files_read = true;
-  for (const auto& [key, name] :
-       {std::pair<const char*, const std::string&>{"sensor.true_camera_file", c.true_camera_file},
-        {"sensor.camera_file", c.camera_file}}) {
-    if (name.empty()) continue;
+  // Each file read once, its problems under its own key; then the cameras against the rest of the settings,
+  // as the run will set them up.
+  const auto read = [&](const char* key, const std::string& name, std::vector<Camera>& cameras) {
     try {
-      const CameraFile cameras = readCameraFile(name);
-      if (static_cast<int>(cameras.cameras.size()) < c.views) {
-        fail(key, name + " has " + std::to_string(cameras.cameras.size()) + " camera(s); sensor.views = " +
-                      std::to_string(c.views) + " needs " + std::to_string(c.views));
-        files_read = false;
-      }
+      cameras = readCameraFile(name).cameras;
     } catch (const CameraFileError& e) {
       fail(key, e.what());
-      files_read = false;
+      return false;
     }
-  }
-  // The cameras against the rest of the sensor's settings, as the run will set them up.
-  if (files_read && ok) {
-    const CameraSets cameras = readCameraSets(c);
+    if (static_cast<int>(cameras.size()) >= c.views) return true;
+    fail(key, name + " has " + std::to_string(cameras.size()) + " camera(s); sensor.views = " +
+                  std::to_string(c.views) + " needs " + std::to_string(c.views));
+    return false;
+  };
+  CameraSets cameras = readCameraSets({});  // the bench's, for a file not given
+  const bool true_read =
+      c.true_camera_file.empty() || read("sensor.true_camera_file", c.true_camera_file, cameras.true_cameras);
+  bool tracker_read = true;
+  if (c.camera_file.empty())
+    cameras.tracker_cameras = cameras.true_cameras;
+  else
+    tracker_read = read("sensor.camera_file", c.camera_file, cameras.tracker_cameras);
+  if (true_read && tracker_read && ok) {
     if (auto setup = cameraSetupProblem(c, cameras.true_cameras, cameras.tracker_cameras))
       fail(c.camera_file.empty() ? "sensor.true_camera_file" : "sensor.camera_file", *setup);
   }
