@@ -7,13 +7,15 @@ add_custom_target(stylet_version_source
   COMMENT "Recording the git commit")
 
 # Files, folders, helper programs and signals, for every command.
-add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/run_folder.cpp io/sha256.cpp)
+add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/run_folder.cpp io/sha256.cpp
+  io/output_is_input.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_app_io PUBLIC stylet_checked_output PRIVATE stylet_warnings)
 
 # The camera commands (camera-calibrate, track, video) and image files. OpenCV and OSMesa stay behind these
 # files and the libraries below.
 add_library(stylet_camera_app STATIC
+  camera/image_header.cpp
   camera/image_io.cpp
   camera/camera_calibrate_command.cpp
   camera/track_command.cpp
@@ -85,3 +87,4 @@ stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)
+stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace stylet {
@@ -260,6 +261,9 @@ OsMesaRenderer::OsMesaRenderer(const Camera& camera, const RenderSettings& setti
                             OSMESA_CONTEXT_MINOR_VERSION,
                             5,
                             0};
+  // Mesa keeps a shader cache in the user's home (found through the password file, not $HOME); a render
+  // writes nothing outside the run's folder, and llvmpipe compiles these few shaders in milliseconds.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   gl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!gl_->context)
     throw std::runtime_error(

@@ -1,6 +1,11 @@
 #include "render/osmesa_renderer.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
 
 namespace stylet {
 namespace {
@@ -74,6 +79,28 @@ TEST(OsMesaRenderer, RendersAreDeterministic) {
   RgbImage third;
   other.render(scene, third);
   EXPECT_EQ(first.pixels, third.pixels);
+}
+
+// Mesa would keep a shader cache in the user's cache folder, outside any run folder: renders write none.
+TEST(OsMesaRenderer, WritesNoShaderCacheIntoTheUsersCacheFolder) {
+  const std::filesystem::path cache =
+      std::filesystem::temp_directory_path() / ("stylet_cache_home_" + std::to_string(getpid()));
+  std::filesystem::remove_all(cache);
+  std::filesystem::create_directories(cache);
+  setenv("XDG_CACHE_HOME", cache.c_str(), 1);  // where Mesa puts mesa_shader_cache unless told otherwise
+  unsetenv("MESA_SHADER_CACHE_DIR");
+  unsetenv("MESA_SHADER_CACHE_DISABLE");
+  {
+    OsMesaRenderer renderer(testCamera(false));
+    RgbImage image;
+    renderer.render(spheres({{0, 0, 100}}), image);
+    ASSERT_GT(image.width, 0);
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(cache))
+      << cache << " gained "
+      << std::distance(std::filesystem::recursive_directory_iterator(cache),
+                       std::filesystem::recursive_directory_iterator());
+  std::filesystem::remove_all(cache);
 }
 
 TEST(OsMesaRenderer, TranslucentBoxTintsWhatIsBehindIt) {

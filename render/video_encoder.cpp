@@ -97,7 +97,13 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   c.stream->avg_frame_rate = rate;
   check(avio_open(&c.format->pb, partial_.c_str(), AVIO_FLAG_WRITE),
         "video: cannot create " + partial_.string());
-  check(avformat_write_header(c.format, nullptr), "video: cannot write the MP4 header");
+  // The index before the frames ("faststart"): a player starts before the file is whole, and a copy cut short
+  // still says how many frames it should have.
+  AVDictionary* options = nullptr;
+  av_dict_set(&options, "movflags", "+faststart", 0);
+  const int written = avformat_write_header(c.format, &options);
+  av_dict_free(&options);
+  check(written, "video: cannot write the MP4 header");
   c.header_written = true;
   c.frame->format = c.context->pix_fmt;
   c.frame->width = c.context->width;

@@ -54,8 +54,10 @@ stylet_add_realtime_test(bench_cli_test bench_cli_test.cpp stylet_app)
 target_compile_definitions(bench_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(bench_cli_test stylet)
-stylet_add_test(camera_cli_test camera_cli_test.cpp stylet_app)
-target_compile_definitions(camera_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
+find_package(PNG REQUIRED)  # the camera tests write large images row by row
+stylet_add_test(camera_cli_test camera_cli_test.cpp stylet_app PNG::PNG)
+target_compile_definitions(camera_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+                           $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(camera_cli_test stylet)
 target_compile_definitions(robustness_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")

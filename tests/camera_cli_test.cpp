@@ -2,6 +2,10 @@
 // camera-calibrate` and `stylet track` as a user calls them, their outputs and their errors.
 
 #include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdio>
+#include <vector>
 
 #include "render/video_encoder.hpp"
 #include "tests/cli_helpers.hpp"
@@ -134,6 +138,114 @@ TEST(CameraCli, TrackReadsAVideoFileAndRefusesBadInput) {
   EXPECT_EQ(r.exit_code, 2);
   r = runStylet("track " + out.string());  // no --camera
   EXPECT_EQ(r.exit_code, 2);
+}
+
+// A grey PNG written row by row (libpng): a large image costs the writer one row of memory, and its file is
+// small (uniform rows compress to almost nothing), as an image that makes a decoder allocate gigabytes is.
+void writeGreyPng(const fs::path& file, int width, int height) {
+  FILE* out = std::fopen(file.c_str(), "wb");
+  ASSERT_NE(out, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, out);
+  png_set_compression_level(png, 1);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<png_byte> row(3 * static_cast<std::size_t>(width), 128);
+  for (int y = 0; y < height; ++y) png_write_row(png, row.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(out);
+}
+
+// The peak resident memory of a `stylet` command (GNU time's %M, kB) and its result.
+std::pair<test::Result, long> runStyletMeasured(const std::string& arguments, const fs::path& dir) {
+  const fs::path report = dir / "time.txt";
+  const test::Result r =
+      test::shell("/usr/bin/time -f %M -o " + report.string() + " " + STYLET_BINARY + " " + arguments);
+  long kilobytes = -1;  // the last line (time says "Command exited with non-zero status N" before it)
+  std::ifstream in(report);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line.find_first_not_of("0123456789") == std::string::npos)
+      kilobytes = std::stol(line);
+  return {r, kilobytes};
+}
+
+// The documented bound (docs/camera.md): 150 MB plus 10 bytes for each pixel of the budget.
+long memoryBoundKilobytes(double megapixels) { return 150'000 + static_cast<long>(10'000 * megapixels); }
+
+const std::string kReferencePlacement =
+    " --reference-corner-mm 0,0,0 --reference-u 1,0,0 --reference-v 0,1,0";
+
+// 144 Mpx in a 0.4 MB file: refused from its header, without decoding (which took 1.3 GB and 48 s).
+TEST(CameraCli, AnImageOverThePixelBudgetIsRefusedWithinTheMemoryBound) {
+  const fs::path dir = freshDir("huge_image", true);
+  fs::create_directories(dir / "views");
+  writeGreyPng(dir / "views" / "view.png", 12000, 12000);
+  const auto [r, kilobytes] = runStyletMeasured(
+      "camera-calibrate --images " + (dir / "views").string() + " --reference " +
+          (dir / "views" / "view.png").string() + kReferencePlacement + " --out " + (dir / "c.yaml").string(),
+      dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("12000x12000 px (144.0 Mpx) is over the pixel budget of 25.0 Mpx"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "c.yaml"));
+#ifndef STYLET_SANITIZED  // the sanitizers' own memory is not the command's
+  EXPECT_GT(kilobytes, 0);
+  EXPECT_LT(kilobytes, memoryBoundKilobytes(25.0));
+#endif
+}
+
+// Views are decoded one at a time: many views at the budget cost one view's memory.
+TEST(CameraCli, ManyViewsAtTheBudgetStayWithinTheMemoryBound) {
+  const fs::path dir = freshDir("many_views", true);
+  fs::create_directories(dir / "views");
+  for (int i = 0; i < 4; ++i)
+    writeGreyPng(dir / "views" / ("view_" + std::to_string(i) + ".png"), 2000, 2000);
+  const auto [r, kilobytes] =
+      runStyletMeasured("camera-calibrate --max-megapixels 4 --images " + (dir / "views").string() +
+                            " --reference " + (dir / "views" / "view_0.png").string() + kReferencePlacement +
+                            " --out " + (dir / "c.yaml").string(),
+                        dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // grey views have no board
+  EXPECT_NE(r.output.find("found in 0 of 4 views"), std::string::npos) << r.output;
+#ifndef STYLET_SANITIZED
+  EXPECT_GT(kilobytes, 0);
+  EXPECT_LT(kilobytes, memoryBoundKilobytes(4.0));
+#endif
+}
+
+// A board search in a 25 Mpx view takes seconds: SIGTERM ends the command there, with 143.
+TEST(CameraCli, CameraCalibrateEndsAtOnceOnSigterm) {
+  const fs::path dir = freshDir("calibrate_sigterm", true);
+  fs::create_directories(dir / "views");
+  for (int i = 0; i < 3; ++i)
+    writeGreyPng(dir / "views" / ("view_" + std::to_string(i) + ".png"), 5000, 5000);
+  const std::string command = std::string(STYLET_BINARY) + " camera-calibrate --images " +
+                              (dir / "views").string() + " --reference " +
+                              (dir / "views" / "view_0.png").string() + kReferencePlacement + " --out " +
+                              (dir / "c.yaml").string();
+  // Before, the signal waited for the searches to end, and the command then exited 2 (no board found).
+  const auto r = test::shell(command + " 2>&1 & pid=$!; sleep 2; kill -TERM $pid; wait $pid; echo status=$?");
+  EXPECT_NE(r.output.find("status=143"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("interrupted; nothing was written"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("found in"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "c.yaml"));
+}
+
+TEST(CameraCli, CameraCalibrateNeverWritesOverAnInput) {
+  const fs::path dir = freshDir("calibrate_inputs", true);
+  fs::create_directories(dir / "views");
+  writeGreyPng(dir / "views" / "view.png", 64, 48);
+  const auto size = fs::file_size(dir / "views" / "view.png");
+  const auto r = runStylet("camera-calibrate --images " + (dir / "views").string() + " --reference " +
+                           (dir / "views" / "view.png").string() + kReferencePlacement + " --out " +
+                           (dir / "views" / "." / "view.png").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("would destroy an input"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(dir / "views" / "view.png"), size);
 }
 
 }  // namespace

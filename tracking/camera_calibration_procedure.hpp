@@ -6,6 +6,7 @@
 /// truth.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,18 @@ struct CameraCalibrationResult {
   int views_offered = 0;  ///< the board was found in intrinsic.views of them
 };
 
-/// Throws std::invalid_argument naming what failed (too few boards found, no reference board).
-CameraCalibrationResult calibrateFromImages(const std::string& name, const std::vector<RgbImage>& views,
-                                            const RgbImage& reference_view, const BoardPlacement& reference,
-                                            const CheckerboardSpec& board);
+/// The calibration view with this index (0 .. count-1), made or read when asked: the board is searched in
+/// one view at a time and the view dropped, so memory holds one image however many views there are (and a
+/// source may stop the procedure between views by throwing).
+using CalibrationViewSource = std::function<RgbImage(int index)>;
+
+/// Searches views 0 .. view_count-1, then asks for the view of the reference board. Throws
+/// std::invalid_argument naming what failed (views of different sizes, too few boards found, no reference
+/// board); what the sources throw passes through.
+CameraCalibrationResult calibrateFromImages(const std::string& name, int view_count,
+                                            const CalibrationViewSource& view,
+                                            const std::function<RgbImage()>& reference_view,
+                                            const BoardPlacement& reference, const CheckerboardSpec& board);
 
 struct RenderedCalibrationSettings {
   CheckerboardSpec board;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <vector>
+
 #include "render/bench_cameras.hpp"
 #include "render/osmesa_renderer.hpp"
 #include "tracking/calibration_views.hpp"
@@ -59,15 +62,46 @@ TEST(CameraCalibration, FindsTheBoardInEitherOrientation) {
   }
 }
 
-TEST(CameraCalibration, TooFewBoardsIsAClearError) {
+RgbImage blankImage(int width, int height) {
   RgbImage blank;
-  blank.resize(640, 480);
+  blank.resize(width, height);
+  return blank;
+}
+
+TEST(CameraCalibration, TooFewBoardsIsAClearError) {
   try {
-    calibrateFromImages("top", {blank, blank}, blank, {}, {});
+    calibrateFromImages(
+        "top", 2, [](int) { return blankImage(640, 480); }, [] { return blankImage(640, 480); }, {}, {});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("found in 0 of 2 views"), std::string::npos) << e.what();
   }
+}
+
+TEST(CameraCalibration, AViewOfAnotherSizeIsNamed) {
+  try {
+    calibrateFromImages(
+        "top", 3, [](int i) { return blankImage(i == 2 ? 320 : 640, 480); },
+        [] { return blankImage(640, 480); }, {}, {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("view 3 is 320x480 px, the first 640x480"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Views are asked for one at a time, so a source that throws (an interruption, a bad file) ends the
+// procedure before the next view is read.
+TEST(CameraCalibration, ASourceThatThrowsEndsTheProcedureBetweenViews) {
+  std::vector<int> asked;
+  const auto view = [&](int i) {
+    asked.push_back(i);
+    if (i == 1) throw std::runtime_error("interrupted");
+    return blankImage(64, 48);
+  };
+  EXPECT_THROW(calibrateFromImages("top", 5, view, [] { return blankImage(64, 48); }, {}, {}),
+               std::runtime_error);
+  EXPECT_EQ(asked, (std::vector<int>{0, 1}));
 }
 
 }  // namespace

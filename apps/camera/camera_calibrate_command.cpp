@@ -6,9 +6,12 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/camera/image_header.hpp"
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/command_input_error.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/io/output_is_input.hpp"
 #include "common/checked_output.hpp"
 #include "render/bench_cameras.hpp"
 #include "tracking/camera_calibration_procedure.hpp"
@@ -91,6 +94,12 @@ CameraFile calibrateRendered(const CameraCalibrateOptions& o, const Checkerboard
   return file;
 }
 
+std::int64_t pixelBudget(const CameraCalibrateOptions& o) {
+  if (!(o.max_megapixels > 0.0 && o.max_megapixels <= 1000.0))
+    throw CommandInputError("--max-megapixels: expected above 0 and at most 1000");
+  return static_cast<std::int64_t>(o.max_megapixels * 1e6);
+}
+
 CameraFile calibrateImages(const CameraCalibrateOptions& o, const CheckerboardSpec& board) {
   if (o.reference_image.empty())
     throw CommandInputError("--images needs --reference (a view of the board at its known place)");
@@ -103,11 +112,24 @@ CameraFile calibrateImages(const CameraCalibrateOptions& o, const CheckerboardSp
   std::error_code ec;
   if (!std::filesystem::is_directory(o.images_dir, ec))
     throw CommandInputError("--images: not a folder: " + o.images_dir);
-  std::vector<RgbImage> views;
-  for (const auto& path : imageFilesIn(o.images_dir)) views.push_back(readImageFile(path));
-  if (views.empty()) throw CommandInputError("--images: no image files in " + o.images_dir);
-  const RgbImage reference = readImageFile(o.reference_image);
-  const CameraCalibrationResult r = calibrateFromImages(o.camera_name, views, reference, placement, board);
+  const std::vector<std::filesystem::path> files = imageFilesIn(o.images_dir);
+  if (files.empty()) throw CommandInputError("--images: no image files in " + o.images_dir);
+  // Every header is read before any image is decoded: a file over the budget, of another size or not an
+  // image is refused at once, not after minutes of board searches.
+  ImageReadLimits limits;
+  limits.max_pixels = pixelBudget(o);
+  const ImageHeaderSize first = readImageHeaderSize(files.front());
+  limits.required_width_height_px = {first.width_px, first.height_px};
+  for (const auto& path : files)
+    if (auto problem = imageSizeProblem(readImageHeaderSize(path), limits))
+      throw CommandInputError(path.string() + ": " + *problem + " (the first view, " +
+                              files.front().string() + ")");
+  if (auto problem = imageSizeProblem(readImageHeaderSize(o.reference_image), limits))
+    throw CommandInputError(o.reference_image + ": " + *problem);
+  const CameraCalibrationResult r = calibrateFromImages(
+      o.camera_name, static_cast<int>(files.size()),
+      [&](int i) { return readImageFile(files[static_cast<std::size_t>(i)], limits); },
+      [&] { return readImageFile(o.reference_image, limits); }, placement, board);
   printFit(r);
   CameraFile file;
   file.cameras.push_back(r.camera);
@@ -124,6 +146,13 @@ int runCameraCalibrateCommand(const CameraCalibrateOptions& o) {
     if (!(o.pixel_noise_std >= 0.0 && o.pixel_noise_std <= 100.0))
       throw CommandInputError("--noise: expected 0..100 levels");
     const bool from_images = !o.images_dir.empty();
+    std::vector<NamedInput> inputs = {{o.true_camera_file, "the --true-cameras file"},
+                                      {o.reference_image, "the --reference image"},
+                                      {o.images_dir, "the --images folder"}};
+    if (from_images && std::filesystem::is_directory(o.images_dir))
+      for (const auto& path : imageFilesIn(o.images_dir)) inputs.push_back({path, "an image of --images"});
+    refuseOutputThatIsAnInput("--out", o.out_file, inputs);
+    makeInterruptionImmediate();  // nothing is written before the end, so a signal can end it at once
     const CameraFile file = from_images ? calibrateImages(o, board) : calibrateRendered(o, board);
     const std::filesystem::path out(o.out_file);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());

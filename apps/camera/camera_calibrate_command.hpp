@@ -23,6 +23,7 @@ struct CameraCalibrateOptions {
   std::string images_dir, reference_image;
   std::string reference_corner_mm, reference_u_axis, reference_v_axis;  ///< "x,y,z"
   std::string camera_name = "top";
+  double max_megapixels = 25.0;  ///< pixel budget of each image file, checked in its header before decoding
 };
 
 /// Returns the exit code: 0 written, 2 bad input or a calibration that cannot be made.

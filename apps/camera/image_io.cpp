@@ -1,15 +1,38 @@
 #include "apps/camera/image_io.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace stylet {
 
-RgbImage readImageFile(const std::filesystem::path& file) {
+std::optional<std::string> imageSizeProblem(const ImageHeaderSize& image, const ImageReadLimits& limits) {
+  const std::int64_t width_px = image.width_px, height_px = image.height_px;
+  const auto size = [](std::int64_t w, std::int64_t h) {
+    return std::to_string(w) + "x" + std::to_string(h);
+  };
+  if (limits.required_width_height_px) {
+    const auto [w, h] = *limits.required_width_height_px;
+    if (width_px != w || height_px != h)
+      return size(width_px, height_px) + " px; " + limits.required_by + " " + size(w, h);
+  }
+  if (width_px * height_px > limits.max_pixels) {
+    char text[160];
+    std::snprintf(text, sizeof text, " px (%.1f Mpx) is over the pixel budget of %.1f Mpx (--max-megapixels)",
+                  1e-6 * static_cast<double>(width_px * height_px),
+                  1e-6 * static_cast<double>(limits.max_pixels));
+    return size(width_px, height_px) + text;
+  }
+  return std::nullopt;
+}
+
+RgbImage readImageFile(const std::filesystem::path& file, const ImageReadLimits& limits) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw ImageFileError(file.string() + ": not a regular file");
+  const ImageHeaderSize header = readImageHeaderSize(file);
+  if (auto problem = imageSizeProblem(header, limits)) throw ImageFileError(file.string() + ": " + *problem);
   cv::Mat bgr;
   try {
     bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
@@ -18,6 +41,11 @@ RgbImage readImageFile(const std::filesystem::path& file) {
   }
   if (bgr.empty())
     throw ImageFileError(file.string() + ": not an image OpenCV can read (PNG, JPEG, BMP, TIFF)");
+  // The budget held only if the decoder allocated what the header said (EXIF rotation keeps the count).
+  if (static_cast<std::int64_t>(bgr.cols) * bgr.rows != header.pixels())
+    throw ImageFileError(file.string() + ": its header says " + std::to_string(header.width_px) + "x" +
+                         std::to_string(header.height_px) + " px, the decoder read " +
+                         std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
   RgbImage image;
   image.resize(bgr.cols, bgr.rows);
   cv::Mat rgb(bgr.rows, bgr.cols, CV_8UC3, image.pixels.data());

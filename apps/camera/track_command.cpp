@@ -11,6 +11,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/io/command_input_error.hpp"
 #include "apps/io/interruption.hpp"
+#include "apps/io/output_is_input.hpp"
 #include "common/checked_output.hpp"
 #include "tracking/camera_file.hpp"
 
@@ -19,10 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Frames from an image folder, a video file or a camera device, with their times.
+// Frames from an image folder, a video file or a camera device, with their times. Every frame must have the
+// camera's size, checked in a file's header (or the video's) before anything is decoded.
 class FrameSource {
  public:
-  FrameSource(const TrackOptions& o) : folder_rate_(o.folder_frames_per_second) {
+  FrameSource(const TrackOptions& o, const ImageReadLimits& limits)
+      : folder_rate_(o.folder_frames_per_second), limits_(limits) {
     std::error_code ec;
     if (fs::is_directory(o.input, ec)) {
       files_ = imageFilesIn(o.input);
@@ -39,6 +42,11 @@ class FrameSource {
     if (!opened || !capture_.isOpened())
       throw CommandInputError(o.input + ": OpenCV cannot open it as a " +
                               (live_ ? "V4L2 device" : "video file"));
+    const ImageHeaderSize size{static_cast<std::int64_t>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)),
+                               static_cast<std::int64_t>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT))};
+    if (auto problem = imageSizeProblem(size, limits_))
+      throw CommandInputError(o.input + ": its frames are " + *problem);
+    if (!live_) expected_frames_ = static_cast<long>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
     start_ = std::chrono::steady_clock::now();
   }
 
@@ -46,11 +54,13 @@ class FrameSource {
   bool next(RgbImage& frame, double& time_s) {
     if (!files_.empty() || capture_.isOpened() == false) {
       if (index_ >= files_.size()) return false;
-      frame = readImageFile(files_[index_]);
+      frame = readImageFile(files_[index_], limits_);
       time_s = static_cast<double>(index_++) / folder_rate_;
       return true;
     }
     if (!capture_.read(bgr_) || bgr_.empty()) return false;
+    if (auto problem = imageSizeProblem({bgr_.cols, bgr_.rows}, limits_))
+      throw CommandInputError("frame " + std::to_string(index_) + " is " + *problem);
     time_s = live_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()
                    : capture_.get(cv::CAP_PROP_POS_MSEC) / 1000.0;
     frame.resize(bgr_.cols, bgr_.rows);
@@ -60,13 +70,20 @@ class FrameSource {
     return true;
   }
 
+  const std::vector<fs::path>& files() const { return files_; }
+  /// The frames a video file's container declares (0 for a folder, a device, or a container that does not
+  /// say).
+  long expectedFrames() const { return expected_frames_; }
+
  private:
   std::vector<fs::path> files_;
   std::size_t index_ = 0;
   double folder_rate_;
+  ImageReadLimits limits_;
   cv::VideoCapture capture_;
   cv::Mat bgr_;
   bool live_ = false;
+  long expected_frames_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -100,7 +117,15 @@ int runTrackCommand(const TrackOptions& o) {
     if (!entry || !ahead || (*ahead - *entry).norm() < 1e-6)
       throw CommandInputError("the camera does not see the insertion direction at the entry point");
     const Eigen::Vector2d behind = *entry - 5000.0 * (*ahead - *entry).normalized();
-    FrameSource source(o);
+    if (!(o.max_megapixels > 0.0 && o.max_megapixels <= 1000.0))
+      throw CommandInputError("--max-megapixels: expected above 0 and at most 1000");
+    ImageReadLimits limits;
+    limits.max_pixels = static_cast<std::int64_t>(o.max_megapixels * 1e6);
+    limits.required_width_height_px = {camera.intrinsics.width_px, camera.intrinsics.height_px};
+    FrameSource source(o, limits);
+    std::vector<NamedInput> inputs = {{o.camera_file, "the camera file"}, {o.input, "the input"}};
+    for (const auto& file : source.files()) inputs.push_back({file, "a frame of the input folder"});
+    refuseOutputThatIsAnInput("--out", o.out_file, inputs);
     TipTracker tracker(o.sensor.tracker);
     CheckedFile csv(o.out_file);
     csv << "frame,time_s,status,tip_u_px,tip_v_px,axis_u,axis_v,x_mm,y_mm,z_mm,dx,dy,dz\n";
@@ -110,11 +135,6 @@ int runTrackCommand(const TrackOptions& o) {
     long frames = 0, found = 0;
     while ((o.max_frames == 0 || frames < o.max_frames) && !interruptionRequested() &&
            source.next(frame, time_s)) {
-      if (frame.width != camera.intrinsics.width_px || frame.height != camera.intrinsics.height_px)
-        throw CommandInputError("frame " + std::to_string(frames) + " is " + std::to_string(frame.width) +
-                                "x" + std::to_string(frame.height) + " px; the camera file says " +
-                                std::to_string(camera.intrinsics.width_px) + "x" +
-                                std::to_string(camera.intrinsics.height_px));
       const TipObservation observation = tracker.track(frame, behind);
       csv << frames << ',' << time_s << ',' << trackStatusName(observation.status) << ',';
       if (observation.found()) {
@@ -136,7 +156,15 @@ int runTrackCommand(const TrackOptions& o) {
     csv.close();
     if (frames == 0) throw CommandInputError(o.input + ": no frames could be read");
     std::printf("track: %ld frames, tip found in %ld; %s\n", frames, found, o.out_file.c_str());
-    return interruptionRequested() ? interruptionExitCode() : kExitOk;
+    if (interruptionRequested()) return interruptionExitCode();
+    const long expected = source.expectedFrames();
+    if (expected > 0 && frames < expected && (o.max_frames == 0 || frames < o.max_frames)) {
+      std::cerr << (o.allow_short_video ? "warning: " : "error: ") << o.input << ": " << frames << " of the "
+                << expected << " frames its container declares could be read (damaged or truncated)"
+                << (o.allow_short_video ? "" : "; --allow-short-video accepts what was read") << "\n";
+      if (!o.allow_short_video) return kExitBadInput;
+    }
+    return kExitOk;
   } catch (const OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitRunStopped;

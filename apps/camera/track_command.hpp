@@ -18,10 +18,13 @@ struct TrackOptions {
   std::string out_file = "track.csv";
   double folder_frames_per_second = 30.0;  ///< times of an image folder's frames
   long max_frames = 0;                     ///< 0: all (a device: until interrupted)
+  double max_megapixels = 25.0;            ///< pixel budget of a frame, checked before decoding
+  bool allow_short_video = false;          ///< a video with fewer frames than it declares is not an error
   CameraSensorSettings sensor;             ///< tracker, motion plane, entry point, needle radius
 };
 
-/// 0 all frames read, 1 the output failed, 2 bad input (no camera file, an input that cannot be opened).
+/// 0 all frames read, 1 the output failed, 2 bad input (no camera file, an input that cannot be opened, a
+/// frame of another size or over the budget, a video with fewer frames than it declares).
 int runTrackCommand(const TrackOptions& options);
 
 }  // namespace stylet

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "apps/camera/image_io.hpp"
@@ -114,6 +115,74 @@ TEST_F(TrackRecording, BadInputIsAClearError) {
   options.camera_file = (dir_ / "camera.yaml").string();
   options.sensor.plane.normal = Eigen::Vector3d::Zero();
   EXPECT_EQ(runTrackCommand(options), 2);
+}
+
+// A copy of the recording cut at `fraction` of its bytes, as a recorder that died would leave it (the index
+// stays: the encoder writes it before the frames).
+fs::path truncatedCopy(const fs::path& video, const fs::path& out, double fraction) {
+  std::ifstream in(video, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes.resize(static_cast<std::size_t>(fraction * static_cast<double>(bytes.size())));
+  std::ofstream(out, std::ios::binary) << bytes;
+  return out;
+}
+
+TEST_F(TrackRecording, ATruncatedVideoIsReportedNotTakenAsRead) {
+  TrackOptions options;
+  options.camera_file = (dir_ / "camera.yaml").string();
+  options.out_file = (dir_ / "track.csv").string();
+  options.input = truncatedCopy(dir_ / "recording.mp4", dir_ / "cut.mp4", 0.9).string();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(runTrackCommand(options), 2);
+  const std::string error = testing::internal::GetCapturedStderr();
+  EXPECT_NE(error.find("of the 12 frames its container declares could be read"), std::string::npos) << error;
+  const std::size_t rows = trackedTips(options.out_file).size();  // what was read is kept
+  EXPECT_GT(rows, 0u);
+  EXPECT_LT(rows, static_cast<std::size_t>(kFrames));
+  options.allow_short_video = true;
+  EXPECT_EQ(runTrackCommand(options), 0);
+  options.allow_short_video = false;
+  options.max_frames = static_cast<long>(rows);  // asked for no more than could be read
+  EXPECT_EQ(runTrackCommand(options), 0);
+}
+
+TEST_F(TrackRecording, TheOutputCannotBeAnInput) {
+  TrackOptions options;
+  options.camera_file = (dir_ / "camera.yaml").string();
+  options.input = (dir_ / "frames").string();
+  const std::string frame = (dir_ / "frames" / "frame_003.png").string();
+  const auto before = fs::file_size(frame);
+  for (const std::string& out :
+       {frame, (dir_ / "frames" / ".." / "camera.yaml").string(), (dir_ / "frames").string()}) {
+    options.out_file = out;
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(runTrackCommand(options), 2) << out;
+    const std::string error = testing::internal::GetCapturedStderr();
+    EXPECT_NE(error.find("would destroy an input"), std::string::npos) << error;
+  }
+  fs::create_symlink(dir_ / "camera.yaml", dir_ / "link.csv");
+  options.out_file = (dir_ / "link.csv").string();
+  EXPECT_EQ(runTrackCommand(options), 2);
+  EXPECT_EQ(fs::file_size(frame), before);
+  EXPECT_TRUE(readCameraFile(dir_ / "camera.yaml").cameras.size() == 1);
+}
+
+// A frame's header is read before it is decoded: a file of another size than the camera's is refused
+// without allocating for its pixels.
+TEST_F(TrackRecording, AFrameOfAnotherSizeIsRefusedFromItsHeader) {
+  RgbImage small;
+  small.resize(320, 240);
+  writePngFile(dir_ / "frames" / "frame_005.png", small);
+  TrackOptions options;
+  options.camera_file = (dir_ / "camera.yaml").string();
+  options.input = (dir_ / "frames").string();
+  options.out_file = (dir_ / "track.csv").string();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(runTrackCommand(options), 2);
+  const std::string error = testing::internal::GetCapturedStderr();
+  EXPECT_NE(error.find("frame_005.png: 320x240 px; the camera file says 640x480"), std::string::npos)
+      << error;
+  EXPECT_EQ(trackedTips(options.out_file).size(), 5u);
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ void addCameraCalibrateCommand(CommandLine& cli) {
            "With --images: world direction of the board's columns, x,y,z");
   c.option("--reference-v", o->reference_v_axis, "With --images: world direction of the board's rows, x,y,z");
   c.option("--name", o->camera_name, "With --images: the camera's name").showDefault();
+  c.option("--max-megapixels", o->max_megapixels,
+           "With --images: refuse image files with more pixels (read from their headers)")
+      .showDefault();
   c.runs([o] { return runCameraCalibrateCommand(*o); });
 }
 

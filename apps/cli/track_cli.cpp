@@ -19,6 +19,10 @@ void addTrackCommand(CommandLine& cli) {
   track.option("--out", t.out_file, "CSV to write").showDefault();
   track.option("--fps", t.folder_frames_per_second, "Frame rate of an image folder").showDefault();
   track.option("--max-frames", t.max_frames, "Stop after this many frames (0: all)").showDefault();
+  track.option("--max-megapixels", t.max_megapixels, "Refuse frames with more pixels (read from headers)")
+      .showDefault();
+  track.flag("--allow-short-video", t.allow_short_video,
+             "Accept a video that has fewer frames than its container declares (exit 0, a warning)");
   track.option("--plane-point", o->plane_point, 3, "A point of the motion plane, mm");
   track.option("--plane-normal", o->plane_normal, 3, "The motion plane's normal");
   track.option("--entry-point", o->entry_point, 3, "Where the needle enters the phantom, mm");

@@ -8,6 +8,10 @@ namespace stylet {
 
 /// Installs the handlers (once; later calls do nothing).
 void installInterruptionHandlers();
+/// For a command with no plant to release and nothing half-written (it writes its output at the end, whole):
+/// from now on the first SIGINT or SIGTERM ends the process at once, with 130 or 143, even inside a long
+/// computation that checks for nothing.
+void makeInterruptionImmediate();
 /// True once SIGINT or SIGTERM arrived.
 bool interruptionRequested();
 /// 128 + the signal that arrived, or 0.
