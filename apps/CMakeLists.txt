@@ -41,6 +41,7 @@ add_library(stylet_app STATIC
   sweep/sweep_grid.cpp
   sweep/sweep_command.cpp
   run/scenario_runner.cpp
+  emulate/emulated_plant.cpp
   emulate/emulate_command.cpp
   command/scenario_batch.cpp
   command/plant_guard.cpp

@@ -22,6 +22,12 @@ class PlantDriverPlugin : public sdk::Driver {
   void release() override { plant_->release(); }
   stylet_status shape(stylet_shape& shape) override;
   stylet_status articulatedTwist(double* twist_rad, uint32_t capacity, uint32_t* count) override;
+  uint32_t appliedInputs() const override {
+    const std::optional<AppliedInputs> inputs = plant_->appliedInputs();
+    if (!inputs) return 0;
+    return (inputs->virtual_inputs ? uint32_t{STYLET_APPLIES_VIRTUAL_INPUTS} : 0u) |
+           (inputs->tensions ? uint32_t{STYLET_APPLIES_TENSIONS} : 0u);
+  }
 
  private:
   std::unique_ptr<PlantDriver> plant_;

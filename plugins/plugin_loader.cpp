@@ -228,6 +228,12 @@ class DriverPlugin final : public PlantDriver {
   void release() override { check(api_.release(instance_), "release"); }
   bool readShape(PlantShape& shape) override;
   std::vector<double> articulatedTwist() override;
+  std::optional<AppliedInputs> appliedInputs() const override {
+    if (api_.applied_inputs == nullptr) return std::nullopt;
+    const uint32_t bits = api_.applied_inputs(instance_);
+    if (bits == 0) return std::nullopt;
+    return AppliedInputs{(bits & STYLET_APPLIES_VIRTUAL_INPUTS) != 0, (bits & STYLET_APPLIES_TENSIONS) != 0};
+  }
   std::optional<DeviceLimits> deviceLimits() override {
     if (api_.device_limits == nullptr) return std::nullopt;
     stylet_device_limits l{};

@@ -41,6 +41,10 @@ class GeometricPlant final : public PlantDriver {
   void release() override;
   /// The traced tip path as a tube.
   bool readShape(PlantShape& shape) override;
+  std::optional<AppliedInputs> appliedInputs() const override {
+    return AppliedInputs{settings_.input == PlantInput::virtual_rates,
+                         settings_.input == PlantInput::tendon_tensions};
+  }
 
   const TipState& state() const { return state_; }
 

@@ -28,6 +28,12 @@ struct PlantCapabilities {
   bool needs_homing = false;  ///< a person must home it; the host never does
 };
 
+/// What a plant, as configured, does with a command besides the insertion speed (which it always applies).
+struct AppliedInputs {
+  bool virtual_inputs = false;  ///< the bending rates u_x, u_y
+  bool tensions = false;        ///< the tendon tensions
+};
+
 /// The limits a device reports of itself; the host enforces the lower of these and its own.
 struct DeviceLimits {
   double max_tension_N = 0.0;
@@ -66,6 +72,8 @@ class PlantDriver {
   virtual std::vector<double> articulatedTwist() { return {}; }
   /// The device's own limits (hardware, after configure()), if it reports any.
   virtual std::optional<DeviceLimits> deviceLimits() { return std::nullopt; }
+  /// What the plant applies of a command; nothing when it does not say (a plugin built before ABI 4.3).
+  virtual std::optional<AppliedInputs> appliedInputs() const { return std::nullopt; }
 };
 
 }  // namespace stylet

@@ -268,6 +268,30 @@ TEST(Signals, SigtermGives143AndAHelperProgramDoesNotHoldTheRun) {
   EXPECT_EQ(waitExit(pid, std::chrono::seconds(20)), 143);
 }
 
+// The emulated bench sends its plant only tensions and the insertion speed: a plant configured for virtual
+// inputs would never bend. validate and emulate refuse it, naming the key.
+TEST(SilentNonsense, APlantThatAppliesNoTensionsBehindTheEmulatedBenchIsRefused) {
+  const fs::path dir = freshDir("virtual_plant_behind_bench");
+  const auto plant = [&](const std::string& input) {
+    const fs::path file = dir / (input + ".yaml");
+    std::ofstream(file) << "plant:\n  driver: geometric\n  input: " << input
+                        << "\nreference:\n  type: fixed\n  target_mm: [0, 10, 100]\nsteps: 10\n";
+    return " --set emulator.plant_scenario=" + file.string();
+  };
+  const std::string bench = "scenarios/bench/fixed_target_plus_y.yaml";
+  for (const std::string& command : {"validate " + bench, "emulate " + bench + " --pty --duration 0.2"}) {
+    const Result r = runStylet(command + plant("virtual"));
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(
+        r.output.find("emulator.plant_scenario: " + (dir / "virtual.yaml").string() +
+                      " (plant.driver geometric) is configured to apply virtual inputs, not tendon tensions"),
+        std::string::npos)
+        << r.output;
+  }
+  const Result ok = runStylet("validate " + bench + plant("tensions"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {
   const fs::path out = freshDir("huge_sweep");
   const std::string values = "[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]";

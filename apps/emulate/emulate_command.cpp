@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "apps/emulate/emulated_plant.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/interruption.hpp"
 #include "apps/run/scenario_runner.hpp"
@@ -30,21 +31,11 @@ int runEmulateCommand(const EmulateOptions& options) {
     std::cerr << "error: give exactly one of --pty and --tcp PORT\n";
     return kExitBadInput;
   }
-  Scenario scenario, plant_scenario;
-  LoadedPlant plant;
+  Scenario scenario;
+  EmulatedPlant emulated;
   try {
     scenario = loadScenario(options.scenario_file, options.overrides);
-    if (scenario.emulator_plant_scenario.empty())
-      throw std::runtime_error(
-          options.scenario_file +
-          ": emulator.plant_scenario: the scenario whose plant stands behind the emulated bench "
-          "is required");
-    plant_scenario = loadScenario(scenario.emulator_plant_scenario);
-    plant = loadScenarioPlant(plant_scenario);
-    if (!plant.plant->capabilities().simulated || plant.plant->capabilities().hardware)
-      throw std::runtime_error(scenario.emulator_plant_scenario + ": plant.driver " +
-                               plant_scenario.plant_driver +
-                               " is not a simulator; the emulator needs one behind it");
+    emulated = loadEmulatedPlant(scenario);
     std::mt19937_64 random(scenario.emulator.seed + 1);
     for (const std::string& text : options.faults)
       scenario.emulator.faults.push_back(parseFault(text, random));
@@ -52,7 +43,7 @@ int runEmulateCommand(const EmulateOptions& options) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << options.scenario_file << ": " << e.what() << "\n";
     return kExitBadInput;
   }
   EmulatorSettings settings = scenario.emulator;
@@ -61,8 +52,8 @@ int runEmulateCommand(const EmulateOptions& options) {
   if (scenario.emulator_sched_fifo_priority > 0)  // before the plant's thread exists, which then leaves it
     say("scheduling: " + applyRealtimeSetup(scenario.emulator_sched_fifo_priority, false).scheduling);
   try {
-    startPlant(*plant.plant);
-    BenchEmulator emulator(*plant.plant, settings, say);
+    startPlant(*emulated.plant.plant);
+    BenchEmulator emulator(*emulated.plant.plant, settings, say);
     for (const FaultEvent& f : settings.faults)
       say("will inject " + f.text + " at " + std::to_string(f.at_s) + " s after the first ENABLE");
     const double end = options.duration_s > 0.0 ? monotonicSeconds() + options.duration_s : 0.0;
@@ -72,7 +63,7 @@ int runEmulateCommand(const EmulateOptions& options) {
       std::printf("device: %s\n", pty.slavePath().c_str());
       std::fflush(stdout);
       const std::unique_ptr<ByteLink> link = pty.takeMaster();
-      say("serving " + pty.slavePath() + " (" + plant_scenario.plant_driver + " plant behind it)");
+      say("serving " + pty.slavePath() + " (" + emulated.scenario.plant_driver + " plant behind it)");
       say("ended: " + emulator.serve(*link, stop));
     } else {
       TcpListener listener(options.tcp_port);
@@ -111,7 +102,7 @@ int runEmulateCommand(const EmulateOptions& options) {
         ++sessions;
       }
     }
-    plant.plant->release();
+    emulated.plant.plant->release();
   } catch (const std::exception& e) {
     std::cerr << "error: the emulator failed: " << e.what() << "\n";
     return kExitRunStopped;

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "apps/command/scenario_batch.hpp"
+#include "apps/emulate/emulated_plant.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/run/scenario_runner.hpp"
 
@@ -18,6 +19,7 @@ int runValidateCommand(const std::vector<std::string>& scenario_files,
       loadScenarioPlant(s);
     else
       loadScenarioPlugins(s);
+    if (!s.emulator_plant_scenario.empty()) loadEmulatedPlant(s);  // `stylet emulate` would refuse it
     std::cout << s.source_file << ": ok (" << s.name << ", " << s.steps << " steps)\n";
   });
   if (!loaded) return kExitBadInput;

@@ -258,6 +258,7 @@ class BenchDriver final : public sdk::Driver {
     }
   }
 
+  uint32_t appliedInputs() const override { return STYLET_APPLIES_TENSIONS; }  // the drive takes tensions
   stylet_status deviceLimits(stylet_device_limits& limits) override {
     if (!session_) return STYLET_NOT_SUPPORTED;
     limits.max_tension_N = 1e-3 * info_.max_tension_mN;

@@ -44,6 +44,7 @@ class MultibodyPlant final : public PlantDriver {
   /// The links, the routing disks of the articulated section, and the three tendons' routes.
   bool readShape(PlantShape& shape) override;
   std::vector<double> articulatedTwist() override { return stylet_.articulatedTwist(); }
+  std::optional<AppliedInputs> appliedInputs() const override { return AppliedInputs{false, true}; }
 
   const QuasiStaticStylet& stylet() const { return stylet_; }
 

@@ -23,7 +23,7 @@
  *  7. STYLET_PLUGIN_API_VERSION_MINOR counts what 4.x added: a minor version only appends members (rule 2)
  *     and optional functions, each marked "added in 4.N" where it is declared. A plugin built against any
  *     4.x header loads in every 4.x host; each side finds what the other lacks by struct_size. 4.1: the
- *     driver's device_limits. 4.2: stylet_config.value_size.
+ *     driver's device_limits. 4.2: stylet_config.value_size. 4.3: the driver's applied_inputs.
  *
  * Units: mm, s, rad, N. Time in measurements and commands is the driver's (device) clock.
  */
@@ -38,7 +38,7 @@ extern "C" {
 #endif
 
 #define STYLET_PLUGIN_ABI_VERSION 4u
-#define STYLET_PLUGIN_API_VERSION_MINOR 2u
+#define STYLET_PLUGIN_API_VERSION_MINOR 3u
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 /* True when the struct at ptr (with its struct_size) holds `member` of `type` whole. */
@@ -220,6 +220,12 @@ enum {
   STYLET_DRIVER_NEEDS_HOMING = 1u << 3 /* a person must home it; the host never does */
 };
 
+/* What a configured plant does with a command besides the insertion speed (it always applies u_s). */
+enum {
+  STYLET_APPLIES_VIRTUAL_INPUTS = 1u << 0, /* the bending rates u_x, u_y */
+  STYLET_APPLIES_TENSIONS = 1u << 1        /* the tendon tensions */
+};
+
 typedef enum stylet_body_kind { STYLET_BODY_LINK = 0, STYLET_BODY_DISK = 1 } stylet_body_kind;
 
 typedef struct stylet_shape_body {
@@ -294,6 +300,10 @@ typedef struct stylet_driver_api {
   /* Optional (added in 4.1): the device's own limits, known after configure(); STYLET_NOT_SUPPORTED when it
    * reports none. The host enforces the lower of these and its own. */
   stylet_status (*device_limits)(void* instance, stylet_device_limits* limits);
+  /* Optional (added in 4.3): STYLET_APPLIES_* bits of what the plant, as configured, applies of a command;
+   * 0 when it does not say. A host refuses a plant that would ignore what it is going to be sent (a plant
+   * that applies no tensions behind a tension device). */
+  uint32_t (*applied_inputs)(const void* instance);
 } stylet_driver_api;
 
 #define STYLET_DRIVER_API_MIN_SIZE \

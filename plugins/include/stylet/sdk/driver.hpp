@@ -32,6 +32,8 @@ class Driver {
   virtual stylet_status articulatedTwist(double*, uint32_t, uint32_t*) { return STYLET_NOT_SUPPORTED; }
   /// Hardware: the limits the device reported (fill the values; the glue sets struct_size).
   virtual stylet_status deviceLimits(stylet_device_limits&) { return STYLET_NOT_SUPPORTED; }
+  /// STYLET_APPLIES_* bits: what this plant, as configured, applies of a command besides u_s (0: not said).
+  virtual uint32_t appliedInputs() const { return 0; }
 };
 
 }  // namespace stylet::sdk

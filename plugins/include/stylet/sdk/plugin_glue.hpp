@@ -281,6 +281,13 @@ struct DriverGlue {
       return self(p)->driver->articulatedTwist(twist, capacity, count);
     });
   }
+  static uint32_t appliedInputs(const void* p) {
+    try {
+      return self(p)->driver->appliedInputs();
+    } catch (...) {  // nothing crosses the ABI; a plant that cannot say has not said
+      return 0;
+    }
+  }
   static stylet_status deviceLimits(void* p, stylet_device_limits* out) {
     return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
       if (out == nullptr) throw Error(STYLET_INVALID_INPUT, "device_limits: no output");
@@ -345,6 +352,7 @@ stylet_driver_api makeDriverApi(const char* name, const char* description, const
   api.shape = &G::shape;
   api.articulated_twist = &G::articulatedTwist;
   api.device_limits = &G::deviceLimits;
+  api.applied_inputs = &G::appliedInputs;
   return api;
 }
 
