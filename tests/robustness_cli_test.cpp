@@ -292,6 +292,56 @@ TEST(SilentNonsense, APlantThatAppliesNoTensionsBehindTheEmulatedBenchIsRefused)
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
+// bench-compare compares two runs of one experiment that both finished; it printed numbers with exit 0 for a
+// run that stopped, one that was killed (summary still "running") and a pair of different scenarios.
+TEST(SilentNonsense, BenchCompareRefusesRunsThatDidNotFinishOrAreNotTheSameExperiment) {
+  const fs::path dir = freshDir("bench_compare_refusals");
+  const auto run = [&](const std::string& name, const std::string& scenario, const std::string& duration_s) {
+    const Result r =
+        runStylet("run scenarios/multibody/" + scenario + ".yaml --set duration_s=" + duration_s +
+                  " --set outputs.plots=false --out " + (dir / name).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return dir / name;
+  };
+  const fs::path bench = run("bench", "closed_loop_fixed_target_plus_y", "0.2");
+  const fs::path sim = run("sim", "closed_loop_fixed_target_plus_y", "0.2");
+  const fs::path other_target = run("minus_y", "closed_loop_fixed_target_minus_y", "0.2");
+  const fs::path longer = run("longer", "closed_loop_fixed_target_plus_y", "0.3");
+  {  // the emulator's record of the true tip at the bench run's last step (the bench run's own final tip)
+    std::string line, last;
+    for (std::ifstream log(bench / "log.csv"); std::getline(log, line);) last = line;
+    const nlohmann::json b = summary(bench);
+    std::ofstream(bench / "emulator.csv")
+        << "t,1,2,3,4,5,6,7,8,9,10,11,x,y,z\n"
+        << std::stod(last.substr(last.find(',') + 1)) << ",0,0,0,0,0,0,0,0,0,0,0,"
+        << b["final_position_mm"][0] << ',' << b["final_position_mm"][1] << ',' << b["final_position_mm"][2]
+        << "\n";
+  }
+  const auto compare = [&](const fs::path& sim_run) {
+    return runStylet("bench-compare " + bench.string() + " " + sim_run.string());
+  };
+  Result r = compare(sim);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = compare(other_target);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("followed different references (reference.target_mm[1]"), std::string::npos)
+      << r.output;
+  r = compare(longer);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not the same experiment"), std::string::npos) << r.output;
+  const std::string finished = slurp(sim / "summary.json");
+  for (const auto& [state, message] :
+       {std::pair{"stopped", "the run stopped"}, std::pair{"running", "the run was killed or is still going"},
+        std::pair{"failed", "the run failed"}}) {
+    nlohmann::json changed = nlohmann::json::parse(finished);
+    changed["state"] = state;
+    std::ofstream(sim / "summary.json") << changed.dump(2);
+    r = compare(sim);
+    EXPECT_EQ(r.exit_code, 2) << state << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  }
+}
+
 TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {
   const fs::path out = freshDir("huge_sweep");
   const std::string values = "[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]";

@@ -5,12 +5,15 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include "apps/exit_codes.hpp"
 #include "apps/io/command_input_error.hpp"
 #include "apps/run/summary_file.hpp"
 #include "apps/video/run_log.hpp"
+#include "common/strict_yaml.hpp"
 
 namespace stylet {
 namespace {
@@ -53,6 +56,57 @@ Eigen::Vector3d trueTipAt(const fs::path& csv, double time_s) {
   return tip;
 }
 
+// The first place two YAML trees differ ("reference.target_mm[1]: 10 vs -10"), or nothing.
+std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node& b,
+                                           const std::string& path) {
+  const auto text = [](const YAML::Node& n) { return n.IsDefined() ? YAML::Dump(n) : std::string("(none)"); };
+  if (a.Type() != b.Type()) return path + ": " + text(a) + " vs " + text(b);
+  if (a.IsMap()) {
+    for (const auto& entry : a) {
+      const std::string key = entry.first.as<std::string>();
+      if (auto d = firstDifference(entry.second, b[key], path + "." + key)) return d;
+    }
+    for (const auto& entry : b)
+      if (!a[entry.first.as<std::string>()].IsDefined())
+        return path + "." + entry.first.as<std::string>() + ": (none) vs " + text(entry.second);
+    return std::nullopt;
+  }
+  if (a.IsSequence()) {
+    if (a.size() != b.size()) return path + ": " + text(a) + " vs " + text(b);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (auto d = firstDifference(a[i], b[i], path + "[" + std::to_string(i) + "]")) return d;
+    return std::nullopt;
+  }
+  if (a.IsScalar() && a.Scalar() != b.Scalar()) return path + ": " + a.Scalar() + " vs " + b.Scalar();
+  return std::nullopt;
+}
+
+// A comparison of two runs means something only when both ran to their end and did the same thing: the
+// same reference for the same time. Anything else is refused, naming the run and why.
+void checkComparable(const fs::path& bench, const nlohmann::json& b, const fs::path& sim,
+                     const nlohmann::json& s) {
+  for (const auto& [run, summary] : {std::pair{bench, &b}, std::pair{sim, &s}}) {
+    const std::string state = summary->value("state", std::string("(none)"));
+    if (state == "running")
+      throw CommandInputError(run.string() +
+                              ": summary.json says running: the run was killed or is still going");
+    if (state != "finished")
+      throw CommandInputError(run.string() + ": the run " + state + " (" +
+                              summary->value("stop_reason", std::string()) +
+                              "); only runs that finished can be compared");
+  }
+  const double bench_s = b.at("steps_planned").get<double>() * b.at("sample_time_s").get<double>();
+  const double sim_s = s.at("steps_planned").get<double>() * s.at("sample_time_s").get<double>();
+  if (std::abs(bench_s - sim_s) > 1e-9 * std::max(1.0, sim_s))
+    throw CommandInputError(bench.string() + " ran " + std::to_string(bench_s) + " s, " + sim.string() + " " +
+                            std::to_string(sim_s) + " s: not the same experiment");
+  const YAML::Node bench_scenario = loadStrictYamlFile((bench / "scenario.resolved.yaml").string());
+  const YAML::Node sim_scenario = loadStrictYamlFile((sim / "scenario.resolved.yaml").string());
+  if (auto d = firstDifference(bench_scenario["reference"], sim_scenario["reference"], "reference"))
+    throw CommandInputError(bench.string() + " and " + sim.string() + " followed different references (" +
+                            *d + "): not the same experiment");
+}
+
 }  // namespace
 
 int runBenchComparisonCommand(const BenchComparisonOptions& options) {
@@ -67,6 +121,7 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
     for (std::size_t i = 0; i < options.run_folders.size(); i += 2) {
       const fs::path bench = options.run_folders[i], sim = options.run_folders[i + 1];
       const nlohmann::json b = readRunSummary(bench), s = readRunSummary(sim);
+      checkComparable(bench, b, sim, s);
       const std::vector<LoggedStep> steps = readRunLog(bench / "log.csv");
       if (steps.empty()) throw CommandInputError((bench / "log.csv").string() + ": no steps");
       const Eigen::Vector3d sim_tip = position(s, sim);
@@ -89,6 +144,12 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
     return kExitBadInput;
   } catch (const RunDataError& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const StrictYamlError& e) {  // a resolved scenario that cannot be read
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const YAML::Exception& e) {
+    std::cerr << "error: a scenario.resolved.yaml of another shape: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const nlohmann::json::exception& e) {
     std::cerr << "error: a summary.json without the expected fields: " << e.what() << "\n";
