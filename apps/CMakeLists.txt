@@ -45,6 +45,7 @@ add_library(stylet_app STATIC
   emulate/emulate_command.cpp
   command/scenario_batch.cpp
   command/plant_guard.cpp
+  command/start_state_confirmation.cpp
   run/run_command.cpp
   scenario/validate_command.cpp
   plugins/plugins_command.cpp
@@ -87,5 +88,6 @@ stylet_add_test(settings_keys_test scenario/settings_keys_test.cpp stylet_app)
 stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
+stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)
 stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app)

@@ -355,6 +355,35 @@ TEST(BenchCli, CompareCalibrateAndSweepRefuseHardwareWithoutTheFlag) {
   EXPECT_FALSE(fs::exists(dir / "compare")) << "a refused compare claims no folder";
 }
 
+// The bench cannot reset itself: a sweep on it of more than one run is refused unless a person confirms each
+// run's start, and it stops at the first run not confirmed (before, each run began where the last ended).
+TEST(BenchCli, ASweepOnTheBenchStartsEachRunOnlyWhenAPersonConfirms) {
+  const fs::path dir = freshDir("bench_sweep_confirm", true);
+  const std::string sweep =
+      "sweep " + kBench + " --vary controller.horizon=[10,12,14] --allow-hardware" + kShort;
+  const auto refused =
+      runStylet(sweep + " --out " + (dir / "refused").string() + " --set plant.device=/nonexistent/tty");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("cannot reset itself"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("--confirm-start-state"), std::string::npos) << refused.output;
+  EXPECT_EQ(refused.output.find("cannot open"), std::string::npos)
+      << "the device was opened: " << refused.output;
+  Emulator emulator(dir / "emulator");
+  const auto r = test::shell("printf 'yes\\nno\\n' | " + std::string(STYLET_BINARY) + " " + sweep +
+                             " --confirm-start-state --out " + (dir / "sweep").string() +
+                             " --set plant.device=" + emulator.device());
+  emulator.stop();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("run 001 on bench: put the stylet at its start state"), std::string::npos)
+      << r.output;
+  EXPECT_NE(
+      r.output.find("sweep: run 002 not started: the answer was 'no', not yes; the sweep stops here (1 of 3"),
+      std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir / "sweep" / "runs" / "001" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "sweep" / "runs" / "002"));
+}
+
 // With the flag, an open-loop profile on the bench runs through the host's safety layer: the supervisor stops
 // it where it leaves the workspace, and the device ends released.
 TEST(BenchCli, AnAllowedCompareOnTheBenchIsStoppedWhereTheProfileLeavesTheWorkspace) {

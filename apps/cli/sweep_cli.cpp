@@ -14,6 +14,9 @@ void addSweepCommand(CommandLine& cli) {
   sweep.option("--out", o->out_dir, "Output folder").showDefault();
   sweep.flag("--force", o->force, "Run a sweep of more than 10000 combinations");
   addAllowHardwareFlag(sweep, o->allow_hardware);
+  sweep.flag("--confirm-start-state", o->confirm_start_state,
+             "On a plant that cannot reset itself (hardware): before each run, wait for a person to type yes "
+             "on standard input once the stylet is back at its start state");
   sweep.runs([o] { return runSweepCommand(*o); });
 }
 

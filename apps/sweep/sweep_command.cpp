@@ -9,6 +9,7 @@
 
 #include "apps/command/plant_guard.hpp"
 #include "apps/command/scenario_batch.hpp"
+#include "apps/command/start_state_confirmation.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/interruption.hpp"
 #include "apps/io/run_folder.hpp"
@@ -127,6 +128,7 @@ int runSweepCommand(const SweepOptions& options) {
   // they are loaded again one at a time to run, so a large sweep holds one scenario in memory. The plant of
   // each driver a combination names is loaded once: a sweep has no business moving hardware.
   std::string checked_driver;
+  std::map<std::string, bool> driver_resets;  // whether each driver's plant resets itself between runs
   for (std::size_t i = 0; i < *count; ++i) {
     try {
       const Scenario s = loadCombination(options, *grid, i);
@@ -140,6 +142,13 @@ int runSweepCommand(const SweepOptions& options) {
         const LoadedPlant plant = loadScenarioPlant(s);
         if (auto refusal = hardwareRefusal(*plant.plant, "sweep", options.allow_hardware)) {
           std::cerr << "error: " << s.source_file << ": " << *refusal << "\n";
+          return kExitBadInput;
+        }
+        driver_resets[s.plant_driver] = plant.plant->capabilities().can_reset;
+        if (!driver_resets[s.plant_driver] && *count > 1 && !options.confirm_start_state) {
+          std::cerr << "error: " << s.source_file << ": plant.driver " << s.plant_driver
+                    << " cannot reset itself: each run after the first would start where the last left the "
+                       "needle; pass --confirm-start-state to be asked before each run\n";
           return kExitBadInput;
         }
       }
@@ -187,6 +196,14 @@ int runSweepCommand(const SweepOptions& options) {
     for (std::size_t i = 0; i < *count && !interruptionRequested(); ++i) {
       const Scenario s = loadCombination(options, *grid, i);
       const std::string name = runName(i, *count);
+      if (!driver_resets[s.plant_driver]) {  // a person says where the plant starts, every run
+        if (auto refused = confirmStartState(name, s.plant_driver, std::cin, std::cerr)) {
+          std::cerr << "sweep: run " << name << " not started: " << *refused << "; the sweep stops here ("
+                    << i << " of " << *count << " runs done)\n";
+          exit_code = kExitRunStopped;
+          break;
+        }
+      }
       const RunFolder run_folder(out / "runs" / name);
       const RunReport r = [&] {
         LoadedPlugins plugins;

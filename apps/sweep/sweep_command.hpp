@@ -13,6 +13,9 @@ struct SweepOptions {
   std::vector<std::string> variations;  ///< "key=[v1, v2, ...]", see SweepGrid
   std::vector<std::string> overrides;   ///< "key=value", applied to every run
   bool allow_hardware = false;          ///< --allow-hardware: a person means to move a non-simulated plant
+  /// --confirm-start-state: on a plant that cannot reset itself, ask a person (one line of standard input)
+  /// before each run; without it such a sweep of more than one run is refused.
+  bool confirm_start_state = false;
   std::string out_dir;
   bool force = false;  ///< run more than kMaxSweepCombinations combinations
 };
