@@ -91,7 +91,8 @@ struct CameraSensorSettings {
     k.vector3(
         "tracker.channel_weights", [](auto& s) -> auto& { return s.tracker.channel_weights; }, "",
         "RGB decomposition: score = channel_offset + weights . (r, g, b) in 8-bit levels; the default "
-        "scores darkness (a dark needle in a light phantom).");
+        "scores darkness (a dark needle in a light phantom).")
+        .within(-10, 10);
     k.number(
          "tracker.channel_offset", [](auto& s) -> auto& { return s.tracker.channel_offset; }, "8-bit levels",
          "Offset of the score.")
@@ -100,7 +101,7 @@ struct CameraSensorSettings {
          "tracker.threshold", [](auto& s) -> auto& { return s.tracker.threshold; }, "8-bit levels",
          "Pixels scoring above it are needle.")
         .above(0)
-        .atMost(255);
+        .below(255);
     k.integer(
          "tracker.opening_radius_px", [](auto& s) -> auto& { return s.tracker.opening_radius_px; }, "px",
          "Morphological opening of the mask (0: none).")

@@ -15,8 +15,10 @@
 #include <thread>
 #include <vector>
 
+#include "apps/scenario/plugin_keys.hpp"
 #include "hardware/byte_link.hpp"
 #include "tests/cli_helpers.hpp"
+#include "tests/key_range_ends.hpp"
 
 extern char** environ;
 
@@ -51,7 +53,7 @@ std::string readFile(const fs::path& file) {
 // `stylet emulate SCENARIO --pty --log FILE [extra]` in the background, until stop().
 class Emulator {
  public:
-  Emulator(const fs::path& dir, const std::string& extra = "") : dir_(dir) {
+  Emulator(const fs::path& dir, const std::string& extra = "", bool require_device = true) : dir_(dir) {
     fs::create_directories(dir_);
     const bool tcp = extra.find("--tcp") != std::string::npos;
     const std::string line = std::string(STYLET_BINARY) + " emulate " + kBench + (tcp ? "" : " --pty") +
@@ -63,31 +65,48 @@ class Emulator {
     EXPECT_EQ(posix_spawn(&pid_, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
     for (int i = 0; i < 200 && device_.empty(); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      if (!require_device && waitpid(pid_, &status_, WNOHANG) == pid_) {  // it refused its settings
+        pid_ = -1;
+        break;
+      }
       const std::string out = readFile(dir_ / "emulator.out");
       if (out.rfind("device: ", 0) == 0 && out.find('\n') != std::string::npos)
         device_ = out.substr(8, out.find('\n') - 8);
       if (out.rfind("tcp: 127.0.0.1:", 0) == 0 && out.find('\n') != std::string::npos)
         device_ = out.substr(15, out.find('\n') - 15);  // the port
     }
-    EXPECT_FALSE(device_.empty()) << readFile(dir_ / "emulator.err");
+    if (require_device) {
+      EXPECT_FALSE(device_.empty()) << readFile(dir_ / "emulator.err");
+    }
   }
   ~Emulator() { stop(); }
   const std::string& device() const { return device_; }
-  // Ends it (SIGTERM) unless it ended by itself; returns its stderr.
+  // Ends it (SIGTERM) unless it ended by itself; returns its stderr. One that does not end within 10 s of
+  // the signal is killed, and its status says so.
   std::string stop() {
     if (pid_ > 0) {
       kill(pid_, SIGTERM);
-      int status = 0;
-      waitpid(pid_, &status, 0);
+      bool ended = false;
+      for (int i = 0; i < 1000 && !ended; ++i) {
+        ended = waitpid(pid_, &status_, WNOHANG) == pid_;
+        if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      if (!ended) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, &status_, 0);
+      }
       pid_ = -1;
     }
     return readFile(dir_ / "emulator.err");
   }
+  // The wait status once stopped: it exited (0, 2, 130/143 from its own handler), or a signal ended it.
+  int status() const { return status_; }
   fs::path csv() const { return dir_ / "emulator.csv"; }
 
  private:
   fs::path dir_;
   pid_t pid_ = -1;
+  int status_ = 0;
   std::string device_;
 };
 
@@ -353,6 +372,46 @@ TEST(BenchCli, CompareCalibrateAndSweepRefuseHardwareWithoutTheFlag) {
     EXPECT_EQ(r.output.find("cannot open"), std::string::npos) << "the device was opened: " << r.output;
   }
   EXPECT_FALSE(fs::exists(dir / "compare")) << "a refused compare claims no folder";
+}
+
+// Every emulator key and every bench-driver key at each end of its documented range: the emulator refuses
+// the value (exit 2, naming the key) or serves a run that ends with its reason; neither crashes or hangs.
+TEST(BenchCli, EveryEmulatorAndDriverKeyAtTheEndsOfItsRange) {
+  const fs::path dir = freshDir("bench_range_walk", true);
+  int walked = 0;
+  for (const KeySpec& key : documentedScenarioKeys()) {
+    const bool emulator_key = key.path.rfind("emulator.", 0) == 0;
+    if (!emulator_key &&
+        !(key.path.rfind("plant.", 0) == 0 && test::appliesWhen(key, "plant.driver", "bench")))
+      continue;
+    for (const std::string& value : test::rangeEnds(key)) {
+      const fs::path case_dir = dir / std::to_string(walked++);
+      const std::string setting = " --set '" + key.path + "=" + value + "'";
+      const std::string what = key.path + "=" + value;
+      Emulator emulator(case_dir / "emulator", emulator_key ? setting : "", false);
+      if (emulator.device().empty()) {  // refused at start
+        emulator.stop();
+        EXPECT_TRUE(WIFEXITED(emulator.status()) && WEXITSTATUS(emulator.status()) == 2) << what;
+        EXPECT_NE(readFile(case_dir / "emulator" / "emulator.err").find(key.path), std::string::npos) << what;
+        continue;
+      }
+      const auto run = runStylet("run " + kBench + " --out " + (case_dir / "run").string() + kShort +
+                                 " --set duration_s=0.5 --set plant.device=" + emulator.device() + setting);
+      const std::string log = emulator.stop();
+      EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1 || run.exit_code == 2)
+          << what << ": " << run.exit_code << "\n"
+          << run.output;
+      if (fs::exists(case_dir / "run" / "summary.json")) {
+        EXPECT_NE(summary(case_dir / "run")["state"], "running") << what;
+      }
+      const int status = emulator.status();
+      EXPECT_TRUE(WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 143))
+          << what << ": the emulator ended with " << (WIFSIGNALED(status) ? "signal " : "status ")
+          << (WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status)) << "\n"
+          << log;
+    }
+  }
+  EXPECT_GT(walked, 50);
 }
 
 // The bench cannot reset itself: a sweep on it of more than one run is refused unless a person confirms each

@@ -16,7 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "apps/scenario/plugin_keys.hpp"
 #include "tests/cli_helpers.hpp"
+#include "tests/key_range_ends.hpp"
 
 namespace {
 
@@ -340,6 +342,39 @@ TEST(SilentNonsense, BenchCompareRefusesRunsThatDidNotFinishOrAreNotTheSameExper
     EXPECT_EQ(r.exit_code, 2) << state << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
   }
+}
+
+// Every sensor key at each end of its documented range: the run refuses the value (exit 2, saying why) or
+// runs and ends with its state, never a crash, a hang or a summary left "running".
+TEST(KeyRangeWalk, EverySensorKeyAtTheEndsOfItsRange) {
+  const fs::path dir = freshDir("sensor_range_walk");
+  int walked = 0;
+  for (const stylet::KeySpec& key : stylet::documentedScenarioKeys()) {
+    if (key.path.rfind("sensor.", 0) != 0) continue;
+    for (const std::string type : {"gaussian", "camera"}) {
+      if (!stylet::test::appliesWhen(key, "sensor.type", type)) continue;
+      const std::string scenario = type == "camera"
+                                       ? "scenarios/camera/closed_loop_fixed_target_plus_y.yaml"
+                                       : "scenarios/multibody/closed_loop_fixed_target_plus_y.yaml";
+      for (const std::string& value : stylet::test::rangeEnds(key)) {
+        const fs::path out = dir / ("run_" + std::to_string(walked++));
+        const Result r =
+            shell("timeout 300 " + std::string(STYLET_BINARY) + " run " + scenario +
+                  " --set sensor.type=" + type + " --set duration_s=0.2 --set outputs.plots=false --set " +
+                  quoted(key.path + "=" + value) + " --out " + out.string());
+        const std::string what = type + " " + key.path + "=" + value + "\n" + r.output;
+        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 2) << r.exit_code << " " << what;
+        if (r.exit_code == 2) {  // the key, or the one it conflicts with, by file and line
+          EXPECT_NE(r.output.find(scenario + ":"), std::string::npos) << what;
+          EXPECT_NE(r.output.find("sensor."), std::string::npos) << what;
+        }
+        if (fs::exists(out / "summary.json")) {
+          EXPECT_NE(summary(out)["state"], "running") << what;
+        }
+      }
+    }
+  }
+  EXPECT_GT(walked, 40);
 }
 
 TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {

@@ -60,6 +60,10 @@ class HostKeyBuilder {
     key_.atMost(maximum);
     return *this;
   }
+  HostKeyBuilder& below(double maximum) {
+    key_.below(maximum);
+    return *this;
+  }
   HostKeyBuilder& within(double minimum, double maximum) {
     key_.atLeast(minimum).atMost(maximum);
     return *this;
