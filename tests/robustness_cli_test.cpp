@@ -377,6 +377,72 @@ TEST(KeyRangeWalk, EverySensorKeyAtTheEndsOfItsRange) {
   EXPECT_GT(walked, 40);
 }
 
+// The exit codes a user's script may see (docs/architecture.md): anything else is a crash, and 124 here a
+// hang past the minute every one of these inputs is refused or run within.
+bool knownExitCode(int code) { return code == 0 || code == 1 || code == 2 || code == 130 || code == 143; }
+
+// Runs `arguments` under a minute's timeout; its exit code must be a known one, and no summary.json below
+// `out` may say running.
+void expectKnownEnd(const std::string& arguments, const fs::path& out) {
+  const Result r = shell("timeout 60 " + std::string(STYLET_BINARY) + " " + arguments);
+  EXPECT_TRUE(knownExitCode(r.exit_code)) << r.exit_code << ": stylet " << arguments << "\n" << r.output;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(out, ec); it != fs::recursive_directory_iterator(); ++it)
+    if (it->path().filename() == "summary.json") {
+      EXPECT_NE(summary(it->path().parent_path()).value("state", ""), "running") << arguments;
+    }
+}
+
+class EveryBrokenScenario : public ::testing::TestWithParam<const char*> {};
+
+// Each subcommand that reads a scenario, on every file of the broken-scenario corpus.
+TEST_P(EveryBrokenScenario, EndsWithAKnownExitCodeAndNoSummarySayingRunning) {
+  const std::string command = GetParam();
+  const fs::path dir = freshDir("broken_corpus_" + command.substr(0, command.find(' ')));
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator("tests/broken_scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const fs::path out = dir / std::to_string(files++);
+    std::string line = command + " " + quoted(entry.path().string());
+    if (command.rfind("emulate", 0) != 0 && command.rfind("validate", 0) != 0)
+      line += " --out " + out.string();
+    expectKnownEnd(line, out);
+  }
+  EXPECT_GT(files, 70);
+}
+
+INSTANTIATE_TEST_SUITE_P(Subcommands, EveryBrokenScenario,
+                         ::testing::Values("run", "validate", "compare", "calibrate",
+                                           "sweep --vary controller.horizon=[8]",
+                                           "emulate --pty --duration 0.2"));
+
+// The subcommands that read run folders, images and videos, on broken ones of each.
+TEST(ExitCodes, FolderImageAndVideoCommandsOnBrokenInputsEndWithAKnownCode) {
+  const fs::path dir = freshDir("broken_folders");
+  fs::create_directories(dir / "empty");
+  fs::create_directories(dir / "garbage");
+  std::ofstream(dir / "garbage" / "summary.json") << "{\"state\": \"finished\", \"final_error_mm\": [";
+  std::ofstream(dir / "garbage" / "log.csv") << "step,time_s\n1,2,3\n\x01\x02";
+  std::ofstream(dir / "garbage" / "shapes.csv") << "not,a,shape\n";
+  std::ofstream(dir / "garbage" / "scenario.resolved.yaml") << "a: [1, 2\n";
+  std::ofstream(dir / "garbage" / "frame.png") << "\x89PNG\r\n\x1a\n truncated";
+  std::ofstream(dir / "garbage" / "video.mp4") << "ftypisom but nothing else";
+  std::ofstream(dir / "a_file") << "x";
+  const std::string camera = " --camera scenarios/camera/calibrated/bench_cameras.yaml";
+  for (const std::string input : {"empty", "garbage", "a_file", "missing"}) {
+    const std::string in = (dir / input).string();
+    const fs::path out = dir / ("out_" + input);
+    for (const std::string& line :
+         {"video " + in + " --out " + (out / "v.mp4").string(), "summarize " + in + " " + in,
+          "bench-compare " + in + " " + in, "track " + in + camera + " --out " + (out / "t.csv").string(),
+          "track " + in + "/video.mp4" + camera + " --out " + (out / "t.csv").string(),
+          "camera-calibrate --images " + in + " --reference " + in + "/frame.png" +
+              " --reference-corner-mm 0,0,0 --reference-u 1,0,0 --reference-v 0,1,0 --out " +
+              (out / "c.yaml").string()})
+      expectKnownEnd(line, out);
+  }
+}
+
 TEST(BoundedWork, AHugeSweepIsRefusedBeforeAnythingIsLoaded) {
   const fs::path out = freshDir("huge_sweep");
   const std::string values = "[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]";
