@@ -414,6 +414,20 @@ TEST(BenchCli, EveryEmulatorAndDriverKeyAtTheEndsOfItsRange) {
   EXPECT_GT(walked, 50);
 }
 
+// A command lifetime beyond the device's validity bound (2 s) is stopped by the driver before it is sent,
+// naming the key to change, not reported as the device's refusal "beyond the device's limits".
+TEST(BenchCli, ACommandLifetimeBeyondTheDevicesBoundNamesTheKey) {
+  const fs::path dir = freshDir("bench_lifetime", true);
+  Emulator emulator(dir / "emulator");
+  const auto r = runStylet(runOn(emulator, dir / "run", " --set safety.command_lifetime_periods=100"));
+  const std::string emulator_log = emulator.stop();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("beyond the 2.000000 s the device accepts"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lower safety.command_lifetime_periods"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(tensions released, insertion stopped)"), std::string::npos) << r.output;
+  EXPECT_NE(emulator_log.find("refused 0"), std::string::npos) << emulator_log;
+}
+
 // The bench cannot reset itself: a sweep on it of more than one run is refused unless a person confirms each
 // run's start, and it stops at the first run not confirmed (before, each run began where the last ended).
 TEST(BenchCli, ASweepOnTheBenchStartsEachRunOnlyWhenAPersonConfirms) {

@@ -205,6 +205,18 @@ class BenchDriver final : public sdk::Driver {
     const double until_us = std::floor(c.valid_until_s * 1e6);
     command.valid_until_us =
         std::isfinite(until_us) ? static_cast<std::uint64_t>(std::max(0.0, until_us)) : ~std::uint64_t{0};
+    // The firmware refuses a command valid further ahead than its bound; said here with the host's key to
+    // change (the device's refusal only says "beyond the device's limits").
+    if (const auto& latest = session_->latestState();
+        latest && command.valid_until_us > latest->state.device_time_us + SBP_MAX_COMMAND_VALIDITY_US)
+      throw Error(STYLET_INVALID_INPUT,
+                  "write_command: the command is valid " +
+                      std::to_string(
+                          1e-6 * static_cast<double>(command.valid_until_us - latest->state.device_time_us)) +
+                      " s ahead of the device's clock, beyond the " +
+                      std::to_string(1e-6 * SBP_MAX_COMMAND_VALIDITY_US) +
+                      " s the device accepts (SBP_MAX_COMMAND_VALIDITY_US): lower "
+                      "safety.command_lifetime_periods (its lifetime is that many sample periods)");
     const std::uint16_t sequence = guard("write_command", [&] { return session_->sendCommand(command); });
     const double end = monotonicSeconds() + s_.ack_timeout_s;
     for (;;) {
