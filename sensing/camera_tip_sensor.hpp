@@ -89,9 +89,9 @@ struct CameraSensorSettings {
              "Outer radius of the needle as the camera sees it (corrects for its end face).")
         .within(0.01, 10);
     k.vector3(
-        "tracker.channel_weights", [](auto& s) -> auto& { return s.tracker.channel_weights; }, "",
-        "RGB decomposition: score = channel_offset + weights . (r, g, b) in 8-bit levels; the default "
-        "scores darkness (a dark needle in a light phantom).")
+         "tracker.channel_weights", [](auto& s) -> auto& { return s.tracker.channel_weights; }, "",
+         "RGB decomposition: score = channel_offset + weights . (r, g, b) in 8-bit levels; the default "
+         "scores darkness (a dark needle in a light phantom).")
         .within(-10, 10);
     k.number(
          "tracker.channel_offset", [](auto& s) -> auto& { return s.tracker.channel_offset; }, "8-bit levels",
