@@ -173,7 +173,9 @@ std::pair<test::Result, long> runStyletMeasured(const std::string& arguments, co
 }
 
 // The documented bound (docs/camera.md): 150 MB plus 10 bytes for each pixel of the budget.
-long memoryBoundKilobytes(double megapixels) { return 150'000 + static_cast<long>(10'000 * megapixels); }
+[[maybe_unused]] long memoryBoundKilobytes(double megapixels) {
+  return 150'000 + static_cast<long>(10'000 * megapixels);
+}
 
 const std::string kReferencePlacement =
     " --reference-corner-mm 0,0,0 --reference-u 1,0,0 --reference-v 0,1,0";
