@@ -159,7 +159,9 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
   const fs::path dir = freshDir("bench_same_binary", true);
   const auto direct = runStylet("run " + kSimulated + " --out " + (dir / "direct").string() + kShort);
   ASSERT_EQ(direct.exit_code, 0) << direct.output;
-  Emulator emulator(dir / "emulator");
+  // Under the sanitizers a solve can outlast the device's 100 ms watchdog (twice in a row in one CI run): the
+  // watchdog has its own tests, so here the device waits a second there.
+  Emulator emulator(dir / "emulator", kRealTimeBuild ? "" : "--set emulator.device.watchdog_ms=1000");
   const auto bench = runStylet(runOn(emulator, dir / "bench"));
   const std::string emulator_log = emulator.stop();
   ASSERT_EQ(bench.exit_code, 0) << bench.output << emulator_log;
