@@ -60,7 +60,8 @@ target_compile_definitions(camera_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:
                            $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(camera_cli_test stylet)
 target_compile_definitions(robustness_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
-                           STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
+                           STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}"
+                           $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(robustness_cli_test stylet ${STYLET_TEST_PLUGINS})
 target_compile_definitions(cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>" STYLET_PROJECT_VERSION="${PROJECT_VERSION}"
                            STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")

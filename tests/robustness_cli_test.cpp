@@ -347,6 +347,10 @@ TEST(SilentNonsense, BenchCompareRefusesRunsThatDidNotFinishOrAreNotTheSameExper
 // Every sensor key at each end of its documented range: the run refuses the value (exit 2, saying why) or
 // runs and ends with its state, never a crash, a hang or a summary left "running".
 TEST(KeyRangeWalk, EverySensorKeyAtTheEndsOfItsRange) {
+#ifdef STYLET_SANITIZED
+  GTEST_SKIP()
+      << "the camera renders of this walk take 5 minutes under the sanitizers; it runs in the normal build";
+#endif
   const fs::path dir = freshDir("sensor_range_walk");
   int walked = 0;
   for (const stylet::KeySpec& key : stylet::documentedScenarioKeys()) {
