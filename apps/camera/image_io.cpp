@@ -17,10 +17,12 @@ std::optional<std::string> imageSizeProblem(const ImageHeaderSize& image, const 
     if (width_px != w || height_px != h)
       return size(width_px, height_px) + " px; " + limits.required_by + " " + size(w, h);
   }
-  if (width_px * height_px > limits.max_pixels) {
+  // In double: a TIFF may claim 2^32 - 1 by 2^32 - 1 pixels, past what a 64-bit product holds.
+  if (static_cast<double>(width_px) * static_cast<double>(height_px) >
+      static_cast<double>(limits.max_pixels)) {
     char text[160];
     std::snprintf(text, sizeof text, " px (%.1f Mpx) is over the pixel budget of %.1f Mpx (--max-megapixels)",
-                  1e-6 * static_cast<double>(width_px * height_px),
+                  1e-6 * static_cast<double>(width_px) * static_cast<double>(height_px),
                   1e-6 * static_cast<double>(limits.max_pixels));
     return size(width_px, height_px) + text;
   }
