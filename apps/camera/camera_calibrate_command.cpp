@@ -94,12 +94,6 @@ CameraFile calibrateRendered(const CameraCalibrateOptions& o, const Checkerboard
   return file;
 }
 
-std::int64_t pixelBudget(const CameraCalibrateOptions& o) {
-  if (!(o.max_megapixels > 0.0 && o.max_megapixels <= 1000.0))
-    throw CommandInputError("--max-megapixels: expected above 0 and at most 1000");
-  return static_cast<std::int64_t>(o.max_megapixels * 1e6);
-}
-
 CameraFile calibrateImages(const CameraCalibrateOptions& o, const CheckerboardSpec& board) {
   if (o.reference_image.empty())
     throw CommandInputError("--images needs --reference (a view of the board at its known place)");
@@ -117,7 +111,7 @@ CameraFile calibrateImages(const CameraCalibrateOptions& o, const CheckerboardSp
   // Every header is read before any image is decoded: a file over the budget, of another size or not an
   // image is refused at once, not after minutes of board searches.
   ImageReadLimits limits;
-  limits.max_pixels = pixelBudget(o);
+  limits.max_pixels = pixelBudgetFromMegapixels(o.max_megapixels);
   const ImageHeaderSize first = readImageHeaderSize(files.front());
   limits.required_width_height_px = {first.width_px, first.height_px};
   for (const auto& path : files)

@@ -5,6 +5,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "apps/io/command_input_error.hpp"
+
 namespace stylet {
 
 std::optional<std::string> imageSizeProblem(const ImageHeaderSize& image, const ImageReadLimits& limits) {
@@ -27,6 +29,12 @@ std::optional<std::string> imageSizeProblem(const ImageHeaderSize& image, const 
     return size(width_px, height_px) + text;
   }
   return std::nullopt;
+}
+
+std::int64_t pixelBudgetFromMegapixels(double megapixels) {
+  if (!(megapixels > 0.0 && megapixels <= 1000.0))
+    throw CommandInputError("--max-megapixels: expected above 0 and at most 1000");
+  return static_cast<std::int64_t>(megapixels * 1e6);
 }
 
 RgbImage readImageFile(const std::filesystem::path& file, const ImageReadLimits& limits) {

@@ -31,6 +31,9 @@ struct ImageReadLimits {
   std::string required_by = "the camera file says";  ///< who requires that size, for the message
 };
 
+/// The pixel budget of a --max-megapixels value; throws CommandInputError unless 0 < value <= 1000.
+std::int64_t pixelBudgetFromMegapixels(double megapixels);
+
 /// Reads the file's header first and refuses (ImageFileError naming the file and the sizes) an image over
 /// the limits before a decoder allocates for it; throws ImageFileError when it cannot be read as an image.
 RgbImage readImageFile(const std::filesystem::path& file, const ImageReadLimits& limits = {});

@@ -117,10 +117,8 @@ int runTrackCommand(const TrackOptions& o) {
     if (!entry || !ahead || (*ahead - *entry).norm() < 1e-6)
       throw CommandInputError("the camera does not see the insertion direction at the entry point");
     const Eigen::Vector2d behind = *entry - 5000.0 * (*ahead - *entry).normalized();
-    if (!(o.max_megapixels > 0.0 && o.max_megapixels <= 1000.0))
-      throw CommandInputError("--max-megapixels: expected above 0 and at most 1000");
     ImageReadLimits limits;
-    limits.max_pixels = static_cast<std::int64_t>(o.max_megapixels * 1e6);
+    limits.max_pixels = pixelBudgetFromMegapixels(o.max_megapixels);
     limits.required_width_height_px = {camera.intrinsics.width_px, camera.intrinsics.height_px};
     FrameSource source(o, limits);
     std::vector<NamedInput> inputs = {{o.camera_file, "the camera file"}, {o.input, "the input"}};
