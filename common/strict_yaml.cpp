@@ -18,20 +18,33 @@ std::string at(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
-// No scenario or calibration file nests this deep; an alias that refers to its own anchor makes the tree
-// endless, and every later walk over it would never return.
+// No scenario or calibration file nests this deep.
 constexpr int kMaxDepth = 64;
 
-void findDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file,
-                       std::vector<std::string>& problems, int depth = 0) {
-  if (depth > kMaxDepth) {
-    problems.push_back(at(file, node.Mark()) + ": " + path.substr(0, 200) + ": nested deeper than " +
-                       std::to_string(kMaxDepth) + " levels (an alias that contains itself?)");
-    throw StrictYamlError(problems);
-  }
+// The walk over the loaded tree. The event pass has already refused endless trees (an alias inside its own
+// anchor) and trees past kMaxExpandedYamlNodes; the depth limit and the visit budget are a second guard, so
+// that no miscount can make this walk the slow part.
+struct TreeWalk {
+  const std::string& file;
+  std::vector<std::string>& problems;
+  std::uint64_t visited = 0;
+};
+
+[[noreturn]] void refuseTree(TreeWalk& walk, const YAML::Node& node, const std::string& path,
+                             const std::string& what) {
+  walk.problems.push_back(at(walk.file, node.Mark()) + ": " + path.substr(0, 200) + ": " + what);
+  throw StrictYamlError(walk.problems);
+}
+
+void findDuplicateKeys(const YAML::Node& node, const std::string& path, TreeWalk& walk, int depth = 0) {
+  if (depth > kMaxDepth)
+    refuseTree(walk, node, path, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (++walk.visited > kMaxExpandedYamlNodes)
+    refuseTree(walk, node, path,
+               "more than " + std::to_string(kMaxExpandedYamlNodes) + " nodes once its aliases are expanded");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      findDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file, problems, depth + 1);
+      findDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", walk, depth + 1);
     return;
   }
   if (!node.IsMap()) return;
@@ -41,10 +54,10 @@ void findDuplicateKeys(const YAML::Node& node, const std::string& path, const st
     const std::string child = path.empty() ? key : path + "." + key;
     const auto [seen, inserted] = first_line.emplace(key, it->first.Mark().line + 1);
     if (!inserted) {
-      problems.push_back(at(file, it->first.Mark()) + ": " + child + ": duplicate key (first given on line " +
-                         std::to_string(seen->second) + ")");
+      walk.problems.push_back(at(walk.file, it->first.Mark()) + ": " + child +
+                              ": duplicate key (first given on line " + std::to_string(seen->second) + ")");
     }
-    findDuplicateKeys(it->second, child, file, problems, depth + 1);
+    findDuplicateKeys(it->second, child, walk, depth + 1);
   }
 }
 
@@ -52,7 +65,8 @@ void findDuplicateKeys(const YAML::Node& node, const std::string& path, const st
 // on some malformed input (upstream issue 1040, fixed after 0.7), so it is not used. It also counts the nodes
 // the first document holds once every alias is expanded, the way any walk over the loaded tree sees them:
 // a few hundred bytes of nested aliases ("billion laughs") expand to billions of nodes, so the file is
-// refused before anything walks it.
+// refused before anything walks it. An alias inside the node its own anchor names makes the tree endless; it
+// is refused where it stands.
 class DocumentCounter final : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark& mark) override {
@@ -61,9 +75,14 @@ class DocumentCounter final : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    if (documents_ != 1 || too_many_) return;
+    if (documents_ != 1 || too_many_ || self_alias_) return;
+    for (const auto& [open_anchor, nodes_at_start] : open_) {
+      if (anchor != YAML::NullAnchor && open_anchor == anchor) {
+        self_alias_ = mark;
+        return;
+      }
+    }
     const auto size = anchored_size_.find(anchor);
-    // An alias inside its own anchor has no size yet; the walk's depth limit reports it.
     add(mark, size == anchored_size_.end() ? 1 : size->second);
   }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
@@ -86,6 +105,8 @@ class DocumentCounter final : public YAML::EventHandler {
   std::optional<YAML::Mark> tooManyNodesAt() const {
     return too_many_ ? std::optional<YAML::Mark>(too_many_at_) : std::nullopt;
   }
+  /// Where an alias stands inside the node its own anchor names, if one does.
+  const std::optional<YAML::Mark>& aliasInsideItsAnchorAt() const { return self_alias_; }
 
  private:
   void add(const YAML::Mark& mark, std::uint64_t nodes) {
@@ -119,6 +140,7 @@ class DocumentCounter final : public YAML::EventHandler {
   std::vector<std::pair<YAML::anchor_t, std::uint64_t>> open_;
   bool too_many_ = false;
   YAML::Mark too_many_at_ = YAML::Mark::null_mark();
+  std::optional<YAML::Mark> self_alias_;
 };
 
 }  // namespace
@@ -140,7 +162,12 @@ YAML::Node loadStrictYaml(const std::string& text, const std::string& where, con
   try {
     std::istringstream events(text);
     YAML::Parser parser(events);
-    while (counter.documents() < 2 && !counter.tooManyNodesAt() && parser.HandleNextDocument(counter)) {
+    while (counter.documents() < 2 && !counter.tooManyNodesAt() && !counter.aliasInsideItsAnchorAt() &&
+           parser.HandleNextDocument(counter)) {
+    }
+    if (const auto& mark = counter.aliasInsideItsAnchorAt()) {
+      throw StrictYamlError({at(where, *mark) + ": an alias inside the node its own anchor names (the tree "
+                                                "would be endless)"});
     }
     if (const auto mark = counter.tooManyNodesAt()) {
       throw StrictYamlError({at(where, *mark) + ": more than " + std::to_string(kMaxExpandedYamlNodes) +
@@ -154,7 +181,8 @@ YAML::Node loadStrictYaml(const std::string& text, const std::string& where, con
   if (counter.documents() > 1)
     problems.push_back(at(where, counter.secondStart()) + ": a second YAML document; the " + source +
                        " must hold one");
-  findDuplicateKeys(root, "", where, problems);
+  TreeWalk walk{where, problems};
+  findDuplicateKeys(root, "", walk);
   if (!problems.empty()) throw StrictYamlError(problems);
   return root;
 }

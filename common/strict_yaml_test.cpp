@@ -52,8 +52,27 @@ TEST(StrictYaml, TheBoundCountsExpandedNodesNotAliases) {
   EXPECT_NE(refusal(text).find("more than 100000 nodes"), std::string::npos);
 }
 
-TEST(StrictYaml, AnAliasInsideItsOwnAnchorIsStillCaughtByTheDepthLimit) {
-  EXPECT_NE(refusal("a: &loop\n  b: *loop\n").find("nested deeper than 64 levels"), std::string::npos);
+TEST(StrictYaml, AnAliasInsideItsOwnAnchorIsRefusedWhereItStands) {
+  EXPECT_NE(
+      refusal("a: &loop\n  b: *loop\n").find("given:2:6: an alias inside the node its own anchor names"),
+      std::string::npos)
+      << refusal("a: &loop\n  b: *loop\n");
+}
+
+TEST(StrictYaml, AWideSelfReferenceIsRefusedBeforeAnyWalk) {
+  // A fuzzer's find: each level of the endless tree holds 8^5 nodes through other aliases, so a walk that
+  // stops only at its depth limit visits two million nodes first (0.8 s here, 20 s under AddressSanitizer).
+  std::string text = nestedAliases(4, 8);
+  text += "loop: &loop [*l4, *l4, *l4, *l4, *l4, *l4, *l4, *l4, *loop]\n";
+  EXPECT_NE(refusal(text).find("given:6:"), std::string::npos) << refusal(text);
+  EXPECT_NE(refusal(text).find("an alias inside the node its own anchor names"), std::string::npos);
+}
+
+TEST(StrictYaml, NestingDeeperThanTheLimitIsRefused) {
+  const std::string deep = std::string(70, '[') + std::string(70, ']');
+  EXPECT_NE(refusal("a: " + deep + "\n").find("nested deeper than 64 levels"), std::string::npos);
+  const std::string fine = std::string(60, '[') + std::string(60, ']');
+  EXPECT_EQ(refusal("a: " + fine + "\n"), "");
 }
 
 TEST(StrictYaml, DuplicateKeysAndSecondDocumentsAreRefusedInTexts) {
