@@ -95,22 +95,26 @@ void append(std::vector<KeySpec>& all, const Keys& keys) {
 
 }  // namespace
 
-std::vector<KeySpec> hostScenarioKeys() {
-  std::vector<KeySpec> k;
-  append(k, scenarioKeys());
-  append(k, referenceKeys());
-  for (KeySpec& spec : tipSensorKeys()) k.push_back(std::move(spec));
-  append(k, safetyKeys());
-  append(k, emulatorKeys());
-  append(k, calibrationKeys());
-  for (KeySpec& spec : keySpecsOf(compareMappingKeys(), "compare.mapping", "mode", {"open_loop"}))
-    k.push_back(std::move(spec));
-  mergeSharedKeys(k);
-  std::stable_sort(k.begin(), k.end(), [](const KeySpec& a, const KeySpec& b) {
-    return sectionRank(a.path) < sectionRank(b.path);
-  });
-  applyPhysicalRanges(k);
-  return k;
+const std::vector<KeySpec>& hostScenarioKeys() {
+  // Built once: every scenario load (a sweep's or a study's thousands of them) reads the same table.
+  static const std::vector<KeySpec> keys = [] {
+    std::vector<KeySpec> k;
+    append(k, scenarioKeys());
+    append(k, referenceKeys());
+    for (KeySpec& spec : tipSensorKeys()) k.push_back(std::move(spec));
+    append(k, safetyKeys());
+    append(k, emulatorKeys());
+    append(k, calibrationKeys());
+    for (KeySpec& spec : keySpecsOf(compareMappingKeys(), "compare.mapping", "mode", {"open_loop"}))
+      k.push_back(std::move(spec));
+    mergeSharedKeys(k);
+    std::stable_sort(k.begin(), k.end(), [](const KeySpec& a, const KeySpec& b) {
+      return sectionRank(a.path) < sectionRank(b.path);
+    });
+    applyPhysicalRanges(k);
+    return k;
+  }();
+  return keys;
 }
 
 void readHostSettings(const YAML::Node& resolved, Scenario& s) {

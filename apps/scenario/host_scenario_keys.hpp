@@ -17,7 +17,7 @@ namespace stylet {
 struct Scenario;
 
 /// Every host key, in the order a scenario is resolved (a key's condition is resolved before it).
-std::vector<KeySpec> hostScenarioKeys();
+const std::vector<KeySpec>& hostScenarioKeys();
 
 /// Fills the host's settings of `scenario` from its resolved tree, each struct from its own keys.
 void readHostSettings(const YAML::Node& resolved, Scenario& scenario);
