@@ -8,7 +8,7 @@ add_custom_target(stylet_version_source
 
 # Files, folders, helper programs and signals, for every command.
 add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/run_folder.cpp io/sha256.cpp
-  io/output_is_input.cpp)
+  io/output_is_input.cpp io/child_process.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_app_io PUBLIC stylet_checked_output PRIVATE stylet_warnings)
 
@@ -40,6 +40,14 @@ add_library(stylet_app STATIC
   compare/bench_comparison_command.cpp
   sweep/sweep_grid.cpp
   sweep/sweep_command.cpp
+  study/factor_distribution.cpp
+  study/study_definition.cpp
+  study/study_plan.cpp
+  study/run_outcome.cpp
+  study/study_folder.cpp
+  study/study_check.cpp
+  study/study_runner.cpp
+  study/study_command.cpp
   run/scenario_runner.cpp
   emulate/emulated_plant.cpp
   emulate/emulate_command.cpp
@@ -67,6 +75,7 @@ add_library(stylet_cli STATIC
   cli/calibrate_cli.cpp
   cli/compare_cli.cpp
   cli/sweep_cli.cpp
+  cli/study_cli.cpp
   cli/camera_calibrate_cli.cpp
   cli/video_cli.cpp
   cli/track_cli.cpp
@@ -88,6 +97,10 @@ stylet_add_test(settings_keys_test scenario/settings_keys_test.cpp stylet_app)
 stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
+stylet_add_test(factor_distribution_test study/factor_distribution_test.cpp stylet_app)
+stylet_add_test(study_definition_test study/study_definition_test.cpp stylet_app)
+stylet_add_test(study_plan_test study/study_plan_test.cpp stylet_app)
+stylet_add_test(run_outcome_test study/run_outcome_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)
 stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app)

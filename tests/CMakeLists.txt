@@ -1,6 +1,6 @@
 # Deliberately broken plugins and plugins built against other headers, kept out of the real plugin folder.
 set(STYLET_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
-foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;abi3" "3;bad_size" "4;nan_after_3" "5;never_converges")
+foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;abi3" "3;bad_size" "4;nan_after_3" "5;never_converges" "6;aborts_after_3")
   list(GET variant_name 0 variant)
   list(GET variant_name 1 name)
   add_library(stylet_controller_test_${name} MODULE plugins/test_controller_plugin.cpp)
@@ -75,3 +75,8 @@ stylet_add_test(sdk_config_test sdk/config_test.cpp stylet_plugin_sdk)
 add_test(NAME Sdk.ExamplesBuildOutOfTreeAgainstTheInstalledPackageAndRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_examples_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sdk.ExamplesBuildOutOfTreeAgainstTheInstalledPackageAndRun PROPERTIES TIMEOUT 300)
+
+stylet_add_test(study_cli_test study_cli_test.cpp stylet_app)
+target_compile_definitions(study_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+                           STYLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
+add_dependencies(study_cli_test stylet ${STYLET_TEST_PLUGINS})

@@ -9,66 +9,18 @@
 #include <sstream>
 
 #include "common/strict_yaml.hpp"
+#include "common/yaml_file_reader.hpp"
 
 namespace stylet {
 namespace {
 
-class Reader {
+class Reader : public YamlFileReader<CameraFileError> {
  public:
-  Reader(std::string file, YAML::Node root) : file_(std::move(file)), root_(std::move(root)) {}
+  using YamlFileReader::YamlFileReader;
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& what) const {
-    const YAML::Mark mark = node ? node.Mark() : root_.Mark();
-    std::ostringstream text;
-    text << file_;
-    if (mark.line >= 0) text << ':' << mark.line + 1 << ':' << mark.column + 1;
-    text << ": " << key << ": " << what;
-    throw CameraFileError(text.str());
-  }
-  double number(const YAML::Node& map, const std::string& path, const std::string& key) const {
-    const YAML::Node node = map[key];
-    if (!node) fail(map, path + key, "missing; expected a number");
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-      fail(node, path + key,
-           "expected a finite number, got '" + (node.IsScalar() ? node.Scalar() : "a collection") + "'");
-    return value;
-  }
-  int integer(const YAML::Node& map, const std::string& path, const std::string& key) const {
-    const double value = number(map, path, key);
-    if (value != std::floor(value) || std::abs(value) > 1e6)
-      fail(map[key], path + key, "expected a whole number");
-    return static_cast<int>(value);
-  }
-  std::vector<double> numbers(const YAML::Node& map, const std::string& path, const std::string& key,
-                              std::size_t count) const {
-    const YAML::Node node = map[key];
-    if (!node) fail(map, path + key, "missing; expected a list of " + std::to_string(count) + " numbers");
-    if (!node.IsSequence() || node.size() != count)
-      fail(node, path + key, "expected a list of " + std::to_string(count) + " numbers");
-    std::vector<double> values;
-    for (std::size_t i = 0; i < count; ++i) {
-      double value = 0.0;
-      if (!node[i].IsScalar() || !YAML::convert<double>::decode(node[i], value) || !std::isfinite(value))
-        fail(node[i], path + key + "[" + std::to_string(i) + "]", "expected a finite number");
-      values.push_back(value);
-    }
-    return values;
-  }
   Eigen::Vector3d vector3(const YAML::Node& map, const std::string& path, const std::string& key) const {
     const auto v = numbers(map, path, key, 3);
     return {v[0], v[1], v[2]};
-  }
-  void onlyKnownKeys(const YAML::Node& map, const std::string& path,
-                     const std::set<std::string>& known) const {
-    for (const auto& entry : map) {
-      const std::string key = entry.first.Scalar();
-      if (!known.count(key)) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(entry.first, path + key, "unknown key; expected one of " + list);
-      }
-    }
   }
 
   Camera camera(const YAML::Node& node, const std::string& path) const {
@@ -79,7 +31,8 @@ class Reader {
     const std::string p = path + ".";
     Camera camera;
     if (node["name"]) camera.name = node["name"].Scalar();
-    const int width = integer(node, p, "width_px"), height = integer(node, p, "height_px");
+    const int width = static_cast<int>(integer(node, p, "width_px")),
+              height = static_cast<int>(integer(node, p, "height_px"));
     if (width < 16 || height < 16 || width > 8192 || height > 8192)
       fail(node, p + "width_px", "image size must be 16..8192 px");
     if (node["horizontal_fov_deg"]) {
@@ -135,12 +88,13 @@ class Reader {
   }
 
   CameraFile read() const {
-    if (!root_.IsMap()) fail(root_, "(top level)", "expected a mapping with format and cameras");
-    onlyKnownKeys(root_, "", {"format", "cameras"});
-    const YAML::Node format = root_["format"];
+    const YAML::Node& top = root();
+    if (!top.IsMap()) fail(top, "(top level)", "expected a mapping with format and cameras");
+    onlyKnownKeys(top, "", {"format", "cameras"});
+    const YAML::Node format = top["format"];
     if (!format || !format.IsScalar() || format.Scalar() != "stylet-camera/1")
       fail(format, "format", "expected 'format: stylet-camera/1'");
-    const YAML::Node list = root_["cameras"];
+    const YAML::Node list = top["cameras"];
     if (!list || !list.IsSequence() || list.size() < 1 || list.size() > 8)
       fail(list, "cameras", "expected a list of 1 to 8 cameras");
     CameraFile result;
@@ -153,16 +107,12 @@ class Reader {
         onlyKnownKeys(c, path + ".calibration.", {"rms_reprojection_px", "views"});
         if (c["rms_reprojection_px"])
           info.rms_reprojection_px = number(c, path + ".calibration.", "rms_reprojection_px");
-        if (c["views"]) info.views = integer(c, path + ".calibration.", "views");
+        if (c["views"]) info.views = static_cast<int>(integer(c, path + ".calibration.", "views"));
       }
       result.calibration.push_back(info);
     }
     return result;
   }
-
- private:
-  std::string file_;
-  YAML::Node root_;
 };
 
 }  // namespace

@@ -83,6 +83,14 @@ void Subcommand::runs(std::function<int()> body) {
   parts_->app->callback([body = std::move(body), exit_code] { *exit_code = body(); });
 }
 
+Subcommand Subcommand::add(const std::string& name, const std::string& description) {
+  auto parts = std::make_shared<Parts>();
+  parts->app = parts_->app->add_subcommand(name, description);
+  parts->exit_code = parts_->exit_code;
+  parts_->app->require_subcommand(1);
+  return Subcommand(parts);
+}
+
 CommandLine::CommandLine(const std::string& description) : state_(std::make_unique<State>(description)) {
   state_->app.require_subcommand(0, 1);
   state_->app.add_flag("--version", state_->show_version, "Print the version and the git commit, then exit");

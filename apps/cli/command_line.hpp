@@ -39,6 +39,8 @@ class Subcommand {
 
   /// What the subcommand runs when it is chosen; its return value is the exit code.
   void runs(std::function<int()> body);
+  /// A subcommand of this one (`stylet study run`); a command with subcommands needs one of them.
+  Subcommand add(const std::string& name, const std::string& description);
 
  private:
   friend class CommandLine;

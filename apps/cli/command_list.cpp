@@ -8,6 +8,7 @@ void addCommands(CommandLine& cli) {
   addCalibrateCommand(cli);
   addCompareCommand(cli);
   addSweepCommand(cli);
+  addStudyCommand(cli);
   addCameraCalibrateCommand(cli);
   addVideoCommand(cli);
   addTrackCommand(cli);

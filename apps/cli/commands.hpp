@@ -16,6 +16,7 @@ void addValidateCommand(CommandLine& cli);
 void addCalibrateCommand(CommandLine& cli);
 void addCompareCommand(CommandLine& cli);
 void addSweepCommand(CommandLine& cli);
+void addStudyCommand(CommandLine& cli);
 void addCameraCalibrateCommand(CommandLine& cli);
 void addVideoCommand(CommandLine& cli);
 void addTrackCommand(CommandLine& cli);

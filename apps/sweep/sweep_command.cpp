@@ -17,6 +17,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "apps/sweep/sweep_grid.hpp"
 #include "common/checked_output.hpp"
+#include "common/csv_field.hpp"
 #include "plugins/plugin_loader.hpp"
 
 namespace stylet {
@@ -27,14 +28,6 @@ struct RunRow {
   bool has_error = false;  ///< closed loop: the error columns mean something
   double final_error_mm = 0, rms_error_mm = 0, max_error_mm = 0;
 };
-
-// A CSV field, quoted when it holds a separator or a quote (override values such as [0, 10, 120] do).
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 std::string runName(std::size_t index, std::size_t count) {
   const std::size_t width = std::max<std::size_t>(3, std::to_string(count).size());

@@ -4,6 +4,7 @@
 #include <stylet/plugin_api.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace {
 
@@ -34,6 +35,10 @@ stylet_status update(void*, const stylet_measurement*, const double*, uint32_t, 
 #if STYLET_TEST_VARIANT == 4
   static int calls = 0;
   if (++calls > 3) command->bend_rate_rad_per_s[0] = std::nan("");
+#endif
+#if STYLET_TEST_VARIANT == 6
+  static int solves = 0;
+  if (++solves > 3) std::abort();  // a plugin that brings its host process down
 #endif
   return STYLET_OK;
 }

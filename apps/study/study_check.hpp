@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// The checks of a study that need its scenarios: every base scenario loads with the study's overrides, and
+/// with every value each factor can take (each grid value and choice; for a distribution, the smallest and
+/// the largest value its samples draw — key ranges are intervals, so the extremes stand for every draw), and
+/// no scenario drives hardware or calibrates.
+
+#include <string>
+#include <vector>
+
+#include "apps/study/study_plan.hpp"
+
+namespace stylet {
+
+/// Every problem found, each "file:line: what"; empty when the study can run.
+std::vector<std::string> checkStudyScenarios(const StudyPlan& plan);
+
+}  // namespace stylet

@@ -1,0 +1,119 @@
+#include "apps/study/study_definition.hpp"
+
+#include <gtest/gtest.h>
+
+#include "apps/study/study_test_files.hpp"
+
+namespace stylet {
+namespace {
+
+using testing::writeStudy;
+
+std::string refusal(const std::string& name, const std::string& text) {
+  try {
+    readStudyFile(writeStudy(name, text));
+  } catch (const StudyFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kHead = "format: stylet-study/1\nscenarios: [base.yaml]\n";
+
+TEST(StudyDefinition, ReadsGridsDistributionsSamplingReplicatesMetricsAndCriteria) {
+  const StudyDefinition s = readStudyFile(writeStudy("full", kHead + R"(name: robustness
+set: {outputs.plots: false, sensor.type: gaussian}
+seed: 7
+factors:
+  - key: plant.tissue.young_modulus_N_mm2
+    values: [0.05, 0.1, 0.19]
+  - key: sensor.noise_mm
+    distribution: truncated_normal
+    mean: 0.1
+    standard_deviation: 0.05
+    low: 0
+    high: 0.3
+  - key: reference.target_mm
+    values: [[0, 10, 120], [0, -10, 120]]
+sampling: {method: latin_hypercube, samples: 50}
+replicates: {count: 3, seed_keys: [sensor.seed]}
+metrics: [final_error_mm, solve_time_us.median]
+success:
+  final_error_mm: {at_most: 1}
+  state: {equals: finished}
+run_timeout_s: 30
+)"));
+  EXPECT_EQ(s.name, "robustness");
+  EXPECT_EQ(s.scenarios.size(), 1u);
+  EXPECT_TRUE(s.scenarios[0].is_absolute());
+  EXPECT_EQ(s.overrides, (std::vector<std::string>{"outputs.plots=false", "sensor.type=gaussian"}));
+  EXPECT_EQ(readStudyFile(writeStudy("plots", kHead)).overrides,
+            std::vector<std::string>{"outputs.plots=false"});
+  ASSERT_EQ(s.factors.size(), 3u);
+  EXPECT_EQ(s.factors[2].values[0], "[0, 10, 120]");
+  EXPECT_TRUE(s.factors[1].random());
+  EXPECT_EQ(s.factors[1].line, 9);
+  EXPECT_EQ(s.sampling, SamplingMethod::latin_hypercube);
+  EXPECT_EQ(s.gridCombinations(), 6u);
+  EXPECT_EQ(s.runCount(), 6u * 50u * 3u);
+  EXPECT_EQ(s.seed_keys, std::vector<std::string>{"sensor.seed"});
+  EXPECT_EQ(s.success.size(), 2u);
+  EXPECT_EQ(s.run_timeout_s, 30);
+}
+
+TEST(StudyDefinition, BadFilesNameLineColumnAndKey) {
+  EXPECT_NE(refusal("format", "format: stylet-study/2\nscenarios: [base.yaml]\n").find("format"),
+            std::string::npos);
+  EXPECT_NE(refusal("unknown", kHead + "factorz: []\n").find(":3:1: factorz: unknown key"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("noscenario", "format: stylet-study/1\nscenarios: [nope.yaml]\n").find("no such scenario file"),
+      std::string::npos);
+  const std::string bad_distribution =
+      refusal("dist", kHead +
+                          "factors:\n  - {key: a.b, distribution: uniform, low: 2, high: 1}\n"
+                          "sampling: {samples: 3}\n");
+  EXPECT_NE(bad_distribution.find(":4:30: factors[0]: a uniform distribution needs finite low < high"),
+            std::string::npos)
+      << bad_distribution;
+  EXPECT_NE(
+      refusal("kind", kHead + "factors:\n  - {key: a.b, distribution: cauchy}\nsampling: {samples: 3}\n")
+          .find("unknown distribution 'cauchy'"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal("param",
+              kHead +
+                  "factors:\n  - {key: a.b, distribution: normal, mean: 0, standard_deviation: 1, low: 0}\n"
+                  "sampling: {samples: 3}\n")
+          .find("low: not a parameter of a normal distribution"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal("nosampling", kHead + "factors:\n  - {key: a.b, distribution: uniform, low: 0, high: 1}\n")
+          .find("sampling: missing"),
+      std::string::npos);
+  EXPECT_NE(refusal("twice", kHead + "set: {a.b: 1}\nfactors:\n  - {key: a.b, values: [1, 2]}\n")
+                .find("a.b is already given under set"),
+            std::string::npos);
+  EXPECT_NE(refusal("empty", kHead + "factors:\n  - {key: a.b, values: []}\n").find("non-empty list"),
+            std::string::npos);
+  EXPECT_NE(refusal("seedkeys", kHead + "replicates: {count: 3}\n").find("replicates.seed_keys"),
+            std::string::npos);
+  EXPECT_NE(refusal("criterion", kHead + "success: {final_error_mm: {at_most: 1, at_least: 2}}\n")
+                .find("no run could succeed"),
+            std::string::npos);
+}
+
+TEST(StudyDefinition, ABillionCombinationsAreRefusedWithoutWrappingAround) {
+  std::string text = kHead + "factors:\n";
+  for (int f = 0; f < 9; ++f)
+    text += "  - {key: k" + std::to_string(f) + ".x, values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}\n";
+  EXPECT_NE(refusal("billion", text).find("the study plans 1000000000 runs"), std::string::npos)
+      << refusal("billion", text);
+  std::string huge = kHead + "factors:\n";
+  for (int f = 0; f < 30; ++f)
+    huge += "  - {key: k" + std::to_string(f) + ".x, values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}\n";
+  EXPECT_NE(refusal("huge", huge).find("more than 2^64 runs"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stylet

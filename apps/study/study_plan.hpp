@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// The runs a study definition plans, computed on demand from a run's index (a 10^5-run study holds no list
+/// of runs). Index order: scenario, then grid combination (last factor fastest), then sample, then replicate.
+/// Every random number comes from a counter-based generator keyed by (study seed, factor, sample) or (study
+/// seed, sample, replicate): a run's values do not depend on which runs ran before it, on -j, or on a shard.
+/// Samples and replicate seeds are shared across scenarios and grid levels (common random numbers), so a
+/// comparison between levels is not blurred by different draws.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "apps/study/study_definition.hpp"
+
+namespace stylet {
+
+/// Replicate seeds lie below this: the range every seed key of the host takes (sensor.seed: 0 to 10^8).
+constexpr std::uint64_t kMaxReplicateSeed = 100000000;
+
+struct PlannedRun {
+  std::uint64_t index = 0;
+  std::size_t scenario = 0;  ///< index into StudyDefinition::scenarios
+  std::uint64_t sample = 0, replicate = 0;
+  std::vector<std::string> factor_values;  ///< the YAML text of each factor's value, in the factors' order
+  std::uint64_t seed = 0;                  ///< given to every seed key (0 when the study has none)
+  std::vector<std::string> overrides;  ///< the study's, then each factor's, then the seed keys', as key=value
+};
+
+class StudyPlan final {
+ public:
+  explicit StudyPlan(StudyDefinition study);
+
+  const StudyDefinition& study() const { return study_; }
+  std::uint64_t size() const { return study_.runCount(); }
+  PlannedRun run(std::uint64_t index) const;
+
+  /// The u in (0, 1) whose quantile gives factor `factor`'s value in sample `sample`.
+  double uniformFor(std::size_t factor, std::uint64_t sample) const;
+  /// The seed of replicate `replicate` of sample `sample`, below kMaxReplicateSeed.
+  std::uint64_t replicateSeed(std::uint64_t sample, std::uint64_t replicate) const;
+
+ private:
+  StudyDefinition study_;
+  /// Latin hypercube: for each random factor, the stratum of each sample (a seeded permutation).
+  std::vector<std::vector<std::uint32_t>> strata_;
+};
+
+/// A 64-bit mix of the inputs (SplitMix64's finaliser applied in turn); the counter-based generator above.
+std::uint64_t mixedHash(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d);
+
+}  // namespace stylet

@@ -1,0 +1,340 @@
+#include "apps/study/study_runner.hpp"
+
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <list>
+#include <optional>
+#include <thread>
+
+#include "apps/exit_codes.hpp"
+#include "apps/io/child_process.hpp"
+#include "apps/io/interruption.hpp"
+#include "apps/study/run_outcome.hpp"
+#include "apps/study/study_folder.hpp"
+#include "common/checked_output.hpp"
+#include "common/csv_field.hpp"
+
+namespace stylet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A run still going this long after SIGTERM (its own safe stop) is killed.
+constexpr std::chrono::seconds kTerminationGrace{10};
+
+int coreCount() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::filesystem::path thisExecutable() {
+  std::error_code ec;
+  return std::filesystem::read_symlink("/proc/self/exe", ec);
+}
+
+// The metric paths read from a summary: the study's metrics, then each criterion's.
+std::vector<std::string> pathsToRead(const StudyDefinition& study) {
+  std::vector<std::string> paths = study.metrics;
+  for (const auto& c : study.success) paths.push_back(c.metric);
+  return paths;
+}
+
+std::string scenarioLabel(const StudyDefinition& study, std::size_t scenario) {
+  // Relative to the study file: the table reads the same on every machine that holds the study.
+  const std::filesystem::path base = std::filesystem::absolute(study.file).parent_path();
+  return study.scenarios.at(scenario).lexically_relative(base).string();
+}
+
+std::string lastLineOf(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.size() > 300 ? last.substr(0, 300) : last;
+}
+
+// What the run came to, from its exit status and its own summary.
+RunOutcome outcomeOf(const StudyDefinition& study, const std::filesystem::path& dir,
+                     std::optional<int> status, bool timed_out) {
+  RunOutcome o;
+  const std::vector<std::string> paths = pathsToRead(study);
+  const std::optional<SummaryFields> fields = readSummaryFields(dir, paths);
+  std::vector<std::optional<std::string>> values(paths.size());
+  if (fields) values = fields->values;
+  const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+  if (timed_out) {
+    o.state = "timeout";
+    o.reason = "still running after run_timeout_s = " + roundTripText(study.run_timeout_s) + " s";
+  } else if (code == kExitBadInput) {
+    o.state = "bad_input";
+    o.reason = lastLineOf(dir / kStudyRunLogFileName);
+  } else if (code == 130 || code == 143) {
+    o.state = "interrupted";
+    o.reason = code == 130 ? "interrupted by SIGINT" : "interrupted by SIGTERM";
+  } else if ((code == kExitOk || code == kExitRunStopped) && fields && !fields->state.empty() &&
+             fields->state != "running") {
+    o.state = fields->state;
+    o.reason = fields->stop_reason;
+  } else {
+    o.state = fields ? "crashed" : "no_summary";
+    o.reason = "stylet run " + (status ? waitStatusText(*status) : std::string("could not be waited for")) +
+               "; see " + (dir / kStudyRunLogFileName).string();
+  }
+  o.metrics.assign(values.begin(), values.begin() + static_cast<long>(study.metrics.size()));
+  const std::vector<std::optional<std::string>> criteria(
+      values.begin() + static_cast<long>(study.metrics.size()), values.end());
+  const bool ran = o.state == "finished" || o.state == "stopped" || o.state == "failed";
+  o.success = ran && meetsCriteria(study.success, o.state, criteria);
+  return o;
+}
+
+std::string rowText(const StudyDefinition& study, const PlannedRun& run, const RunOutcome& o) {
+  std::string row = std::to_string(run.index) + "," + csvField(scenarioLabel(study, run.scenario)) + "," +
+                    std::to_string(run.sample) + "," + std::to_string(run.replicate) + "," +
+                    std::to_string(run.seed);
+  for (const auto& value : run.factor_values) row += "," + csvField(value);
+  row += "," + o.state + "," + (o.success ? "true" : "false");
+  for (const auto& m : o.metrics) row += "," + csvField(m.value_or(""));
+  row += "," + csvField(o.reason) + "\n";
+  return row;
+}
+
+void writeRowFile(const std::filesystem::path& dir, const std::string& row) {
+  const std::filesystem::path temporary = dir / (std::string(kStudyRowFileName) + ".tmp");
+  CheckedFile file(temporary);
+  file << row;
+  file.close();
+  std::filesystem::rename(temporary, dir / kStudyRowFileName);
+}
+
+// The row a finished run left, or none (to be run).
+std::optional<std::string> finishedRow(const std::filesystem::path& dir) {
+  const std::optional<SummaryFields> fields = readSummaryFields(dir, {});
+  if (!fields || fields->state != "finished") return std::nullopt;
+  std::ifstream in(dir / kStudyRowFileName);
+  std::string row;
+  if (!in || !std::getline(in, row) || row.empty()) return std::nullopt;
+  return row + "\n";
+}
+
+// runs.csv from every run folder's row, in run order, replaced whole (a reader never sees half a table).
+void writeRunsTable(const StudyPlan& plan, const StudyFolder& folder) {
+  const std::filesystem::path temporary = folder.runsTable().string() + ".tmp";
+  {
+    CheckedFile table(temporary);
+    table << runsTableHeader(plan.study());
+    for (std::uint64_t i = 0; i < plan.size(); ++i) {
+      std::ifstream in(folder.runDirectory(i) / kStudyRowFileName);
+      std::string row;
+      if (in && std::getline(in, row) && !row.empty()) table << row << '\n';
+      if (i % 4096 == 4095) table.flush();
+    }
+    table.close();
+  }
+  std::filesystem::rename(temporary, folder.runsTable());
+}
+
+std::string durationText(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e7) return "-";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buffer[32];
+  if (s >= 3600) {
+    std::snprintf(buffer, sizeof(buffer), "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  } else if (s >= 60) {
+    std::snprintf(buffer, sizeof(buffer), "%ldm%02lds", s / 60, s % 60);
+  } else {
+    std::snprintf(buffer, sizeof(buffer), "%lds", s);
+  }
+  return buffer;
+}
+
+class Progress {
+ public:
+  Progress(std::uint64_t total, std::uint64_t skipped, bool bar)
+      : total_(total), done_(skipped), skipped_(skipped), bar_(bar), start_(Clock::now()) {}
+  void ended(const PlannedRun& run, const RunOutcome& o) {
+    ++done_;
+    if (!o.success) ++unsuccessful_;
+    if (o.state != "finished" && o.state != "stopped" && o.state != "failed") ++failed_;
+    if (!bar_) {
+      std::fprintf(stderr, "run %llu %s%s  [%llu/%llu done, %llu failed]\n",
+                   static_cast<unsigned long long>(run.index), o.state.c_str(),
+                   o.reason.empty() ? "" : (": " + o.reason).c_str(), static_cast<unsigned long long>(done_),
+                   static_cast<unsigned long long>(total_), static_cast<unsigned long long>(failed_));
+    }
+    draw(false);
+  }
+  void draw(bool force) {
+    if (!bar_) return;
+    const auto now = Clock::now();
+    if (!force && now - last_draw_ < std::chrono::milliseconds(200)) return;
+    last_draw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done_ - skipped_) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1.0;
+    constexpr int kWidth = 30;
+    const int filled =
+        total_ ? static_cast<int>(kWidth * static_cast<double>(done_) / static_cast<double>(total_)) : kWidth;
+    std::fprintf(stderr, "\r[%s%s] %llu/%llu runs  %llu failed  %llu unsuccessful  %.2f runs/s  ETA %s   ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(),
+                 static_cast<unsigned long long>(done_), static_cast<unsigned long long>(total_),
+                 static_cast<unsigned long long>(failed_), static_cast<unsigned long long>(unsuccessful_),
+                 rate, durationText(eta).c_str());
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (bar_) std::fprintf(stderr, "\n");
+  }
+  std::uint64_t failed() const { return failed_; }
+
+ private:
+  std::uint64_t total_, done_, skipped_, failed_ = 0, unsuccessful_ = 0;
+  bool bar_;
+  Clock::time_point start_, last_draw_{};
+};
+
+struct ActiveRun {
+  PlannedRun run;
+  std::filesystem::path dir;
+  ChildProcess child;
+  Clock::time_point started;
+  std::optional<Clock::time_point> terminated;  ///< when SIGTERM or SIGINT was sent
+  bool timed_out = false;
+};
+
+}  // namespace
+
+std::string runsTableHeader(const StudyDefinition& study) {
+  std::string header = "run,scenario,sample,replicate,seed";
+  for (const auto& f : study.factors) header += "," + csvField(f.key);
+  header += ",state,success";
+  for (const auto& m : study.metrics) header += "," + csvField(m);
+  return header + ",reason\n";
+}
+
+int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
+  const StudyDefinition& study = plan.study();
+  std::optional<StudyFolder> folder;
+  try {
+    folder.emplace(options.out_dir, plan);
+  } catch (const StudyFolderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::filesystem::path program =
+      options.stylet_program.empty() ? thisExecutable() : options.stylet_program;
+  const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : coreCount());
+  installInterruptionHandlers();
+
+  // The runs a stopped study already finished keep their rows; the table starts with them.
+  std::uint64_t skipped = 0;
+  std::optional<CheckedFile> table;
+  try {
+    table.emplace(folder->runsTable());
+    *table << runsTableHeader(study);
+    for (std::uint64_t i = 0; i < plan.size(); ++i) {
+      if (const auto row = finishedRow(folder->runDirectory(i))) {
+        *table << *row;
+        ++skipped;
+      }
+    }
+    table->flush();
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::cerr << "study " << study.name << ": " << plan.size() << " runs";
+  if (skipped) std::cerr << ", " << skipped << " already finished";
+  std::cerr << ", " << jobs << " at a time, into " << folder->path().string() << "\n";
+
+  Progress progress(plan.size(), skipped, options.progress_bar);
+  std::list<ActiveRun> active;
+  std::uint64_t next = 0;
+  bool output_failed = false;
+  const auto timeout = std::chrono::duration<double>(study.run_timeout_s);
+  while (true) {
+    // Start runs while there is room and no stop was asked for.
+    while (!interruptionRequested() && !output_failed && active.size() < jobs && next < plan.size()) {
+      const std::uint64_t index = next++;
+      const std::filesystem::path dir = folder->runDirectory(index);
+      if (finishedRow(dir)) continue;
+      PlannedRun run = plan.run(index);
+      std::vector<std::string> argv = {"stylet", "run", study.scenarios[run.scenario].string(), "--out",
+                                       dir.string()};
+      for (const auto& o : run.overrides) {
+        argv.push_back("--set");
+        argv.push_back(o);
+      }
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      std::filesystem::remove(dir / kStudyRowFileName, ec);
+      try {
+        ChildProcess child(program, argv, dir, dir / kStudyRunLogFileName);
+        active.push_back({std::move(run), dir, std::move(child), Clock::now(), std::nullopt, false});
+      } catch (const ChildProcessError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        output_failed = true;
+      }
+    }
+    if (active.empty()) break;
+    bool any_ended = false;
+    for (auto it = active.begin(); it != active.end();) {
+      const std::optional<int> status = it->child.poll();
+      const auto now = Clock::now();
+      if (!status) {
+        if (!it->terminated && (interruptionRequested() || now - it->started > timeout)) {
+          it->timed_out = !interruptionRequested();
+          it->child.signal(interruptionRequested() ? SIGINT : SIGTERM);  // the run stops safely and says so
+          it->terminated = now;
+        } else if (it->terminated && now - *it->terminated > kTerminationGrace) {
+          it->child.signal(SIGKILL);
+        }
+        ++it;
+        continue;
+      }
+      any_ended = true;
+      const RunOutcome o = outcomeOf(study, it->dir, status, it->timed_out);
+      const std::string row = rowText(study, it->run, o);
+      try {
+        writeRowFile(it->dir, row);
+        *table << row;
+        table->flush();
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        output_failed = true;
+      }
+      progress.ended(it->run, o);
+      it = active.erase(it);
+    }
+    if (!any_ended) {
+      progress.draw(false);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  progress.finish();
+  try {
+    table->close();
+    writeRunsTable(plan, *folder);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunStopped;
+  }
+  if (interruptionRequested()) {
+    std::cerr << "study " << study.name << ": " << interruptionText() << "; run it again to finish it\n";
+    return interruptionExitCode();
+  }
+  if (output_failed) return kExitRunStopped;
+  std::cerr << "study " << study.name << ": results in " << folder->runsTable().string() << "\n";
+  return progress.failed() ? kExitRunStopped : kExitOk;
+}
+
+}  // namespace stylet

@@ -1,0 +1,185 @@
+// `stylet study`: studies whose table does not depend on -j, order or interruptions, that resume, that lose
+// one run (not the study) to a crashing or hung run, and bad study files refused before anything runs.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "tests/cli_helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using ::stylet::test::Result;
+using ::stylet::test::runStylet;
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A folder holding `study` (as study.yaml) and a short closed loop of the paper's geometric model.
+fs::path studyDir(const std::string& name, const std::string& study) {
+  const fs::path dir = ::stylet::test::freshDir("study_" + name, true);
+  std::ofstream(dir / "loop.yaml") << slurp(fs::path(STYLET_SOURCE_DIR) /
+                                            "scenarios/paper/fixed_target_1.yaml")
+                                   << "\n";
+  std::ofstream(dir / "study.yaml") << study;
+  return dir;
+}
+
+// 2 horizons x 4 noise levels x 2 replicates on 30-step runs: 16 runs of a few tens of ms each.
+const std::string kNoiseStudy = R"(format: stylet-study/1
+scenarios: [loop.yaml]
+set: {steps: 30, sensor.type: gaussian}
+factors:
+  - {key: controller.horizon, values: [3, 5]}
+  - {key: sensor.position_noise_std_mm, distribution: log_uniform, low: 0.01, high: 0.5}
+sampling: {method: latin_hypercube, samples: 4}
+replicates: {count: 2, seed_keys: [sensor.seed]}
+success: {final_error_mm: {at_most: 150}}
+)";
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Study, TheTableIsTheSameWhateverTheNumberOfJobs) {
+  const fs::path dir = studyDir("jobs", kNoiseStudy);
+  const Result one =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 1 --out " + (dir / "j1").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const Result two =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 2 --out " + (dir / "j2").string());
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  const std::string table = slurp(dir / "j1/runs.csv");
+  EXPECT_EQ(lines(table), 17u) << table;
+  EXPECT_EQ(table, slurp(dir / "j2/runs.csv"));
+  EXPECT_NE(
+      table.find("run,scenario,sample,replicate,seed,controller.horizon,sensor.position_noise_std_mm,state,"
+                 "success,final_error_mm"),
+      std::string::npos)
+      << table;
+  EXPECT_NE(table.find(",finished,true,"), std::string::npos);
+  // Sharded run folders, each with its resolved scenario carrying the run's values.
+  const std::string resolved = slurp(dir / "j2/runs/0000/0000015/scenario.resolved.yaml");
+  EXPECT_NE(resolved.find("horizon: 5"), std::string::npos) << resolved;
+}
+
+TEST(Study, KilledAndStartedAgainItFinishesWithTheUninterruptedTable) {
+  const fs::path dir = studyDir("resume", kNoiseStudy);
+  const Result whole =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 2 --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  // SIGKILL of the host once a few runs have finished: no chance to tidy up.
+  const pid_t host = fork();
+  if (host == 0) {
+    const std::string out = (dir / "cut").string(), study = (dir / "study.yaml").string();
+    execl(STYLET_BINARY, "stylet", "study", "run", study.c_str(), "-j", "2", "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && lines(slurp(dir / "cut/runs.csv")) < 5)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(host, SIGKILL);
+  int status = 0;
+  waitpid(host, &status, 0);
+  const std::size_t rows_when_killed = lines(slurp(dir / "cut/runs.csv"));
+  ASSERT_GE(rows_when_killed, 5u);
+  ASSERT_LT(rows_when_killed, 17u) << "the study ended before it was killed; make it longer";
+  const Result again =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 2 --out " + (dir / "cut").string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("already finished"), std::string::npos) << again.output;
+  EXPECT_EQ(slurp(dir / "cut/runs.csv"), slurp(dir / "whole/runs.csv"));
+}
+
+TEST(Study, AChangedStudyFileIsRefusedInTheFolderOfTheOldOne) {
+  const fs::path dir = studyDir("changed", kNoiseStudy);
+  ASSERT_EQ(
+      runStylet("study run " + (dir / "study.yaml").string() + " --out " + (dir / "out").string()).exit_code,
+      0);
+  std::ofstream(dir / "study.yaml", std::ios::app) << "seed: 3\n";
+  const Result r =
+      runStylet("study run " + (dir / "study.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("holds the results of another study"), std::string::npos) << r.output;
+}
+
+TEST(Study, ACrashingPluginOrAHungRunCostsThatRunAlone) {
+  const std::string aborts =
+      std::string(STYLET_TEST_PLUGIN_DIR) + "/libstylet_controller_test_aborts_after_3.so";
+  const fs::path dir = studyDir("crash",
+                                "format: stylet-study/1\nscenarios: [bare.yaml]\n"
+                                "factors:\n  - {key: controller.plugin, values: [bilinear_mpc, " +
+                                    aborts + "]}\n");
+  // A scenario that gives the controller no keys of its own: both plugins take it.
+  std::ofstream(dir / "bare.yaml") << "steps: 30\nplant: {driver: geometric, input: virtual}\n"
+                                      "reference: {type: fixed, target_mm: [5, -15, 150]}\n";
+  const Result r =
+      runStylet("study run " + (dir / "study.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string table = slurp(dir / "out/runs.csv");
+  EXPECT_NE(table.find("\n0,bare.yaml,0,0,0,bilinear_mpc,finished,true,"), std::string::npos) << table;
+  EXPECT_NE(table.find(",crashed,false,"), std::string::npos) << table;
+  EXPECT_NE(table.find("SIGABRT"), std::string::npos) << table;
+
+  // A run longer than run_timeout_s is stopped (safely: it gets SIGTERM first) and counted as timed out.
+  const fs::path slow = studyDir("timeout",
+                                 "format: stylet-study/1\nscenarios: [loop.yaml]\n"
+                                 "set: {steps: 100000, realtime.pacing: wall_clock}\nrun_timeout_s: 1\n");
+  const auto start = std::chrono::steady_clock::now();
+  const Result t =
+      runStylet("study run " + (slow / "study.yaml").string() + " --out " + (slow / "out").string());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_EQ(t.exit_code, 1) << t.output;
+  EXPECT_NE(slurp(slow / "out/runs.csv").find(",timeout,false,"), std::string::npos)
+      << slurp(slow / "out/runs.csv");
+  EXPECT_EQ(::stylet::test::summary(slow / "out/runs/0000/0000000")["state"], "interrupted");
+}
+
+TEST(Study, BadStudyFilesAreRefusedWithTheirLineAndNothingRuns) {
+  struct Case {
+    std::string name, body, expected;
+  };
+  const std::string head = "format: stylet-study/1\nscenarios: [loop.yaml]\n";
+  std::string billion = head + "factors:\n";
+  for (int f = 0; f < 9; ++f)
+    billion += "  - {key: controller.position_weight_" + std::to_string(f) +
+               ", values: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}\n";
+  const std::vector<Case> cases = {
+      {"unknown_key", head + "factorz: []\n", "study.yaml:3:1: factorz: unknown key"},
+      {"no_such_key", head + "factors:\n  - {key: plant.no_such_key, values: [1, 2]}\n",
+       "study.yaml:4: factor plant.no_such_key (the first run's values): "},
+      {"out_of_range",
+       head + "set: {sensor.type: gaussian}\nfactors:\n"
+              "  - {key: sensor.position_noise_std_mm, distribution: normal, mean: 0.1, "
+              "standard_deviation: 0.1}\nsampling: {samples: 100}\n",
+       "study.yaml:5: factor sensor.position_noise_std_mm (with sensor.position_noise_std_mm = -"},
+      {"bad_distribution",
+       head + "factors:\n  - {key: controller.horizon, distribution: log_uniform, low: 0, high: 3}\n"
+              "sampling: {samples: 3}\n",
+       "needs finite 0 < low < high"},
+      {"billion", billion, "the study plans 1000000000 runs"},
+  };
+  for (const Case& c : cases) {
+    const fs::path dir = studyDir("bad_" + c.name, c.body);
+    for (const std::string& out : std::vector<std::string>{"", " --out " + (dir / "out").string()}) {
+      const Result r = runStylet("study " + std::string(out.empty() ? "validate " : "run ") +
+                                 (dir / "study.yaml").string() + out);
+      EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.output;
+      EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.name << "\n" << r.output;
+      EXPECT_FALSE(fs::exists(dir / "out")) << c.name;
+    }
+  }
+}
+
+}  // namespace
