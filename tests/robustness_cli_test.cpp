@@ -9,12 +9,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "apps/scenario/plugin_keys.hpp"
 #include "tests/cli_helpers.hpp"
@@ -399,26 +401,46 @@ void expectKnownEnd(const std::string& arguments, const fs::path& out) {
 
 class EveryBrokenScenario : public ::testing::TestWithParam<const char*> {};
 
-// Each subcommand that reads a scenario, on every file of the broken-scenario corpus.
+const char* const kCorpusCommands[] = {"run",
+                                       "validate",
+                                       "compare",
+                                       "calibrate",
+                                       "sweep --vary controller.horizon=[8]",
+                                       "emulate --pty --duration 0.2"};
+
+// Each subcommand that reads a scenario, on every file of the broken-scenario corpus. Under the sanitizers
+// (several times slower) each subcommand takes every third file, offset by its place in the list, so each
+// file still meets two subcommands there; the loader itself reads every file under the sanitizers in
+// ScenarioLoader.EveryBrokenScenarioGivesItsMessage.
 TEST_P(EveryBrokenScenario, EndsWithAKnownExitCodeAndNoSummarySayingRunning) {
   const std::string command = GetParam();
   const fs::path dir = freshDir("broken_corpus_" + command.substr(0, command.find(' ')));
-  int files = 0;
-  for (const auto& entry : fs::directory_iterator("tests/broken_scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
+#ifdef STYLET_SANITIZED
+  constexpr int kStride = 3;
+#else
+  constexpr int kStride = 1;
+#endif
+  const int offset =
+      static_cast<int>(std::find(std::begin(kCorpusCommands), std::end(kCorpusCommands), command) -
+                       std::begin(kCorpusCommands)) %
+      kStride;
+  int files = 0, index = 0;
+  std::vector<fs::path> corpus;
+  for (const auto& entry : fs::directory_iterator("tests/broken_scenarios"))
+    if (entry.path().extension() == ".yaml") corpus.push_back(entry.path());
+  std::sort(corpus.begin(), corpus.end());
+  for (const fs::path& file : corpus) {
+    if (index++ % kStride != offset) continue;
     const fs::path out = dir / std::to_string(files++);
-    std::string line = command + " " + quoted(entry.path().string());
+    std::string line = command + " " + quoted(file.string());
     if (command.rfind("emulate", 0) != 0 && command.rfind("validate", 0) != 0)
       line += " --out " + out.string();
     expectKnownEnd(line, out);
   }
-  EXPECT_GT(files, 70);
+  EXPECT_GT(files, 70 / kStride);
 }
 
-INSTANTIATE_TEST_SUITE_P(Subcommands, EveryBrokenScenario,
-                         ::testing::Values("run", "validate", "compare", "calibrate",
-                                           "sweep --vary controller.horizon=[8]",
-                                           "emulate --pty --duration 0.2"));
+INSTANTIATE_TEST_SUITE_P(Subcommands, EveryBrokenScenario, ::testing::ValuesIn(kCorpusCommands));
 
 // The subcommands that read run folders, images and videos, on broken ones of each.
 TEST(ExitCodes, FolderImageAndVideoCommandsOnBrokenInputsEndWithAKnownCode) {
