@@ -102,6 +102,36 @@ TEST(Study, KilledAndStartedAgainItFinishesWithTheUninterruptedTable) {
   EXPECT_EQ(slurp(dir / "cut/runs.csv"), slurp(dir / "whole/runs.csv"));
 }
 
+TEST(Study, CtrlCStopsTheRunsSafelyWritesTheTableAndTheStudyResumes) {
+  const fs::path dir = studyDir("sigint", kNoiseStudy);
+  const pid_t host = fork();
+  if (host == 0) {
+    const std::string out = (dir / "out").string(), study = (dir / "study.yaml").string();
+    execl(STYLET_BINARY, "stylet", "study", "run", study.c_str(), "-j", "2", "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && lines(slurp(dir / "out/runs.csv")) < 4)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(host, SIGINT);
+  int status = 0;
+  waitpid(host, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string table = slurp(dir / "out/runs.csv");
+  if (lines(table) == 17u) GTEST_SKIP() << "the study ended before the signal";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(table.rfind("run,scenario", 0), 0u) << table;
+  // No run of the study outlives its host.
+  EXPECT_NE(::stylet::test::shell("pgrep -f stylet_cli_test_study_sigin[t]/out").exit_code, 0);
+  const Result again =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 1 --out " + (dir / "out").string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const Result fresh =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 2 --out " + (dir / "fresh").string());
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.output;
+  EXPECT_EQ(slurp(dir / "out/runs.csv"), slurp(dir / "fresh/runs.csv"));
+}
+
 TEST(Study, AChangedStudyFileIsRefusedInTheFolderOfTheOldOne) {
   const fs::path dir = studyDir("changed", kNoiseStudy);
   ASSERT_EQ(
