@@ -48,6 +48,9 @@ add_library(stylet_app STATIC
   study/study_check.cpp
   study/study_runner.cpp
   study/study_command.cpp
+  study/study_statistics.cpp
+  study/runs_table.cpp
+  study/study_report.cpp
   run/scenario_runner.cpp
   emulate/emulated_plant.cpp
   emulate/emulate_command.cpp
@@ -101,6 +104,8 @@ stylet_add_test(factor_distribution_test study/factor_distribution_test.cpp styl
 stylet_add_test(study_definition_test study/study_definition_test.cpp stylet_app)
 stylet_add_test(study_plan_test study/study_plan_test.cpp stylet_app)
 stylet_add_test(run_outcome_test study/run_outcome_test.cpp stylet_app)
+stylet_add_test(study_statistics_test study/study_statistics_test.cpp stylet_app)
+stylet_add_test(runs_table_test study/runs_table_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)
 stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app)

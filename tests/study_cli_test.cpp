@@ -69,6 +69,14 @@ TEST(Study, TheTableIsTheSameWhateverTheNumberOfJobs) {
       std::string::npos)
       << table;
   EXPECT_NE(table.find(",finished,true,"), std::string::npos);
+  // The report: all runs, then each level of the grid factor and quintiles of the drawn one.
+  const Result report = runStylet("study report " + (dir / "j1").string() + " --no-plots");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  const std::string summary = slurp(dir / "j1/study_summary.csv");
+  EXPECT_NE(summary.find("\nall,all,16,16,1,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\ncontroller.horizon,3,8,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\ncontroller.horizon,5,8,"), std::string::npos) << summary;
+  EXPECT_EQ(runStylet("study report " + dir.string()).exit_code, 2);  // not a study folder
   // Sharded run folders, each with its resolved scenario carrying the run's values.
   const std::string resolved = slurp(dir / "j2/runs/0000/0000015/scenario.resolved.yaml");
   EXPECT_NE(resolved.find("horizon: 5"), std::string::npos) << resolved;

@@ -1,5 +1,6 @@
 #include "apps/cli/commands.hpp"
 #include "apps/study/study_command.hpp"
+#include "apps/study/study_report.hpp"
 
 namespace stylet {
 
@@ -21,6 +22,15 @@ void addStudyCommand(CommandLine& cli) {
     run.option("-j,--jobs", o->jobs, "Runs at a time (0: one per core)").range(0, 4096);
     run.option("--out", o->out_dir, "Study folder (default results/studies/NAME)");
     run.runs([o] { return runStudyRunCommand(*o); });
+  }
+  {
+    auto dir = std::make_shared<std::string>();
+    auto no_plots = std::make_shared<bool>(false);
+    Subcommand report = study.add(
+        "report", "Aggregate a study folder: success rates with intervals, metric quantiles, plots");
+    report.option("dir", *dir, "Study folder (written by stylet study run)").required().existingDirectory();
+    report.flag("--no-plots", *no_plots, "Write the summary files only");
+    report.runs([dir, no_plots] { return runStudyReportCommand(*dir, !*no_plots); });
   }
 }
 
