@@ -170,10 +170,11 @@ TEST(Study, ACrashingPluginOrAHungRunCostsThatRunAlone) {
   EXPECT_NE(table.find(",crashed,false,"), std::string::npos) << table;
   EXPECT_NE(table.find("SIGABRT"), std::string::npos) << table;
 
-  // A run longer than run_timeout_s is stopped (safely: it gets SIGTERM first) and counted as timed out.
+  // A run longer than run_timeout_s is stopped (safely: it gets SIGTERM first) and counted as timed out; 4 s
+  // leaves a run under the sanitizers time to start and install its signal handlers.
   const fs::path slow = studyDir("timeout",
                                  "format: stylet-study/1\nscenarios: [loop.yaml]\n"
-                                 "set: {steps: 100000, realtime.pacing: wall_clock}\nrun_timeout_s: 1\n");
+                                 "set: {steps: 100000, realtime.pacing: wall_clock}\nrun_timeout_s: 4\n");
   const auto start = std::chrono::steady_clock::now();
   const Result t =
       runStylet("study run " + (slow / "study.yaml").string() + " --out " + (slow / "out").string());
