@@ -78,7 +78,9 @@ TEST(Cli, EveryShippedScenarioValidates) {
     const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     if (text.find("format: stylet-calibration/1") != std::string::npos) continue;
     if (text.find("format: stylet-camera/1") != std::string::npos) continue;
-    const Result r = runStylet("validate " + entry.path().string());
+    // Study files (scenarios/studies/) are checked by their own command, scenarios and all.
+    const bool study = text.find("format: stylet-study/1") != std::string::npos;
+    const Result r = runStylet((study ? "study validate " : "validate ") + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
   }
 }
