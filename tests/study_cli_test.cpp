@@ -82,24 +82,32 @@ TEST(Study, TheTableIsTheSameWhateverTheNumberOfJobs) {
   EXPECT_NE(resolved.find("horizon: 5"), std::string::npos) << resolved;
 }
 
+// Starts `stylet study run DIR/study.yaml -j 2 --out DIR/OUT`, waits until its runs.csv holds `lines_wanted`
+// lines (at most a minute), sends `signal` and returns the host's wait status.
+int signalStudyHost(const fs::path& dir, const std::string& out_name, std::size_t lines_wanted, int signal) {
+  const pid_t host = fork();
+  if (host == 0) {
+    const std::string out = (dir / out_name).string(), study = (dir / "study.yaml").string();
+    execl(STYLET_BINARY, "stylet", "study", "run", study.c_str(), "-j", "2", "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         lines(slurp(dir / out_name / "runs.csv")) < lines_wanted)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(host, signal);
+  int status = 0;
+  waitpid(host, &status, 0);
+  return status;
+}
+
 TEST(Study, KilledAndStartedAgainItFinishesWithTheUninterruptedTable) {
   const fs::path dir = studyDir("resume", kNoiseStudy);
   const Result whole =
       runStylet("study run " + (dir / "study.yaml").string() + " -j 2 --out " + (dir / "whole").string());
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   // SIGKILL of the host once a few runs have finished: no chance to tidy up.
-  const pid_t host = fork();
-  if (host == 0) {
-    const std::string out = (dir / "cut").string(), study = (dir / "study.yaml").string();
-    execl(STYLET_BINARY, "stylet", "study", "run", study.c_str(), "-j", "2", "--out", out.c_str(), nullptr);
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline && lines(slurp(dir / "cut/runs.csv")) < 5)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(host, SIGKILL);
-  int status = 0;
-  waitpid(host, &status, 0);
+  signalStudyHost(dir, "cut", 5, SIGKILL);
   const std::size_t rows_when_killed = lines(slurp(dir / "cut/runs.csv"));
   ASSERT_GE(rows_when_killed, 5u);
   ASSERT_LT(rows_when_killed, 17u) << "the study ended before it was killed; make it longer";
@@ -112,18 +120,7 @@ TEST(Study, KilledAndStartedAgainItFinishesWithTheUninterruptedTable) {
 
 TEST(Study, CtrlCStopsTheRunsSafelyWritesTheTableAndTheStudyResumes) {
   const fs::path dir = studyDir("sigint", kNoiseStudy);
-  const pid_t host = fork();
-  if (host == 0) {
-    const std::string out = (dir / "out").string(), study = (dir / "study.yaml").string();
-    execl(STYLET_BINARY, "stylet", "study", "run", study.c_str(), "-j", "2", "--out", out.c_str(), nullptr);
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline && lines(slurp(dir / "out/runs.csv")) < 4)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(host, SIGINT);
-  int status = 0;
-  waitpid(host, &status, 0);
+  const int status = signalStudyHost(dir, "out", 4, SIGINT);
   ASSERT_TRUE(WIFEXITED(status));
   const std::string table = slurp(dir / "out/runs.csv");
   if (lines(table) == 17u) GTEST_SKIP() << "the study ended before the signal";
