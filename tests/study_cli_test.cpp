@@ -118,6 +118,33 @@ TEST(Study, KilledAndStartedAgainItFinishesWithTheUninterruptedTable) {
   EXPECT_EQ(slurp(dir / "cut/runs.csv"), slurp(dir / "whole/runs.csv"));
 }
 
+TEST(Study, ARunDoesNotOutliveAHostKilledOutright) {
+  const fs::path dir = studyDir("orphan",
+                                "format: stylet-study/1\nscenarios: [loop.yaml]\n"
+                                "set: {steps: 100000, realtime.pacing: wall_clock}\n");
+  const pid_t host = fork();
+  if (host == 0) {
+    const std::string out = (dir / "out").string(), study = (dir / "study.yaml").string();
+    execl(STYLET_BINARY, "stylet", "study", "run", study.c_str(), "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  const fs::path run = dir / "out/runs/0000/0000000";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && !fs::exists(run / "log.csv"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(host, SIGKILL);
+  int status = 0;
+  waitpid(host, &status, 0);
+  // The kernel sends the run SIGTERM when its host dies: it stops safely and says so.
+  std::string state = "running";
+  const auto stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < stop_deadline && state == "running") {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    state = ::stylet::test::summary(run).value("state", "running");
+  }
+  EXPECT_EQ(state, "interrupted");
+}
+
 TEST(Study, CtrlCStopsTheRunsSafelyWritesTheTableAndTheStudyResumes) {
   const fs::path dir = studyDir("sigint", kNoiseStudy);
   const int status = signalStudyHost(dir, "out", 4, SIGINT);

@@ -1,7 +1,9 @@
 #include "apps/study/study_runner.hpp"
 
+#include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include "apps/io/child_process.hpp"
 #include "apps/io/interruption.hpp"
 #include "apps/study/run_outcome.hpp"
+#include "apps/study/runs_table.hpp"
 #include "apps/study/study_folder.hpp"
 #include "common/checked_output.hpp"
 #include "common/csv_field.hpp"
@@ -115,14 +118,34 @@ void writeRowFile(const std::filesystem::path& dir, const std::string& row) {
   std::filesystem::rename(temporary, dir / kStudyRowFileName);
 }
 
-// The row a finished run left, or none (to be run).
-std::optional<std::string> finishedRow(const std::filesystem::path& dir) {
+// The row a finished run left, or none (to be run): its summary and its row must both say finished (a run
+// that finished just as it was interrupted has a summary that says so and a row that says interrupted).
+std::optional<std::string> finishedRow(const StudyDefinition& study, const std::filesystem::path& dir) {
   const std::optional<SummaryFields> fields = readSummaryFields(dir, {});
   if (!fields || fields->state != "finished") return std::nullopt;
   std::ifstream in(dir / kStudyRowFileName);
   std::string row;
   if (!in || !std::getline(in, row) || row.empty()) return std::nullopt;
+  const auto records = parseCsv(row);
+  const std::size_t state = 5 + study.factors.size();
+  if (records.size() != 1 || records[0].size() <= state || records[0][state] != "finished")
+    return std::nullopt;
   return row + "\n";
+}
+
+// A run of a host that was killed gets SIGTERM from the kernel (ChildProcess) and stops; until its process
+// has ended it still holds its folder's lock. Waits (at most `limit`) for the lock to be free.
+void waitForFolderLock(const std::filesystem::path& dir, std::chrono::seconds limit) {
+  const std::filesystem::path lock = dir / ".stylet.lock";
+  const auto deadline = Clock::now() + limit;
+  while (Clock::now() < deadline) {
+    const int fd = open(lock.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;  // no run ever claimed the folder
+    const bool free = flock(fd, LOCK_EX | LOCK_NB) == 0;
+    close(fd);
+    if (free) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 // runs.csv from every run folder's row, in run order, replaced whole (a reader never sees half a table).
@@ -242,7 +265,7 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
     table.emplace(folder->runsTable());
     *table << runsTableHeader(study);
     for (std::uint64_t i = 0; i < plan.size(); ++i) {
-      if (const auto row = finishedRow(folder->runDirectory(i))) {
+      if (const auto row = finishedRow(study, folder->runDirectory(i))) {
         *table << *row;
         ++skipped;
       }
@@ -266,7 +289,7 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
     while (!interruptionRequested() && !output_failed && active.size() < jobs && next < plan.size()) {
       const std::uint64_t index = next++;
       const std::filesystem::path dir = folder->runDirectory(index);
-      if (finishedRow(dir)) continue;
+      if (finishedRow(study, dir)) continue;
       PlannedRun run = plan.run(index);
       std::vector<std::string> argv = {"stylet", "run", study.scenarios[run.scenario].string(), "--out",
                                        dir.string()};
@@ -276,6 +299,7 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
       }
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
+      waitForFolderLock(dir, kTerminationGrace * 3);
       std::filesystem::remove(dir / kStudyRowFileName, ec);
       try {
         ChildProcess child(program, argv, dir, dir / kStudyRunLogFileName);
