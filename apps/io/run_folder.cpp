@@ -63,6 +63,15 @@ std::size_t utf8Length(const std::string& s, std::size_t i) {
 
 }  // namespace
 
+bool runFolderIsLocked(const std::filesystem::path& dir) {
+  const std::filesystem::path lock = dir / kLockFileName;
+  const int fd = open(lock.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;  // no run holds it (a run removes its lock file when it lets go)
+  const bool locked = flock(fd, LOCK_EX | LOCK_NB) != 0;
+  close(fd);
+  return locked;
+}
+
 bool isResultFileName(const std::string& name) {
   for (std::string_view known : kResultFiles) {
     if (name == known) return true;

@@ -33,6 +33,9 @@ class RunFolder final {
   int lock_fd_ = -1;
 };
 
+/// Whether a stylet process holds `dir` as its run folder right now.
+bool runFolderIsLocked(const std::filesystem::path& dir);
+
 /// The names of every file a stylet command writes into a run folder (logs, tables, plots, scripts).
 bool isResultFileName(const std::string& name);
 

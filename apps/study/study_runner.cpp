@@ -18,6 +18,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/io/child_process.hpp"
 #include "apps/io/interruption.hpp"
+#include "apps/io/run_folder.hpp"
 #include "apps/study/run_outcome.hpp"
 #include "apps/study/runs_table.hpp"
 #include "apps/study/study_folder.hpp"
@@ -136,16 +137,9 @@ std::optional<std::string> finishedRow(const StudyDefinition& study, const std::
 // A run of a host that was killed gets SIGTERM from the kernel (ChildProcess) and stops; until its process
 // has ended it still holds its folder's lock. Waits (at most `limit`) for the lock to be free.
 void waitForFolderLock(const std::filesystem::path& dir, std::chrono::seconds limit) {
-  const std::filesystem::path lock = dir / ".stylet.lock";
   const auto deadline = Clock::now() + limit;
-  while (Clock::now() < deadline) {
-    const int fd = open(lock.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return;  // no run ever claimed the folder
-    const bool free = flock(fd, LOCK_EX | LOCK_NB) == 0;
-    close(fd);
-    if (free) return;
+  while (Clock::now() < deadline && runFolderIsLocked(dir))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
 }
 
 // runs.csv from every run folder's row, in run order, replaced whole (a reader never sees half a table).
