@@ -275,7 +275,9 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(BenchCli, DuplicatedFramesAreHarmlessAndNoCommandIsAppliedTwice) {
   const fs::path dir = freshDir("bench_duplicates", true);
-  Emulator emulator(dir / "emulator", "--fault duplicate_frames@0.5+1.5");
+  // Under the sanitizers a solve can outlast the 100 ms watchdog, which this test is not about.
+  Emulator emulator(dir / "emulator", std::string("--fault duplicate_frames@0.5+1.5") +
+                                          (kRealTimeBuild ? "" : " --set emulator.device.watchdog_ms=1000"));
   const auto run = runStylet(runOn(emulator, dir / "run"));
   const std::string emulator_log = emulator.stop();
   ASSERT_EQ(run.exit_code, 0) << run.output << emulator_log;
@@ -342,10 +344,15 @@ TEST(BenchCli, CtrlCIsASafeStopThatLeavesTheDeviceDisabledNotFaulted) {
 
 TEST(BenchCli, AfterADroppedLinkTheLatchedWatchdogNeedsAPersonsRearm) {
   const fs::path dir = freshDir("bench_rearm", true);
-  Emulator emulator(dir / "emulator", "--fault link_drop@1+0.3");
+  // Under the sanitizers a solve can outlast the device's 100 ms watchdog, and the re-armed run would latch
+  // it again (one CI run did): there the device waits a second and the link stays down long enough to latch
+  // it.
+  Emulator emulator(dir / "emulator", kRealTimeBuild
+                                          ? "--fault link_drop@1+0.3"
+                                          : "--fault link_drop@1+1.5 --set emulator.device.watchdog_ms=1000");
   const auto first = runStylet(runOn(emulator, dir / "first"));
   EXPECT_EQ(first.exit_code, 1) << first.output;
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // the link is back
+  std::this_thread::sleep_for(std::chrono::milliseconds(kRealTimeBuild ? 400 : 1600));  // the link is back
   const auto second = runStylet(runOn(emulator, dir / "second"));
   EXPECT_EQ(second.exit_code, 1) << second.output;
   // The link's loss latched the watchdog or the expiry of the last command, whichever fired first.
