@@ -7,10 +7,21 @@ add_custom_target(stylet_version_source
   COMMENT "Recording the git commit")
 
 # Files, folders, helper programs and signals, for every command.
-add_library(stylet_app_io STATIC io/interruption.cpp io/helper_program.cpp io/run_folder.cpp io/sha256.cpp
+# Uses io/interruption.hpp, implemented by stylet_interruption in the host and by media/forwarded_interruption
+# in stylet-media.so.
+add_library(stylet_app_io STATIC io/helper_program.cpp io/run_folder.cpp io/sha256.cpp
   io/output_is_input.cpp io/child_process.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_app_io PUBLIC stylet_checked_output PRIVATE stylet_warnings)
+# The signal handlers and what arrived: one per process, the host's.
+add_library(stylet_interruption STATIC io/interruption.cpp)
+target_include_directories(stylet_interruption PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_interruption PRIVATE stylet_warnings)
+
+# log.csv read back by column name: for `stylet video` (in stylet-media.so) and `stylet bench-compare`.
+add_library(stylet_run_log STATIC video/run_log.cpp)
+target_include_directories(stylet_run_log PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_run_log PUBLIC stylet_simulation PRIVATE stylet_warnings)
 
 # The camera commands (camera-calibrate, track, video) and image files. OpenCV and OSMesa stay behind these
 # files and the libraries below.
@@ -19,11 +30,32 @@ add_library(stylet_camera_app STATIC
   camera/image_io.cpp
   camera/camera_calibrate_command.cpp
   camera/track_command.cpp
-  video/run_log.cpp
   video/video_command.cpp)
-target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_camera_setup stylet_sensing stylet_shape_frames stylet_video_overlay stylet_video stylet_app_io
+target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_camera_setup stylet_sensing stylet_camera_sensor stylet_shape_frames stylet_video_overlay stylet_video stylet_run_log stylet_app_io
                       PRIVATE ${OpenCV_LIBS} stylet_warnings)
 target_include_directories(stylet_camera_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# What the media module's table names (media/media_module.hpp), for the host's loader and the module.
+set(STYLET_MEDIA_DEFINITIONS STYLET_PROJECT_VERSION="${PROJECT_VERSION}")
+# stylet-media.so: the camera commands and the camera sensor, loaded by the host when a command needs them,
+# so a run without a camera starts without OpenCV, FFmpeg and OSMesa.
+add_library(stylet_media MODULE media/media_module_entry.cpp media/media_fingerprint.cpp media/forwarded_interruption.cpp)
+set_target_properties(stylet_media PROPERTIES PREFIX "" OUTPUT_NAME stylet-media CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(stylet_media PRIVATE ${STYLET_MEDIA_DEFINITIONS})
+target_link_libraries(stylet_media PRIVATE stylet_camera_app stylet_warnings)
+if(NOT STYLET_PLUGIN_ALLOW_UNDEFINED)
+  target_link_options(stylet_media PRIVATE -Wl,--no-undefined)
+endif()
+install(TARGETS stylet_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+
+# The host's side: finds and loads stylet-media.so.
+add_library(stylet_media_loader STATIC media/media_module.cpp media/media_fingerprint.cpp)
+target_compile_definitions(stylet_media_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS}
+  STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}" STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
+target_link_libraries(stylet_media_loader PUBLIC stylet_simulation stylet_camera Eigen3::Eigen stylet_interruption
+                      PRIVATE stylet_warnings ${CMAKE_DL_LIBS})
+target_include_directories(stylet_media_loader PUBLIC ${PROJECT_SOURCE_DIR})
 add_library(stylet_app STATIC
   scenario/scenario_schema.cpp
   scenario/host_scenario_keys.cpp
@@ -65,7 +97,7 @@ add_library(stylet_app STATIC
   summarize/summarize_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_camera_app stylet_app_io yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_sensing stylet_shape_frames stylet_run_log stylet_media_loader stylet_app_io stylet_interruption yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 # The command line: one file per subcommand registers its arguments through cli/command_line.hpp; CLI11 is
@@ -92,7 +124,8 @@ target_link_libraries(stylet_cli PUBLIC stylet_app PRIVATE CLI11::CLI11 stylet_w
 add_executable(stylet stylet_main.cpp)
 target_link_libraries(stylet PRIVATE stylet_cli stylet_warnings)
 # The plugins are runtime dependencies: build them with the command.
-add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody stylet_driver_bench)
+add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody stylet_driver_bench
+                 stylet_media)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
@@ -107,5 +140,5 @@ stylet_add_test(run_outcome_test study/run_outcome_test.cpp stylet_app)
 stylet_add_test(study_statistics_test study/study_statistics_test.cpp stylet_app)
 stylet_add_test(runs_table_test study/runs_table_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
-stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app)
-stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app)
+stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app stylet_camera_app)
+stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app stylet_app_io stylet_interruption)

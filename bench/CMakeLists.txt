@@ -6,5 +6,5 @@ add_executable(stylet_multibody_benchmarks multibody_benchmarks.cpp)
 target_link_libraries(stylet_multibody_benchmarks PRIVATE stylet_multibody benchmark::benchmark stylet_warnings)
 
 add_executable(stylet_camera_benchmarks camera_benchmarks.cpp)
-target_link_libraries(stylet_camera_benchmarks PRIVATE stylet_camera_app stylet_multibody benchmark::benchmark
+target_link_libraries(stylet_camera_benchmarks PRIVATE stylet_camera_app stylet_app_io stylet_interruption stylet_multibody benchmark::benchmark
                       stylet_warnings)

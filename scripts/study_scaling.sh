@@ -55,10 +55,10 @@ cmp -s "$work/robustness_j1/runs.csv" "$work/robustness_j2/runs.csv" && same=ide
 printf 'robustness study, %s runs: -j 1 %s s, -j 2 %s s: speed-up %.2fx; runs.csv %s\n' "$samples" "${wall[1]}" \
   "${wall[2]}" "$(awk -v a="${wall[1]}" -v b="${wall[2]}" 'BEGIN { print a / b }')" "$same"
 
-tiny_study 1000
-for runs in 200 1000; do
+tiny_study 2000
+for runs in 200 2000; do
   status=0
-  /usr/bin/time -f %M -o "$work/memory_$runs" "$stylet" study run "$work/tiny_$runs.yaml" -j 2 \
+  /usr/bin/time -f %M -o "$work/memory_$runs.peak_kB" "$stylet" study run "$work/tiny_$runs.yaml" -j 2 \
     --out "$work/memory_$runs" > "$work/memory_$runs.log" 2>&1 || status=$?
-  printf 'study host peak memory with %s runs: %s kB (exit %s)\n' "$runs" "$(tail -1 "$work/memory_$runs")" "$status"
+  printf 'study host peak memory with %s runs: %s kB (exit %s)\n' "$runs" "$(tail -1 "$work/memory_$runs.peak_kB")" "$status"
 done

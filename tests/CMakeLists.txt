@@ -55,8 +55,9 @@ target_compile_definitions(bench_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:s
                            $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(bench_cli_test stylet)
 find_package(PNG REQUIRED)  # the camera tests write large images row by row
-stylet_add_test(camera_cli_test camera_cli_test.cpp stylet_app PNG::PNG)
+stylet_add_test(camera_cli_test camera_cli_test.cpp stylet_app stylet_camera_app PNG::PNG)
 target_compile_definitions(camera_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+                           STYLET_INSTALLED_MEDIA_MODULE="${STYLET_INSTALL_PLUGIN_DIR}/stylet-media.so"
                            $<$<BOOL:${STYLET_SANITIZE}>:STYLET_SANITIZED>)
 add_dependencies(camera_cli_test stylet)
 target_compile_definitions(robustness_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"

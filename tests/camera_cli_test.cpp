@@ -47,6 +47,34 @@ TEST(CameraCli, ARunThroughTheCameraLogsTheTrackedAndTheTrueTip) {
   EXPECT_NE(row.find(",tracked,"), std::string::npos) << row;
 }
 
+// The camera code lives in stylet-media.so, beside the command: a command without it still runs what needs
+// no camera, and every camera path says what is missing instead of crashing.
+TEST(CameraCli, WithoutItsMediaModuleTheCameraPathsSayWhatIsMissingAndTheRestRuns) {
+  if (fs::exists(fs::path(STYLET_INSTALLED_MEDIA_MODULE)))
+    GTEST_SKIP() << "an installed " << STYLET_INSTALLED_MEDIA_MODULE << " would be found";
+  const fs::path dir = freshDir("camera_no_module");
+  fs::create_directories(dir / "bin");
+  fs::copy_file(STYLET_BINARY, dir / "bin" / "stylet");
+  const std::string lone = (dir / "bin" / "stylet").string() + " ";
+  const std::string missing = "stylet-media.so is not installed";
+  const auto track = test::shell(lone + "track " + dir.string() +
+                                 " --camera scenarios/camera/calibrated/bench_cameras.yaml --out " +
+                                 (dir / "track.csv").string());
+  EXPECT_EQ(track.exit_code, 1) << track.output;
+  EXPECT_NE(track.output.find(missing), std::string::npos) << track.output;
+  const auto video = test::shell(lone + "video " + dir.string());
+  EXPECT_EQ(video.exit_code, 1) << video.output;
+  EXPECT_NE(video.output.find(missing), std::string::npos) << video.output;
+  const auto validate = test::shell(lone + "validate scenarios/camera/closed_loop_fixed_target_plus_y.yaml");
+  EXPECT_EQ(validate.exit_code, 2) << validate.output;
+  EXPECT_NE(validate.output.find("sensor.type"), std::string::npos) << validate.output;
+  EXPECT_NE(validate.output.find(missing), std::string::npos) << validate.output;
+  const auto run = test::shell(lone + "run scenarios/multibody/closed_loop_fixed_target_plus_y.yaml --out " +
+                               (dir / "run").string() + " --set duration_s=0.5 --set outputs.plots=false");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(summary(dir / "run")["state"], "finished");
+}
+
 TEST(CameraCli, APlantWithoutAShapeCannotBeFilmedAndSaysSo) {
   const fs::path out = freshDir("camera_no_shape");
   const auto r = runStylet("run scenarios/examples/minimal_driver_fixed_target.yaml --out " + out.string() +

@@ -1,5 +1,5 @@
-#include "apps/camera/camera_calibrate_command.hpp"
 #include "apps/cli/commands.hpp"
+#include "apps/media/media_module.hpp"
 
 namespace stylet {
 
@@ -29,7 +29,9 @@ void addCameraCalibrateCommand(CommandLine& cli) {
   c.option("--max-megapixels", o->max_megapixels,
            "With --images: refuse image files with more pixels (read from their headers)")
       .showDefault();
-  c.runs([o] { return runCameraCalibrateCommand(*o); });
+  c.runs([o] {
+    return runMediaCommand([&](const MediaModule& m) { return m.run_camera_calibrate_command(*o); });
+  });
 }
 
 }  // namespace stylet

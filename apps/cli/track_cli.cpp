@@ -1,5 +1,5 @@
-#include "apps/camera/track_command.hpp"
 #include "apps/cli/commands.hpp"
+#include "apps/media/media_module.hpp"
 
 namespace stylet {
 
@@ -40,7 +40,7 @@ void addTrackCommand(CommandLine& cli) {
     options.sensor.entry_point_mm = vector3(o->entry_point);
     options.sensor.insertion_direction = vector3(o->insertion);
     options.sensor.tracker.channel_weights = {o->weights[0], o->weights[1], o->weights[2]};
-    return runTrackCommand(options);
+    return runMediaCommand([&](const MediaModule& m) { return m.run_track_command(options); });
   });
 }
 

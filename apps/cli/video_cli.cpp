@@ -1,5 +1,5 @@
 #include "apps/cli/commands.hpp"
-#include "apps/video/video_command.hpp"
+#include "apps/media/media_module.hpp"
 
 namespace stylet {
 
@@ -12,7 +12,7 @@ void addVideoCommand(CommandLine& cli) {
   video.option("--view", o->view, "Which camera of it (1 = top, 2 = side)").showDefault();
   video.option("--fps", o->frames_per_second, "Frame rate (default: real time)");
   video.option("--png", o->png_dir, "Also write every frame as PNG into this folder");
-  video.runs([o] { return runVideoCommand(*o); });
+  video.runs([o] { return runMediaCommand([&](const MediaModule& m) { return m.run_video_command(*o); }); });
 }
 
 }  // namespace stylet

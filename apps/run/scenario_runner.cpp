@@ -7,9 +7,9 @@
 
 #include "apps/io/interruption.hpp"
 #include "apps/io/sha256.hpp"
+#include "apps/media/media_module.hpp"
 #include "apps/run/run_plots.hpp"
 #include "apps/stylet_version.hpp"
-#include "apps/video/video_command.hpp"
 #include "common/checked_output.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "realtime/realtime_setup.hpp"
@@ -375,7 +375,7 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
       VideoOptions video;
       video.run_dir = out_dir.string();
       video.progress = show_progress;
-      makeRunVideo(video);
+      mediaModule().make_run_video(video);
     } catch (const std::exception& e) {
       report.video_problem = e.what();
     }

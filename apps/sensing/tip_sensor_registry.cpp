@@ -1,7 +1,7 @@
 #include "apps/sensing/tip_sensor_registry.hpp"
 
+#include "apps/media/media_module.hpp"
 #include "apps/scenario/settings_keys.hpp"
-#include "sensing/camera_tip_sensor.hpp"
 #include "sensing/gaussian_tip_sensor.hpp"
 #include "sensing/ideal_tip_sensor.hpp"
 
@@ -91,7 +91,17 @@ const std::vector<SensorKind>& sensorKinds() {
           [](const GaussianSensorSettings& s) { return std::make_unique<GaussianTipSensor>(s); }, kNoCheck),
       sensorKind<CameraSensorSettings>(
           "camera", "the bench camera (rendered frames and the tip tracker)",
-          [](const CameraSensorSettings& s) { return makeCameraTipSensor(s); }, checkCameraSensorSettings,
+          [](const CameraSensorSettings& s) { return mediaModule().make_camera_tip_sensor(s); },
+          [](CameraSensorSettings& s, const SensorProblem& problem) {
+            const MediaModule* media = nullptr;
+            try {
+              media = &mediaModule();
+            } catch (const MediaModuleError& e) {
+              problem("sensor.type", e.what());
+              return false;
+            }
+            return media->check_camera_sensor_settings(s, problem);
+          },
           {[](const CameraSensorSettings& s) { return s.max_lost_s; },
            [](const CameraSensorSettings& s) { return s.latency_frames / s.frame_rate_hz; },
            "sensor.latency_frames"}),
