@@ -83,6 +83,8 @@ add_library(stylet_app STATIC
   study/study_statistics.cpp
   study/runs_table.cpp
   study/study_report.cpp
+  study/study_status.cpp
+  study/slurm_submission.cpp
   run/scenario_runner.cpp
   emulate/emulated_plant.cpp
   emulate/emulate_command.cpp
@@ -132,6 +134,7 @@ stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_ap
 stylet_add_test(settings_keys_test scenario/settings_keys_test.cpp stylet_app)
 stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
+stylet_add_test(run_folder_test io/run_folder_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
 stylet_add_test(factor_distribution_test study/factor_distribution_test.cpp stylet_app)
 stylet_add_test(study_definition_test study/study_definition_test.cpp stylet_app)
@@ -139,6 +142,8 @@ stylet_add_test(study_plan_test study/study_plan_test.cpp stylet_app)
 stylet_add_test(run_outcome_test study/run_outcome_test.cpp stylet_app)
 stylet_add_test(study_statistics_test study/study_statistics_test.cpp stylet_app)
 stylet_add_test(runs_table_test study/runs_table_test.cpp stylet_app)
+stylet_add_test(slurm_submission_test study/slurm_submission_test.cpp stylet_app)
+stylet_add_test(study_status_test study/study_status_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app stylet_camera_app)
 stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app stylet_app_io stylet_interruption)

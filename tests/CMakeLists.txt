@@ -81,3 +81,10 @@ stylet_add_test(study_cli_test study_cli_test.cpp stylet_app)
 target_compile_definitions(study_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
                            STYLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
 add_dependencies(study_cli_test stylet ${STYLET_TEST_PLUGINS})
+
+# A job array on a real single-node Slurm that the script starts and stops (root only: skipped otherwise).
+add_test(NAME SlurmStudy.AJobArrayGivesTheLocalTableAndAResubmissionRunsOnlyWhatIsMissing
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm_study_test.sh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmStudy.AJobArrayGivesTheLocalTableAndAResubmissionRunsOnlyWhatIsMissing PROPERTIES
+                     ENVIRONMENT "STYLET=$<TARGET_FILE:stylet>;STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}"
+                     SKIP_RETURN_CODE 77 TIMEOUT 1500)

@@ -245,4 +245,100 @@ TEST(Study, BadStudyFilesAreRefusedWithTheirLineAndNothingRuns) {
   }
 }
 
+// Three shards' hosts at once on one folder (as a job array's tasks on a shared file system): each claims
+// its own runs, and the last to end merges every row into the whole study's table.
+TEST(Study, ShardsRunTogetherIntoOneFolderAndGiveTheWholeStudysTable) {
+  const fs::path dir = studyDir("shards", kNoiseStudy);
+  const std::string study = (dir / "study.yaml").string();
+  const Result whole = runStylet("study run " + study + " -j 2 --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  std::string line = "";
+  for (int shard = 0; shard < 3; ++shard)
+    line += std::string(STYLET_BINARY) + " study run " + study + " -j 1 --out " + (dir / "sharded").string() +
+            " --shard " + std::to_string(shard) + "/3 > " +
+            (dir / ("shard" + std::to_string(shard))).string() + ".log 2>&1 & ";
+  const Result together = ::stylet::test::shell(line + "wait");
+  ASSERT_EQ(together.exit_code, 0) << together.output;
+  for (int shard = 0; shard < 3; ++shard)
+    EXPECT_TRUE(fs::exists(dir / "sharded/shards" / ("shard-" + std::to_string(shard) + "-of-3.csv")));
+  EXPECT_EQ(slurp(dir / "sharded/runs.csv"), slurp(dir / "whole/runs.csv"));
+  const Result status = runStylet("study status " + (dir / "sharded").string());
+  EXPECT_EQ(status.exit_code, 0) << status.output;
+  EXPECT_NE(status.output.find("with a result  16 (finished 16)"), std::string::npos) << status.output;
+  // A lost run: the status says so, and that nothing is going that would bring it back.
+  fs::remove_all(dir / "sharded/runs/0000/0000005");
+  const Result missing = runStylet("study status " + (dir / "sharded").string());
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("not run        1"), std::string::npos) << missing.output;
+  EXPECT_EQ(runStylet("study status " + dir.string()).exit_code, 2);  // not a study folder
+}
+
+TEST(Study, AShardOutOfRangeOrMalformedIsRefusedBeforeAnythingRuns) {
+  const fs::path dir = studyDir("bad_shard", kNoiseStudy);
+  for (const std::string shard : {"3/3", "0/17", "0/0", "1/", "a/3", "-1/3", "2"}) {
+    const Result r = runStylet("study run " + (dir / "study.yaml").string() + " --out " +
+                               (dir / "out").string() + " --shard " + shard);
+    EXPECT_EQ(r.exit_code, 2) << shard << "\n" << r.output;
+    EXPECT_NE(r.output.find("--shard"), std::string::npos) << shard << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << shard;
+  }
+}
+
+// sbatch and squeue stand-ins on PATH: what `study submit` asks of Slurm, and what `study status` reads
+// back. (scripts/slurm_study_test.sh does the same against a real Slurm.)
+TEST(Study, SubmitAsksSlurmForAJobArrayOfTheShardsThatAreNotDone) {
+  const fs::path dir = studyDir("submit", kNoiseStudy);
+  fs::create_directories(dir / "bin");
+  std::ofstream(dir / "bin/sbatch") << "#!/bin/sh\nprintf '%s\\n' \"$@\" > "
+                                    << (dir / "sbatch_args.txt").string() << "\necho '4242;cluster'\n";
+  std::ofstream(dir / "bin/squeue") << "#!/bin/sh\nprintf 'PENDING\\nPENDING\\nRUNNING\\n'\n";
+  fs::permissions(dir / "bin/sbatch", fs::perms::owner_all);
+  fs::permissions(dir / "bin/squeue", fs::perms::owner_all);
+  const std::string path = "PATH=" + (dir / "bin").string() + ":$PATH ";
+  const std::string submit = path + STYLET_BINARY + " study submit " + (dir / "study.yaml").string() +
+                             " --out " + (dir / "out").string();
+  EXPECT_EQ(::stylet::test::shell(submit + " --runs-per-task 5").exit_code, 2);  // no scheduler named
+  const Result r = ::stylet::test::shell(submit +
+                                         " --slurm --runs-per-task 5 --max-parallel 2 --partition short "
+                                         "--time 0:10:00");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("submitted job 4242, 4 of 4 array task(s)"), std::string::npos) << r.output;
+  const std::string args = slurp(dir / "sbatch_args.txt");
+  for (const std::string& expected : std::vector<std::string>{
+           "--parsable\n", "--array=0-3%2\n", "--partition=short\n", "--time=0:10:00\n",
+           "--cpus-per-task=1\n", "--output=" + (dir / "out/slurm/task-%A_%a.log").string() + "\n",
+           (dir / "out/slurm/submit-1.sbatch").string() + "\n"})
+    EXPECT_NE(args.find(expected), std::string::npos) << expected << " in\n" << args;
+  EXPECT_EQ(slurp(dir / "out/slurm/jobs.txt"), "4242 submit-1.sbatch 0-3\n");
+  const Result queued =
+      ::stylet::test::shell(path + STYLET_BINARY + " study status " + (dir / "out").string());
+  EXPECT_EQ(queued.exit_code, 3) << queued.output;  // still going
+  EXPECT_NE(queued.output.find("3 task(s) in the queue (PENDING 2, RUNNING 1)"), std::string::npos)
+      << queued.output;
+  // The script as the array's tasks run it: four shards, then the whole table, and nothing left to submit.
+  for (int task = 0; task < 4; ++task) {
+    const Result t = ::stylet::test::shell("SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " bash " +
+                                           (dir / "out/slurm/submit-1.sbatch").string());
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+  }
+  const Result whole =
+      runStylet("study run " + (dir / "study.yaml").string() + " --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  EXPECT_EQ(slurp(dir / "out/runs.csv"), slurp(dir / "whole/runs.csv"));
+  const Result again = ::stylet::test::shell(submit + " --slurm --runs-per-task 5");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("nothing to submit"), std::string::npos) << again.output;
+  // One run lost: only its shard goes back; a refusing sbatch is an error with its own words.
+  fs::remove_all(dir / "out/runs/0000/0000012");
+  ASSERT_EQ(::stylet::test::shell(submit + " --slurm --runs-per-task 5").exit_code, 0);
+  EXPECT_NE(slurp(dir / "sbatch_args.txt").find("--array=3\n"), std::string::npos);
+  std::ofstream(dir / "bin/sbatch")
+      << "#!/bin/sh\necho 'sbatch: error: invalid partition name' >&2\nexit 1\n";
+  const Result refused = ::stylet::test::shell(submit + " --slurm --partition nope");
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_NE(refused.output.find("sbatch: error: invalid partition name"), std::string::npos)
+      << refused.output;
+  EXPECT_EQ(lines(slurp(dir / "out/slurm/jobs.txt")), 2u);
+}
+
 }  // namespace

@@ -88,6 +88,11 @@ void ChildProcess::signal(int signal) const {
   if (pid_ > 0 && !ended_) ::kill(-pid_, signal);
 }
 
+std::filesystem::path thisExecutable() {
+  std::error_code ec;
+  return std::filesystem::read_symlink("/proc/self/exe", ec);
+}
+
 std::string waitStatusText(int status) {
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) {

@@ -43,6 +43,9 @@ class ChildProcess final {
   bool ended_ = false;
 };
 
+/// The running executable's path (/proc/self/exe), or empty when it cannot be read.
+std::filesystem::path thisExecutable();
+
 /// "exited with status N" or "was killed by signal N (SIGSEGV)".
 std::string waitStatusText(int status);
 

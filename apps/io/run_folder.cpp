@@ -94,7 +94,8 @@ std::string runNameProblem(const std::string& name) {
   return {};
 }
 
-RunFolder::RunFolder(const std::filesystem::path& dir) : dir_(dir) {
+RunFolder::RunFolder(const std::filesystem::path& dir, FolderClaim claim)
+    : dir_(dir), remove_lock_file_(claim == FolderClaim::exclusive) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
     throw RunFolderError(dir.string() + ": exists and is not a folder");
@@ -104,15 +105,18 @@ RunFolder::RunFolder(const std::filesystem::path& dir) : dir_(dir) {
   lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
     throw RunFolderError(dir.string() + ": cannot write into the folder: " + std::strerror(errno));
-  if (flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+  if (flock(lock_fd_, (claim == FolderClaim::exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
     const int error = errno;
     close(lock_fd_);
     lock_fd_ = -1;
-    throw RunFolderError(dir.string() +
-                         (error == EWOULDBLOCK
-                              ? ": another stylet run is writing into this folder"
-                              : ": cannot lock the folder: " + std::string(std::strerror(error))));
+    const std::string holder = claim == FolderClaim::exclusive
+                                   ? ": another stylet run is writing into this folder"
+                                   : ": a stylet process that holds it alone is writing into this folder";
+    throw RunFolderError(
+        dir.string() +
+        (error == EWOULDBLOCK ? holder : ": cannot lock the folder: " + std::string(std::strerror(error))));
   }
+  if (claim == FolderClaim::shared) return;
   std::vector<std::filesystem::path> earlier;
   for (auto it = std::filesystem::directory_iterator(dir, ec);
        !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
@@ -125,14 +129,15 @@ RunFolder::RunFolder(const std::filesystem::path& dir) : dir_(dir) {
   }
 }
 
-RunFolder::RunFolder(RunFolder&& other) noexcept : dir_(std::move(other.dir_)), lock_fd_(other.lock_fd_) {
+RunFolder::RunFolder(RunFolder&& other) noexcept
+    : dir_(std::move(other.dir_)), lock_fd_(other.lock_fd_), remove_lock_file_(other.remove_lock_file_) {
   other.lock_fd_ = -1;
 }
 
 RunFolder::~RunFolder() {
   if (lock_fd_ < 0) return;
   std::error_code ec;
-  std::filesystem::remove(dir_ / kLockFileName, ec);
+  if (remove_lock_file_) std::filesystem::remove(dir_ / kLockFileName, ec);
   close(lock_fd_);
 }
 

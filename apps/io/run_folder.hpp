@@ -16,10 +16,15 @@ class RunFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How a folder is held: by one process alone (a run: the earlier run's result files are removed), or by
+/// several that share it (the shards of a study, each on runs of its own; nothing is removed). Either refuses
+/// the other.
+enum class FolderClaim { exclusive, shared };
+
 class RunFolder final {
  public:
   /// Throws RunFolderError.
-  explicit RunFolder(const std::filesystem::path& dir);
+  explicit RunFolder(const std::filesystem::path& dir, FolderClaim claim = FolderClaim::exclusive);
   ~RunFolder();
   RunFolder(RunFolder&& other) noexcept;
   RunFolder(const RunFolder&) = delete;
@@ -31,6 +36,7 @@ class RunFolder final {
  private:
   std::filesystem::path dir_;
   int lock_fd_ = -1;
+  bool remove_lock_file_ = true;  ///< exclusive: no one else holds it; shared: others may still
 };
 
 /// Whether a stylet process holds `dir` as its run folder right now.

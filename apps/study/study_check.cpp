@@ -1,6 +1,7 @@
 #include "apps/study/study_check.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <map>
 #include <optional>
 
@@ -99,6 +100,18 @@ std::vector<std::string> checkStudyScenarios(const StudyPlan& plan) {
     }
   }
   return problems;
+}
+
+std::optional<StudyPlan> checkedStudyPlan(const std::string& study_file) {
+  try {
+    StudyPlan plan(readStudyFile(study_file));
+    const std::vector<std::string> problems = checkStudyScenarios(plan);
+    if (problems.empty()) return plan;
+    for (const auto& p : problems) std::cerr << "error: " << p << "\n";
+  } catch (const StudyFileError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
+  return std::nullopt;
 }
 
 }  // namespace stylet

@@ -5,6 +5,7 @@
 /// the largest value its samples draw — key ranges are intervals, so the extremes stand for every draw), and
 /// no scenario drives hardware or calibrates.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,5 +15,8 @@ namespace stylet {
 
 /// Every problem found, each "file:line: what"; empty when the study can run.
 std::vector<std::string> checkStudyScenarios(const StudyPlan& plan);
+
+/// The study file read, planned and checked, or nothing (each problem printed on standard error).
+std::optional<StudyPlan> checkedStudyPlan(const std::string& study_file);
 
 }  // namespace stylet

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// `stylet study validate STUDY` and `stylet study run STUDY [-j N] [--out DIR]`.
+/// `stylet study validate STUDY` and `stylet study run STUDY [-j N] [--out DIR] [--shard I/N]`.
 
 #include <string>
 
@@ -10,6 +10,7 @@ struct StudyCommandOptions {
   std::string study_file;
   std::string out_dir;  ///< empty: results/studies/NAME
   int jobs = 0;         ///< 0: one per core
+  std::string shard;    ///< "I/N": run shard I (0-based) of N alone; empty: the whole study
 };
 
 /// Reads and checks the study without running it; prints what it plans. Exit 0 or 2.

@@ -1,19 +1,28 @@
 #include "apps/study/study_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "apps/io/sha256.hpp"
+#include "apps/study/runs_table.hpp"
 #include "common/checked_output.hpp"
 
 namespace stylet {
 namespace {
 
-RunFolder claim(const std::filesystem::path& dir) {
+constexpr const char* kRunClaimFileName = ".stylet-study-claim.lock";
+
+RunFolder claim(const std::filesystem::path& dir, FolderClaim how) {
   try {
-    return RunFolder(dir);
+    return RunFolder(dir, how);
   } catch (const RunFolderError& e) {
     throw StudyFolderError(e.what());
   }
@@ -43,45 +52,118 @@ std::string studyFingerprint(const StudyDefinition& study) {
   return sha256Hex(reinterpret_cast<const std::uint8_t*>(all.data()), all.size());
 }
 
-StudyFolder::StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan) : folder_(claim(dir)) {
+std::size_t rowStateColumn(const StudyDefinition& study) { return 5 + study.factors.size(); }
+
+StudyFolder::StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan, FolderClaim how)
+    : folder_(claim(dir, how)) {
   const std::string fingerprint = studyFingerprint(plan.study());
   const std::filesystem::path record = path() / "study.json";
+  // Written whole under another name, then linked into place: of the shards that start at once, one
+  // creates the record and the others find it complete.
   std::error_code ec;
-  if (std::filesystem::exists(record, ec)) {
-    nlohmann::json earlier;
+  if (!std::filesystem::exists(record, ec)) {
+    const nlohmann::json out = {{"format", "stylet-study-folder/1"},
+                                {"study", plan.study().name},
+                                {"study_file", std::filesystem::absolute(plan.study().file).string()},
+                                {"fingerprint", fingerprint},
+                                {"runs", plan.size()},
+                                {"state_column", rowStateColumn(plan.study())}};
+    const std::filesystem::path temporary =
+        path() / ("study.json." + std::to_string(static_cast<long>(getpid())) + ".tmp");
     try {
-      std::ifstream in(record);
-      earlier = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw StudyFolderError(record.string() + ": not a study record: " + e.what());
-    }
-    if (!earlier.is_object() || earlier.value("fingerprint", "") != fingerprint) {
-      throw StudyFolderError(path().string() + " holds the results of another study, or of " +
-                             plan.study().file.string() +
-                             " before it or one of its scenarios changed: give another --out, or remove the "
-                             "folder to start again");
-    }
-    return;
-  }
-  nlohmann::json out = {{"format", "stylet-study-folder/1"},
-                        {"study", plan.study().name},
-                        {"study_file", std::filesystem::absolute(plan.study().file).string()},
-                        {"fingerprint", fingerprint},
-                        {"runs", plan.size()}};
-  try {
-    CheckedFile file(record);
-    file << out.dump(2) << "\n";
-    file.close();
-    const std::filesystem::path copy = path() / "study.yaml";
-    if (!std::filesystem::exists(copy, ec) || !std::filesystem::equivalent(copy, plan.study().file, ec))
+      CheckedFile file(temporary);
+      file << out.dump(2) << "\n";
+      file.close();
+      const std::filesystem::path copy = temporary.string() + ".yaml";
       std::filesystem::copy_file(plan.study().file, copy, std::filesystem::copy_options::overwrite_existing);
-  } catch (const std::exception& e) {
-    throw StudyFolderError(e.what());
+      std::filesystem::rename(copy, path() / "study.yaml");
+    } catch (const std::exception& e) {
+      throw StudyFolderError(e.what());
+    }
+    const bool linked = link(temporary.c_str(), record.c_str()) == 0;
+    const int error = errno;
+    std::filesystem::remove(temporary, ec);
+    if (!linked && error != EEXIST)
+      throw StudyFolderError(record.string() + ": cannot be written: " + std::strerror(error));
+    if (linked) return;
+  }
+  if (readStudyRecord(path()).fingerprint != fingerprint) {
+    throw StudyFolderError(path().string() + " holds the results of another study, or of " +
+                           plan.study().file.string() +
+                           " before it or one of its scenarios changed: give another --out, or remove the "
+                           "folder to start again");
   }
 }
 
 std::filesystem::path StudyFolder::runDirectory(std::uint64_t index) const {
-  return path() / "runs" / padded(index / 1000, 4) / padded(index, 7);
+  return studyRunDirectory(path(), index);
+}
+
+std::filesystem::path studyRunDirectory(const std::filesystem::path& study_dir, std::uint64_t index) {
+  return study_dir / "runs" / padded(index / 1000, 4) / padded(index, 7);
+}
+
+StudyRecord readStudyRecord(const std::filesystem::path& study_dir) {
+  const std::filesystem::path file = study_dir / "study.json";
+  nlohmann::json json;
+  try {
+    std::ifstream in(file);
+    if (!in) throw StudyFolderError(file.string() + ": cannot be read (not a study folder?)");
+    json = nlohmann::json::parse(in);
+    if (!json.is_object() || json.value("format", "") != "stylet-study-folder/1")
+      throw StudyFolderError(file.string() + ": not a study record (format: stylet-study-folder/1)");
+    StudyRecord record;
+    record.study = json.at("study").get<std::string>();
+    record.study_file = json.at("study_file").get<std::string>();
+    record.fingerprint = json.at("fingerprint").get<std::string>();
+    record.runs = json.at("runs").get<std::uint64_t>();
+    record.state_column = json.value("state_column", std::size_t{0});  // 0: written before 0.11
+    return record;
+  } catch (const nlohmann::json::exception& e) {
+    throw StudyFolderError(file.string() + ": not a study record: " + e.what());
+  }
+}
+
+std::optional<std::string> readRunRow(const std::filesystem::path& run_dir) {
+  std::ifstream in(run_dir / kStudyRowFileName);
+  std::string row;
+  if (!in || !std::getline(in, row) || row.empty()) return std::nullopt;
+  return row;
+}
+
+std::string rowState(const std::string& row, std::size_t state_column) {
+  const auto records = parseCsv(row);
+  if (records.size() != 1 || records[0].size() <= state_column) return {};
+  return records[0][state_column];
+}
+
+bool isRunResultState(const std::string& state) {
+  return state == "finished" || state == "stopped" || state == "failed";
+}
+
+RunClaim::RunClaim(const std::filesystem::path& run_dir) {
+  fd_ = open((run_dir / kRunClaimFileName).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw StudyFolderError((run_dir / kRunClaimFileName).string() +
+                           ": cannot be written: " + std::strerror(errno));
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    close(fd_);
+    fd_ = -1;
+  }
+}
+
+RunClaim::~RunClaim() {
+  if (fd_ >= 0) close(fd_);
+}
+
+RunClaim::RunClaim(RunClaim&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+
+bool runIsClaimed(const std::filesystem::path& run_dir) {
+  const int fd = open((run_dir / kRunClaimFileName).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool claimed = flock(fd, LOCK_EX | LOCK_NB) != 0;
+  close(fd);
+  return claimed;
 }
 
 }  // namespace stylet

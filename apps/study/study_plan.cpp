@@ -1,5 +1,6 @@
 #include "apps/study/study_plan.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -80,6 +81,14 @@ PlannedRun StudyPlan::run(std::uint64_t index) const {
     for (const std::string& key : study_.seed_keys) r.overrides.push_back(key + "=" + std::to_string(r.seed));
   }
   return r;
+}
+
+RunRange shardRange(std::uint64_t runs, std::uint64_t index, std::uint64_t count) {
+  if (count == 0 || index >= count || count > std::max<std::uint64_t>(runs, 1))
+    throw std::invalid_argument("a shard index must be below the shard count, which must be 1 to the runs");
+  // i * runs stays far below 2^64: a study holds at most kMaxStudyRuns runs, and count <= runs.
+  const auto at = [&](std::uint64_t i) { return i * runs / count; };
+  return {at(index), at(index + 1)};
 }
 
 }  // namespace stylet

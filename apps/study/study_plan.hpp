@@ -46,6 +46,14 @@ class StudyPlan final {
   std::vector<std::vector<std::uint32_t>> strata_;
 };
 
+/// The runs [begin, end) of a study of `runs` runs that shard `index` of `count` holds: contiguous, in index
+/// order, their sizes differing by at most one. Throws std::invalid_argument unless index < count <= runs.
+struct RunRange {
+  std::uint64_t begin = 0, end = 0;
+  std::uint64_t size() const { return end - begin; }
+};
+RunRange shardRange(std::uint64_t runs, std::uint64_t index, std::uint64_t count);
+
 /// A 64-bit mix of the inputs (SplitMix64's finaliser applied in turn); the counter-based generator above.
 std::uint64_t mixedHash(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d);
 

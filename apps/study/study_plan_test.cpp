@@ -85,5 +85,26 @@ TEST(StudyPlan, MonteCarloDrawsFollowTheirDistribution) {
   EXPECT_NEAR(std::sqrt(variance), 2.0, 0.06);
 }
 
+TEST(StudyPlan, ShardsCoverEveryRunOnceInOrderAndEvenly) {
+  for (const std::uint64_t runs : {1ull, 7ull, 1000ull, 1000000ull}) {
+    for (const std::uint64_t count : {1ull, 2ull, 3ull, 7ull}) {
+      if (count > runs) continue;
+      std::uint64_t next = 0, smallest = runs, largest = 0;
+      for (std::uint64_t i = 0; i < count; ++i) {
+        const RunRange r = shardRange(runs, i, count);
+        EXPECT_EQ(r.begin, next) << runs << " runs, shard " << i << "/" << count;
+        next = r.end;
+        smallest = std::min(smallest, r.size());
+        largest = std::max(largest, r.size());
+      }
+      EXPECT_EQ(next, runs);
+      EXPECT_LE(largest - smallest, 1u);
+    }
+  }
+  EXPECT_THROW(shardRange(10, 3, 3), std::invalid_argument);
+  EXPECT_THROW(shardRange(10, 0, 0), std::invalid_argument);
+  EXPECT_THROW(shardRange(3, 0, 4), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace stylet

@@ -39,11 +39,6 @@ int coreCount() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::filesystem::path thisExecutable() {
-  std::error_code ec;
-  return std::filesystem::read_symlink("/proc/self/exe", ec);
-}
-
 // The metric paths read from a summary: the study's metrics, then each criterion's.
 std::vector<std::string> pathsToRead(const StudyDefinition& study) {
   std::vector<std::string> paths = study.metrics;
@@ -95,7 +90,7 @@ RunOutcome outcomeOf(const StudyDefinition& study, const std::filesystem::path& 
   o.metrics.assign(values.begin(), values.begin() + static_cast<long>(study.metrics.size()));
   const std::vector<std::optional<std::string>> criteria(
       values.begin() + static_cast<long>(study.metrics.size()), values.end());
-  const bool ran = o.state == "finished" || o.state == "stopped" || o.state == "failed";
+  const bool ran = isRunResultState(o.state);
   o.success = ran && meetsCriteria(study.success, o.state, criteria);
   return o;
 }
@@ -119,19 +114,15 @@ void writeRowFile(const std::filesystem::path& dir, const std::string& row) {
   std::filesystem::rename(temporary, dir / kStudyRowFileName);
 }
 
-// The row a finished run left, or none (to be run): its summary and its row must both say finished (a run
-// that finished just as it was interrupted has a summary that says so and a row that says interrupted).
+// The row a run that came to a result left (finished, stopped or failed: what the scenario does with these
+// values), or none (to be run): its summary and its row must say the same (a run that finished just as it
+// was interrupted has a summary that says finished and a row that says interrupted).
 std::optional<std::string> finishedRow(const StudyDefinition& study, const std::filesystem::path& dir) {
   const std::optional<SummaryFields> fields = readSummaryFields(dir, {});
-  if (!fields || fields->state != "finished") return std::nullopt;
-  std::ifstream in(dir / kStudyRowFileName);
-  std::string row;
-  if (!in || !std::getline(in, row) || row.empty()) return std::nullopt;
-  const auto records = parseCsv(row);
-  const std::size_t state = 5 + study.factors.size();
-  if (records.size() != 1 || records[0].size() <= state || records[0][state] != "finished")
-    return std::nullopt;
-  return row + "\n";
+  if (!fields || !isRunResultState(fields->state)) return std::nullopt;
+  const std::optional<std::string> row = readRunRow(dir);
+  if (!row || rowState(*row, rowStateColumn(study)) != fields->state) return std::nullopt;
+  return *row + "\n";
 }
 
 // A run of a host that was killed gets SIGTERM from the kernel (ChildProcess) and stops; until its process
@@ -142,9 +133,28 @@ void waitForFolderLock(const std::filesystem::path& dir, std::chrono::seconds li
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
 }
 
+// Held while runs.csv is rebuilt: hosts of shards that end together take turns, so the last to write has
+// read every row written before it began.
+class TableLock final {
+ public:
+  explicit TableLock(const std::filesystem::path& study_dir)
+      : fd_(open((study_dir / ".stylet-runs-table.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0 || flock(fd_, LOCK_EX) != 0)
+      throw OutputError((study_dir / ".stylet-runs-table.lock").string() + ": cannot be locked");
+  }
+  ~TableLock() { close(fd_); }
+  TableLock(const TableLock&) = delete;
+  TableLock& operator=(const TableLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 // runs.csv from every run folder's row, in run order, replaced whole (a reader never sees half a table).
 void writeRunsTable(const StudyPlan& plan, const StudyFolder& folder) {
-  const std::filesystem::path temporary = folder.runsTable().string() + ".tmp";
+  const TableLock lock(folder.path());
+  const std::filesystem::path temporary =
+      folder.runsTable().string() + "." + std::to_string(static_cast<long>(getpid())) + ".tmp";
   {
     CheckedFile table(temporary);
     table << runsTableHeader(plan.study());
@@ -180,7 +190,7 @@ class Progress {
   void ended(const PlannedRun& run, const RunOutcome& o) {
     ++done_;
     if (!o.success) ++unsuccessful_;
-    if (o.state != "finished" && o.state != "stopped" && o.state != "failed") ++failed_;
+    if (!isRunResultState(o.state)) ++failed_;
     if (!bar_) {
       std::fprintf(stderr, "run %llu %s%s  [%llu/%llu done, %llu failed]\n",
                    static_cast<unsigned long long>(run.index), o.state.c_str(),
@@ -222,6 +232,7 @@ class Progress {
 struct ActiveRun {
   PlannedRun run;
   std::filesystem::path dir;
+  RunClaim claim;
   ChildProcess child;
   Clock::time_point started;
   std::optional<Clock::time_point> terminated;  ///< when SIGTERM or SIGINT was sent
@@ -240,9 +251,18 @@ std::string runsTableHeader(const StudyDefinition& study) {
 
 int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
   const StudyDefinition& study = plan.study();
+  const bool sharded = options.shard_count > 1;
+  RunRange range;
+  try {
+    range = shardRange(plan.size(), options.shard_index, options.shard_count);
+  } catch (const std::invalid_argument&) {
+    std::cerr << "error: --shard " << options.shard_index << "/" << options.shard_count << ": the study has "
+              << plan.size() << " runs; a shard I/N needs 0 <= I < N <= " << plan.size() << "\n";
+    return kExitBadInput;
+  }
   std::optional<StudyFolder> folder;
   try {
-    folder.emplace(options.out_dir, plan);
+    folder.emplace(options.out_dir, plan, sharded ? FolderClaim::shared : FolderClaim::exclusive);
   } catch (const StudyFolderError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
@@ -255,10 +275,17 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
   // The runs a stopped study already finished keep their rows; the table starts with them.
   std::uint64_t skipped = 0;
   std::optional<CheckedFile> table;
+  const std::string shard_name =
+      "shard-" + std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
   try {
-    table.emplace(folder->runsTable());
+    std::filesystem::path streamed = folder->runsTable();
+    if (sharded) {
+      std::filesystem::create_directories(folder->path() / "shards");
+      streamed = folder->path() / "shards" / (shard_name + ".csv");
+    }
+    table.emplace(streamed);
     *table << runsTableHeader(study);
-    for (std::uint64_t i = 0; i < plan.size(); ++i) {
+    for (std::uint64_t i = range.begin; i < range.end; ++i) {
       if (const auto row = finishedRow(study, folder->runDirectory(i))) {
         *table << *row;
         ++skipped;
@@ -270,19 +297,36 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
     return kExitBadInput;
   }
   std::cerr << "study " << study.name << ": " << plan.size() << " runs";
+  if (sharded)
+    std::cerr << "; shard " << options.shard_index << "/" << options.shard_count << ": runs " << range.begin
+              << " to " << range.end - 1;
   if (skipped) std::cerr << ", " << skipped << " already finished";
   std::cerr << ", " << jobs << " at a time, into " << folder->path().string() << "\n";
 
-  Progress progress(plan.size(), skipped, options.progress_bar);
+  Progress progress(range.size(), skipped, options.progress_bar);
   std::list<ActiveRun> active;
-  std::uint64_t next = 0;
+  std::uint64_t next = range.begin, elsewhere = 0;
   bool output_failed = false;
   const auto timeout = std::chrono::duration<double>(study.run_timeout_s);
   while (true) {
     // Start runs while there is room and no stop was asked for.
-    while (!interruptionRequested() && !output_failed && active.size() < jobs && next < plan.size()) {
+    while (!interruptionRequested() && !output_failed && active.size() < jobs && next < range.end) {
       const std::uint64_t index = next++;
       const std::filesystem::path dir = folder->runDirectory(index);
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      std::optional<RunClaim> claim;
+      try {
+        claim.emplace(dir);
+      } catch (const StudyFolderError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        output_failed = true;
+        break;
+      }
+      if (!claim->held()) {  // another host of this study runs it
+        ++elsewhere;
+        continue;
+      }
       if (finishedRow(study, dir)) continue;
       PlannedRun run = plan.run(index);
       std::vector<std::string> argv = {"stylet", "run", study.scenarios[run.scenario].string(), "--out",
@@ -291,13 +335,12 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
         argv.push_back("--set");
         argv.push_back(o);
       }
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
       waitForFolderLock(dir, kTerminationGrace * 3);
       std::filesystem::remove(dir / kStudyRowFileName, ec);
       try {
         ChildProcess child(program, argv, dir, dir / kStudyRunLogFileName);
-        active.push_back({std::move(run), dir, std::move(child), Clock::now(), std::nullopt, false});
+        active.push_back(
+            {std::move(run), dir, std::move(*claim), std::move(child), Clock::now(), std::nullopt, false});
       } catch (const ChildProcessError& e) {
         std::cerr << "error: " << e.what() << "\n";
         output_failed = true;
@@ -351,6 +394,8 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
     return interruptionExitCode();
   }
   if (output_failed) return kExitRunStopped;
+  if (elsewhere)
+    std::cerr << "study " << study.name << ": " << elsewhere << " run(s) were being run by another host\n";
   std::cerr << "study " << study.name << ": results in " << folder->runsTable().string() << "\n";
   return progress.failed() ? kExitRunStopped : kExitOk;
 }
