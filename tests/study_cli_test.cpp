@@ -232,6 +232,8 @@ TEST(Study, BadStudyFilesAreRefusedWithTheirLineAndNothingRuns) {
               "sampling: {samples: 3}\n",
        "needs finite 0 < low < high"},
       {"billion", billion, "the study plans 1000000000 runs"},
+      {"no_such_path_metric", head + "metrics: [final_error_mm, tip_path.curvature]\n",
+       "study.yaml:3:27: metrics[1]: no tip path metric tip_path.curvature (there are "},
   };
   for (const Case& c : cases) {
     const fs::path dir = studyDir("bad_" + c.name, c.body);
@@ -339,6 +341,41 @@ TEST(Study, SubmitAsksSlurmForAJobArrayOfTheShardsThatAreNotDone) {
   EXPECT_NE(refused.output.find("sbatch: error: invalid partition name"), std::string::npos)
       << refused.output;
   EXPECT_EQ(lines(slurp(dir / "out/slurm/jobs.txt")), 2u);
+}
+
+// tip_path.* metrics, computed by the study host from each run's log.csv: the shipped tissue-paths study,
+// whose soft-tissue path bends more the deeper it goes while the phantom's keeps one curvature.
+TEST(Study, TipPathMetricsComeFromEachRunsLog) {
+  const fs::path out = ::stylet::test::freshDir("study_tip_path", true);
+  const Result r = runStylet("study run " + std::string(STYLET_SOURCE_DIR) +
+                             "/scenarios/studies/tissue_paths.yaml -j 2 --out " + (out / "study").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream table(slurp(out / "study/runs.csv"));
+  std::string header, row;
+  std::getline(table, header);
+  ASSERT_EQ(header.rfind("run,scenario,sample,replicate,seed,plant.tissue.young_modulus_N_mm2,state,success,"
+                         "tip_path.curvature_ratio_halves,tip_path.circle_rms_mm,",
+                         0),
+            0u)
+      << header;
+  std::vector<double> ratio, residual;
+  while (std::getline(table, row)) {
+    std::vector<std::string> fields;
+    std::stringstream cells(row);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    ASSERT_GE(fields.size(), 10u) << row;
+    EXPECT_EQ(fields[6], "finished") << row;
+    ratio.push_back(std::stod(fields[8]));
+    residual.push_back(std::stod(fields[9]));
+  }
+  ASSERT_EQ(ratio.size(), 4u);
+  for (std::size_t i = 1; i < ratio.size(); ++i) {
+    EXPECT_LT(ratio[i], ratio[i - 1]);
+    EXPECT_LT(residual[i], residual[i - 1]);
+  }
+  EXPECT_GT(ratio.front(), 1.5);         // E = 0.02: nearly twice the curvature over the second half
+  EXPECT_NEAR(ratio.back(), 1.0, 0.05);  // the phantom: one curvature, as the paper's model has it
+  EXPECT_LT(residual.back(), 0.05);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 
+#include "apps/study/tip_path_metrics.hpp"
 #include "common/strict_yaml.hpp"
 #include "common/yaml_file_reader.hpp"
 
@@ -243,6 +244,18 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     }
   }
 
+  // A tip_path.NAME metric must be one the study host computes.
+  void checkTipPathMetric(const YAML::Node& node, const std::string& where, const std::string& path) const {
+    if (!isTipPathMetric(path)) return;
+    const std::string name = path.substr(std::string(kTipPathMetricPrefix).size());
+    std::string known;
+    for (const std::string& n : tipPathMetricNames()) {
+      if (n == name) return;
+      known += (known.empty() ? "" : ", ") + std::string(kTipPathMetricPrefix) + n;
+    }
+    fail(node, where, "no tip path metric " + path + " (there are " + known + ")");
+  }
+
   void readMetrics(const YAML::Node& top, StudyDefinition& study) const {
     const YAML::Node m = top["metrics"];
     if (!m) {
@@ -254,6 +267,7 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       fail(m, "metrics", "expected a list of summary.json paths (e.g. final_error_mm)");
     for (std::size_t i = 0; i < m.size(); ++i) {
       const std::string path = keyText(m[i], "metrics[" + std::to_string(i) + "]");
+      checkTipPathMetric(m[i], "metrics[" + std::to_string(i) + "]", path);
       for (const auto& known : study.metrics)
         if (known == path) fail(m[i], "metrics[" + std::to_string(i) + "]", path + " is listed twice");
       study.metrics.push_back(path);
@@ -269,6 +283,7 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       SuccessCriterion c;
       c.metric = keyText(entry.first, "success");
       const std::string where = "success." + c.metric;
+      checkTipPathMetric(entry.first, where, c.metric);
       const YAML::Node condition = entry.second;
       if (!condition.IsMap() || condition.size() == 0)
         fail(condition, where, "expected {at_most: x}, {at_least: x} or {equals: text}");

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +23,8 @@
 #include "apps/study/run_outcome.hpp"
 #include "apps/study/runs_table.hpp"
 #include "apps/study/study_folder.hpp"
+#include "apps/study/tip_path_metrics.hpp"
+#include "apps/video/run_log.hpp"
 #include "common/checked_output.hpp"
 #include "common/csv_field.hpp"
 
@@ -60,6 +63,25 @@ std::string lastLineOf(const std::filesystem::path& file) {
   return last.size() > 300 ? last.substr(0, 300) : last;
 }
 
+// The tip_path.* values among `paths`, from the run's log.csv (left empty when it cannot be read).
+void fillTipPathMetrics(const std::filesystem::path& dir, const std::vector<std::string>& paths,
+                        std::vector<std::optional<std::string>>& values) {
+  if (std::none_of(paths.begin(), paths.end(), isTipPathMetric)) return;
+  std::vector<Eigen::Vector3d> path_mm;
+  try {
+    for (const LoggedStep& step : readRunLog(dir / "log.csv")) path_mm.push_back(step.tip_mm);
+  } catch (const std::exception&) {
+    return;  // no log, or a cut one: the metrics stay empty, as a summary's missing field does
+  }
+  const TipPathMetrics metrics = tipPathMetrics(path_mm);
+  const std::size_t prefix = std::string(kTipPathMetricPrefix).size();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (!isTipPathMetric(paths[i])) continue;
+    if (const std::optional<double> value = metrics.byName(paths[i].substr(prefix)))
+      values[i] = roundTripText(*value);
+  }
+}
+
 // What the run came to, from its exit status and its own summary.
 RunOutcome outcomeOf(const StudyDefinition& study, const std::filesystem::path& dir,
                      std::optional<int> status, bool timed_out) {
@@ -68,6 +90,7 @@ RunOutcome outcomeOf(const StudyDefinition& study, const std::filesystem::path& 
   const std::optional<SummaryFields> fields = readSummaryFields(dir, paths);
   std::vector<std::optional<std::string>> values(paths.size());
   if (fields) values = fields->values;
+  fillTipPathMetrics(dir, paths, values);
   const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
   if (timed_out) {
     o.state = "timeout";
