@@ -8,6 +8,7 @@
 #   results/asymmetry/   the directional-asymmetry study (shared vs per-tendon c)
 #   results/tissue/      the tissue study: calibration and closed loops over Young's modulus 0.02-0.19 N/mm^2
 #   results/tip_model/   the cutting line against the tip force balance over its off-axis stiffness
+#   results/studies/tissue_paths/  the 7 N path's curvature by halves and circle fit over E (stylet study)
 #   results/camera/      the bench through the rendered camera: calibration of both cameras from rendered
 #                        checkerboards, the closed loops through them (the moving target with video.mp4)
 #   results/bench/       the bench experiments through the bench driver and its emulator (a pseudo-terminal,
@@ -29,6 +30,8 @@ $stylet run scenarios/multibody/asymmetry/target_*.yaml scenarios/multibody/asym
 bash scripts/asymmetry_study.sh --out results/asymmetry/study
 bash scripts/tissue_study.sh --out results/tissue
 bash scripts/tip_model_study.sh --out results/tip_model
+$stylet study run scenarios/studies/tissue_paths.yaml --out results/studies/tissue_paths
+$stylet study report results/studies/tissue_paths
 $stylet camera-calibrate --out results/camera/calibration/bench_cameras.yaml
 $stylet run scenarios/camera/closed_loop_fixed_target_*.yaml --out results/camera
 $stylet run scenarios/camera/closed_loop_moving_target.yaml --out results/camera/closed_loop_moving_target \
