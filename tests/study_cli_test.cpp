@@ -378,4 +378,20 @@ TEST(Study, TipPathMetricsComeFromEachRunsLog) {
   EXPECT_LT(residual.back(), 0.05);
 }
 
+// The default folder (results/studies/NAME) and any --out are relative to where the command runs, not to
+// each run's own folder (the runs work in theirs).
+TEST(Study, ARelativeStudyFolderIsTheCallersNotTheRunsOwn) {
+  const fs::path dir = studyDir("relative", kNoiseStudy);
+  const Result r =
+      ::stylet::test::shell("cd " + dir.string() + " && " + STYLET_BINARY + " study run study.yaml -j 2 && " +
+                            STYLET_BINARY + " study run study.yaml --out relative/out -j 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const fs::path& table : {dir / "results/studies/study/runs.csv", dir / "relative/out/runs.csv"}) {
+    const std::string rows = slurp(table);
+    EXPECT_EQ(lines(rows), 17u) << table << "\n" << rows;
+    EXPECT_EQ(rows.find("no_summary"), std::string::npos) << rows;
+  }
+  EXPECT_FALSE(fs::exists(dir / "results/studies/study/runs/0000/0000000/results"));
+}
+
 }  // namespace

@@ -54,8 +54,10 @@ std::string studyFingerprint(const StudyDefinition& study) {
 
 std::size_t rowStateColumn(const StudyDefinition& study) { return 5 + study.factors.size(); }
 
+// Absolute: each run's process works in its own folder, where a path relative to the host's would point
+// elsewhere.
 StudyFolder::StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan, FolderClaim how)
-    : folder_(claim(dir, how)) {
+    : folder_(claim(std::filesystem::absolute(dir), how)) {
   const std::string fingerprint = studyFingerprint(plan.study());
   const std::filesystem::path record = path() / "study.json";
   // Written whole under another name, then linked into place: of the shards that start at once, one

@@ -34,7 +34,7 @@ class StudyFolder final {
   StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan,
               FolderClaim claim = FolderClaim::exclusive);
 
-  const std::filesystem::path& path() const { return folder_.path(); }
+  const std::filesystem::path& path() const { return folder_.path(); }  ///< absolute
   std::filesystem::path runDirectory(std::uint64_t index) const;
   std::filesystem::path runsTable() const { return path() / "runs.csv"; }
 
