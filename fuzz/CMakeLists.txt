@@ -14,6 +14,7 @@ stylet_add_fuzzer(csv_readers_fuzzer stylet_app)
 stylet_add_fuzzer(calibration_file_fuzzer stylet_plugin_support)
 stylet_add_fuzzer(camera_file_fuzzer stylet_camera_setup)
 stylet_add_fuzzer(bench_protocol_fuzzer stylet_bench_protocol)
-# The scenario loader inspects and creates the plugins a scenario names.
+# The scenario loader inspects and creates the plugins a scenario names, and checks a camera sensor's settings
+# through stylet-media.so (found beside the fuzzer).
 add_custom_target(stylet_fuzzers DEPENDS ${STYLET_FUZZERS} stylet_controller_bilinear_mpc stylet_driver_geometric
-                                         stylet_driver_multibody)
+                                         stylet_driver_multibody stylet_media)

@@ -25,6 +25,10 @@ mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera"
 for file in scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml; do
   cp "$file" "$corpus/scenario/${file//\//_}"
 done
+# A scenario that passes the loader up to the camera sensor's check (in stylet-media.so): the shipped camera
+# scenarios stop earlier in the corpus folder, where their relative calibration files are not.
+printf 'reference: {type: fixed, target_mm: [0, 10, 100]}\nsensor: {type: camera, views: 2}\n' \
+  > "$corpus/scenario/camera_sensor_minimal.yaml"
 cp tests/broken_scenarios/*.csv "$corpus/csv/"
 printf 'time_s,x_mm,y_mm,z_mm\n0,0,0,0\n1,0,1,20\n2,0,3,40\n' > "$corpus/csv/waypoints.csv"
 printf 'tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0,0\n1,2,0,0.5,20\n1,2,0,2,40\n' > "$corpus/csv/trajectories.csv"
