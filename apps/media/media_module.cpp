@@ -7,16 +7,16 @@
 #include <vector>
 
 #include "apps/exit_codes.hpp"
+#include "apps/io/child_process.hpp"
 #include "apps/io/interruption.hpp"
 
 namespace stylet {
 namespace {
 
 std::vector<std::filesystem::path> mediaModuleCandidates() {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
+  const std::filesystem::path exe = thisExecutable().parent_path();
   std::vector<std::filesystem::path> files;
-  if (!ec) {
+  if (!exe.empty()) {
     files.push_back(exe / kMediaModuleFileName);
     files.push_back((exe / STYLET_RELATIVE_MODULE_DIR / kMediaModuleFileName).lexically_normal());
   }
