@@ -68,6 +68,7 @@ add_library(stylet_app STATIC
   run/run_plots.cpp
   calibrate/trajectory_csv.cpp
   calibrate/calibration_command.cpp
+  calibrate/calibration_summary.cpp
   compare/compare_command.cpp
   compare/bench_comparison_command.cpp
   sweep/sweep_grid.cpp
@@ -85,6 +86,8 @@ add_library(stylet_app STATIC
   study/study_report.cpp
   study/study_status.cpp
   study/tip_path_metrics.cpp
+  study/convergence_analysis.cpp
+  study/convergence_report.cpp
   study/slurm_submission.cpp
   run/scenario_runner.cpp
   emulate/emulated_plant.cpp
@@ -146,6 +149,7 @@ stylet_add_test(runs_table_test study/runs_table_test.cpp stylet_app)
 stylet_add_test(slurm_submission_test study/slurm_submission_test.cpp stylet_app)
 stylet_add_test(study_status_test study/study_status_test.cpp stylet_app)
 stylet_add_test(tip_path_metrics_test study/tip_path_metrics_test.cpp stylet_app)
+stylet_add_test(convergence_analysis_test study/convergence_analysis_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app stylet_camera_app)
 stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app stylet_app_io stylet_interruption)

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "apps/calibrate/calibration_settings.hpp"
+#include "apps/calibrate/calibration_summary.hpp"
 #include "apps/calibrate/trajectory_csv.hpp"
 #include "apps/command/plant_guard.hpp"
 #include "apps/command/scenario_batch.hpp"
@@ -237,6 +238,23 @@ void writeResults(const std::filesystem::path& dir, const Scenario& scenario, co
   gp_file.close();
   const std::string problem = runGnuplot(dir, "calibration.gp");
   if (!problem.empty()) std::cerr << "warning: no plot: " << problem << "\n";
+  // Last: a folder whose summary says finished holds every file (a study resumes on it).
+  CalibrationSummary summary{scenario.name, scenario.source_file, source, {}};
+  for (const auto& r : results) {
+    CalibratedTendonSummary t;
+    t.tendon = r.tendon + 1;
+    t.curvature_per_tension_per_mm_N = r.fit.slope;
+    t.r_squared = r.fit.r_squared;
+    t.linear_up_to_N = r.linear_up_to_N;
+    t.nonlinear_found = r.nonlinear_found;
+    const CalibrationPath* top = nullptr;
+    for (const auto& path : paths)
+      if (path.tendon == r.tendon && (!top || path.tension_N > top->tension_N)) top = &path;
+    t.top_level_N = top->tension_N;
+    t.top_level_path = tipPathMetrics(top->points_mm);
+    summary.tendons.push_back(std::move(t));
+  }
+  writeCalibrationSummary(dir, summary);
   std::cerr << "calibration file: " << (dir / "calibration.yaml").string() << "\n";
 }
 

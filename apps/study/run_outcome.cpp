@@ -15,8 +15,16 @@ std::optional<std::string> valueAt(const nlohmann::json& root, const std::string
   while (start <= path.size()) {
     const std::size_t dot = path.find('.', start);
     const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node->is_object() || !node->contains(part)) return std::nullopt;
-    node = &(*node)[part];
+    if (node->is_array()) {  // a list's element by its index: final_position_mm.2
+      if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+        return std::nullopt;
+      const std::size_t index = std::stoul(part);
+      if (index >= node->size()) return std::nullopt;
+      node = &(*node)[index];
+    } else {
+      if (!node->is_object() || !node->contains(part)) return std::nullopt;
+      node = &(*node)[part];
+    }
     if (dot == std::string::npos) break;
     start = dot + 1;
   }

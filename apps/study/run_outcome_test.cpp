@@ -30,6 +30,22 @@ TEST(RunOutcome, MetricsAreReadByPathAndAbsentOnesAreEmpty) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RunOutcome, AListsElementsAreReadByTheirIndex) {
+  const auto dir = runWithSummary(
+      "lists", R"({"state": "finished", "final_position_mm": [1.5, -2, 180], "tendons": [{"c": 3e-4}]})");
+  const auto fields =
+      readSummaryFields(dir, {"final_position_mm.0", "final_position_mm.2", "final_position_mm.3",
+                              "final_position_mm.x", "tendons.0.c", "final_position_mm"});
+  ASSERT_TRUE(fields);
+  EXPECT_EQ(fields->values[0], "1.5");
+  EXPECT_EQ(fields->values[1], "180");
+  EXPECT_FALSE(fields->values[2]);  // past the end
+  EXPECT_FALSE(fields->values[3]);  // not an index
+  EXPECT_EQ(fields->values[4], "3e-04");
+  EXPECT_EQ(fields->values[5], "[1.5,-2,180]");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RunOutcome, ASummaryCutShortIsNoSummary) {
   const auto dir = runWithSummary("cut", R"({"state": "fini)");
   EXPECT_FALSE(readSummaryFields(dir, {}));

@@ -12,21 +12,33 @@
 namespace stylet {
 namespace {
 
-// The values a factor can take that stand for all of them (see the file comment).
-std::vector<std::string> probeValues(const StudyPlan& plan, std::size_t f) {
+// The levels a factor can take that stand for all of them (see the file comment), each a value per key.
+std::vector<std::vector<std::string>> probeLevels(const StudyPlan& plan, std::size_t f) {
   const StudyFactor& factor = plan.study().factors[f];
-  if (!factor.random()) return factor.values;
+  if (factor.from) return {};  // its files are written by the used study's runs: checked as they start
+  if (!factor.random()) return factor.levels;
   const FactorDistribution& d = *factor.distribution;
-  if (d.kind == DistributionKind::choice) return d.choices;
+  std::vector<std::vector<std::string>> levels;
+  if (d.kind == DistributionKind::choice) {
+    for (const std::string& choice : d.choices) levels.push_back({choice});
+    return levels;
+  }
   double low = 1.0, high = 0.0;
   for (std::uint64_t k = 0; k < plan.study().samples; ++k) {
     const double u = plan.uniformFor(f, k);
     low = std::min(low, u);
     high = std::max(high, u);
   }
-  std::vector<std::string> values = {d.valueText(low)};
-  if (high > low) values.push_back(d.valueText(high));
-  return values;
+  levels.push_back({d.valueText(low)});
+  if (high > low) levels.push_back({d.valueText(high)});
+  return levels;
+}
+
+std::string levelText(const StudyFactor& factor, const std::vector<std::string>& level) {
+  std::string text;
+  for (std::size_t k = 0; k < factor.keys.size(); ++k)
+    text += (k ? ", " : "") + factor.keys[k] + " = " + level[k];
+  return text;
 }
 
 std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
@@ -41,7 +53,8 @@ std::string placeOf(const StudyDefinition& study, const std::string& error,
     const std::size_t end = error.find(':', at);
     const std::string key = error.substr(at + 6, end == std::string::npos ? std::string::npos : end - at - 6);
     for (const auto& f : study.factors)
-      if (f.key == key) return file + ":" + std::to_string(f.line) + ": factor " + key;
+      if (std::count(f.keys.begin(), f.keys.end(), key))
+        return file + ":" + std::to_string(f.line) + ": factor " + key;
     for (const auto& k : study.seed_keys)
       if (k == key) return file + ": replicates.seed_keys " + key;
     for (const auto& o : study.overrides)
@@ -49,31 +62,54 @@ std::string placeOf(const StudyDefinition& study, const std::string& error,
   }
   if (probed)
     return file + ":" + std::to_string(study.factors[*probed].line) + ": factor " +
-           study.factors[*probed].key;
+           study.factors[*probed].keys[0];
   return file;
 }
 
+// Run 0, its used files' overrides emptied: those files do not exist before the used study runs, so the
+// scenario's own value stands for them.
+PlannedRun firstRunWithoutUsedFiles(const StudyPlan& plan) {
+  PlannedRun first = plan.run(0);
+  for (std::size_t at : first.study_folder_paths) first.overrides[at].clear();
+  return first;
+}
+
+std::vector<std::string> withoutCleared(std::vector<std::string> overrides) {
+  overrides.erase(std::remove(overrides.begin(), overrides.end(), std::string()), overrides.end());
+  return overrides;
+}
+
 }  // namespace
+
+std::string studyScenarioCommand(const StudyPlan& plan, std::size_t scenario) {
+  const Scenario s = loadScenario(plan.study().scenarios.at(scenario).string(),
+                                  withoutCleared(firstRunWithoutUsedFiles(plan).overrides));
+  return s.mode == "calibration" ? "calibrate" : "run";
+}
 
 std::vector<std::string> checkStudyScenarios(const StudyPlan& plan) {
   const StudyDefinition& study = plan.study();
   const std::string file = study.file.string();
   std::vector<std::string> problems;
-  const PlannedRun first = plan.run(0);
-  // Overrides of run 0 with factor f set to `value`: the study's, each factor's first value, the seeds.
-  const auto overridesWith = [&](std::size_t f, const std::string& value) {
+  for (std::size_t u = 0; u < study.uses.size(); ++u) {
+    for (const std::string& problem : checkStudyScenarios(plan.used(u)))
+      problems.push_back(file + ": uses." + study.uses[u].name + ": " + problem);
+  }
+  const PlannedRun first = firstRunWithoutUsedFiles(plan);
+  std::vector<std::size_t> first_override;  // of each factor's first key among run 0's overrides
+  for (std::size_t f = 0, at = study.overrides.size(); f < study.factors.size();
+       at += study.factors[f++].keys.size())
+    first_override.push_back(at);
+  // Overrides of run 0 with factor f at `level`: the study's, each factor's first value, the seeds.
+  const auto overridesWith = [&](std::size_t f, const std::vector<std::string>& level) {
     std::vector<std::string> overrides = first.overrides;
-    overrides[study.overrides.size() + f] = study.factors[f].key + "=" + value;
-    return overrides;
+    for (std::size_t k = 0; k < level.size(); ++k)
+      overrides[first_override[f] + k] = study.factors[f].keys[k] + "=" + level[k];
+    return withoutCleared(overrides);
   };
   for (const auto& scenario : study.scenarios) {
     try {
-      const Scenario s = loadScenario(scenario.string(), first.overrides);
-      if (s.mode == "calibration") {
-        problems.push_back(file + ": " + scenario.string() +
-                           ": mode is calibration; a study runs closed or open loops");
-        continue;
-      }
+      const Scenario s = loadScenario(scenario.string(), withoutCleared(first.overrides));
       const LoadedPlant plant = loadScenarioPlant(s);
       if (auto refusal = hardwareRefusal(*plant.plant, "study", false)) {
         problems.push_back(file + ": " + scenario.string() + ": " + *refusal);
@@ -88,11 +124,11 @@ std::vector<std::string> checkStudyScenarios(const StudyPlan& plan) {
       continue;
     }
     for (std::size_t f = 0; f < study.factors.size(); ++f) {
-      for (const std::string& value : probeValues(plan, f)) {
+      for (const std::vector<std::string>& level : probeLevels(plan, f)) {
         try {
-          loadScenario(scenario.string(), overridesWith(f, value));
+          loadScenario(scenario.string(), overridesWith(f, level));
         } catch (const ScenarioError& e) {
-          problems.push_back(placeOf(study, e.what(), f) + " (with " + study.factors[f].key + " = " + value +
+          problems.push_back(placeOf(study, e.what(), f) + " (with " + levelText(study.factors[f], level) +
                              "): " + firstLine(e.what()));
           break;  // one value of a factor says enough
         }

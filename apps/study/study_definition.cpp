@@ -2,15 +2,21 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <limits>
 #include <map>
 
+#include "apps/study/study_folder.hpp"
 #include "apps/study/tip_path_metrics.hpp"
 #include "common/strict_yaml.hpp"
 #include "common/yaml_file_reader.hpp"
 
 namespace stylet {
 namespace {
+
+// Reads `file`; `reading` holds the study files whose uses are being read (a circle of uses is refused).
+StudyDefinition readStudyFileUsing(const std::filesystem::path& file,
+                                   std::vector<std::filesystem::path>& reading);
 
 // Products saturate: a study of 10^9 combinations must be refused, not wrap around to a small count.
 std::uint64_t times(std::uint64_t a, std::uint64_t b) {
@@ -39,12 +45,12 @@ class StudyReader : public YamlFileReader<StudyFileError> {
  public:
   using YamlFileReader::YamlFileReader;
 
-  StudyDefinition read(const std::filesystem::path& file) const {
+  StudyDefinition read(const std::filesystem::path& file, std::vector<std::filesystem::path>& reading) const {
     const YAML::Node& top = root();
     if (!top.IsMap()) fail(top, "(top level)", "expected a mapping with format, scenarios and factors");
     onlyKnownKeys(top, "",
                   {"format", "name", "scenarios", "set", "factors", "sampling", "seed", "replicates",
-                   "metrics", "success", "run_timeout_s"});
+                   "metrics", "success", "run_timeout_s", "uses", "convergence"});
     if (!top["format"] || !top["format"].IsScalar() || top["format"].Scalar() != "stylet-study/1")
       fail(top["format"], "format", "expected 'format: stylet-study/1'");
     StudyDefinition study;
@@ -57,16 +63,19 @@ class StudyReader : public YamlFileReader<StudyFileError> {
         study.overrides.push_back(keyText(entry.first, "set") + "=" + flowText(entry.second));
     }
     if (top["seed"]) study.seed = static_cast<std::uint64_t>(integer(top, "", "seed", 0, 1LL << 53));
+    readUses(top, file, study, reading);
     readFactors(top, study);
     // A study's thousands of runs are read from their tables, not looked at one by one: no plots unless
     // asked.
     bool plots_chosen = top["set"] && top["set"]["outputs.plots"];
-    for (const auto& f : study.factors) plots_chosen = plots_chosen || f.key == "outputs.plots";
+    for (const auto& f : study.factors)
+      plots_chosen = plots_chosen || std::count(f.keys.begin(), f.keys.end(), "outputs.plots");
     if (!plots_chosen) study.overrides.insert(study.overrides.begin(), "outputs.plots=false");
     readSampling(top, study);
     readReplicates(top, study);
     readMetrics(top, study);
     readSuccess(top, study);
+    readConvergence(top, study);
     if (top["run_timeout_s"]) {
       study.run_timeout_s = number(top, "", "run_timeout_s");
       if (!(study.run_timeout_s > 0.0 && study.run_timeout_s <= 7 * 24 * 3600.0))
@@ -115,6 +124,104 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     }
   }
 
+  void readUses(const YAML::Node& top, const std::filesystem::path& file, StudyDefinition& study,
+                std::vector<std::filesystem::path>& reading) const {
+    const YAML::Node uses = top["uses"];
+    if (!uses) return;
+    if (!uses.IsMap() || uses.size() == 0)
+      fail(uses, "uses", "expected a mapping of names to study files (relative to this file)");
+    const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
+    for (const auto& entry : uses) {
+      const std::string name = keyText(entry.first, "uses");
+      if (name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        fail(entry.first, "uses." + name, "expected a name of lower-case letters, digits and _");
+      if (!entry.second.IsScalar() || entry.second.Scalar().empty())
+        fail(entry.second, "uses." + name, "expected a study file path");
+      const std::filesystem::path used = (base / entry.second.Scalar()).lexically_normal();
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(used, ec))
+        fail(entry.second, "uses." + name, "no such study file: " + used.string());
+      const std::filesystem::path canonical = std::filesystem::weakly_canonical(used, ec);
+      if (std::find(reading.begin(), reading.end(), canonical) != reading.end())
+        fail(entry.second, "uses." + name, used.string() + " uses this study: the uses go round in a circle");
+      study.uses.push_back({name, std::make_shared<StudyDefinition>(readStudyFileUsing(used, reading))});
+    }
+  }
+
+  // The keys of factor `f`: `key` or `keys` (a linked factor).
+  std::vector<std::string> factorKeys(const YAML::Node& f, const std::string& where) const {
+    if (f["key"] && f["keys"]) fail(f["keys"], where, "give either key or keys, not both");
+    if (f["key"]) return {text(f, where + ".", "key")};
+    const YAML::Node keys = f["keys"];
+    if (!keys || !keys.IsSequence() || keys.size() == 0)
+      fail(keys ? keys : f, where + ".keys", "expected a key, or keys: a list of scenario keys set together");
+    std::vector<std::string> list;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      list.push_back(keyText(keys[k], where + ".keys[" + std::to_string(k) + "]"));
+      if (std::count(list.begin(), list.end(), list.back()) > 1)
+        fail(keys[k], where + ".keys", list.back() + " is listed twice");
+    }
+    return list;
+  }
+
+  void readLevels(const YAML::Node& values, const std::string& where, StudyFactor& factor) const {
+    if (!values.IsSequence() || values.size() == 0)
+      fail(values, where + ".values", "expected a non-empty list of values");
+    for (std::size_t v = 0; v < values.size(); ++v) {
+      if (factor.keys.size() == 1) {
+        factor.levels.push_back({flowText(values[v])});
+        continue;
+      }
+      // A linked factor: each level is a list with a value for each key.
+      if (!values[v].IsSequence() || values[v].size() != factor.keys.size())
+        fail(values[v], where + ".values[" + std::to_string(v) + "]",
+             "expected a list of " + std::to_string(factor.keys.size()) + " values, one for each of keys");
+      std::vector<std::string> level;
+      for (const auto& value : values[v]) level.push_back(flowText(value));
+      factor.levels.push_back(std::move(level));
+    }
+  }
+
+  FactorRefinement refinement(const YAML::Node& r, const std::string& where,
+                              const StudyFactor& factor) const {
+    if (!r.IsMap()) fail(r, where, "expected {ratio: r, group: name}");
+    onlyKnownKeys(r, where + ".", {"ratio", "group"});
+    FactorRefinement refinement;
+    refinement.ratio = number(r, where + ".", "ratio");
+    if (!(refinement.ratio > 1.0))
+      fail(r["ratio"], where + ".ratio", "expected the ratio of one level's step to the next's, > 1");
+    if (r["group"]) refinement.group = text(r, where + ".", "group");
+    if (factor.levels.size() < 2)
+      fail(r, where, "a refinement needs at least two levels (three for an order of convergence)");
+    return refinement;
+  }
+
+  UsedStudyFiles usedFiles(const YAML::Node& from, const std::string& where, const StudyDefinition& study,
+                           StudyFactor& factor) const {
+    if (!from.IsMap()) fail(from, where, "expected {study: NAME, file: FILE, match: [keys]}");
+    onlyKnownKeys(from, where + ".", {"study", "file", "match"});
+    UsedStudyFiles files;
+    files.study = text(from, where + ".", "study");
+    const UsedStudy* used = study.used(files.study);
+    if (!used) fail(from["study"], where + ".study", "no study " + files.study + " under uses");
+    files.file = text(from, where + ".", "file");
+    const std::filesystem::path file(files.file);
+    if (files.file.empty() || file.is_absolute() || file.lexically_normal().string().rfind("..", 0) == 0)
+      fail(from["file"], where + ".file", "expected a file inside each run's folder, e.g. calibration.yaml");
+    if (factor.keys.size() != 1) fail(from, where, "a factor from a used study sets one key");
+    if (const YAML::Node match = from["match"]) {
+      if (!match.IsSequence() || match.size() == 0)
+        fail(match, where + ".match", "expected a list of keys both studies set");
+      for (std::size_t k = 0; k < match.size(); ++k)
+        files.match.push_back(keyText(match[k], where + ".match[" + std::to_string(k) + "]"));
+    }
+    // One level per run of the used study: its file, relative to this study's folder.
+    const std::filesystem::path folder = std::filesystem::path("uses") / files.study;
+    for (std::uint64_t i = 0; i < used->study->runCount(); ++i)
+      factor.levels.push_back({(studyRunDirectory(folder, i) / file).lexically_normal().string()});
+    return files;
+  }
+
   void readFactors(const YAML::Node& top, StudyDefinition& study) const {
     const YAML::Node list = top["factors"];
     if (!list) return;
@@ -125,34 +232,62 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       const YAML::Node f = list[i];
       const std::string where = "factors[" + std::to_string(i) + "]";
       if (!f.IsMap()) fail(f, where, "expected a mapping with key and values, or key and distribution");
-      onlyKnownKeys(
-          f, where + ".",
-          {"key", "values", "distribution", "low", "high", "mean", "standard_deviation", "choices"});
+      onlyKnownKeys(f, where + ".",
+                    {"key", "keys", "values", "distribution", "low", "high", "mean", "standard_deviation",
+                     "choices", "refinement", "from"});
       StudyFactor factor;
-      factor.key = text(f, where + ".", "key");
+      factor.keys = factorKeys(f, where);
       factor.line = f.Mark().line + 1;
-      const auto [seen, inserted] = first_line.emplace(factor.key, factor.line);
-      if (!inserted) {
-        fail(f["key"], where + ".key",
-             factor.key + " is already " +
-                 (seen->second < 0 ? std::string("given under set")
-                                   : "varied on line " + std::to_string(seen->second)));
+      for (const std::string& key : factor.keys) {
+        const auto [seen, inserted] = first_line.emplace(key, factor.line);
+        if (!inserted) {
+          fail(f[f["key"] ? "key" : "keys"], where,
+               key + " is already " +
+                   (seen->second < 0 ? std::string("given under set")
+                                     : "varied on line " + std::to_string(seen->second)));
+        }
       }
-      if (f["values"] && f["distribution"])
-        fail(f["distribution"], where, "give either values or a distribution, not both");
+      const int sources = (f["values"] ? 1 : 0) + (f["distribution"] ? 1 : 0) + (f["from"] ? 1 : 0);
+      if (sources > 1) fail(f, where, "give one of values, distribution and from");
       if (const YAML::Node values = f["values"]) {
-        if (!values.IsSequence() || values.size() == 0)
-          fail(values, where + ".values", "expected a non-empty list of values");
-        for (const auto& v : values) factor.values.push_back(flowText(v));
+        readLevels(values, where, factor);
         for (const char* other : {"low", "high", "mean", "standard_deviation", "choices"})
           if (f[other])
             fail(f[other], where + "." + other, "belongs to a distribution; this factor lists values");
       } else if (f["distribution"]) {
+        if (factor.keys.size() != 1) fail(f["distribution"], where, "a distribution draws one key's values");
         factor.distribution = distribution(f, where);
+      } else if (f["from"]) {
+        factor.from = usedFiles(f["from"], where + ".from", study, factor);
       } else {
-        fail(f, where, "expected values (a grid) or a distribution");
+        fail(f, where, "expected values (a grid), a distribution, or from (a used study's files)");
+      }
+      if (f["refinement"]) {
+        if (!f["values"]) fail(f["refinement"], where + ".refinement", "refines a factor that lists values");
+        factor.refinement = refinement(f["refinement"], where + ".refinement", factor);
       }
       study.factors.push_back(std::move(factor));
+    }
+    for (std::size_t i = 0; i < study.factors.size(); ++i) checkMatch(list[i], study, study.factors[i]);
+  }
+
+  // A matched factor's keys must be set by both studies as a grid or a fixed value (a drawn value would
+  // never match).
+  void checkMatch(const YAML::Node& f, const StudyDefinition& study, const StudyFactor& factor) const {
+    if (!factor.from || factor.from->match.empty()) return;
+    const StudyDefinition& used = *study.used(factor.from->study)->study;
+    for (const std::string& key : factor.from->match) {
+      for (const StudyDefinition* s : {&study, &used}) {
+        const auto it = std::find_if(s->factors.begin(), s->factors.end(), [&](const StudyFactor& g) {
+          return std::find(g.keys.begin(), g.keys.end(), key) != g.keys.end();
+        });
+        const bool set = std::any_of(s->overrides.begin(), s->overrides.end(),
+                                     [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; });
+        if ((it == s->factors.end() || !it->grid()) && !set)
+          fail(f["from"]["match"], "from.match",
+               key + " is not a grid factor or a set key of " +
+                   (s == &study ? std::string("this study") : "the used study " + factor.from->study));
+      }
     }
   }
 
@@ -239,7 +374,8 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     for (std::size_t i = 0; i < keys.size(); ++i) {
       const std::string key = keyText(keys[i], "replicates.seed_keys[" + std::to_string(i) + "]");
       for (const auto& f : study.factors)
-        if (f.key == key) fail(keys[i], "replicates.seed_keys", key + " is also a factor");
+        if (std::count(f.keys.begin(), f.keys.end(), key))
+          fail(keys[i], "replicates.seed_keys", key + " is also a factor");
       study.seed_keys.push_back(key);
     }
   }
@@ -298,15 +434,79 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       study.success.push_back(std::move(c));
     }
   }
+
+  void readConvergence(const YAML::Node& top, StudyDefinition& study) const {
+    const bool refined = std::any_of(study.factors.begin(), study.factors.end(),
+                                     [](const StudyFactor& f) { return f.refinement.has_value(); });
+    const YAML::Node c = top["convergence"];
+    if (!c) {
+      if (refined)
+        fail(
+            top["factors"], "convergence",
+            "missing; refined factors need convergence: {metrics: [the components of the vector to follow]}");
+      return;
+    }
+    if (!refined) fail(c, "convergence", "no factor has a refinement to analyse");
+    if (!c.IsMap()) fail(c, "convergence", "expected {metrics: [summary.json paths]}");
+    onlyKnownKeys(c, "convergence.", {"metrics"});
+    const YAML::Node m = c["metrics"];
+    if (!m || !m.IsSequence() || m.size() == 0)
+      fail(m ? m : c, "convergence.metrics",
+           "expected a list of the metrics that form the vector, e.g. [final_position_mm.0, "
+           "final_position_mm.1, final_position_mm.2]");
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const std::string path = keyText(m[i], "convergence.metrics[" + std::to_string(i) + "]");
+      checkTipPathMetric(m[i], "convergence.metrics[" + std::to_string(i) + "]", path);
+      study.convergence_metrics.push_back(path);
+      if (std::find(study.metrics.begin(), study.metrics.end(), path) == study.metrics.end())
+        study.metrics.push_back(path);  // a column of runs.csv like any metric
+    }
+  }
 };
 
 }  // namespace
 
+namespace {
+
+StudyDefinition readStudyFileUsing(const std::filesystem::path& file,
+                                   std::vector<std::filesystem::path>& reading) {
+  YAML::Node root;
+  try {
+    root = loadStrictYamlFile(file.string());
+  } catch (const StrictYamlError& e) {
+    throw StudyFileError(std::string("study file ") + e.what());
+  }
+  std::error_code ec;
+  reading.push_back(std::filesystem::weakly_canonical(file, ec));
+  StudyDefinition study = StudyReader(file.string(), root).read(file, reading);
+  reading.pop_back();
+  return study;
+}
+
+}  // namespace
+
 std::uint64_t StudyDefinition::gridCombinations() const {
-  std::uint64_t count = 1;
-  for (const auto& f : factors)
-    if (!f.random()) count = times(count, f.values.size());
-  return count;
+  std::uint64_t crossed = 1, one_at_a_time = 1;
+  for (const auto& f : factors) {
+    if (!f.grid()) continue;
+    if (f.refinement)
+      one_at_a_time += f.levels.size() - 1;
+    else
+      crossed = times(crossed, f.levels.size());
+  }
+  return times(crossed, one_at_a_time);
+}
+
+std::vector<std::string> StudyDefinition::factorKeys() const {
+  std::vector<std::string> keys;
+  for (const auto& f : factors) keys.insert(keys.end(), f.keys.begin(), f.keys.end());
+  return keys;
+}
+
+const UsedStudy* StudyDefinition::used(const std::string& study_name) const {
+  for (const auto& u : uses)
+    if (u.name == study_name) return &u;
+  return nullptr;
 }
 
 std::uint64_t StudyDefinition::runCount() const {
@@ -314,13 +514,8 @@ std::uint64_t StudyDefinition::runCount() const {
 }
 
 StudyDefinition readStudyFile(const std::filesystem::path& file) {
-  YAML::Node root;
-  try {
-    root = loadStrictYamlFile(file.string());
-  } catch (const StrictYamlError& e) {
-    throw StudyFileError(std::string("study file ") + e.what());
-  }
-  return StudyReader(file.string(), root).read(file);
+  std::vector<std::filesystem::path> reading;
+  return readStudyFileUsing(file, reading);
 }
 
 }  // namespace stylet

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -22,13 +23,44 @@ class StudyFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A scenario key the study varies: over a list of values (a grid) or drawn from a distribution.
+/// A grid factor whose levels refine a discretisation: varied one at a time from its first level (the
+/// scenario's default, as a rule), each level `ratio` times finer than the one before. The report estimates
+/// the order of convergence and the first level's error from them (apps/study/convergence_analysis.hpp).
+struct FactorRefinement {
+  double ratio = 2.0;
+  std::string group = "discretisation";  ///< the estimates of one group are summed (e.g. penalty apart)
+};
+
+/// A factor whose values are a file of each run of a study this one uses (`uses`), e.g. the calibration.yaml
+/// that a calibration at each tissue level wrote.
+struct UsedStudyFiles {
+  std::string study;  ///< its name under `uses`
+  std::string file;   ///< the file in each of its run folders
+  /// Empty: a grid over every run of the used study. Otherwise the value of each run is the file of the used
+  /// run whose values of these keys equal this run's (the factor is then no dimension of the grid).
+  std::vector<std::string> match;
+};
+
+/// Scenario keys the study varies: one key, or several set together (a linked factor: each level gives
+/// every key a value), over a list of levels (a grid) or drawn from a distribution (one key).
 struct StudyFactor {
-  std::string key;                  ///< scenario key path, e.g. plant.tissue.young_modulus_N_mm2
-  std::vector<std::string> values;  ///< grid: the YAML texts of its values
+  std::vector<std::string> keys;  ///< scenario key paths, e.g. plant.tissue.young_modulus_N_mm2
+  std::vector<std::vector<std::string>> levels;    ///< grid: each level's YAML text for each key
   std::optional<FactorDistribution> distribution;  ///< random: what its values are drawn from
+  std::optional<FactorRefinement> refinement;      ///< grid: levels of a convergence study
+  std::optional<UsedStudyFiles> from;              ///< grid: files of a used study's runs
   int line = 0;                                    ///< where the study file declares it (1-based)
   bool random() const { return distribution.has_value(); }
+  /// A dimension of the grid: neither random nor matched to this run's other values.
+  bool grid() const { return !random() && !(from && !from->match.empty()); }
+};
+
+struct StudyDefinition;
+
+/// A study whose runs' files this one's runs take (`uses: {NAME: FILE}`); its folder is DIR/uses/NAME.
+struct UsedStudy {
+  std::string name;
+  std::shared_ptr<const StudyDefinition> study;
 };
 
 enum class SamplingMethod { monte_carlo, latin_hypercube };
@@ -49,17 +81,26 @@ struct StudyDefinition {
   std::vector<std::filesystem::path> scenarios;  ///< absolute paths, in the file's order
   std::vector<std::string> overrides;            ///< "key=value" for every run
   std::vector<StudyFactor> factors;
+  std::vector<UsedStudy> uses;  ///< run, complete, before this study's runs
   SamplingMethod sampling = SamplingMethod::monte_carlo;
   std::uint64_t samples = 1;  ///< draws of the random factors (1 when there are none)
   std::uint64_t seed = 1;     ///< of the draws and the replicates' seeds
   std::uint64_t replicates = 1;
   std::vector<std::string> seed_keys;  ///< scenario keys given each replicate's seed
   std::vector<std::string> metrics;    ///< summary.json paths, one runs.csv column each
+  /// The metrics whose values form the vector the convergence analysis follows (empty: no refinement).
+  std::vector<std::string> convergence_metrics;
   std::vector<SuccessCriterion> success;
   double run_timeout_s = 600;  ///< a run still going after this is killed and counted failed
 
-  std::uint64_t gridCombinations() const;  ///< product of the grid factors' value counts (1 with none)
-  std::uint64_t runCount() const;          ///< scenarios x grid x samples x replicates
+  /// The grid's combinations: the product of the level counts of the crossed grid factors, times
+  /// 1 + the sum of (levels - 1) over the refined ones (varied one at a time); 1 with no grid factor.
+  std::uint64_t gridCombinations() const;
+  /// Every factor's keys in the factors' order: the factor columns of runs.csv.
+  std::vector<std::string> factorKeys() const;
+  /// The used study of that name, or null.
+  const UsedStudy* used(const std::string& name) const;
+  std::uint64_t runCount() const;  ///< scenarios x grid x samples x replicates
 };
 
 /// Reads and checks `file` (everything that needs no scenario: the scenarios' keys are checked by

@@ -50,7 +50,7 @@ run_timeout_s: 30
   EXPECT_EQ(readStudyFile(writeStudy("plots", kHead)).overrides,
             std::vector<std::string>{"outputs.plots=false"});
   ASSERT_EQ(s.factors.size(), 3u);
-  EXPECT_EQ(s.factors[2].values[0], "[0, 10, 120]");
+  EXPECT_EQ(s.factors[2].levels[0], std::vector<std::string>{"[0, 10, 120]"});
   EXPECT_TRUE(s.factors[1].random());
   EXPECT_EQ(s.factors[1].line, 9);
   EXPECT_EQ(s.sampling, SamplingMethod::latin_hypercube);
@@ -101,6 +101,53 @@ TEST(StudyDefinition, BadFilesNameLineColumnAndKey) {
   EXPECT_NE(refusal("criterion", kHead + "success: {final_error_mm: {at_most: 1, at_least: 2}}\n")
                 .find("no run could succeed"),
             std::string::npos);
+}
+
+TEST(StudyDefinition, LinkedRefinedAndUsedFactorsAreCheckedAtTheirLines) {
+  writeStudy("plainused", kHead);
+  EXPECT_NE(refusal("linked", kHead + "factors:\n  - {keys: [a.b, c.d], values: [[1, 2], [3]]}\n")
+                .find(":4:41: factors[0].values[1]: expected a list of 2 values, one for each of keys"),
+            std::string::npos)
+      << refusal("linked", kHead + "factors:\n  - {keys: [a.b, c.d], values: [[1, 2], [3]]}\n");
+  EXPECT_NE(
+      refusal("linkedtwice", kHead + "set: {c.d: 1}\nfactors:\n  - {keys: [a.b, c.d], values: [[1, 2]]}\n")
+          .find("c.d is already given under set"),
+      std::string::npos);
+  EXPECT_NE(refusal("bothkeys", kHead + "factors:\n  - {key: a.b, keys: [c.d], values: [1]}\n")
+                .find("give either key or keys"),
+            std::string::npos);
+  EXPECT_NE(refusal("ratio", kHead + "factors:\n  - {key: a.b, values: [1, 2], refinement: {ratio: 1}}\n"
+                                     "convergence: {metrics: [x]}\n")
+                .find("factors[0].refinement.ratio: expected the ratio"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("noconvergence", kHead + "factors:\n  - {key: a.b, values: [1, 2], refinement: {ratio: 2}}\n")
+          .find("convergence: missing"),
+      std::string::npos);
+  EXPECT_NE(refusal("nothingrefined",
+                    kHead + "factors:\n  - {key: a.b, values: [1, 2]}\nconvergence: {metrics: [x]}\n")
+                .find("no factor has a refinement"),
+            std::string::npos);
+  EXPECT_NE(refusal("nouse", kHead + "factors:\n  - {key: a.b, from: {study: cal, file: c.yaml}}\n")
+                .find("factors[0].from.study: no study cal under uses"),
+            std::string::npos);
+  EXPECT_NE(refusal("nousefile", kHead + "uses: {cal: nope.yaml}\n").find("uses.cal: no such study file"),
+            std::string::npos);
+  // A study that uses itself.
+  EXPECT_NE(refusal("circle", kHead + "uses: {me: circle.yaml}\n").find("the uses go round in a circle"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("outside", kHead + "uses: {cal: ../stylet_study_test_plainused/plainused.yaml}\nfactors:\n"
+                                 "  - {key: a.b, from: {study: cal, file: ../../x.yaml}}\n")
+          .find("expected a file inside each run's folder"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal("matchdrawn", kHead + "uses: {cal: ../stylet_study_test_plainused/plainused.yaml}\nfactors:\n"
+                                    "  - {key: a.b, distribution: uniform, low: 0, high: 1}\n"
+                                    "  - {key: c.d, from: {study: cal, file: x.yaml, match: [a.b]}}\n"
+                                    "sampling: {samples: 2}\n")
+          .find("a.b is not a grid factor or a set key of this study"),
+      std::string::npos);
 }
 
 TEST(StudyDefinition, ABillionCombinationsAreRefusedWithoutWrappingAround) {

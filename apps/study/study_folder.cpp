@@ -49,10 +49,11 @@ std::string studyFingerprint(const StudyDefinition& study) {
     all += '\0' + scenario.string() + '\0';
     all += fileBytes(scenario);
   }
+  for (const UsedStudy& u : study.uses) all += '\0' + u.name + '\0' + studyFingerprint(*u.study);
   return sha256Hex(reinterpret_cast<const std::uint8_t*>(all.data()), all.size());
 }
 
-std::size_t rowStateColumn(const StudyDefinition& study) { return 5 + study.factors.size(); }
+std::size_t rowStateColumn(const StudyDefinition& study) { return 5 + study.factorKeys().size(); }
 
 // Absolute: each run's process works in its own folder, where a path relative to the host's would point
 // elsewhere.
@@ -64,12 +65,24 @@ StudyFolder::StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan
   // creates the record and the others find it complete.
   std::error_code ec;
   if (!std::filesystem::exists(record, ec)) {
-    const nlohmann::json out = {{"format", "stylet-study-folder/1"},
-                                {"study", plan.study().name},
-                                {"study_file", std::filesystem::absolute(plan.study().file).string()},
-                                {"fingerprint", fingerprint},
-                                {"runs", plan.size()},
-                                {"state_column", rowStateColumn(plan.study())}};
+    nlohmann::json out = {{"format", "stylet-study-folder/1"},
+                          {"study", plan.study().name},
+                          {"study_file", std::filesystem::absolute(plan.study().file).string()},
+                          {"fingerprint", fingerprint},
+                          {"runs", plan.size()},
+                          {"state_column", rowStateColumn(plan.study())}};
+    if (!plan.study().convergence_metrics.empty()) {
+      nlohmann::json refinements = nlohmann::json::array();
+      for (const StudyFactor& f : plan.study().factors) {
+        if (!f.refinement) continue;
+        refinements.push_back({{"keys", f.keys},
+                               {"first_level", f.levels.front()},
+                               {"ratio", f.refinement->ratio},
+                               {"group", f.refinement->group}});
+      }
+      out["refinements"] = refinements;
+      out["convergence_metrics"] = plan.study().convergence_metrics;
+    }
     const std::filesystem::path temporary =
         path() / ("study.json." + std::to_string(static_cast<long>(getpid())) + ".tmp");
     try {
@@ -120,6 +133,12 @@ StudyRecord readStudyRecord(const std::filesystem::path& study_dir) {
     record.fingerprint = json.at("fingerprint").get<std::string>();
     record.runs = json.at("runs").get<std::uint64_t>();
     record.state_column = json.value("state_column", std::size_t{0});  // 0: written before 0.11
+    for (const auto& r : json.value("refinements", nlohmann::json::array())) {
+      record.refinements.push_back({r.at("keys").get<std::vector<std::string>>(),
+                                    r.at("first_level").get<std::vector<std::string>>(),
+                                    r.at("ratio").get<double>(), r.at("group").get<std::string>()});
+    }
+    record.convergence_metrics = json.value("convergence_metrics", std::vector<std::string>{});
     return record;
   } catch (const nlohmann::json::exception& e) {
     throw StudyFolderError(file.string() + ": not a study record: " + e.what());

@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "apps/io/run_folder.hpp"
 #include "apps/study/study_plan.hpp"
@@ -66,11 +67,20 @@ class RunClaim final {
 /// Whether a host holds the run's claim right now.
 bool runIsClaimed(const std::filesystem::path& run_dir);
 
-/// What study.json says of a study folder (for `study status` and `study submit`).
+/// A refined factor as study.json records it, for the report's convergence analysis.
+struct RecordedRefinement {
+  std::vector<std::string> keys, first_level;  ///< the factor's keys and its first level's value of each
+  double ratio = 2.0;
+  std::string group;
+};
+
+/// What study.json says of a study folder (for `study status`, `study submit` and `study report`).
 struct StudyRecord {
   std::string study, study_file, fingerprint;
   std::uint64_t runs = 0;
   std::size_t state_column = 0;  ///< of a run's row (study_row.csv); 0: a folder written before 0.11
+  std::vector<RecordedRefinement> refinements;
+  std::vector<std::string> convergence_metrics;
 };
 /// Reads DIR/study.json. Throws StudyFolderError naming the file.
 StudyRecord readStudyRecord(const std::filesystem::path& study_dir);

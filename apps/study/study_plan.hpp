@@ -8,6 +8,8 @@
 /// comparison between levels is not blurred by different draws.
 
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,18 +24,27 @@ struct PlannedRun {
   std::uint64_t index = 0;
   std::size_t scenario = 0;  ///< index into StudyDefinition::scenarios
   std::uint64_t sample = 0, replicate = 0;
-  std::vector<std::string> factor_values;  ///< the YAML text of each factor's value, in the factors' order
-  std::uint64_t seed = 0;                  ///< given to every seed key (0 when the study has none)
-  std::vector<std::string> overrides;  ///< the study's, then each factor's, then the seed keys', as key=value
+  /// The YAML text of each factor key's value, in the order of StudyDefinition::factorKeys().
+  std::vector<std::string> factor_values;
+  std::uint64_t seed = 0;  ///< given to every seed key (0 when the study has none)
+  std::vector<std::string>
+      overrides;  ///< the study's, then each factor key's, then the seed keys', as key=value
+  /// The overrides whose value is a path relative to the study's folder (a used study's file): the runner
+  /// makes them absolute.
+  std::vector<std::size_t> study_folder_paths;
 };
 
 class StudyPlan final {
  public:
+  /// Throws StudyFileError when a matched factor (from: {match}) finds no run, or several, of its used study
+  /// for a combination of this study's values.
   explicit StudyPlan(StudyDefinition study);
 
   const StudyDefinition& study() const { return study_; }
   std::uint64_t size() const { return study_.runCount(); }
   PlannedRun run(std::uint64_t index) const;
+  /// The plan of the used study `u` (index into study().uses).
+  const StudyPlan& used(std::size_t u) const { return *used_.at(u); }
 
   /// The u in (0, 1) whose quantile gives factor `factor`'s value in sample `sample`.
   double uniformFor(std::size_t factor, std::uint64_t sample) const;
@@ -42,6 +53,10 @@ class StudyPlan final {
 
  private:
   StudyDefinition study_;
+  std::vector<std::shared_ptr<const StudyPlan>> used_;  ///< one per study.uses
+  /// For each matched factor: its used study's runs by their normalised values of the match keys.
+  std::map<std::size_t, std::map<std::vector<std::string>, std::uint64_t>> matches_;
+  std::vector<std::size_t> first_column_;  ///< of each factor among the factor keys
   /// Latin hypercube: for each random factor, the stratum of each sample (a seeded permutation).
   std::vector<std::vector<std::uint32_t>> strata_;
 };

@@ -39,6 +39,87 @@ replicates: {count: 2, seed_keys: [sensor.seed]}
   EXPECT_LT(r.seed, kMaxReplicateSeed);
 }
 
+TEST(StudyPlan, RefinedFactorsVaryOneAtATimeInsideTheCrossedOnesAndLinkedKeysMoveTogether) {
+  const StudyPlan plan = planOf("refined", R"(factors:
+  - {key: load.x, values: [3, 7]}
+  - {key: step.x, values: [0.5, 0.25, 0.125], refinement: {ratio: 2}}
+  - keys: [links.count, links.length]
+    values: [[24, 10], [48, 5]]
+    refinement: {ratio: 2}
+convergence: {metrics: [final_position_mm.0]}
+)");
+  // Per load: the base, two refinements of the step, one of the links.
+  ASSERT_EQ(plan.size(), 2u * (1u + 2u + 1u));
+  const std::vector<std::vector<std::string>> expected = {
+      {"3", "0.5", "24", "10"},   {"3", "0.25", "24", "10"}, {"3", "0.125", "24", "10"},
+      {"3", "0.5", "48", "5"},    {"7", "0.5", "24", "10"},  {"7", "0.25", "24", "10"},
+      {"7", "0.125", "24", "10"}, {"7", "0.5", "48", "5"}};
+  for (std::uint64_t i = 0; i < plan.size(); ++i) EXPECT_EQ(plan.run(i).factor_values, expected[i]) << i;
+  const PlannedRun linked = plan.run(3);
+  EXPECT_EQ(std::vector<std::string>(linked.overrides.end() - 2, linked.overrides.end()),
+            (std::vector<std::string>{"links.count=48", "links.length=5"}));
+  EXPECT_EQ(plan.study().factorKeys(),
+            (std::vector<std::string>{"load.x", "step.x", "links.count", "links.length"}));
+}
+
+TEST(StudyPlan, AUsedStudysFilesAreAGridOrMatchedByTheValuesBothStudiesGive) {
+  testing::writeStudy("used", R"(format: stylet-study/1
+scenarios: [base.yaml]
+set: {tip.model: rigid}
+factors:
+  - {key: tissue.e, values: [0.02, 0.19]}
+  - {key: tip.factor, values: [1, 10]}
+)");
+  const StudyPlan grid = planOf("uses_grid", R"(uses: {calibration: ../stylet_study_test_used/used.yaml}
+factors:
+  - {key: tissue.e, values: [0.02, 0.19]}
+  - {key: mapping.file, from: {study: calibration, file: calibration.yaml}}
+)");
+  ASSERT_EQ(grid.size(), 2u * 4u);
+  const PlannedRun r = grid.run(6);  // e = 0.19, the used study's run 2
+  EXPECT_EQ(r.factor_values[1], "uses/calibration/runs/0000/0000002/calibration.yaml");
+  ASSERT_EQ(r.study_folder_paths.size(), 1u);
+  EXPECT_EQ(r.overrides[r.study_folder_paths[0]],
+            "mapping.file=uses/calibration/runs/0000/0000002/calibration.yaml");
+
+  const StudyPlan matched = planOf("uses_match", R"(uses: {calibration: ../stylet_study_test_used/used.yaml}
+set: {tip.model: rigid}
+factors:
+  - {key: tip.factor, values: [10, 1]}
+  - {key: tissue.e, values: [0.190, 0.02]}
+  - {key: mapping.file, from: {study: calibration, file: c.yaml, match: [tissue.e, tip.factor, tip.model]}}
+)");
+  ASSERT_EQ(matched.size(), 4u);  // the matched factor is no dimension of the grid
+  // tip.factor 10, e 0.02: the used study's run 1 (e 0.02, factor 10); 0.190 matches 0.19 as a number.
+  EXPECT_EQ(matched.run(1).factor_values[2], "uses/calibration/runs/0000/0000001/c.yaml");
+  EXPECT_EQ(matched.run(0).factor_values[2], "uses/calibration/runs/0000/0000003/c.yaml");
+  EXPECT_EQ(matched.run(2).factor_values[2], "uses/calibration/runs/0000/0000002/c.yaml");
+
+  const auto refusal = [](const std::string& name, const std::string& body) {
+    try {
+      planOf(name, body);
+    } catch (const StudyFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("uses_missing", R"(uses: {calibration: ../stylet_study_test_used/used.yaml}
+factors:
+  - {key: tissue.e, values: [0.05]}
+  - {key: tip.factor, values: [1]}
+  - {key: mapping.file, from: {study: calibration, file: c.yaml, match: [tissue.e, tip.factor]}}
+)")
+                .find(":7: factor mapping.file: no run of calibration has tissue.e = 0.05, tip.factor = 1"),
+            std::string::npos);
+  EXPECT_NE(refusal("uses_ambiguous", R"(uses: {calibration: ../stylet_study_test_used/used.yaml}
+factors:
+  - {key: tissue.e, values: [0.02]}
+  - {key: mapping.file, from: {study: calibration, file: c.yaml, match: [tissue.e]}}
+)")
+                .find("several runs of calibration have the same values"),
+            std::string::npos);
+}
+
 TEST(StudyPlan, ARunDependsOnItsIndexAloneAndTheSeedChangesIt) {
   const std::string body =
       "factors:\n  - {key: c.x, distribution: normal, mean: 5, standard_deviation: 1}\nsampling: {samples: "

@@ -11,6 +11,7 @@
 
 #include "apps/exit_codes.hpp"
 #include "apps/run/gnuplot.hpp"
+#include "apps/study/convergence_report.hpp"
 #include "apps/study/factor_distribution.hpp"
 #include "common/checked_output.hpp"
 #include "common/csv_field.hpp"
@@ -263,6 +264,19 @@ int runStudyReportCommand(const std::filesystem::path& study_dir, bool plots) {
     std::printf("\n");
   }
   std::cerr << "summary in " << (study_dir / "study_summary.csv").string() << " and study_summary.json\n";
+  try {
+    const std::string convergence =
+        writeConvergenceReport(study_dir / "convergence.csv", table, readStudyRecord(study_dir));
+    if (!convergence.empty()) {
+      std::printf("\n%s", convergence.c_str());
+      std::cerr << "convergence in " << (study_dir / "convergence.csv").string() << "\n";
+    }
+  } catch (const StudyFolderError&) {
+    // a runs.csv without its study.json: the table alone, no refinements known
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunStopped;
+  }
   if (plots) {
     try {
       if (const std::string problem = writePlots(study_dir / "plots", table, groups); !problem.empty())

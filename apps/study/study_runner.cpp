@@ -22,6 +22,7 @@
 #include "apps/io/run_folder.hpp"
 #include "apps/study/run_outcome.hpp"
 #include "apps/study/runs_table.hpp"
+#include "apps/study/study_check.hpp"
 #include "apps/study/study_folder.hpp"
 #include "apps/study/tip_path_metrics.hpp"
 #include "apps/video/run_log.hpp"
@@ -262,11 +263,41 @@ struct ActiveRun {
   bool timed_out = false;
 };
 
+bool studyIsComplete(const StudyPlan& plan, const std::filesystem::path& dir) {
+  for (std::uint64_t i = 0; i < plan.size(); ++i)
+    if (!finishedRow(plan.study(), studyRunDirectory(dir, i))) return false;
+  return true;
+}
+
+// The studies this one uses, each into DIR/uses/NAME, before its own runs: their files are its values. A
+// shard's host does not run them (its shards' hosts would race); they must be complete.
+int runUsedStudies(const StudyPlan& plan, const StudyFolder& folder, const StudyRunOptions& options) {
+  const StudyDefinition& study = plan.study();
+  for (std::size_t u = 0; u < study.uses.size(); ++u) {
+    const std::filesystem::path dir = folder.path() / "uses" / study.uses[u].name;
+    if (options.shard_count > 1) {
+      if (studyIsComplete(plan.used(u), dir)) continue;
+      std::cerr << "error: study " << study.name << " uses " << study.uses[u].name
+                << ", which is not complete in " << dir.string()
+                << ": run it first (study run without --shard, or study submit)\n";
+      return kExitRunStopped;
+    }
+    StudyRunOptions used = options;
+    used.out_dir = dir;
+    if (const int code = runStudy(plan.used(u), used); code != kExitOk) {
+      std::cerr << "study " << study.name << ": the study it uses, " << study.uses[u].name
+                << ", did not complete (exit " << code << "); its runs wait for it\n";
+      return code;
+    }
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 std::string runsTableHeader(const StudyDefinition& study) {
   std::string header = "run,scenario,sample,replicate,seed";
-  for (const auto& f : study.factors) header += "," + csvField(f.key);
+  for (const auto& key : study.factorKeys()) header += "," + csvField(key);
   header += ",state,success";
   for (const auto& m : study.metrics) header += "," + csvField(m);
   return header + ",reason\n";
@@ -294,6 +325,15 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
       options.stylet_program.empty() ? thisExecutable() : options.stylet_program;
   const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : coreCount());
   installInterruptionHandlers();
+  std::vector<std::string> commands;  // run or calibrate, per scenario
+  try {
+    for (std::size_t i = 0; i < study.scenarios.size(); ++i)
+      commands.push_back(studyScenarioCommand(plan, i));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (const int code = runUsedStudies(plan, *folder, options); code != kExitOk) return code;
 
   // The runs a stopped study already finished keep their rows; the table starts with them.
   std::uint64_t skipped = 0;
@@ -352,8 +392,13 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
       }
       if (finishedRow(study, dir)) continue;
       PlannedRun run = plan.run(index);
-      std::vector<std::string> argv = {"stylet", "run", study.scenarios[run.scenario].string(), "--out",
-                                       dir.string()};
+      for (std::size_t at : run.study_folder_paths) {  // a used study's file, relative to this study's folder
+        const std::size_t equals = run.overrides[at].find('=');
+        run.overrides[at] = run.overrides[at].substr(0, equals + 1) +
+                            (folder->path() / run.overrides[at].substr(equals + 1)).string();
+      }
+      std::vector<std::string> argv = {"stylet", commands[run.scenario],
+                                       study.scenarios[run.scenario].string(), "--out", dir.string()};
       for (const auto& o : run.overrides) {
         argv.push_back("--set");
         argv.push_back(o);
