@@ -87,7 +87,9 @@ add_library(stylet_app STATIC
   study/study_status.cpp
   study/tip_path_metrics.cpp
   study/convergence_analysis.cpp
+  study/study_expression.cpp
   study/convergence_report.cpp
+  study/paired_report.cpp
   study/slurm_submission.cpp
   run/scenario_runner.cpp
   emulate/emulated_plant.cpp
@@ -150,6 +152,7 @@ stylet_add_test(slurm_submission_test study/slurm_submission_test.cpp stylet_app
 stylet_add_test(study_status_test study/study_status_test.cpp stylet_app)
 stylet_add_test(tip_path_metrics_test study/tip_path_metrics_test.cpp stylet_app)
 stylet_add_test(convergence_analysis_test study/convergence_analysis_test.cpp stylet_app)
+stylet_add_test(study_expression_test study/study_expression_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)
 stylet_add_test(track_command_test camera/track_command_test.cpp stylet_app stylet_camera_app)
 stylet_add_test(image_header_test camera/image_header_test.cpp stylet_camera_app stylet_app_io stylet_interruption)

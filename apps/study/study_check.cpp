@@ -15,7 +15,8 @@ namespace {
 // The levels a factor can take that stand for all of them (see the file comment), each a value per key.
 std::vector<std::vector<std::string>> probeLevels(const StudyPlan& plan, std::size_t f) {
   const StudyFactor& factor = plan.study().factors[f];
-  if (factor.from) return {};  // its files are written by the used study's runs: checked as they start
+  if (factor.from) return {};      // its files are written by the used study's runs: checked as they start
+  if (factor.variable) return {};  // no key of its own: the derived keys are checked in every run
   if (!factor.random()) return factor.levels;
   const FactorDistribution& d = *factor.distribution;
   std::vector<std::vector<std::string>> levels;
@@ -95,11 +96,21 @@ std::vector<std::string> checkStudyScenarios(const StudyPlan& plan) {
     for (const std::string& problem : checkStudyScenarios(plan.used(u)))
       problems.push_back(file + ": uses." + study.uses[u].name + ": " + problem);
   }
+  // Every run's derived keys must be numbers (each run's values are computed, cheaply, without running it).
+  if (!study.derived.empty()) {
+    try {
+      for (std::uint64_t i = 0; i < plan.size(); ++i) plan.run(i);
+    } catch (const StudyFileError& e) {
+      problems.push_back(e.what());
+      return problems;
+    }
+  }
   const PlannedRun first = firstRunWithoutUsedFiles(plan);
   std::vector<std::size_t> first_override;  // of each factor's first key among run 0's overrides
-  for (std::size_t f = 0, at = study.overrides.size(); f < study.factors.size();
-       at += study.factors[f++].keys.size())
+  for (std::size_t f = 0, at = study.overrides.size(); f < study.factors.size(); ++f) {
     first_override.push_back(at);
+    if (!study.factors[f].variable) at += study.factors[f].keys.size();
+  }
   // Overrides of run 0 with factor f at `level`: the study's, each factor's first value, the seeds.
   const auto overridesWith = [&](std::size_t f, const std::vector<std::string>& level) {
     std::vector<std::string> overrides = first.overrides;

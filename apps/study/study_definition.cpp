@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -48,9 +50,10 @@ class StudyReader : public YamlFileReader<StudyFileError> {
   StudyDefinition read(const std::filesystem::path& file, std::vector<std::filesystem::path>& reading) const {
     const YAML::Node& top = root();
     if (!top.IsMap()) fail(top, "(top level)", "expected a mapping with format, scenarios and factors");
-    onlyKnownKeys(top, "",
-                  {"format", "name", "scenarios", "set", "factors", "sampling", "seed", "replicates",
-                   "metrics", "success", "run_timeout_s", "uses", "convergence"});
+    onlyKnownKeys(
+        top, "",
+        {"format", "name", "scenarios", "set", "factors", "sampling", "seed", "replicates", "metrics",
+         "success", "run_timeout_s", "uses", "convergence", "variables", "derived", "paired"});
     if (!top["format"] || !top["format"].IsScalar() || top["format"].Scalar() != "stylet-study/1")
       fail(top["format"], "format", "expected 'format: stylet-study/1'");
     StudyDefinition study;
@@ -64,7 +67,10 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     }
     if (top["seed"]) study.seed = static_cast<std::uint64_t>(integer(top, "", "seed", 0, 1LL << 53));
     readUses(top, file, study, reading);
+    readVariables(top, file, study);
     readFactors(top, study);
+    readDerived(top, study);
+    readPaired(top, study);
     // A study's thousands of runs are read from their tables, not looked at one by one: no plots unless
     // asked.
     bool plots_chosen = top["set"] && top["set"]["outputs.plots"];
@@ -148,9 +154,22 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     }
   }
 
-  // The keys of factor `f`: `key` or `keys` (a linked factor).
+  static bool isVariableName(const std::string& name) {
+    return !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+           name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
+  }
+
+  // The keys of factor `f`: `key`, `keys` (a linked factor) or `name` (a study variable).
   std::vector<std::string> factorKeys(const YAML::Node& f, const std::string& where) const {
-    if (f["key"] && f["keys"]) fail(f["keys"], where, "give either key or keys, not both");
+    if ((f["key"] ? 1 : 0) + (f["keys"] ? 1 : 0) + (f["name"] ? 1 : 0) > 1)
+      fail(f, where, "give one of key, keys and name");
+    if (f["name"]) {
+      const std::string name = text(f, where + ".", "name");
+      if (!isVariableName(name))
+        fail(f["name"], where + ".name",
+             "expected a variable name of lower-case letters, digits and _ (a scenario key takes key:)");
+      return {name};
+    }
     if (f["key"]) return {text(f, where + ".", "key")};
     const YAML::Node keys = f["keys"];
     if (!keys || !keys.IsSequence() || keys.size() == 0)
@@ -233,10 +252,11 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       const std::string where = "factors[" + std::to_string(i) + "]";
       if (!f.IsMap()) fail(f, where, "expected a mapping with key and values, or key and distribution");
       onlyKnownKeys(f, where + ".",
-                    {"key", "keys", "values", "distribution", "low", "high", "mean", "standard_deviation",
-                     "choices", "refinement", "from"});
+                    {"key", "keys", "name", "values", "distribution", "low", "high", "mean",
+                     "standard_deviation", "choices", "refinement", "from"});
       StudyFactor factor;
       factor.keys = factorKeys(f, where);
+      factor.variable = f["name"].IsDefined();
       factor.line = f.Mark().line + 1;
       for (const std::string& key : factor.keys) {
         const auto [seen, inserted] = first_line.emplace(key, factor.line);
@@ -261,6 +281,15 @@ class StudyReader : public YamlFileReader<StudyFileError> {
         factor.from = usedFiles(f["from"], where + ".from", study, factor);
       } else {
         fail(f, where, "expected values (a grid), a distribution, or from (a used study's files)");
+      }
+      if (factor.variable) {
+        if (factor.from) fail(f["from"], where, "a variable is a number; a used study's files set a key");
+        if (factor.distribution && factor.distribution->kind == DistributionKind::choice)
+          fail(f["distribution"], where, "a variable is a number; choose among numbers with values");
+        for (std::size_t v = 0; v < factor.levels.size(); ++v)
+          numberAt(f["values"][v], where + ".values[" + std::to_string(v) + "]");
+        for (const auto& c : study.constants)
+          if (c.first == factor.keys[0]) fail(f["name"], where + ".name", c.first + " is already a variable");
       }
       if (f["refinement"]) {
         if (!f["values"]) fail(f["refinement"], where + ".refinement", "refines a factor that lists values");
@@ -435,6 +464,108 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     }
   }
 
+  void readVariables(const YAML::Node& top, const std::filesystem::path& file, StudyDefinition& study) const {
+    const YAML::Node variables = top["variables"];
+    if (!variables) return;
+    if (!variables.IsMap())
+      fail(variables, "variables", "expected a mapping of names to numbers or {file, key}");
+    const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
+    for (const auto& entry : variables) {
+      const std::string name = keyText(entry.first, "variables");
+      const std::string where = "variables." + name;
+      if (!isVariableName(name))
+        fail(entry.first, where, "expected a name of lower-case letters, digits and _");
+      if (entry.second.IsScalar()) {
+        study.constants.emplace_back(name, numberAt(entry.second, where));
+        continue;
+      }
+      if (!entry.second.IsMap())
+        fail(entry.second, where, "expected a number or {file: FILE, key: path.0.in.it}");
+      onlyKnownKeys(entry.second, where + ".", {"file", "key"});
+      const std::filesystem::path source =
+          (base / text(entry.second, where + ".", "file")).lexically_normal();
+      const std::string path = text(entry.second, where + ".", "key");
+      YAML::Node node;
+      try {
+        node = YAML::LoadFile(source.string());
+      } catch (const YAML::Exception& e) {
+        fail(entry.second["file"], where + ".file", source.string() + ": cannot be read: " + e.what());
+      }
+      // Down the path: a mapping's key, or a list's index.
+      for (std::size_t start = 0; start <= path.size();) {
+        const std::size_t dot = std::min(path.find('.', start), path.size());
+        const std::string part = path.substr(start, dot - start);
+        const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+        YAML::Node next;
+        if (node.IsSequence() && index && std::stoul(part) < node.size()) {
+          next = node[std::stoul(part)];
+        } else if (node.IsMap() && node[part]) {
+          next = node[part];
+        } else {
+          fail(entry.second["key"], where + ".key", source.string() + " has no " + path.substr(0, dot));
+        }
+        node = next;
+        start = dot + 1;
+      }
+      double value = 0.0;
+      if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+        fail(entry.second["key"], where + ".key", source.string() + ": " + path + " is not a number");
+      study.constants.emplace_back(name, value);
+      study.variable_files.push_back(source);
+    }
+  }
+
+  StudyExpression expression(const YAML::Node& node, const std::string& where,
+                             const std::vector<std::string>& names) const {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(node, where, "expected an expression or a number");
+    try {
+      return StudyExpression(node.Scalar(), names);
+    } catch (const StudyExpressionError& e) {
+      fail(node, where, e.what());
+    }
+  }
+
+  void readDerived(const YAML::Node& top, StudyDefinition& study) const {
+    const YAML::Node derived = top["derived"];
+    if (!derived) return;
+    if (!derived.IsMap() || derived.size() == 0)
+      fail(derived, "derived", "expected a mapping of scenario keys to expressions (or lists of them)");
+    const std::vector<std::string> names = study.expressionNames();
+    const std::vector<std::string> keys = study.factorKeys();
+    for (const auto& entry : derived) {
+      StudyDerivedKey d;
+      d.key = keyText(entry.first, "derived");
+      d.line = entry.first.Mark().line + 1;
+      const std::string where = "derived." + d.key;
+      if (std::count(keys.begin(), keys.end(), d.key))
+        fail(entry.first, where, d.key + " is already a factor");
+      for (const std::string& o : study.overrides)
+        if (o.rfind(d.key + "=", 0) == 0) fail(entry.first, where, d.key + " is already given under set");
+      if (entry.second.IsSequence()) {
+        d.list = true;
+        for (std::size_t i = 0; i < entry.second.size(); ++i)
+          d.parts.push_back(expression(entry.second[i], where + "[" + std::to_string(i) + "]", names));
+      } else {
+        d.parts.push_back(expression(entry.second, where, names));
+      }
+      study.derived.push_back(std::move(d));
+    }
+  }
+
+  void readPaired(const YAML::Node& top, StudyDefinition& study) const {
+    const YAML::Node paired = top["paired"];
+    if (!paired) return;
+    const std::string name = keyText(paired, "paired");
+    for (const auto& f : study.factors) {
+      if (f.keys.size() != 1 || f.keys[0] != name) continue;
+      if (!f.grid() || f.refinement || f.from || f.levels.size() != 2)
+        fail(paired, "paired", name + " must be a grid factor of two levels (the two sides of each pair)");
+      study.paired_factor = name;
+      return;
+    }
+    fail(paired, "paired", "no factor " + name + " (a factor's key or name, of one key)");
+  }
+
   void readConvergence(const YAML::Node& top, StudyDefinition& study) const {
     const bool refined = std::any_of(study.factors.begin(), study.factors.end(),
                                      [](const StudyFactor& f) { return f.refinement.has_value(); });
@@ -501,6 +632,14 @@ std::vector<std::string> StudyDefinition::factorKeys() const {
   std::vector<std::string> keys;
   for (const auto& f : factors) keys.insert(keys.end(), f.keys.begin(), f.keys.end());
   return keys;
+}
+
+std::vector<std::string> StudyDefinition::expressionNames() const {
+  std::vector<std::string> names;
+  for (const auto& c : constants) names.push_back(c.first);
+  for (const auto& f : factors)
+    if (f.variable) names.push_back(f.keys[0]);
+  return names;
 }
 
 const UsedStudy* StudyDefinition::used(const std::string& study_name) const {

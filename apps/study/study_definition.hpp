@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "apps/study/factor_distribution.hpp"
+#include "apps/study/study_expression.hpp"
 
 namespace stylet {
 
@@ -50,9 +51,21 @@ struct StudyFactor {
   std::optional<FactorRefinement> refinement;      ///< grid: levels of a convergence study
   std::optional<UsedStudyFiles> from;              ///< grid: files of a used study's runs
   int line = 0;                                    ///< where the study file declares it (1-based)
+  /// A study variable (`name:` in place of `key:`): a number the derived keys' expressions use, a column of
+  /// runs.csv, no scenario key.
+  bool variable = false;
   bool random() const { return distribution.has_value(); }
   /// A dimension of the grid: neither random nor matched to this run's other values.
   bool grid() const { return !random() && !(from && !from->match.empty()); }
+};
+
+/// A scenario key whose value the study computes for each run from its variables (`derived`): one expression,
+/// or a list of them for a vector key.
+struct StudyDerivedKey {
+  std::string key;
+  std::vector<StudyExpression> parts;
+  bool list = false;
+  int line = 0;
 };
 
 struct StudyDefinition;
@@ -82,6 +95,12 @@ struct StudyDefinition {
   std::vector<std::string> overrides;            ///< "key=value" for every run
   std::vector<StudyFactor> factors;
   std::vector<UsedStudy> uses;  ///< run, complete, before this study's runs
+  /// `variables`: named numbers (given, or read from a YAML file) for the derived keys' expressions.
+  std::vector<std::pair<std::string, double>> constants;
+  std::vector<std::filesystem::path> variable_files;  ///< the files they were read from (fingerprinted)
+  std::vector<StudyDerivedKey> derived;
+  /// A grid factor of two levels whose runs the report compares pairwise (runs alike in everything else).
+  std::string paired_factor;
   SamplingMethod sampling = SamplingMethod::monte_carlo;
   std::uint64_t samples = 1;  ///< draws of the random factors (1 when there are none)
   std::uint64_t seed = 1;     ///< of the draws and the replicates' seeds
@@ -98,6 +117,8 @@ struct StudyDefinition {
   std::uint64_t gridCombinations() const;
   /// Every factor's keys in the factors' order: the factor columns of runs.csv.
   std::vector<std::string> factorKeys() const;
+  /// The names the derived keys' expressions may use: the constants, then the variable factors.
+  std::vector<std::string> expressionNames() const;
   /// The used study of that name, or null.
   const UsedStudy* used(const std::string& name) const;
   std::uint64_t runCount() const;  ///< scenarios x grid x samples x replicates

@@ -50,6 +50,7 @@ std::string studyFingerprint(const StudyDefinition& study) {
     all += fileBytes(scenario);
   }
   for (const UsedStudy& u : study.uses) all += '\0' + u.name + '\0' + studyFingerprint(*u.study);
+  for (const auto& file : study.variable_files) all += '\0' + file.string() + '\0' + fileBytes(file);
   return sha256Hex(reinterpret_cast<const std::uint8_t*>(all.data()), all.size());
 }
 
@@ -82,6 +83,10 @@ StudyFolder::StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan
       }
       out["refinements"] = refinements;
       out["convergence_metrics"] = plan.study().convergence_metrics;
+    }
+    for (const StudyFactor& f : plan.study().factors) {
+      if (f.keys.size() == 1 && f.keys[0] == plan.study().paired_factor)
+        out["paired"] = {{"column", f.keys[0]}, {"levels", {f.levels[0][0], f.levels[1][0]}}};
     }
     const std::filesystem::path temporary =
         path() / ("study.json." + std::to_string(static_cast<long>(getpid())) + ".tmp");
@@ -139,6 +144,10 @@ StudyRecord readStudyRecord(const std::filesystem::path& study_dir) {
                                     r.at("ratio").get<double>(), r.at("group").get<std::string>()});
     }
     record.convergence_metrics = json.value("convergence_metrics", std::vector<std::string>{});
+    if (json.contains("paired")) {
+      record.paired_column = json["paired"].at("column").get<std::string>();
+      record.paired_levels = json["paired"].at("levels").get<std::vector<std::string>>();
+    }
     return record;
   } catch (const nlohmann::json::exception& e) {
     throw StudyFolderError(file.string() + ": not a study record: " + e.what());

@@ -81,6 +81,8 @@ struct StudyRecord {
   std::size_t state_column = 0;  ///< of a run's row (study_row.csv); 0: a folder written before 0.11
   std::vector<RecordedRefinement> refinements;
   std::vector<std::string> convergence_metrics;
+  std::string paired_column;               ///< empty: no paired comparison
+  std::vector<std::string> paired_levels;  ///< its two levels, in the study file's order
 };
 /// Reads DIR/study.json. Throws StudyFolderError naming the file.
 StudyRecord readStudyRecord(const std::filesystem::path& study_dir);

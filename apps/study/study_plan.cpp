@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -158,16 +159,44 @@ PlannedRun StudyPlan::run(std::uint64_t index) const {
   r.overrides = study_.overrides;
   const std::vector<std::string> keys = study_.factorKeys();
   for (std::size_t f = 0; f < study_.factors.size(); ++f) {
+    if (study_.factors[f].variable) continue;  // no scenario key: the derived keys use it
     for (std::size_t k = 0; k < study_.factors[f].keys.size(); ++k) {
       if (study_.factors[f].from) r.study_folder_paths.push_back(r.overrides.size());
       r.overrides.push_back(keys[first_column_[f] + k] + "=" + r.factor_values[first_column_[f] + k]);
     }
   }
+  for (const StudyDerivedKey& d : study_.derived) r.overrides.push_back(d.key + "=" + derivedValue(d, r));
   if (!study_.seed_keys.empty()) {
     r.seed = replicateSeed(r.sample, r.replicate);
     for (const std::string& key : study_.seed_keys) r.overrides.push_back(key + "=" + std::to_string(r.seed));
   }
   return r;
+}
+
+std::string StudyPlan::derivedValue(const StudyDerivedKey& derived, const PlannedRun& run) const {
+  std::vector<double> values;
+  std::string with;  // the variables' values, for a message
+  for (const auto& [name, value] : study_.constants) values.push_back(value);
+  for (std::size_t f = 0; f < study_.factors.size(); ++f) {
+    if (!study_.factors[f].variable) continue;
+    const std::string& text = run.factor_values[first_column_[f]];
+    double value = std::nan("");
+    std::from_chars(text.data(), text.data() + text.size(), value);
+    values.push_back(value);
+    with += (with.empty() ? "" : ", ") + study_.factors[f].keys[0] + " = " + text;
+  }
+  std::string result;
+  for (std::size_t i = 0; i < derived.parts.size(); ++i) {
+    const double value = derived.parts[i].evaluate(values);
+    if (!std::isfinite(value)) {
+      throw StudyFileError(study_.file.string() + ":" + std::to_string(derived.line) + ": derived " +
+                           derived.key + ": '" + derived.parts[i].text() + "' is " + roundTripText(value) +
+                           ", not a finite number" + (with.empty() ? std::string() : ", with " + with) +
+                           " (run " + std::to_string(run.index) + ")");
+    }
+    result += (i ? ", " : "") + roundTripText(value);
+  }
+  return derived.list ? "[" + result + "]" : result;
 }
 
 RunRange shardRange(std::uint64_t runs, std::uint64_t index, std::uint64_t count) {

@@ -36,8 +36,9 @@ struct PlannedRun {
 
 class StudyPlan final {
  public:
-  /// Throws StudyFileError when a matched factor (from: {match}) finds no run, or several, of its used study
-  /// for a combination of this study's values.
+  /// run() throws StudyFileError when a derived key is not a finite number (checkStudyScenarios finds it
+  /// first). Throws StudyFileError when a matched factor (from: {match}) finds no run, or several, of its
+  /// used study for a combination of this study's values.
   explicit StudyPlan(StudyDefinition study);
 
   const StudyDefinition& study() const { return study_; }
@@ -52,6 +53,10 @@ class StudyPlan final {
   std::uint64_t replicateSeed(std::uint64_t sample, std::uint64_t replicate) const;
 
  private:
+  /// A derived key's value in `run` (its factor values set). Throws StudyFileError for a value that is not a
+  /// finite number.
+  std::string derivedValue(const StudyDerivedKey& derived, const PlannedRun& run) const;
+
   StudyDefinition study_;
   std::vector<std::shared_ptr<const StudyPlan>> used_;  ///< one per study.uses
   /// For each matched factor: its used study's runs by their normalised values of the match keys.

@@ -13,6 +13,7 @@
 #include "apps/run/gnuplot.hpp"
 #include "apps/study/convergence_report.hpp"
 #include "apps/study/factor_distribution.hpp"
+#include "apps/study/paired_report.hpp"
 #include "common/checked_output.hpp"
 #include "common/csv_field.hpp"
 
@@ -265,11 +266,16 @@ int runStudyReportCommand(const std::filesystem::path& study_dir, bool plots) {
   }
   std::cerr << "summary in " << (study_dir / "study_summary.csv").string() << " and study_summary.json\n";
   try {
-    const std::string convergence =
-        writeConvergenceReport(study_dir / "convergence.csv", table, readStudyRecord(study_dir));
+    const StudyRecord record = readStudyRecord(study_dir);
+    const std::string convergence = writeConvergenceReport(study_dir / "convergence.csv", table, record);
     if (!convergence.empty()) {
       std::printf("\n%s", convergence.c_str());
       std::cerr << "convergence in " << (study_dir / "convergence.csv").string() << "\n";
+    }
+    const std::string paired = writePairedReport(study_dir / "paired.csv", table, record);
+    if (!paired.empty()) {
+      std::printf("\n%s", paired.c_str());
+      std::cerr << "pairs in " << (study_dir / "paired.csv").string() << "\n";
     }
   } catch (const StudyFolderError&) {
     // a runs.csv without its study.json: the table alone, no refinements known
