@@ -5,10 +5,11 @@
 #   results/multibody/   the Simbody plant: default insertion, closed-loop targets and moving target
 #   results/calibration/ stylet calibrate on the default multibody stylet (Sec. II-C, Fig. 5b)
 #   results/compare/     stylet compare on the shipped open-loop profiles (Sec. V-B, Fig. 6)
-#   results/asymmetry/   the directional-asymmetry study (shared vs per-tendon c)
-#   results/tissue/      the tissue study: calibration and closed loops over Young's modulus 0.02-0.19 N/mm^2
-#   results/tip_model/   the cutting line against the tip force balance over its off-axis stiffness
-#   results/studies/tissue_paths/  the 7 N path's curvature by halves and circle fit over E (stylet study)
+#   results/asymmetry/   the asymmetric stylet's calibration, open and closed loops
+#   results/studies/     the studies (scenarios/studies/*.yaml, `stylet study run` and `report`): the
+#                        directional asymmetry over 20 mirrored pairs, the tissue study (calibration and closed
+#                        loops over Young's modulus 0.02-0.19 N/mm^2), the tip model, the 7 N path over E, and
+#                        the convergence of the multibody plant
 #   results/camera/      the bench through the rendered camera: calibration of both cameras from rendered
 #                        checkerboards, the closed loops through them (the moving target with video.mp4)
 #   results/bench/       the bench experiments through the bench driver and its emulator (a pseudo-terminal,
@@ -27,11 +28,10 @@ $stylet calibrate scenarios/multibody/asymmetry/calibration_asymmetric.yaml --ou
 $stylet compare scenarios/multibody/asymmetry/open_loop_*.yaml --out results/asymmetry/compare
 $stylet run scenarios/multibody/asymmetry/target_*.yaml scenarios/multibody/asymmetry/bench_*.yaml \
   scenarios/multibody/asymmetry/tracking_*.yaml --out results/asymmetry/closed_loop
-bash scripts/asymmetry_study.sh --out results/asymmetry/study
-bash scripts/tissue_study.sh --out results/tissue
-bash scripts/tip_model_study.sh --out results/tip_model
-$stylet study run scenarios/studies/tissue_paths.yaml --out results/studies/tissue_paths
-$stylet study report results/studies/tissue_paths
+for study in asymmetry tissue tip_model tissue_paths convergence; do
+  $stylet study run scenarios/studies/$study.yaml --out results/studies/$study
+  $stylet study report results/studies/$study
+done
 $stylet camera-calibrate --out results/camera/calibration/bench_cameras.yaml
 $stylet run scenarios/camera/closed_loop_fixed_target_*.yaml --out results/camera
 $stylet run scenarios/camera/closed_loop_moving_target.yaml --out results/camera/closed_loop_moving_target \

@@ -254,7 +254,7 @@ TEST(Cli, SweepRejectsABadValueBeforeRunning) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// The shipped asymmetry pair (README "Directional asymmetry"; scripts/asymmetry_study.sh has the 20-pair
+// The shipped asymmetry pair (README "Directional asymmetry"; scenarios/studies/asymmetry.yaml has the 20-pair
 // study): with one shared c the controller expects more curvature from the weak tendon 1 than it gives, so
 // the +y run ends short of its target and farther off than its -y mirror; the per-tendon calibration takes
 // that away.

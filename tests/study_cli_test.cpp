@@ -394,4 +394,192 @@ TEST(Study, ARelativeStudyFolderIsTheCallersNotTheRunsOwn) {
   EXPECT_FALSE(fs::exists(dir / "results/studies/study/runs/0000/0000000/results"));
 }
 
+// A study of calibrations (stylet calibrate runs, their fit in summary.json) feeds a study of closed loops:
+// each loop takes the calibration.yaml of the calibration run at its own tissue (matched), the used study
+// runs first into uses/NAME/, both resume, and a change of the used study file refuses the folder.
+// loops.yaml uses calibrations.yaml (two stylet calibrate runs of a short multibody calibration, at two
+// tissues): each loop takes the calibration.yaml of the run at its own tissue. Returns calibrations.yaml's
+// text.
+std::string writeStudiesThatUseCalibrations(const fs::path& dir) {
+  std::ofstream(dir / "calibrate.yaml") << "mode: calibration\nplant: {driver: multibody}\n"
+                                           "calibration: {tension_levels_N: [1, 2, 3], insertion_mm: 60, "
+                                           "tendons: [1]}\n";
+  const std::string calibrations = R"(format: stylet-study/1
+scenarios: [calibrate.yaml]
+factors:
+  - {key: plant.tissue.young_modulus_N_mm2, values: [0.05, 0.19]}
+metrics: [tendon_1.curvature_per_tension_per_mm_N, tendon_1.r_squared, tendon_1.top_level.curvature_ratio_halves]
+)";
+  std::ofstream(dir / "calibrations.yaml") << calibrations;
+  std::ofstream(dir / "loops.yaml")
+      << "format: stylet-study/1\nuses: {calibration: calibrations.yaml}\nscenarios: [" +
+             std::string(STYLET_SOURCE_DIR) +
+             "/scenarios/multibody/closed_loop_fixed_target_plus_y.yaml]\n"
+             R"(set: {duration_s: 0.2}
+factors:
+  - {key: plant.tissue.young_modulus_N_mm2, values: [0.19, 0.05]}
+  - key: controller.mapping.calibration_file
+    from: {study: calibration, file: calibration.yaml, match: [plant.tissue.young_modulus_N_mm2]}
+)";
+  return calibrations;
+}
+
+TEST(Study, AStudyUsesAnotherStudysCalibrationsMatchedByTissueAndResumesWithThem) {
+  const fs::path dir = ::stylet::test::freshDir("study_uses", true);
+  const std::string calibrations = writeStudiesThatUseCalibrations(dir);
+  const std::string run =
+      "study run " + (dir / "loops.yaml").string() + " -j 2 --out " + (dir / "out").string();
+  const Result first = runStylet(run);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string used = slurp(dir / "out/uses/calibration/runs.csv");
+  ASSERT_EQ(lines(used), 3u) << used;
+  std::istringstream used_rows(used);
+  std::string header, soft, phantom;
+  std::getline(used_rows, header);
+  std::getline(used_rows, soft);
+  std::getline(used_rows, phantom);
+  EXPECT_NE(soft.find(",0.05,finished,true,"), std::string::npos) << used;
+  // c from the fit: a softer tissue bends more per newton.
+  const auto c_of = [](const std::string& row) {
+    return std::stod(row.substr(row.find(",finished,true,") + 15));
+  };
+  EXPECT_GT(c_of(soft), 1.2 * c_of(phantom)) << used;
+  EXPECT_GT(c_of(phantom), 2e-4) << used;
+  const std::string table = slurp(dir / "out/runs.csv");
+  EXPECT_NE(table.find(",0.19,uses/calibration/runs/0000/0000001/calibration.yaml,finished,"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find(",0.05,uses/calibration/runs/0000/0000000/calibration.yaml,finished,"),
+            std::string::npos)
+      << table;
+  // Each loop was given that file, absolute (the runs work in their own folders).
+  EXPECT_NE(slurp(dir / "out/runs/0000/0000000/scenario.resolved.yaml")
+                .find((dir / "out/uses/calibration/runs/0000/0000001/calibration.yaml").string()),
+            std::string::npos);
+
+  const Result again = runStylet(run);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("study calibrations: 2 runs, 2 already finished"), std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("study loops: 2 runs, 2 already finished"), std::string::npos) << again.output;
+  EXPECT_EQ(slurp(dir / "out/runs.csv"), table);
+
+  // The used study changed: its calibrations are no longer the ones the loops ran with.
+  std::ofstream(dir / "calibrations.yaml") << calibrations << "seed: 3\n";
+  const Result changed = runStylet(run);
+  EXPECT_EQ(changed.exit_code, 2) << changed.output;
+  EXPECT_NE(changed.output.find("holds the results of another study"), std::string::npos) << changed.output;
+}
+
+// Submitting a study that uses another submits the used study's array first and makes this one's wait for
+// it (afterok); a shard of this study refuses to start before the used study is complete.
+TEST(Study, SubmitSendsAUsedStudyFirstAndTheStudyAfterIt) {
+  const fs::path dir = ::stylet::test::freshDir("study_uses_submit", true);
+  writeStudiesThatUseCalibrations(dir);
+  fs::create_directories(dir / "bin");
+  // Job ids 101, 102, ...; each call's arguments appended to sbatch_args.txt, then "--".
+  const std::string count = (dir / "count").string(), args_file = (dir / "sbatch_args.txt").string();
+  std::ofstream(dir / "bin/sbatch") << "#!/bin/sh\nn=$(cat " << count
+                                    << " 2>/dev/null || echo 100)\nn=$((n + 1))\n"
+                                    << "echo $n > " << count << "\nprintf '%s\\n' \"$@\" -- >> " << args_file
+                                    << "\necho $n\n";
+  fs::permissions(dir / "bin/sbatch", fs::perms::owner_all);
+  const Result r =
+      ::stylet::test::shell("PATH=" + (dir / "bin").string() + ":$PATH " + STYLET_BINARY + " study submit " +
+                            (dir / "loops.yaml").string() + " --slurm --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string args = slurp(dir / "sbatch_args.txt");
+  const std::size_t second = args.find("--\n");
+  ASSERT_NE(second, std::string::npos) << args;
+  EXPECT_LT(args.find("--job-name=stylet-calibrations\n"), second) << args;
+  EXPECT_EQ(args.find("--dependency"), args.find("--dependency=afterok:101\n")) << args;
+  EXPECT_GT(args.find("--dependency=afterok:101\n"), second) << args;
+  EXPECT_NE(
+      r.output.find("submitted job 102, 2 of 2 array task(s) (2 runs, about 1 per task), after job(s) 101"),
+      std::string::npos)
+      << r.output;
+  // The loops' task before the calibrations' has run: refused, nothing run.
+  const Result early =
+      ::stylet::test::shell("SLURM_ARRAY_TASK_ID=0 bash " + (dir / "out/slurm/submit-1.sbatch").string());
+  EXPECT_EQ(early.exit_code, 1) << early.output;
+  EXPECT_NE(early.output.find("uses calibration, which is not complete"), std::string::npos) << early.output;
+  for (const fs::path& script :
+       {dir / "out/uses/calibration/slurm/submit-1.sbatch", dir / "out/slurm/submit-1.sbatch"}) {
+    for (const char* task : {"0", "1"}) {
+      const Result t =
+          ::stylet::test::shell(std::string("SLURM_ARRAY_TASK_ID=") + task + " bash " + script.string());
+      ASSERT_EQ(t.exit_code, 0) << t.output;
+    }
+  }
+  EXPECT_EQ(lines(slurp(dir / "out/runs.csv")), 3u);
+  EXPECT_EQ(slurp(dir / "out/runs.csv").find("no_summary"), std::string::npos);
+}
+
+// Refined factors (one at a time from their first level) give the report's convergence section; a paired
+// variable with a derived key gives its paired table.
+TEST(Study, RefinementsGiveAConvergenceReportAndAPairedVariableAPairedTable) {
+  const fs::path dir = studyDir("refined", R"(format: stylet-study/1
+scenarios: [loop.yaml]
+set: {steps: 20}
+factors:
+  - {key: controller.horizon, values: [3, 6, 12], refinement: {ratio: 2}}
+  - {key: controller.solver.max_evaluations, values: [200, 400], refinement: {ratio: 2, group: solver}}
+metrics: [final_error_mm]
+convergence: {metrics: [final_position_mm.0, final_position_mm.1, final_position_mm.2]}
+)");
+  const Result refined =
+      runStylet("study run " + (dir / "study.yaml").string() + " -j 2 --out " + (dir / "refined").string());
+  ASSERT_EQ(refined.exit_code, 0) << refined.output;
+  EXPECT_EQ(lines(slurp(dir / "refined/runs.csv")), 1u + 1u + 2u + 1u);  // the base, two, one
+  const Result report = runStylet("study report " + (dir / "refined").string() + " --no-plots");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_NE(report.output.find("controller.horizon (ratio 2, discretisation)"), std::string::npos)
+      << report.output;
+  EXPECT_NE(report.output.find("order from levels 0-2"), std::string::npos) << report.output;
+  EXPECT_NE(report.output.find("all solver factors: the estimated errors sum to"), std::string::npos)
+      << report.output;
+  const std::string convergence = slurp(dir / "refined/convergence.csv");
+  EXPECT_EQ(lines(convergence), 1u + 2u + 2u) << convergence;  // header, two factors, two group sums
+  EXPECT_NE(convergence.find("controller.horizon,discretisation,2,3; 6; 12,"), std::string::npos)
+      << convergence;
+
+  std::ofstream(dir / "paired.yaml") << R"(format: stylet-study/1
+scenarios: [loop.yaml]
+set: {steps: 40}
+factors:
+  - {name: side, values: [1, -1]}
+  - {name: lateral_mm, values: [5, 15]}
+derived:
+  reference.target_mm: [0, side * lateral_mm, 150]
+paired: side
+metrics: [final_error_mm, final_position_mm.1]
+)";
+  const Result paired =
+      runStylet("study run " + (dir / "paired.yaml").string() + " -j 2 --out " + (dir / "paired").string());
+  ASSERT_EQ(paired.exit_code, 0) << paired.output;
+  EXPECT_NE(slurp(dir / "paired/runs/0000/0000001/scenario.resolved.yaml").find("target_mm: [0, 15, 150]"),
+            std::string::npos);
+  EXPECT_NE(slurp(dir / "paired/runs.csv").find("run,scenario,sample,replicate,seed,side,lateral_mm,state"),
+            std::string::npos);
+  const Result paired_report = runStylet("study report " + (dir / "paired").string() + " --no-plots");
+  ASSERT_EQ(paired_report.exit_code, 0) << paired_report.output;
+  // The tip ends on the target's side: its y is the larger at +y in both pairs.
+  EXPECT_NE(paired_report.output.find("final_position_mm.1"), std::string::npos) << paired_report.output;
+  EXPECT_NE(slurp(dir / "paired/paired.csv").find("all,final_position_mm.1,2,"), std::string::npos);
+  EXPECT_NE(slurp(dir / "paired/paired.csv").find(",2\n"), std::string::npos)
+      << slurp(dir / "paired/paired.csv");
+
+  // A derived value that is no number is refused at validate, naming its line and the variables' values.
+  std::ofstream(dir / "nan.yaml") << "format: stylet-study/1\nscenarios: [loop.yaml]\nfactors:\n"
+                                     "  - {name: depth_mm, values: [100, 300]}\nderived:\n"
+                                     "  reference.target_mm: [0, sqrt(200 - depth_mm), depth_mm]\n";
+  const Result nan = runStylet("study validate " + (dir / "nan.yaml").string());
+  EXPECT_EQ(nan.exit_code, 2) << nan.output;
+  EXPECT_NE(
+      nan.output.find("nan.yaml:6: derived reference.target_mm: 'sqrt(200 - depth_mm)' is not a number, with "
+                      "depth_mm = 300 (run 1)"),
+      std::string::npos)
+      << nan.output;
+}
+
 }  // namespace

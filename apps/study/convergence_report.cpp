@@ -111,8 +111,9 @@ std::string writeConvergenceReport(const std::filesystem::path& csv_file, const 
       const RecordedRefinement& refinement = record.refinements[r];
       std::string name;
       for (std::size_t k = 0; k < refinement.keys.size(); ++k) name += (k ? " + " : "") + refinement.keys[k];
-      text +=
-          "  " + name + " (ratio " + csvField(fixed(refinement.ratio, 3)) + ", " + refinement.group + ")\n";
+      char ratio[32];
+      std::snprintf(ratio, sizeof(ratio), "%g", refinement.ratio);
+      text += "  " + name + " (ratio " + ratio + ", " + refinement.group + ")\n";
       std::vector<std::size_t> rows;
       if (sequence.has_base) rows.push_back(sequence.base);
       rows.insert(rows.end(), sequence.refined[r].begin(), sequence.refined[r].end());

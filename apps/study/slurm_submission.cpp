@@ -84,20 +84,28 @@ std::string slurmArrayList(const std::vector<std::uint64_t>& indices) {
   return list;
 }
 
-int runStudySubmitCommand(const SlurmSubmitOptions& o) {
-  const std::optional<StudyPlan> plan = checkedStudyPlan(o.study_file);
-  if (!plan) return kExitBadInput;
-  const StudyDefinition& study = plan->study();
-  const std::filesystem::path dir =
-      std::filesystem::absolute(o.out_dir.empty() ? std::filesystem::path("results/studies") / study.name
-                                                  : std::filesystem::path(o.out_dir));
-  const std::uint64_t runs = plan->size();
+namespace {
+
+// Submits `plan` into `dir` after the jobs `after` (afterok), its used studies first; sets `job` to the
+// array's id, or leaves it empty when every run has its result. Returns the exit code.
+int submitStudy(const StudyPlan& plan, const std::filesystem::path& dir, const SlurmSubmitOptions& o,
+                std::optional<std::string>& job) {
+  const StudyDefinition& study = plan.study();
+  std::string after;  // the used studies' arrays this one waits for
+  for (std::size_t u = 0; u < study.uses.size(); ++u) {
+    std::optional<std::string> used_job;
+    if (const int code = submitStudy(plan.used(u), dir / "uses" / study.uses[u].name, o, used_job);
+        code != kExitOk)
+      return code;
+    if (used_job) after += ":" + *used_job;
+  }
+  const std::uint64_t runs = plan.size();
   const std::uint64_t per_task =
       o.runs_per_task > 0 ? o.runs_per_task : (runs + kDefaultMaxTasks - 1) / kDefaultMaxTasks;
   const std::uint64_t tasks = (runs + per_task - 1) / per_task;
   std::vector<std::uint64_t> shards;
   try {
-    { const StudyFolder folder(dir, *plan, FolderClaim::shared); }  // records the study, or refuses another
+    { const StudyFolder folder(dir, plan, FolderClaim::shared); }  // records the study, or refuses another
     shards = incompleteShards(readStudyStatus(dir), tasks);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -136,12 +144,13 @@ int runStudySubmitCommand(const SlurmSubmitOptions& o) {
                                    "--cpus-per-task=" + std::to_string(o.cpus_per_task),
                                    "--output=" + (dir / "slurm" / "task-%A_%a.log").string(),
                                    "--chdir=" + std::filesystem::current_path().string()};
+  if (!after.empty()) argv.push_back("--dependency=afterok" + after);  // every used run has its result first
   if (!o.partition.empty()) argv.push_back("--partition=" + o.partition);
   if (!o.time_limit.empty()) argv.push_back("--time=" + o.time_limit);
   argv.push_back(script.string());
   const std::filesystem::path log = dir / "slurm" / ("submit-" + std::to_string(submission) + ".log");
   const HelperResult r = runHelperProgram(argv, std::filesystem::current_path(), log);
-  const std::optional<std::string> job = r.ok ? parsableJobId(log) : std::nullopt;
+  job = r.ok ? parsableJobId(log) : std::nullopt;
   if (!job) {
     std::cerr << "error: sbatch did not take the job array" << (r.ok ? "" : " (" + r.problem + ")") << ":\n"
               << lastLines(log, 5);
@@ -156,9 +165,22 @@ int runStudySubmitCommand(const SlurmSubmitOptions& o) {
     return kExitRunStopped;
   }
   std::cout << "study " << study.name << ": submitted job " << *job << ", " << shards.size() << " of "
-            << tasks << " array task(s) (" << runs << " runs, about " << per_task << " per task) into "
-            << dir.string() << "\n  stylet study status " << shellWord(dir.string()) << "\n";
+            << tasks << " array task(s) (" << runs << " runs, about " << per_task << " per task)"
+            << (after.empty() ? "" : ", after job(s) " + after.substr(1)) << " into " << dir.string()
+            << "\n  stylet study status " << shellWord(dir.string()) << "\n";
   return kExitOk;
+}
+
+}  // namespace
+
+int runStudySubmitCommand(const SlurmSubmitOptions& o) {
+  const std::optional<StudyPlan> plan = checkedStudyPlan(o.study_file);
+  if (!plan) return kExitBadInput;
+  const std::filesystem::path dir = std::filesystem::absolute(
+      o.out_dir.empty() ? std::filesystem::path("results/studies") / plan->study().name
+                        : std::filesystem::path(o.out_dir));
+  std::optional<std::string> job;
+  return submitStudy(*plan, dir, o, job);
 }
 
 }  // namespace stylet

@@ -189,10 +189,10 @@ std::string StudyPlan::derivedValue(const StudyDerivedKey& derived, const Planne
   for (std::size_t i = 0; i < derived.parts.size(); ++i) {
     const double value = derived.parts[i].evaluate(values);
     if (!std::isfinite(value)) {
-      throw StudyFileError(study_.file.string() + ":" + std::to_string(derived.line) + ": derived " +
-                           derived.key + ": '" + derived.parts[i].text() + "' is " + roundTripText(value) +
-                           ", not a finite number" + (with.empty() ? std::string() : ", with " + with) +
-                           " (run " + std::to_string(run.index) + ")");
+      throw StudyFileError(
+          study_.file.string() + ":" + std::to_string(derived.line) + ": derived " + derived.key + ": '" +
+          derived.parts[i].text() + "' is " + (std::isnan(value) ? "not a number" : "infinite") +
+          (with.empty() ? std::string() : ", with " + with) + " (run " + std::to_string(run.index) + ")");
     }
     result += (i ? ", " : "") + roundTripText(value);
   }

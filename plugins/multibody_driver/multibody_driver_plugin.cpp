@@ -105,7 +105,7 @@ void declareTissueKeys(sdk::KeyTable& k) {
   const std::string t = "tissue.";
   k.number(t + "young_modulus_N_mm2", "N/mm^2", yamlNumber(d.young_modulus_N_mm2),
            "Source: the paper's phantom (Kheradmand et al., Sec. V: SimuGel 3, E = 0.19 MPa). "
-           "scripts/tissue_study.sh runs 0.02-0.19 (a soft, prostate-like tissue to the phantom).")
+           "scenarios/studies/tissue.yaml runs 0.02-0.19 (a soft, prostate-like tissue to the phantom).")
       .above(0.0)
       .atMost(1e5);
   k.number(t + "lateral_stiffness_factor", "", yamlNumber(d.lateral_stiffness_factor),
@@ -123,7 +123,7 @@ void declareTissueKeys(sdk::KeyTable& k) {
   k.number(t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
            "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting "
            "line. "
-           "Numerical, not physical: large against the tissue springs; scripts/convergence_study.sh reports "
+           "Numerical, not physical: large against the tissue springs; scenarios/studies/convergence.yaml reports "
            "the default's distance from the rigid limit (0.027 mm at 7 N).")
       .above(0.0)
       .atMost(1e9);
@@ -137,13 +137,13 @@ void declareTissueKeys(sdk::KeyTable& k) {
   k.number(t + "tip_off_axis_stiffness_factor_mm2", "mm^2", yamlNumber(d.tip_off_axis_stiffness_factor_mm2),
            "force_balance: the lateral force per radian [N/rad] the tip cuts off its own axis is this x E. "
            "Chosen, of order d^2 for the d = 1.3 mm tip: the punch stiffness ~E d of an elastic medium "
-           "under the tip, over a tip about d long. Not measured; scripts/tip_model_study.sh varies it.")
+           "under the tip, over a tip about d long. Not measured; scenarios/studies/tip_model.yaml varies it.")
       .above(0.0)
       .atMost(1e9);
   k.number(t + "guide_stiffness_N_per_mm2", "N/mm^2", yamlNumber(d.guide_stiffness_N_per_mm2),
            "Template grid and needle guide, holding the stylet on the z axis behind the tissue surface. "
            "Numerical: a penalty for a rigid guide (0.034 mm from the rigid limit at 7 N, "
-           "scripts/convergence_study.sh).")
+           "scenarios/studies/convergence.yaml).")
       .above(0.0)
       .atMost(1e9);
   k.number(t + "axial_friction_N_per_mm", "N/mm", yamlNumber(d.axial_friction_N_per_mm),

@@ -1,6 +1,6 @@
 # The 7 N path of tendon 1 over the tissue's Young's modulus, from a soft, prostate-like tissue to the paper's
 # phantom: how far the multibody stylet's path is from the paper's one constant curvature. Each run inserts
-# 150 mm at 20 mm/s with 7 N on tendon 1 (the calibration's top level, as scripts/tissue_study.sh measures it
+# 150 mm at 20 mm/s with 7 N on tendon 1 (the calibration's top level, as tissue_calibration.yaml measures it
 # from the calibration's paths), and the study host computes the path metrics from each run's log.csv.
 #   stylet study run scenarios/studies/tissue_paths.yaml && stylet study report results/studies/tissue_paths
 format: stylet-study/1

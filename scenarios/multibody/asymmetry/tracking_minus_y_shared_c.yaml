@@ -3,7 +3,7 @@
 # prediction, tracking the planar arc to a target within the weak tendon's 7 N reach (75 % of it toward +y).
 # The stylet's tendon 1 channel sits at 0.40 mm instead of 0.6 mm (c_1 one third lower).
 # Steered away from tendon 1 (-y: tendons 2 and 3 together), with one shared c (the symmetric stylet's calibration, as if the asymmetry were unknown).
-# scripts/asymmetry_study.sh runs this over 20 mirrored target pairs.
+# scenarios/studies/asymmetry.yaml runs this over 20 mirrored target pairs.
 description: Asymmetric stylet, tension-aware MPC at Ts 1 s, arc to y = -10 mm at z = 120 mm, shared c
 sample_time_s: 1.0
 duration_s: 12
