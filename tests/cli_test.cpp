@@ -254,10 +254,10 @@ TEST(Cli, SweepRejectsABadValueBeforeRunning) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// The shipped asymmetry pair (README "Directional asymmetry"; scenarios/studies/asymmetry.yaml has the 20-pair
-// study): with one shared c the controller expects more curvature from the weak tendon 1 than it gives, so
-// the +y run ends short of its target and farther off than its -y mirror; the per-tendon calibration takes
-// that away.
+// The shipped asymmetry pair (README "Directional asymmetry"; scenarios/studies/asymmetry.yaml has the
+// 20-pair study): with one shared c the controller expects more curvature from the weak tendon 1 than it
+// gives, so the +y run ends short of its target and farther off than its -y mirror; the per-tendon
+// calibration takes that away.
 TEST(Cli, SharedCalibrationUndershootsTowardTheWeakTendonAndPerTendonCalibrationDoesNot) {
   const fs::path out = freshDir("asymmetry");
   const Result r = runStylet("run scenarios/multibody/asymmetry/tracking_*.yaml --out " + out.string() +

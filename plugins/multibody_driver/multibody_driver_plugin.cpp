@@ -123,7 +123,8 @@ void declareTissueKeys(sdk::KeyTable& k) {
   k.number(t + "tip_lateral_stiffness_N_per_mm", "N/mm", yamlNumber(d.tip_lateral_stiffness_N_per_mm),
            "Uncut tissue against sideways motion of the tip: a stiff penalty keeping the tip on its cutting "
            "line. "
-           "Numerical, not physical: large against the tissue springs; scenarios/studies/convergence.yaml reports "
+           "Numerical, not physical: large against the tissue springs; scenarios/studies/convergence.yaml "
+           "reports "
            "the default's distance from the rigid limit (0.027 mm at 7 N).")
       .above(0.0)
       .atMost(1e9);
@@ -134,10 +135,11 @@ void declareTissueKeys(sdk::KeyTable& k) {
       "force_balance: the cut leaves the heading by the angle at which the uncut tissue's resistance to "
       "off-axis cutting (tip_off_axis_stiffness_factor_mm2 x E, N/rad) balances the lateral force on the "
       "tip, so stiff and soft tissue deflect the cut differently (docs/multibody.md).");
-  k.number(t + "tip_off_axis_stiffness_factor_mm2", "mm^2", yamlNumber(d.tip_off_axis_stiffness_factor_mm2),
-           "force_balance: the lateral force per radian [N/rad] the tip cuts off its own axis is this x E. "
-           "Chosen, of order d^2 for the d = 1.3 mm tip: the punch stiffness ~E d of an elastic medium "
-           "under the tip, over a tip about d long. Not measured; scenarios/studies/tip_model.yaml varies it.")
+  k.number(
+       t + "tip_off_axis_stiffness_factor_mm2", "mm^2", yamlNumber(d.tip_off_axis_stiffness_factor_mm2),
+       "force_balance: the lateral force per radian [N/rad] the tip cuts off its own axis is this x E. "
+       "Chosen, of order d^2 for the d = 1.3 mm tip: the punch stiffness ~E d of an elastic medium "
+       "under the tip, over a tip about d long. Not measured; scenarios/studies/tip_model.yaml varies it.")
       .above(0.0)
       .atMost(1e9);
   k.number(t + "guide_stiffness_N_per_mm2", "N/mm^2", yamlNumber(d.guide_stiffness_N_per_mm2),
