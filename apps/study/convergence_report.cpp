@@ -13,14 +13,6 @@
 namespace stylet {
 namespace {
 
-std::optional<double> numberOf(const std::string& text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
-
 std::string fixed(double value, int digits = 4) {
   if (std::abs(value) < 0.5 * std::pow(10.0, -digits)) value = 0.0;  // no "-0.0000"
   char text[48];
@@ -126,7 +118,7 @@ std::string writeConvergenceReport(const std::filesystem::path& csv_file, const 
         levels_text += (i ? "; " : "") + level;
         Eigen::VectorXd v(static_cast<Eigen::Index>(vector_columns.size()));
         for (std::size_t m = 0; m < vector_columns.size(); ++m) {
-          const auto number = numberOf(values[vector_columns[m]]);
+          const auto number = cellNumber(values[vector_columns[m]]);
           if (!number) {
             failed += (failed.empty() ? "" : "; ") + std::string("level ") + std::to_string(i) + " (" +
                       level + "): " + values[table.state_column];

@@ -17,14 +17,6 @@ namespace {
 // Other factors with at most this many values give a group per value.
 constexpr std::size_t kMaxGroupLevels = 12;
 
-std::optional<double> numberOf(const std::string& text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
-
 std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.3f", value);
@@ -83,7 +75,7 @@ std::string writePairedReport(const std::filesystem::path& csv_file, const RunsT
     for (std::size_t m : table.metric_columns) {
       PairedStatistics s;
       for (const Pair* p : members) {
-        const auto x = numberOf(table.rows[*p->first][m]), y = numberOf(table.rows[*p->second][m]);
+        const auto x = cellNumber(table.rows[*p->first][m]), y = cellNumber(table.rows[*p->second][m]);
         if (!x || !y) continue;
         ++s.pairs;
         s.sum_first += *x;

@@ -27,6 +27,9 @@ struct RunsTable {
   std::optional<std::size_t> column(const std::string& name) const;
 };
 
+/// The finite number a cell holds, or none (empty, text, NaN or infinite).
+std::optional<double> cellNumber(const std::string& text);
+
 /// Splits CSV text into records of fields (quoted fields may hold separators, quotes and line breaks).
 std::vector<std::vector<std::string>> parseCsv(const std::string& text);
 

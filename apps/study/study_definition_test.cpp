@@ -114,7 +114,7 @@ TEST(StudyDefinition, LinkedRefinedAndUsedFactorsAreCheckedAtTheirLines) {
           .find("c.d is already given under set"),
       std::string::npos);
   EXPECT_NE(refusal("bothkeys", kHead + "factors:\n  - {key: a.b, keys: [c.d], values: [1]}\n")
-                .find("give either key or keys"),
+                .find("give one of key, keys and name"),
             std::string::npos);
   EXPECT_NE(refusal("ratio", kHead + "factors:\n  - {key: a.b, values: [1, 2], refinement: {ratio: 1}}\n"
                                      "convergence: {metrics: [x]}\n")
@@ -148,6 +148,48 @@ TEST(StudyDefinition, LinkedRefinedAndUsedFactorsAreCheckedAtTheirLines) {
                                     "sampling: {samples: 2}\n")
           .find("a.b is not a grid factor or a set key of this study"),
       std::string::npos);
+}
+
+TEST(StudyDefinition, VariablesDerivedKeysAndPairsAreCheckedAtTheirLines) {
+  const std::filesystem::path calibration = writeStudy("calibrationfile", "tendons:\n  - {c: 2.5e-4}\n");
+  const StudyDefinition s = readStudyFile(
+      writeStudy("derived", kHead + "variables:\n  g: 9.81\n  c_1: {file: " + calibration.string() +
+                                ", key: tendons.0.c}\n"
+                                "factors:\n  - {name: side, values: [1, -1]}\n"
+                                "derived:\n  reference.target_mm: [0, side * c_1 * g, 100]\n"
+                                "paired: side\n"));
+  EXPECT_EQ(s.expressionNames(), (std::vector<std::string>{"g", "c_1", "side"}));
+  ASSERT_EQ(s.constants.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.constants[1].second, 2.5e-4);
+  EXPECT_EQ(s.variable_files, std::vector<std::filesystem::path>{calibration});
+  ASSERT_EQ(s.derived.size(), 1u);
+  EXPECT_TRUE(s.derived[0].list);
+  EXPECT_DOUBLE_EQ(s.derived[0].parts[1].evaluate({9.81, 2.5e-4, -1}), -2.5e-4 * 9.81);
+  EXPECT_EQ(s.paired_factor, "side");
+
+  EXPECT_NE(
+      refusal("unknownname", kHead + "factors:\n  - {name: side, values: [1]}\nderived:\n  a.b: sied * 2\n")
+          .find(":6:8: derived.a.b: at character 1 of 'sied * 2': unknown name 'sied'"),
+      std::string::npos)
+      << refusal("unknownname",
+                 kHead + "factors:\n  - {name: side, values: [1]}\nderived:\n  a.b: sied * 2\n");
+  EXPECT_NE(refusal("textvariable", kHead + "factors:\n  - {name: side, values: [left, right]}\n")
+                .find("factors[0].values[0]: expected a finite number, got 'left'"),
+            std::string::npos);
+  EXPECT_NE(refusal("dottedname", kHead + "factors:\n  - {name: a.b, values: [1]}\n")
+                .find("expected a variable name"),
+            std::string::npos);
+  EXPECT_NE(refusal("derivedtwice", kHead + "factors:\n  - {key: a.b, values: [1]}\nderived:\n  a.b: 2\n")
+                .find("derived.a.b: a.b is already a factor"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("nokey", kHead + "variables:\n  c: {file: " + calibration.string() + ", key: tendons.3.c}\n")
+          .find("variables.c.key: " + calibration.string() + " has no tendons.3"),
+      std::string::npos);
+  EXPECT_NE(refusal("pairedthree", kHead + "factors:\n  - {name: side, values: [1, 0, -1]}\npaired: side\n")
+                .find("side must be a grid factor of two levels"),
+            std::string::npos);
+  EXPECT_NE(refusal("pairednone", kHead + "paired: side\n").find("no factor side"), std::string::npos);
 }
 
 TEST(StudyDefinition, ABillionCombinationsAreRefusedWithoutWrappingAround) {

@@ -24,14 +24,6 @@ namespace {
 constexpr std::size_t kMaxLevels = 12;
 constexpr int kBins = 5;
 
-std::optional<double> numberOf(const std::string& text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
-
 std::string shortNumber(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.4g", value);
@@ -45,7 +37,7 @@ void finish(const RunsTable& table, ReportGroup& g) {
   for (std::size_t c : table.metric_columns) {
     std::vector<double> values;
     for (std::size_t r : g.rows)
-      if (const auto v = numberOf(table.rows[r][c])) values.push_back(*v);
+      if (const auto v = cellNumber(table.rows[r][c])) values.push_back(*v);
     g.metrics.push_back(metricStatistics(std::move(values)));
   }
 }
@@ -125,8 +117,8 @@ std::string writePlots(const std::filesystem::path& dir, const RunsTable& table,
     points.stream().precision(10);
     for (const auto& row : table.rows) {
       points << (row[table.success_column] == "true" ? 1 : 0);
-      for (std::size_t c : table.factor_columns) points << ',' << (numberOf(row[c]) ? row[c] : "NaN");
-      for (std::size_t c : table.metric_columns) points << ',' << (numberOf(row[c]) ? row[c] : "NaN");
+      for (std::size_t c : table.factor_columns) points << ',' << (cellNumber(row[c]) ? row[c] : "NaN");
+      for (std::size_t c : table.metric_columns) points << ',' << (cellNumber(row[c]) ? row[c] : "NaN");
       points << '\n';
     }
     points.close();
@@ -191,19 +183,19 @@ std::vector<ReportGroup> reportGroups(const RunsTable& table) {
     std::map<std::string, std::vector<std::size_t>> by_value;
     for (std::size_t r = 0; r < table.rows.size(); ++r) by_value[table.rows[r][c]].push_back(r);
     bool numeric = true;
-    for (const auto& [value, rows] : by_value) numeric = numeric && numberOf(value).has_value();
+    for (const auto& [value, rows] : by_value) numeric = numeric && cellNumber(value).has_value();
     std::vector<ReportGroup> levels;
     if (by_value.size() <= kMaxLevels || !numeric) {
       for (auto& [value, rows] : by_value) levels.push_back({key, value, rows, 0, {}, {}});
       if (numeric) {
         std::sort(levels.begin(), levels.end(), [](const ReportGroup& a, const ReportGroup& b) {
-          return *numberOf(a.level) < *numberOf(b.level);
+          return *cellNumber(a.level) < *cellNumber(b.level);
         });
       }
     } else {
       // Quintiles of the drawn values: equal counts of runs, labelled by the range they cover.
       std::vector<std::pair<double, std::size_t>> order;
-      for (std::size_t r = 0; r < table.rows.size(); ++r) order.push_back({*numberOf(table.rows[r][c]), r});
+      for (std::size_t r = 0; r < table.rows.size(); ++r) order.push_back({*cellNumber(table.rows[r][c]), r});
       std::sort(order.begin(), order.end());
       for (int b = 0; b < kBins; ++b) {
         const std::size_t first = order.size() * static_cast<std::size_t>(b) / kBins,
