@@ -580,6 +580,15 @@ metrics: [final_error_mm, final_position_mm.1]
                       "depth_mm = 300 (run 1)"),
       std::string::npos)
       << nan.output;
+  // A derived value the scenario refuses is found at validate too, at the run with the extreme value.
+  std::ofstream(dir / "range.yaml") << "format: stylet-study/1\nscenarios: [loop.yaml]\nfactors:\n"
+                                       "  - {name: depth_mm, values: [100, 1e8, 120]}\nderived:\n"
+                                       "  reference.target_mm: [0, 0, depth_mm]\n";
+  const Result range = runStylet("study validate " + (dir / "range.yaml").string());
+  EXPECT_EQ(range.exit_code, 2) << range.output;
+  EXPECT_NE(range.output.find("range.yaml:6: derived reference.target_mm (run 1's values): "),
+            std::string::npos)
+      << range.output;
 }
 
 }  // namespace

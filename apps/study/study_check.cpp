@@ -4,6 +4,8 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
+#include <sstream>
 
 #include "apps/command/plant_guard.hpp"
 #include "apps/run/scenario_runner.hpp"
@@ -60,6 +62,8 @@ std::string placeOf(const StudyDefinition& study, const std::string& error,
       if (k == key) return file + ": replicates.seed_keys " + key;
     for (const auto& o : study.overrides)
       if (o.rfind(key + "=", 0) == 0) return file + ": set " + key;
+    for (const auto& d : study.derived)
+      if (d.key == key) return file + ":" + std::to_string(d.line) + ": derived " + key;
   }
   if (probed)
     return file + ":" + std::to_string(study.factors[*probed].line) + ": factor " +
@@ -67,12 +71,47 @@ std::string placeOf(const StudyDefinition& study, const std::string& error,
   return file;
 }
 
-// Run 0, its used files' overrides emptied: those files do not exist before the used study runs, so the
-// scenario's own value stands for them.
-PlannedRun firstRunWithoutUsedFiles(const StudyPlan& plan) {
-  PlannedRun first = plan.run(0);
-  for (std::size_t at : first.study_folder_paths) first.overrides[at].clear();
-  return first;
+// Run `index`, its used files' overrides emptied: those files do not exist before the used study runs, so
+// the scenario's own value stands for them.
+PlannedRun runWithoutUsedFiles(const StudyPlan& plan, std::uint64_t index = 0) {
+  PlannedRun run = plan.run(index);
+  for (std::size_t at : run.study_folder_paths) run.overrides[at].clear();
+  return run;
+}
+
+// The numbers of a derived override "key=[a, b]" or "key=a".
+std::vector<double> derivedNumbers(const std::string& override_text) {
+  std::vector<double> numbers;
+  std::string text = override_text.substr(override_text.find('=') + 1);
+  for (char& c : text)
+    if (c == '[' || c == ']' || c == ',') c = ' ';
+  std::istringstream in(text);
+  for (double value; in >> value;) numbers.push_back(value);
+  return numbers;
+}
+
+// The runs whose derived values are the smallest or the largest of a component of a derived key: key ranges
+// are intervals, so these stand for every run. Throws StudyFileError for a value that is not a number.
+std::set<std::uint64_t> derivedExtremeRuns(const StudyPlan& plan) {
+  const StudyDefinition& study = plan.study();
+  std::set<std::uint64_t> runs;
+  if (study.derived.empty()) return runs;
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<double, std::uint64_t>> low, high;
+  for (std::uint64_t i = 0; i < plan.size(); ++i) {
+    const PlannedRun r = plan.run(i);
+    const std::size_t first = r.overrides.size() - study.seed_keys.size() - study.derived.size();
+    for (std::size_t d = 0; d < study.derived.size(); ++d) {
+      const std::vector<double> values = derivedNumbers(r.overrides[first + d]);
+      for (std::size_t c = 0; c < values.size(); ++c) {
+        const auto at = std::make_pair(d, c);
+        if (!low.count(at) || values[c] < low[at].first) low[at] = {values[c], i};
+        if (!high.count(at) || values[c] > high[at].first) high[at] = {values[c], i};
+      }
+    }
+  }
+  for (const auto& [at, extreme] : low) runs.insert(extreme.second);
+  for (const auto& [at, extreme] : high) runs.insert(extreme.second);
+  return runs;
 }
 
 std::vector<std::string> withoutCleared(std::vector<std::string> overrides) {
@@ -84,7 +123,7 @@ std::vector<std::string> withoutCleared(std::vector<std::string> overrides) {
 
 std::string studyScenarioCommand(const StudyPlan& plan, std::size_t scenario) {
   const Scenario s = loadScenario(plan.study().scenarios.at(scenario).string(),
-                                  withoutCleared(firstRunWithoutUsedFiles(plan).overrides));
+                                  withoutCleared(runWithoutUsedFiles(plan).overrides));
   return s.mode == "calibration" ? "calibrate" : "run";
 }
 
@@ -97,15 +136,14 @@ std::vector<std::string> checkStudyScenarios(const StudyPlan& plan) {
       problems.push_back(file + ": uses." + study.uses[u].name + ": " + problem);
   }
   // Every run's derived keys must be numbers (each run's values are computed, cheaply, without running it).
-  if (!study.derived.empty()) {
-    try {
-      for (std::uint64_t i = 0; i < plan.size(); ++i) plan.run(i);
-    } catch (const StudyFileError& e) {
-      problems.push_back(e.what());
-      return problems;
-    }
+  std::set<std::uint64_t> derived_extremes;
+  try {
+    derived_extremes = derivedExtremeRuns(plan);
+  } catch (const StudyFileError& e) {
+    problems.push_back(e.what());
+    return problems;
   }
-  const PlannedRun first = firstRunWithoutUsedFiles(plan);
+  const PlannedRun first = runWithoutUsedFiles(plan);
   std::vector<std::size_t> first_override;  // of each factor's first key among run 0's overrides
   for (std::size_t f = 0, at = study.overrides.size(); f < study.factors.size(); ++f) {
     first_override.push_back(at);
@@ -133,6 +171,15 @@ std::vector<std::string> checkStudyScenarios(const StudyPlan& plan) {
     } catch (const std::exception& e) {
       problems.push_back(file + ": " + scenario.string() + ": " + e.what());
       continue;
+    }
+    for (std::uint64_t run : derived_extremes) {
+      try {
+        loadScenario(scenario.string(), withoutCleared(runWithoutUsedFiles(plan, run).overrides));
+      } catch (const ScenarioError& e) {
+        problems.push_back(placeOf(study, e.what(), std::nullopt) + " (run " + std::to_string(run) +
+                           "'s values): " + firstLine(e.what()));
+        break;
+      }
     }
     for (std::size_t f = 0; f < study.factors.size(); ++f) {
       for (const std::vector<std::string>& level : probeLevels(plan, f)) {
