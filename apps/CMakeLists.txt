@@ -52,7 +52,8 @@ install(TARGETS stylet_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
 # The host's side: finds and loads stylet-media.so.
 add_library(stylet_media_loader STATIC media/media_module.cpp media/media_fingerprint.cpp)
 target_compile_definitions(stylet_media_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS}
-  STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}" STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
+  STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}" STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet"
+  STYLET_BUILD_MODULE_DIR="${STYLET_OUTPUT_DIR}")
 target_link_libraries(stylet_media_loader PUBLIC stylet_simulation stylet_camera Eigen3::Eigen stylet_interruption
                       PRIVATE stylet_app_io stylet_warnings ${CMAKE_DL_LIBS})
 target_include_directories(stylet_media_loader PUBLIC ${PROJECT_SOURCE_DIR})
@@ -101,6 +102,7 @@ add_library(stylet_app STATIC
   scenario/validate_command.cpp
   plugins/plugins_command.cpp
   run/summary_file.cpp
+  run/log_columns.cpp
   sensing/tip_sensor_registry.cpp
   summarize/summarize_command.cpp
   ${STYLET_VERSION_SOURCE})
@@ -151,6 +153,7 @@ stylet_add_test(runs_table_test study/runs_table_test.cpp stylet_app)
 stylet_add_test(slurm_submission_test study/slurm_submission_test.cpp stylet_app)
 stylet_add_test(study_status_test study/study_status_test.cpp stylet_app)
 stylet_add_test(tip_path_metrics_test study/tip_path_metrics_test.cpp stylet_app)
+stylet_add_test(log_columns_test run/log_columns_test.cpp stylet_app)
 stylet_add_test(convergence_analysis_test study/convergence_analysis_test.cpp stylet_app)
 stylet_add_test(study_expression_test study/study_expression_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)

@@ -21,6 +21,8 @@ std::vector<std::filesystem::path> mediaModuleCandidates() {
     files.push_back((exe / STYLET_RELATIVE_MODULE_DIR / kMediaModuleFileName).lexically_normal());
   }
   files.push_back(std::filesystem::path(STYLET_INSTALL_MODULE_DIR) / kMediaModuleFileName);
+  // A host that is not the stylet executable (the Python package) finds the build tree's module too.
+  files.push_back(std::filesystem::path(STYLET_BUILD_MODULE_DIR) / kMediaModuleFileName);
   return files;
 }
 

@@ -1,0 +1,98 @@
+// Scenarios, whole runs and the files a run leaves, for the Python package.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+
+#include "apps/io/run_folder.hpp"
+#include "apps/run/log_columns.hpp"
+#include "apps/run/scenario_runner.hpp"
+#include "apps/scenario/scenario.hpp"
+#include "python/module/bindings.hpp"
+#include "python/python_interruption.hpp"
+
+namespace py = pybind11;
+
+namespace stylet::python {
+namespace {
+
+using ScenarioPointer = std::shared_ptr<Scenario>;
+
+// A text column as a NumPy array of fixed-width strings, filled in place (no Python object per row).
+py::array textArray(const std::vector<std::string>& texts) {
+  std::size_t width = 1;
+  for (const std::string& t : texts) width = std::max(width, t.size());
+  py::array out(py::dtype("<U" + std::to_string(width)),
+                py::array::ShapeContainer{static_cast<py::ssize_t>(texts.size())});
+  auto* cells = static_cast<char32_t*>(out.mutable_data());
+  std::memset(cells, 0, texts.size() * width * sizeof(char32_t));
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    for (std::size_t j = 0; j < texts[i].size(); ++j)
+      cells[i * width + j] = static_cast<unsigned char>(texts[i][j]);
+  return out;
+}
+
+// The columns of a CSV file the host writes (log.csv, centerline.csv), by name.
+py::dict readColumns(const std::string& file) {
+  std::vector<LogColumn> columns;
+  {
+    py::gil_scoped_release release;
+    columns = readLogColumns(file);
+  }
+  py::dict out;
+  for (LogColumn& c : columns) {
+    if (c.text) {
+      out[py::str(c.name)] = textArray(c.texts);
+    } else {
+      py::array_t<double> numbers(static_cast<py::ssize_t>(c.numbers.size()));
+      std::copy(c.numbers.begin(), c.numbers.end(), numbers.mutable_data());
+      out[py::str(c.name)] = std::move(numbers);
+    }
+  }
+  return out;
+}
+
+ScenarioPointer load(const std::string& file, const std::vector<std::string>& overrides) {
+  return std::make_shared<Scenario>(loadScenario(file, overrides));
+}
+
+// Runs the scenario into `out_dir` as `stylet run` does (plugins loaded, the folder claimed and written as
+// the run goes), the GIL released while it runs. Ctrl-C stops it at the next step (the plant released) and
+// raises KeyboardInterrupt here. Returns (state, reason).
+py::tuple run(const ScenarioPointer& scenario, const std::string& out_dir) {
+  RunReport report;
+  {
+    py::gil_scoped_release release;
+    LoadedPlugins plugins = loadScenarioPlugins(*scenario);
+    const RunFolder folder(out_dir);
+    report = runScenario(*scenario, plugins, folder, false);
+  }
+  if (restorePythonInterruption()) throw py::error_already_set();
+  return py::make_tuple(report.state, report.reason);
+}
+
+}  // namespace
+
+void bindRuns(py::module_& m) {
+  py::class_<Scenario, ScenarioPointer>(m, "_Scenario")
+      .def_readonly("source_file", &Scenario::source_file)
+      .def_readonly("name", &Scenario::name)
+      .def_readonly("description", &Scenario::description)
+      .def_readonly("mode", &Scenario::mode)
+      .def_readonly("sample_time_s", &Scenario::sample_time_s)
+      .def_readonly("steps", &Scenario::steps)
+      .def_readonly("plant_driver", &Scenario::plant_driver)
+      .def_readonly("controller_plugin", &Scenario::controller_plugin)
+      .def_readonly("input_space", &Scenario::input_space)
+      .def_readonly("sensor_type", &Scenario::sensor_type)
+      .def_property_readonly("resolved_yaml", [](const Scenario& s) { return emitYaml(s.resolved); });
+  m.def("_load_scenario", &load, py::arg("file"), py::arg("overrides"));
+  m.def("_run", &run, py::arg("scenario"), py::arg("out_dir"));
+  m.def("_read_columns", &readColumns, py::arg("file"));
+}
+
+}  // namespace stylet::python
