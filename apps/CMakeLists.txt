@@ -52,8 +52,7 @@ install(TARGETS stylet_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
 # The host's side: finds and loads stylet-media.so.
 add_library(stylet_media_loader STATIC media/media_module.cpp media/media_fingerprint.cpp)
 target_compile_definitions(stylet_media_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS}
-  STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}" STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet"
-  STYLET_BUILD_MODULE_DIR="${STYLET_OUTPUT_DIR}")
+  STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}" STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
 target_link_libraries(stylet_media_loader PUBLIC stylet_simulation stylet_camera Eigen3::Eigen stylet_interruption
                       PRIVATE stylet_app_io stylet_warnings ${CMAKE_DL_LIBS})
 target_include_directories(stylet_media_loader PUBLIC ${PROJECT_SOURCE_DIR})

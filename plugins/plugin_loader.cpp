@@ -357,6 +357,17 @@ std::string pluginFileName(PluginKind kind, const std::string& name) {
   return "libstylet_" + std::string(pluginKindName(kind)) + "_" + name + ".so";
 }
 
+namespace {
+
+std::vector<std::filesystem::path>& hostDirectories() {
+  static std::vector<std::filesystem::path> dirs;
+  return dirs;
+}
+
+}  // namespace
+
+void addPluginSearchDirectory(const std::filesystem::path& dir) { hostDirectories().push_back(dir); }
+
 std::vector<std::filesystem::path> pluginSearchDirectories() {
   std::vector<std::filesystem::path> dirs;
   if (const char* env = std::getenv("STYLET_PLUGIN_PATH")) {
@@ -367,9 +378,12 @@ std::vector<std::filesystem::path> pluginSearchDirectories() {
     }
   }
   const std::filesystem::path exe = executableDirectory();
+  std::vector<std::filesystem::path> defaults = hostDirectories();
   for (const std::filesystem::path& dir :
        {exe, exe.empty() ? std::filesystem::path() : (exe / STYLET_RELATIVE_PLUGIN_DIR).lexically_normal(),
-        std::filesystem::path(STYLET_BUILD_PLUGIN_DIR), std::filesystem::path(STYLET_INSTALL_PLUGIN_DIR)}) {
+        std::filesystem::path(STYLET_BUILD_PLUGIN_DIR), std::filesystem::path(STYLET_INSTALL_PLUGIN_DIR)})
+    defaults.push_back(dir);
+  for (const std::filesystem::path& dir : defaults) {
     bool seen = false;
     for (const auto& d : dirs) seen = seen || d == dir;
     if (!dir.empty() && !seen) dirs.push_back(dir);

@@ -40,7 +40,11 @@ class PluginConfigurationRejected : public PluginLoadError {
 
 /// "libstylet_<kind>_<name>.so"
 std::string pluginFileName(PluginKind kind, const std::string& name);
+/// $STYLET_PLUGIN_PATH, the folders a host added, beside the executable and <executable>/../lib/stylet, the
+/// build tree, the install folder.
 std::vector<std::filesystem::path> pluginSearchDirectories();
+/// One more folder to search, for a host that is not the stylet executable (the Python package).
+void addPluginSearchDirectory(const std::filesystem::path& dir);
 /// Throws PluginLoadError listing the folders searched.
 std::filesystem::path locatePlugin(PluginKind kind, const std::string& name_or_path);
 

@@ -27,8 +27,11 @@ pybind11_add_module(stylet_python MODULE NO_EXTRAS
 set_target_properties(stylet_python PROPERTIES OUTPUT_NAME _stylet LIBRARY_OUTPUT_DIRECTORY ${STYLET_PYTHON_PACKAGE_DIR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # python_interruption.cpp stands for the host's signal handling (stylet_interruption is never pulled in).
-target_link_libraries(stylet_python PRIVATE stylet_app stylet_warnings)
+target_link_libraries(stylet_python PRIVATE stylet_app stylet_warnings ${CMAKE_DL_LIBS})
 target_include_directories(stylet_python PRIVATE ${PROJECT_SOURCE_DIR})
+# Installed, the package is lib/python3/dist-packages/stylet and the plugins ${CMAKE_INSTALL_LIBDIR}/stylet.
+target_compile_definitions(stylet_python PRIVATE STYLET_BUILD_PLUGIN_DIR="${STYLET_OUTPUT_DIR}"
+  STYLET_PYTHON_RELATIVE_PLUGIN_DIR="../../../../${CMAKE_INSTALL_LIBDIR}/stylet")
 add_dependencies(stylet_python stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody
                  stylet_media)
 

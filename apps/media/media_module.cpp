@@ -13,6 +13,12 @@
 namespace stylet {
 namespace {
 
+// Folders a host that is not the stylet executable (the Python package) names.
+std::vector<std::filesystem::path>& extraDirectories() {
+  static std::vector<std::filesystem::path> dirs;
+  return dirs;
+}
+
 std::vector<std::filesystem::path> mediaModuleCandidates() {
   const std::filesystem::path exe = thisExecutable().parent_path();
   std::vector<std::filesystem::path> files;
@@ -21,8 +27,7 @@ std::vector<std::filesystem::path> mediaModuleCandidates() {
     files.push_back((exe / STYLET_RELATIVE_MODULE_DIR / kMediaModuleFileName).lexically_normal());
   }
   files.push_back(std::filesystem::path(STYLET_INSTALL_MODULE_DIR) / kMediaModuleFileName);
-  // A host that is not the stylet executable (the Python package) finds the build tree's module too.
-  files.push_back(std::filesystem::path(STYLET_BUILD_MODULE_DIR) / kMediaModuleFileName);
+  for (const std::filesystem::path& dir : extraDirectories()) files.push_back(dir / kMediaModuleFileName);
   return files;
 }
 
@@ -57,6 +62,8 @@ const MediaModule* loadMediaModule() {
 }
 
 }  // namespace
+
+void addMediaModuleDirectory(const std::filesystem::path& dir) { extraDirectories().push_back(dir); }
 
 const MediaModule& mediaModule() {
   static const MediaModule* const module = loadMediaModule();

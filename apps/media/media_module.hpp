@@ -6,6 +6,7 @@
 /// starts one process per run). The module is part of the host, built and installed with it, not a plugin:
 /// its table is C++ and it must come from the same build (mediaModuleFingerprint()).
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -56,8 +57,12 @@ using MediaModuleEntry = const MediaModule* (*)(const char* host_fingerprint, co
 std::string mediaModuleFingerprint();
 
 /// Loads the module on first use (beside the executable, or in <executable>/../lib/stylet, or the install
-/// folder) and keeps it for the life of the process. Throws MediaModuleError.
+/// folder, or a folder added below) and keeps it for the life of the process. Throws MediaModuleError.
 const MediaModule& mediaModule();
+
+/// One more folder to look in, for a host that is not the stylet executable (the Python package: its own
+/// installed tree, or the build tree).
+void addMediaModuleDirectory(const std::filesystem::path& dir);
 
 /// A subcommand made of the module: its exit code, or 1 with the reason on stderr when the module is missing.
 int runMediaCommand(const std::function<int(const MediaModule&)>& command);

@@ -1,8 +1,12 @@
 // stylet._stylet: the compiled core of the Python package.
 
+#include <dlfcn.h>
 #include <pybind11/pybind11.h>
 
+#include <filesystem>
+
 #include "apps/io/run_folder.hpp"
+#include "apps/media/media_module.hpp"
 #include "apps/run/log_columns.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/stylet_version.hpp"
@@ -15,7 +19,28 @@
 
 namespace py = pybind11;
 
+namespace {
+
+// The folders the package's plugins and media module are in: the installed tree's (relative to this module's
+// own file, so a tree installed anywhere works) and the build tree's. The stylet executable finds them beside
+// itself; python3 is elsewhere.
+void addPackageSearchDirectories() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&addPackageSearchDirectories), &info) == 0 || !info.dli_fname) return;
+  const std::filesystem::path package = std::filesystem::path(info.dli_fname).parent_path();
+  for (const std::filesystem::path& dir : {(package / STYLET_PYTHON_RELATIVE_PLUGIN_DIR).lexically_normal(),
+                                           std::filesystem::path(STYLET_BUILD_PLUGIN_DIR)}) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) continue;
+    stylet::addPluginSearchDirectory(dir);
+    stylet::addMediaModuleDirectory(dir);
+  }
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_stylet, m) {
+  addPackageSearchDirectories();
   m.doc() = "The compiled core of the stylet package; use the names of `stylet` itself.";
   m.attr("__version__") = stylet::kStyletVersion;
   m.attr("git_commit") = stylet::kStyletGitCommit;

@@ -122,3 +122,10 @@ def test_ctrl_c_stops_a_run_at_a_step_boundary_and_raises_keyboardinterrupt(tmp_
     assert run.state == "interrupted"
     assert run.summary["safe_state_reached"] is True
     assert 0 < len(run.log["step"]) < 12000
+
+
+def test_a_camera_scenario_finds_the_media_module_from_python():
+    run = stylet.load_scenario(scenario_path("camera/closed_loop_fixed_target_plus_y.yaml"),
+                               {"duration_s": 0.3, "outputs.plots": False}).run()
+    assert run.state == "finished", run.stop_reason
+    assert run.summary["sensor"]["type"] == "camera" and run.summary["sensor"]["readings"] > 0
