@@ -32,6 +32,14 @@ void RunMetrics::onStep(const StepRecord& r) {
     stats_.max_insertion_force_N = std::max(stats_.max_insertion_force_N.value_or(0.0), t.insertion_force_N);
   if (r.final_row || status.empty()) return;
   stats_.max_tension_N = std::max(stats_.max_tension_N, c.tendon_tensions_N.maxCoeff());
+  for (int j = 0; j < 3; ++j) {
+    TensionSmoothness& tendon = stats_.tension_smoothness[static_cast<std::size_t>(j)];
+    const double change = std::abs(c.tendon_tensions_N(j) - previous_tensions_N_(j));
+    tendon.largest_step_change_N = std::max(tendon.largest_step_change_N, change);
+    tendon.total_variation_N += change;
+    if (change > kTensionJumpThresholdN) ++tendon.jumps;
+  }
+  previous_tensions_N_ = c.tendon_tensions_N;
   stats_.solve_times_us.push_back(r.solve_time_us);
   ++stats_.solver_status_counts[status];
   if (r.report.solver_failed) ++stats_.solver_failures;

@@ -5,6 +5,7 @@
 /// get them from here, without writing a file.
 
 #include <Eigen/Core>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -13,6 +14,18 @@
 #include "simulation/closed_loop_run.hpp"
 
 namespace stylet {
+
+/// A change of a tendon's commanded tension above this between two steps counts as a jump: more than a
+/// load-cell tension loop with finite bandwidth follows in one 50 ms period.
+constexpr double kTensionJumpThresholdN = 1.0;
+
+/// How smooth one tendon's commanded tension was: from step to step, the first command against the released
+/// start (0 N).
+struct TensionSmoothness {
+  double largest_step_change_N = 0.0;
+  double total_variation_N = 0.0;  ///< the sum of |change| over the run
+  int jumps = 0;                   ///< steps with a change above kTensionJumpThresholdN
+};
 
 struct RunStatistics {
   int rows = 0;
@@ -29,6 +42,7 @@ struct RunStatistics {
   int sensed_rows = 0, sensor_invalid_rows = 0;
   std::vector<double> loop_jitter_s;  ///< paced runs, from step 1: lateness against the schedule
   int deadline_misses = 0, overrun_steps = 0;
+  std::array<TensionSmoothness, 3> tension_smoothness{};  ///< per tendon, of the commands as sent
 };
 
 /// Gathers RunStatistics from every step it observes.
@@ -40,6 +54,7 @@ class RunMetrics final : public StepObserver {
  private:
   RunStatistics stats_;
   double squared_error_sum_ = 0.0, sensing_squared_sum_ = 0.0, first_time_s_ = 0.0;
+  Eigen::Vector3d previous_tensions_N_ = Eigen::Vector3d::Zero();
 };
 
 /// The value below which `fraction` (0..1) of the values lie, linearly interpolated; 0 for none.

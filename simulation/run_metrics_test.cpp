@@ -43,6 +43,20 @@ TEST(RunMetrics, GathersTheRunsFiguresFromItsSteps) {
   EXPECT_EQ(s.final_position_mm, Eigen::Vector3d(0.0, 0.0, 20.0));
 }
 
+TEST(RunMetrics, TensionSmoothnessCountsEachCommandsChangeFromTheReleasedStart) {
+  RunMetrics metrics;
+  for (const auto& [k, tension] : std::vector<std::pair<int, double>>{{0, 0.5}, {1, 2.0}, {2, 1.5}, {3, 4.0}})
+    metrics.onStep(step(k, 0.05 * k, 0.0, tension, "converged"));
+  StepRecord last = step(4, 0.2, 0.0, 0.0, "");
+  last.final_row = true;  // no command: no change
+  metrics.onStep(last);
+  const TensionSmoothness& tendon1 = metrics.statistics().tension_smoothness[0];
+  EXPECT_DOUBLE_EQ(tendon1.largest_step_change_N, 2.5);
+  EXPECT_DOUBLE_EQ(tendon1.total_variation_N, 0.5 + 1.5 + 0.5 + 2.5);
+  EXPECT_EQ(tendon1.jumps, 2);  // 1.5 and 2.5 N; 0.5 N twice is below the 1 N threshold
+  EXPECT_DOUBLE_EQ(metrics.statistics().tension_smoothness[1].total_variation_N, 0.0);
+}
+
 TEST(RunMetrics, TheSensorsOwnErrorCountsOnlyFreshValidReadings) {
   RunMetrics metrics;
   StepRecord fresh = step(0, 0.0, 0.0, 0.0, "converged");

@@ -179,6 +179,19 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"simulated_time_s", st.simulated_time_s},
       {"real_time_factor", r.wall_time_s > 0 ? st.simulated_time_s / r.wall_time_s : 0.0},
   };
+  json smoothness = {{"jump_threshold_N", kTensionJumpThresholdN}};
+  int jumps = 0;
+  double variation_N = 0.0;
+  for (const TensionSmoothness& t : st.tension_smoothness) {
+    smoothness["tendons"].push_back({{"largest_step_change_N", t.largest_step_change_N},
+                                     {"total_variation_N", t.total_variation_N},
+                                     {"jumps", t.jumps}});
+    jumps += t.jumps;
+    variation_N += t.total_variation_N;
+  }
+  smoothness["jumps"] = jumps;
+  smoothness["total_variation_N"] = variation_N;
+  summary["tension_smoothness"] = smoothness;
   std::vector<double> jitter_ms;
   for (double j : st.loop_jitter_s) jitter_ms.push_back(1e3 * std::abs(j));
   json realtime = {{"pacing", r.pacing},

@@ -33,6 +33,9 @@ def test_a_paper_scenario_run_from_python_logs_what_stylet_run_logs(tmp_path):
     with open(folder / "summary.json") as f:
         summary = json.load(f)
     assert run.summary["final_error_mm"] == summary["final_error_mm"]
+    smoothness = run.summary["tension_smoothness"]
+    assert smoothness["jump_threshold_N"] == 1.0 and len(smoothness["tendons"]) == 3
+    assert smoothness["total_variation_N"] == pytest.approx(sum(t["total_variation_N"] for t in smoothness["tendons"]))
     # The same log, column for column (the host's timings apart), to the printed digit.
     kept = tmp_path / "kept"
     scenario.run(out=str(kept))
