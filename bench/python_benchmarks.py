@@ -58,7 +58,7 @@ def log_load(rows, repeats):
             times.append(time.perf_counter() - start)
         columns = len(run.log)
         print(f"load_run of a {len(run.log['step'])}-row log.csv ({columns} columns, {size_mb:.1f} MB) into NumPy: "
-              f"best {min(times) * 1e3:.1f} ms of {repeats}")
+              f"first {times[0] * 1e3:.1f} ms, best {min(times) * 1e3:.1f} ms of {repeats}")
 
 
 def main():

@@ -1,74 +1,251 @@
 #include "apps/run/log_columns.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <string_view>
+#include <thread>
 
 namespace stylet {
 namespace {
 
-// The fields of one line (log.csv has no quoted fields: its texts are single words).
-void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
-  fields.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(
-        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return;
-    start = comma + 1;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The whole file, mapped read-only (a 10^5-step log is about 30 MB: no copy of it is made).
+class MappedFile final {
+ public:
+  explicit MappedFile(const std::filesystem::path& file) {
+    const int fd = open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat status {};
+    if (fd < 0 || fstat(fd, &status) != 0) {
+      if (fd >= 0) close(fd);
+      throw LogColumnsError(file.string() + ": cannot be read");
+    }
+    size_ = static_cast<std::size_t>(status.st_size);
+    if (size_ > 0) {
+      void* data = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (data == MAP_FAILED) {
+        close(fd);
+        throw LogColumnsError(file.string() + ": cannot be read");
+      }
+      data_ = static_cast<const char*>(data);
+    }
+    close(fd);
   }
+  ~MappedFile() {
+    if (data_) munmap(const_cast<char*>(data_), size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view text() const { return {data_ ? data_ : "", size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+constexpr double kPowersOfTen[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                   1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+bool isDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
+
+bool parseNumber(const char* begin, const char* end, double& value) {
+  // Most cells are short decimals ("0", "42", "-19.06286253"): m / 10^k with m < 2^53 and k <= 22 is one
+  // correctly rounded division of two exact doubles, the number itself (Clinger's fast path). Anything else
+  // (exponents, long mantissas, text) goes to the general parser.
+  const bool negative = begin < end && *begin == '-';
+  const char* p = begin + (negative ? 1 : 0);
+  const char* const digits_begin = p;
+  std::uint64_t mantissa = 0;  // wraps past 19 digits: such a cell is longer than 15 and goes to from_chars
+  while (p < end && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+  long digits = p - digits_begin, decimals = 0;
+  if (p < end && *p == '.') {
+    const char* const fraction = ++p;
+    while (p < end && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+    decimals = p - fraction;
+    digits += decimals;
+  }
+  if (p == end && digits > 0 && digits <= 15) {
+    const double whole = static_cast<double>(mantissa);
+    const double magnitude = decimals == 0 ? whole : whole / kPowersOfTen[decimals];
+    value = negative ? -magnitude : magnitude;
+    return true;
+  }
+  const auto [stop, error] = std::from_chars(begin, end, value);
+  return error == std::errc() && stop == end;
 }
 
-bool parseNumber(std::string_view field, double& value) {
-  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  return error == std::errc() && end == field.data() + field.size();
+// Reads the numeric cell starting at `cell` and ending at the next ',' or at `stop` (the line's end):
+// returns where it ends, its value in `value` (NaN for an empty or unreadable cell). Decimals take the fast
+// path of parseNumber without a search for the comma first.
+const char* readNumericCell(const char* cell, const char* stop, double& value) {
+  const bool negative = cell < stop && *cell == '-';
+  const char* p = cell + (negative ? 1 : 0);
+  const char* const digits_begin = p;
+  std::uint64_t mantissa = 0;
+  while (p < stop && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+  long digits = p - digits_begin, decimals = 0;
+  if (p < stop && *p == '.') {
+    const char* const fraction = ++p;
+    while (p < stop && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
+    decimals = p - fraction;
+    digits += decimals;
+  }
+  if ((p == stop || *p == ',') && digits > 0 && digits <= 15) {
+    const double whole = static_cast<double>(mantissa);
+    const double magnitude = decimals == 0 ? whole : whole / kPowersOfTen[decimals];
+    value = negative ? -magnitude : magnitude;
+    return p;
+  }
+  const char* comma = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(stop - p)));
+  const char* end = comma ? comma : stop;
+  if (!parseNumber(cell, end, value)) value = kNaN;
+  return end;
 }
+
+// A row of the wrong width: its line, counted from the first row parsed (0), and its field count.
+struct RowProblem {
+  std::size_t line = 0, fields = 0;
+};
+
+// Parses the rows in [at, end) into `columns` (sized already, their kinds known) from row `first`; returns
+// the rows it parsed, or the problem of a row of the wrong width.
+struct ParsedRows {
+  std::size_t rows = 0;
+  std::optional<RowProblem> problem;
+};
+ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& columns, std::size_t first) {
+  ParsedRows parsed;
+  std::size_t row = first;
+  for (std::size_t line = 0; at < end; ++line) {
+    const char* line_end =
+        static_cast<const char*>(std::memchr(at, '\n', static_cast<std::size_t>(end - at)));
+    if (!line_end) line_end = end;
+    const char* stop = line_end > at && line_end[-1] == '\r' ? line_end - 1 : line_end;
+    if (stop == at) {  // an empty line
+      at = line_end + 1;
+      continue;
+    }
+    std::size_t c = 0;
+    for (const char* field = at;; ++c) {
+      if (c >= columns.size()) break;
+      LogColumn& column = columns[c];
+      const char* field_end;
+      if (column.text) {
+        const char* comma =
+            static_cast<const char*>(std::memchr(field, ',', static_cast<std::size_t>(stop - field)));
+        field_end = comma ? comma : stop;
+        column.texts[row].assign(field, field_end);
+      } else {
+        field_end = readNumericCell(field, stop, column.numbers[row]);
+      }
+      if (field_end == stop) break;
+      field = field_end + 1;
+    }
+    if (c + 1 != columns.size()) {
+      parsed.problem = RowProblem{line, c + 1};
+      return parsed;
+    }
+    ++row;
+    at = line_end + 1;
+  }
+  parsed.rows = row - first;
+  return parsed;
+}
+
+// Past this many rows the parse is split over two threads.
+constexpr std::size_t kRowsForTwoThreads = 20000;
 
 }  // namespace
 
 std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
-  std::ifstream in(log_csv, std::ios::binary);
-  if (!in) throw LogColumnsError(log_csv.string() + ": cannot be read");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const std::string text = bytes.str();
-  std::string_view rest(text);
+  const MappedFile file(log_csv);
+  const std::string_view text = file.text();
+  const char* const end = text.data() + text.size();
   std::vector<LogColumn> columns;
-  std::vector<std::string_view> fields;
-  std::size_t line_number = 0;
-  while (!rest.empty()) {
-    const std::size_t end = rest.find('\n');
-    std::string_view line = rest.substr(0, end);
-    rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty()) continue;
-    splitFields(line, fields);
-    if (columns.empty()) {
-      for (std::string_view name : fields) columns.push_back({std::string(name), false, {}, {}});
-      continue;
-    }
-    if (fields.size() != columns.size())
-      throw LogColumnsError(log_csv.string() + ":" + std::to_string(line_number) + ": " +
-                            std::to_string(fields.size()) + " fields, the header has " +
-                            std::to_string(columns.size()));
-    const bool first_row = columns.front().numbers.empty() && columns.front().texts.empty();
-    for (std::size_t c = 0; c < fields.size(); ++c) {
-      LogColumn& column = columns[c];
-      double value = std::nan("");
-      const bool number = parseNumber(fields[c], value);
-      if (first_row) column.text = !number && !fields[c].empty();
-      if (column.text) {
-        column.texts.emplace_back(fields[c]);
-      } else {
-        column.numbers.push_back(number ? value : std::nan(""));
-      }
-    }
+  // The header: the columns' names.
+  const char* line_end = static_cast<const char*>(std::memchr(text.data(), '\n', text.size()));
+  if (!line_end) line_end = end;
+  std::string_view header(text.data(), static_cast<std::size_t>(line_end - text.data()));
+  if (!header.empty() && header.back() == '\r') header.remove_suffix(1);
+  if (header.empty()) throw LogColumnsError(log_csv.string() + ": empty (no header)");
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = header.find(',', start);
+    columns.push_back({std::string(header.substr(start, comma - start)), false, {}, {}});
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
   }
-  if (columns.empty()) throw LogColumnsError(log_csv.string() + ": empty (no header)");
+  const char* const rows_begin = line_end < end ? line_end + 1 : end;
+  // A column is text when the first row's cell is neither a number nor empty.
+  const char* first_end =
+      static_cast<const char*>(std::memchr(rows_begin, '\n', static_cast<std::size_t>(end - rows_begin)));
+  if (!first_end) first_end = end;
+  for (std::size_t c = 0, field = 0; c < columns.size() && rows_begin + field <= first_end; ++c) {
+    const char* cell = rows_begin + field;
+    const char* comma =
+        static_cast<const char*>(std::memchr(cell, ',', static_cast<std::size_t>(first_end - cell)));
+    const char* cell_end = comma ? comma : first_end;
+    if (cell_end > cell && cell_end[-1] == '\r') --cell_end;
+    double value = 0.0;
+    columns[c].text = cell_end != cell && !parseNumber(cell, cell_end, value);
+    if (!comma) break;
+    field = static_cast<std::size_t>(comma + 1 - rows_begin);
+  }
+  // Two halves at a line boundary, parsed at once, each into its own rows of the same columns (an empty line,
+  // which takes no row, leaves a gap that is closed afterwards).
+  const char* middle = end;
+  const std::size_t first_lines = static_cast<std::size_t>(std::count(rows_begin, end, '\n'));
+  if (first_lines >= kRowsForTwoThreads) {
+    middle = static_cast<const char*>(
+        std::memchr(rows_begin + (end - rows_begin) / 2, '\n',
+                    static_cast<std::size_t>(end - (rows_begin + (end - rows_begin) / 2))));
+    middle = middle ? middle + 1 : end;
+  }
+  const std::size_t lines_before_middle = static_cast<std::size_t>(std::count(rows_begin, middle, '\n'));
+  const std::size_t capacity = first_lines + 1;
+  for (LogColumn& c : columns) {
+    if (c.text)
+      c.texts.resize(capacity);
+    else
+      c.numbers.resize(capacity);
+  }
+  ParsedRows second;
+  std::thread other;
+  if (middle < end)
+    other = std::thread([&] { second = parseRows(middle, end, columns, lines_before_middle); });
+  const ParsedRows first = parseRows(rows_begin, middle, columns, 0);
+  if (other.joinable()) other.join();
+  if (first.problem || second.problem) {
+    const std::size_t line =
+        first.problem ? 2 + first.problem->line : 2 + lines_before_middle + second.problem->line;
+    const std::size_t fields = first.problem ? first.problem->fields : second.problem->fields;
+    throw LogColumnsError(log_csv.string() + ":" + std::to_string(line) + ": " + std::to_string(fields) +
+                          " fields, the header has " + std::to_string(columns.size()));
+  }
+  for (LogColumn& c : columns) {
+    const auto close = [&](auto& cells) {
+      if (first.rows < lines_before_middle)  // empty lines in the first half
+        std::move(cells.begin() + static_cast<long>(lines_before_middle),
+                  cells.begin() + static_cast<long>(lines_before_middle + second.rows),
+                  cells.begin() + static_cast<long>(first.rows));
+      cells.resize(first.rows + second.rows);
+    };
+    if (c.text)
+      close(c.texts);
+    else
+      close(c.numbers);
+  }
   return columns;
 }
 

@@ -28,6 +28,30 @@ TEST(LogColumns, NumbersAndTextsByColumnWithEmptyCellsAsNaN) {
   EXPECT_EQ(columns[3].numbers[1], 0.25);
 }
 
+TEST(LogColumns, DecimalsReadBackAsTheSameDoublesAsTheGeneralParser) {
+  const std::vector<std::string> cells = {"0",
+                                          "-0",
+                                          "42",
+                                          "19.06286253",
+                                          "-0.001694995339",
+                                          "1600.583443",
+                                          "2.01005605e-07",
+                                          "123456789012345",
+                                          "1234567890123456789",
+                                          "0.1",
+                                          "3.",
+                                          ".5",
+                                          "1e308"};
+  std::string text = "v\n";
+  for (const std::string& cell : cells) text += cell + "\n";
+  const auto columns = readLogColumns(writeLog("decimals", text));
+  ASSERT_EQ(columns[0].numbers.size(), cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    EXPECT_EQ(columns[0].numbers[i], std::stod(cells[i])) << cells[i];
+    EXPECT_EQ(std::signbit(columns[0].numbers[i]), std::signbit(std::stod(cells[i]))) << cells[i];
+  }
+}
+
 TEST(LogColumns, ARowOfAnotherWidthOrAMissingFileIsAnError) {
   try {
     readLogColumns(writeLog("ragged", "a,b\n1,2\n3\n"));

@@ -48,9 +48,11 @@ py::dict readColumns(const std::string& file) {
     if (c.text) {
       out[py::str(c.name)] = textArray(c.texts);
     } else {
-      py::array_t<double> numbers(static_cast<py::ssize_t>(c.numbers.size()));
-      std::copy(c.numbers.begin(), c.numbers.end(), numbers.mutable_data());
-      out[py::str(c.name)] = std::move(numbers);
+      // The array takes the column's storage: no copy of the numbers.
+      auto* owned = new std::vector<double>(std::move(c.numbers));
+      const py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+      out[py::str(c.name)] =
+          py::array_t<double>(static_cast<py::ssize_t>(owned->size()), owned->data(), owner);
     }
   }
   return out;
