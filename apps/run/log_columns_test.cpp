@@ -52,6 +52,36 @@ TEST(LogColumns, DecimalsReadBackAsTheSameDoublesAsTheGeneralParser) {
   }
 }
 
+// Past kRowsForTwoThreads rows the file is parsed in two halves at once: the same columns in the same order,
+// an empty line in the first half leaving no gap, and a bad row in the second half named by its own line.
+TEST(LogColumns, ALongLogParsedInTwoHalvesGivesTheSameColumnsInOrder) {
+  const int rows = 50000;
+  std::string text = "step,value,status\n";
+  for (int i = 0; i < rows; ++i) {
+    text += std::to_string(i) + "," + std::to_string(i) + ".25," + (i % 2 ? "odd" : "even") + "\n";
+    if (i == 100) text += "\n";
+  }
+  const auto columns = readLogColumns(writeLog("long", text));
+  ASSERT_EQ(columns[0].numbers.size(), static_cast<std::size_t>(rows));
+  ASSERT_EQ(columns[2].texts.size(), static_cast<std::size_t>(rows));
+  for (int i = 0; i < rows; i += 997) {
+    EXPECT_EQ(columns[0].numbers[static_cast<std::size_t>(i)], i);
+    EXPECT_EQ(columns[1].numbers[static_cast<std::size_t>(i)], i + 0.25);
+    EXPECT_EQ(columns[2].texts[static_cast<std::size_t>(i)], i % 2 ? "odd" : "even");
+  }
+  EXPECT_EQ(columns[0].numbers.back(), rows - 1);
+  std::string ragged = text;
+  ragged.insert(ragged.rfind("49000,"), "1,2\n");  // line 2 + 49000 rows + the empty line
+  try {
+    readLogColumns(writeLog("long_ragged", ragged));
+    FAIL();
+  } catch (const LogColumnsError& e) {
+    EXPECT_NE(std::string(e.what()).find("long_ragged.csv:49003: 2 fields, the header has 3"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(LogColumns, ARowOfAnotherWidthOrAMissingFileIsAnError) {
   try {
     readLogColumns(writeLog("ragged", "a,b\n1,2\n3\n"));
