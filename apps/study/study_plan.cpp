@@ -29,6 +29,8 @@ std::uint64_t mixedHash(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::
   return splitMix(splitMix(splitMix(splitMix(a) ^ b) ^ c) ^ d);
 }
 
+namespace {
+
 // The text a run gives `key` (a factor's value, or the study's set value), numbers in one spelling so that
 // 0.10 matches 0.1; empty when the study does not set it.
 std::optional<std::string> normalisedValue(const StudyDefinition& study, const PlannedRun& run,
@@ -48,6 +50,8 @@ std::optional<std::string> normalisedValue(const StudyDefinition& study, const P
   if (error == std::errc() && end == text->data() + text->size()) return roundTripText(value);
   return text;
 }
+
+}  // namespace
 
 StudyPlan::StudyPlan(StudyDefinition study) : study_(std::move(study)) {
   if (study_.runCount() > kMaxStudyRuns) throw std::invalid_argument("StudyPlan: too many runs");
