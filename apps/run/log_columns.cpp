@@ -60,40 +60,15 @@ constexpr double kPowersOfTen[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
 
 bool isDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
 
-bool parseNumber(const char* begin, const char* end, double& value) {
-  // Most cells are short decimals ("0", "42", "-19.06286253"): m / 10^k with m < 2^53 and k <= 22 is one
-  // correctly rounded division of two exact doubles, the number itself (Clinger's fast path). Anything else
-  // (exponents, long mantissas, text) goes to the general parser.
-  const bool negative = begin < end && *begin == '-';
+// Most cells are short decimals ("0", "42", "-19.06286253"): m / 10^k with m < 2^53 and k <= 15 is one
+// correctly rounded division of two exact doubles, the number itself (Clinger's fast path). Reads such a
+// decimal from `begin` up to the first character that is not part of it; returns where that is, and the value
+// in `value` when the decimal qualifies (else nullptr: exponents, long mantissas, text).
+const char* fastDecimal(const char* begin, const char* stop, double& value) {
+  const bool negative = begin < stop && *begin == '-';
   const char* p = begin + (negative ? 1 : 0);
   const char* const digits_begin = p;
-  std::uint64_t mantissa = 0;  // wraps past 19 digits: such a cell is longer than 15 and goes to from_chars
-  while (p < end && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
-  long digits = p - digits_begin, decimals = 0;
-  if (p < end && *p == '.') {
-    const char* const fraction = ++p;
-    while (p < end && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
-    decimals = p - fraction;
-    digits += decimals;
-  }
-  if (p == end && digits > 0 && digits <= 15) {
-    const double whole = static_cast<double>(mantissa);
-    const double magnitude = decimals == 0 ? whole : whole / kPowersOfTen[decimals];
-    value = negative ? -magnitude : magnitude;
-    return true;
-  }
-  const auto [stop, error] = std::from_chars(begin, end, value);
-  return error == std::errc() && stop == end;
-}
-
-// Reads the numeric cell starting at `cell` and ending at the next ',' or at `stop` (the line's end):
-// returns where it ends, its value in `value` (NaN for an empty or unreadable cell). Decimals take the fast
-// path of parseNumber without a search for the comma first.
-const char* readNumericCell(const char* cell, const char* stop, double& value) {
-  const bool negative = cell < stop && *cell == '-';
-  const char* p = cell + (negative ? 1 : 0);
-  const char* const digits_begin = p;
-  std::uint64_t mantissa = 0;
+  std::uint64_t mantissa = 0;  // wraps past 19 digits: such a cell is longer than 15 and not taken
   while (p < stop && isDigit(*p)) mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p++ - '0');
   long digits = p - digits_begin, decimals = 0;
   if (p < stop && *p == '.') {
@@ -102,13 +77,27 @@ const char* readNumericCell(const char* cell, const char* stop, double& value) {
     decimals = p - fraction;
     digits += decimals;
   }
-  if ((p == stop || *p == ',') && digits > 0 && digits <= 15) {
-    const double whole = static_cast<double>(mantissa);
-    const double magnitude = decimals == 0 ? whole : whole / kPowersOfTen[decimals];
-    value = negative ? -magnitude : magnitude;
-    return p;
-  }
-  const char* comma = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(stop - p)));
+  if (digits == 0 || digits > 15) return nullptr;
+  const double whole = static_cast<double>(mantissa);
+  const double magnitude = decimals == 0 ? whole : whole / kPowersOfTen[decimals];
+  value = negative ? -magnitude : magnitude;
+  return p;
+}
+
+// The whole of [begin, end) as a number.
+bool parseNumber(const char* begin, const char* end, double& value) {
+  if (fastDecimal(begin, end, value) == end) return true;
+  const auto [stop, error] = std::from_chars(begin, end, value);
+  return error == std::errc() && stop == end;
+}
+
+// Reads the numeric cell starting at `cell` and ending at the next ',' or at `stop` (the line's end):
+// returns where it ends, its value in `value` (NaN for an empty or unreadable cell). A decimal needs no
+// search for the comma first.
+const char* readNumericCell(const char* cell, const char* stop, double& value) {
+  const char* p = fastDecimal(cell, stop, value);
+  if (p && (p == stop || *p == ',')) return p;
+  const char* comma = static_cast<const char*>(std::memchr(cell, ',', static_cast<std::size_t>(stop - cell)));
   const char* end = comma ? comma : stop;
   if (!parseNumber(cell, end, value)) value = kNaN;
   return end;
