@@ -2,7 +2,8 @@
 
 - the step API: a Python loop of Simulation.step on the geometric plant against the same loop in C++
   (SafePlant::step and the checked measurement, through the same object), per step;
-- a run's log into NumPy: load_run of a 10^5-step run (log.csv written by `stylet run`).
+- a run's log into NumPy: load_run of a 10^5-step run (log.csv written by `stylet run`), and the parse of its
+  log.csv alone (apps/run/log_columns.cpp with the arrays made of it: the machine's own speed shows in it).
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_benchmarks.py [--steps 20000] [--repeats 5]
 """
@@ -51,14 +52,19 @@ def log_load(rows, repeats):
                         "outputs.plots=false", "--set", "outputs.shape_every_steps=0"],
                        check=True, capture_output=True)
         size_mb = os.path.getsize(os.path.join(folder, "log.csv")) / 1e6
-        times = []
+        times, parse = [], []
         for _ in range(repeats):
             start = time.perf_counter()
             run = stylet.load_run(folder)
             times.append(time.perf_counter() - start)
+        for _ in range(repeats):  # the C++ parse of log.csv and its NumPy arrays alone, without the summary
+            start = time.perf_counter()
+            stylet._stylet._read_columns(os.path.join(folder, "log.csv"))
+            parse.append(time.perf_counter() - start)
         columns = len(run.log)
         print(f"load_run of a {len(run.log['step'])}-row log.csv ({columns} columns, {size_mb:.1f} MB) into NumPy: "
-              f"first {times[0] * 1e3:.1f} ms, best {min(times) * 1e3:.1f} ms of {repeats}")
+              f"first {times[0] * 1e3:.1f} ms, best {min(times) * 1e3:.1f} ms of {repeats}; the log.csv parse "
+              f"alone best {min(parse) * 1e3:.1f} ms")
 
 
 def main():
