@@ -66,7 +66,8 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
     : settings_(settings),
       mapping_(std::move(mapping)),
       stage_size_(settings.input_space == InputSpace::virtual_rates ? 3 : 4),
-      nlopt_(std::make_unique<NloptHandle>()) {
+      nlopt_(std::make_unique<NloptHandle>()),
+      tension_rate_limit_N_per_s_(settings.max_tension_rate_N_per_s) {
   const MpcSettings& s = settings_;
   require(s.horizon >= 1 && s.horizon <= 200, "horizon must be between 1 and 200 stages");
   require(std::isfinite(s.sample_time_s) && s.sample_time_s > 0.0, "sample time must be > 0 s");
@@ -78,6 +79,10 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
   require(std::isfinite(s.tension_space_speed_weight) && s.tension_space_speed_weight >= 0.0 &&
               std::isfinite(s.tension_space_tension_weight) && s.tension_space_tension_weight >= 0.0,
           "tension-space weights must be finite and >= 0");
+  require(std::isfinite(s.tension_change_weight) && s.tension_change_weight >= 0.0,
+          "tension change weight must be finite and >= 0");
+  require(s.max_tension_rate_N_per_s > 0.0, "tension rate limit must be > 0 N/s (+inf for none)");
+  require(std::isfinite(s.command_period_s) && s.command_period_s >= 0.0, "command period must be >= 0 s");
   require(std::isfinite(s.min_insertion_speed_mm_per_s) && std::isfinite(s.max_insertion_speed_mm_per_s) &&
               s.min_insertion_speed_mm_per_s < s.max_insertion_speed_mm_per_s,
           "insertion speed bounds must be finite with min < max");
@@ -97,18 +102,20 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
   const int n = decisionSize();
   decision_ = Eigen::VectorXd::Zero(n);
   best_decision_ = Eigen::VectorXd::Zero(n);
-  lower_bounds_.resize(n);
-  upper_bounds_.resize(n);
+  box_lower_.resize(n);
+  box_upper_.resize(n);
   for (int i = 0; i < s.horizon; ++i) {
     const int o = i * stage_size_;
-    lower_bounds_(o) = s.min_insertion_speed_mm_per_s;
-    upper_bounds_(o) = s.max_insertion_speed_mm_per_s;
+    box_lower_(o) = s.min_insertion_speed_mm_per_s;
+    box_upper_(o) = s.max_insertion_speed_mm_per_s;
     for (int j = 1; j < stage_size_; ++j) {
       const bool rates = s.input_space == InputSpace::virtual_rates;
-      lower_bounds_(o + j) = rates ? -s.max_bend_rate_rad_per_s : 0.0;
-      upper_bounds_(o + j) = rates ? s.max_bend_rate_rad_per_s : mapping_.maxTension();
+      box_lower_(o + j) = rates ? -s.max_bend_rate_rad_per_s : 0.0;
+      box_upper_(o + j) = rates ? s.max_bend_rate_rad_per_s : mapping_.maxTension();
     }
   }
+  lower_bounds_ = box_lower_;
+  upper_bounds_ = box_upper_;
   gradient_workspace_.resize(n);
   reference_.resize(3, s.horizon + 1);
   steps_.resize(static_cast<std::size_t>(s.horizon));
@@ -130,7 +137,71 @@ BilinearMpc::~BilinearMpc() = default;
 
 void BilinearMpc::reset() {
   decision_.setZero();
+  applied_tensions_N_.setZero();
   warm_ = false;
+}
+
+void BilinearMpc::setAppliedTensions(const Eigen::Vector3d& tensions_N) {
+  if (!tensions_N.allFinite()) return;
+  applied_tensions_N_ = tensions_N.cwiseMax(0.0).cwiseMin(mapping_.maxTension());
+}
+
+void BilinearMpc::limitTensionRate(double rate_N_per_s) {
+  require(rate_N_per_s > 0.0, "tension rate limit must be > 0 N/s");
+  tension_rate_limit_N_per_s_ = std::min(tension_rate_limit_N_per_s_, rate_N_per_s);
+}
+
+double BilinearMpc::commandPeriodS() const {
+  return settings_.command_period_s > 0.0 ? settings_.command_period_s : settings_.sample_time_s;
+}
+
+void BilinearMpc::updateBounds() {
+  if (settings_.input_space != InputSpace::tendon_tensions || std::isinf(tension_rate_limit_N_per_s_)) return;
+  for (int i = 0; i < settings_.horizon; ++i) {
+    // What the rate allows by the time stage i is applied: one command period, then i prediction steps.
+    const double reach_N = tension_rate_limit_N_per_s_ * (commandPeriodS() + i * settings_.sample_time_s);
+    for (int j = 1; j < 4; ++j) {
+      const int index = i * stage_size_ + j;
+      const double applied = applied_tensions_N_(j - 1);
+      lower_bounds_(index) = std::max(box_lower_(index), applied - reach_N);
+      upper_bounds_(index) = std::min(box_upper_(index), applied + reach_N);
+    }
+  }
+  nlopt_set_lower_bounds(nlopt_->opt, lower_bounds_.data());
+  nlopt_set_upper_bounds(nlopt_->opt, upper_bounds_.data());
+}
+
+void BilinearMpc::keepTensionRate(TensionRequest& request) const {
+  if (std::isinf(tension_rate_limit_N_per_s_)) return;
+  const double step_N = tension_rate_limit_N_per_s_ * commandPeriodS();
+  const Eigen::Vector3d limited = request.tensions_N.cwiseMax((applied_tensions_N_.array() - step_N).matrix())
+                                      .cwiseMin((applied_tensions_N_.array() + step_N).matrix());
+  if (limited == request.tensions_N) return;
+  const Eigen::Vector2d wanted =
+      request.achieved_curvature_per_mm;  // what the mapping gave, unlimited; the error grows by the limit
+  request.tensions_N = limited;
+  request.achieved_curvature_per_mm = mapping_.curvatureFromTensions(limited);
+  request.curvature_error_per_mm += (request.achieved_curvature_per_mm - wanted).norm();
+  for (int j = 0; j < 3; ++j)
+    request.saturated[static_cast<std::size_t>(j)] = limited(j) >= mapping_.maxTension() - 1e-9;
+}
+
+double BilinearMpc::tensionChangeCost(const double* z, double* gradient) const {
+  const double weight = settings_.tension_change_weight;
+  if (settings_.input_space != InputSpace::tendon_tensions || weight == 0.0) return 0.0;
+  double cost = 0.0;
+  for (int i = 0; i < settings_.horizon; ++i) {
+    for (int j = 1; j < 4; ++j) {
+      const int index = i * stage_size_ + j;
+      const double previous = i == 0 ? applied_tensions_N_(j - 1) : z[index - stage_size_];
+      const double change = z[index] - previous;
+      cost += weight * change * change;
+      if (gradient == nullptr) continue;
+      gradient[index] += 2.0 * weight * change;
+      if (i > 0) gradient[index - stage_size_] -= 2.0 * weight * change;
+    }
+  }
+  return cost;
 }
 
 void BilinearMpc::stageInputAndJacobian(const double* z, VirtualInput& input,
@@ -181,7 +252,7 @@ double BilinearMpc::costAndGradient(const double* z, double* gradient) {
     error = tipPosition(state) - reference_.col(i + 1);
     cost += error.dot(Q.cwiseProduct(error));
   }
-  if (gradient == nullptr) return cost;
+  if (gradient == nullptr) return cost + tensionChangeCost(z, nullptr);
   // Backward pass (discrete adjoint): lambda_i = dJ/ds_i.
   Vector6d lambda = Vector6d::Zero();
   lambda.head<3>() = 2.0 * Q.cwiseProduct(tipPosition(state) - reference_.col(N));
@@ -204,7 +275,7 @@ double BilinearMpc::costAndGradient(const double* z, double* gradient) {
     next_lambda.head<3>() += 2.0 * Q.cwiseProduct(tipPosition(si_state) - reference_.col(i));
     lambda = next_lambda;
   }
-  return cost;
+  return cost + tensionChangeCost(z, gradient);
 }
 
 double BilinearMpc::nloptObjective(unsigned /*n*/, const double* z, double* gradient, void* self) {
@@ -263,6 +334,7 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   if (warm_) {
     std::copy(decision_.data() + stage_size_, decision_.data() + n, decision_.data());  // no temporary
   }
+  updateBounds();
   decision_ = decision_.cwiseMax(lower_bounds_).cwiseMin(upper_bounds_);
   evaluations_ = 0;
   best_cost_ = std::numeric_limits<double>::infinity();
@@ -306,9 +378,12 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   result.virtual_input = stageVirtualInput(decision_, 0);
   if (settings_.input_space == InputSpace::virtual_rates) {
     result.tensions = mapping_.tensionsForVirtualInput(result.virtual_input);
+    if (settings_.limit_mapped_tension_rate) keepTensionRate(result.tensions);
+    applied_tensions_N_ = result.tensions.tensions_N;
   } else {
     const Eigen::Vector3d tensions = decision_.segment<3>(1);
     result.tensions.tensions_N = tensions;
+    applied_tensions_N_ = tensions;
     result.tensions.achieved_curvature_per_mm = mapping_.curvatureFromTensions(tensions);
     for (int j = 0; j < 3; ++j) {
       result.tensions.saturated[static_cast<std::size_t>(j)] = tensions(j) >= mapping_.maxTension() - 1e-9;

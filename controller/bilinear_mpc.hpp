@@ -7,11 +7,14 @@
 /// where z_i are the decision variables of stage i (u_{k+N} affects nothing and is zero). The gradient is
 /// computed exactly by a discrete adjoint, and the problem is solved with NLopt under box bounds.
 ///   virtual space: z_i = (u_s, u_x, u_y), effort = z' R z (the paper).
-///   tension space: z_i = (u_s, tau_1, tau_2, tau_3), u = (u_s, u_s kappa(tau)), effort = r_s u_s^2 + r_tau
-///   |tau|^2,
-///                  so that every planned input is realisable (0 <= tau <= tau_max).
+///   tension space: z_i = (u_s, tau_1, tau_2, tau_3), u = (u_s, u_s kappa(tau)),
+///                  effort = r_s u_s^2 + r_tau |tau|^2 + r_dtau |tau_i - tau_{i-1}|^2 (tau_{-1}: the tensions
+///                  applied now), so that every planned input is realisable (0 <= tau <= tau_max) and, with a
+///                  tension rate limit, reachable: stage i lies within (T_c + i Ts) x rate of the applied
+///                  tensions (T_c the command period), so the first stage, the one applied, keeps the rate.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +58,12 @@ struct MpcSettings {
   Eigen::Vector3d virtual_input_weight{1.0, 1.0, 1.0};   ///< diag R for (u_s, u_x, u_y)
   double tension_space_speed_weight = 1.0;               ///< r_s [s^2/mm^2]
   double tension_space_tension_weight = 1e-3;            ///< r_tau [1/N^2]
+  double tension_change_weight = 0.0;                    ///< r_dtau [1/N^2] on each stage's change
+  /// Largest change of a tension per second (tension space); +inf for none.
+  double max_tension_rate_N_per_s = std::numeric_limits<double>::infinity();
+  double command_period_s = 0.0;  ///< how often the first stage is applied; 0 = sample_time_s
+  /// Virtual space: the mapped tensions also keep the tension rate limit (the plan itself is unchanged).
+  bool limit_mapped_tension_rate = false;
   double min_insertion_speed_mm_per_s = -1.0;
   double max_insertion_speed_mm_per_s = 24.0;
   double max_bend_rate_rad_per_s = 5.0;  ///< |u_x|, |u_y| bound (virtual space)
@@ -97,8 +106,18 @@ class BilinearMpc final {
   int previewLength() const { return settings_.horizon + 1; }
   int decisionSize() const { return stage_size_ * settings_.horizon; }
 
-  /// Forget the warm start.
+  /// Forget the warm start; the applied tensions are zero again.
   void reset();
+
+  /// The tensions applied now [N] (tension space: the reference of the change penalty and the rate bound).
+  /// solve() assumes its own first stage is applied; a host that sent something else (clamped, held) says
+  /// so here. Non-finite values are ignored; the rest is clamped to [0, max tension].
+  void setAppliedTensions(const Eigen::Vector3d& tensions_N);
+  const Eigen::Vector3d& appliedTensions() const { return applied_tensions_N_; }
+  /// Tightens the tension rate limit to rate_N_per_s if that is lower (the device's or the host's limit).
+  /// Throws std::invalid_argument unless rate_N_per_s > 0.
+  void limitTensionRate(double rate_N_per_s);
+  double tensionRateLimit() const { return tension_rate_limit_N_per_s_; }
 
   /// One receding-horizon step from the measured state. reference_preview_mm has previewLength() columns,
   /// column i = p_ref(t_k + i Ts). Allocates nothing.
@@ -121,6 +140,13 @@ class BilinearMpc final {
   /// Largest free projected-gradient entry allowed, relative to 1 + |J|, to accept a stalled solve.
   static constexpr double kStationaryGradientTolerance = 1e-6;
   bool isStationary(double cost);
+  /// Bounds of this solve: the static box, tensions narrowed to what the rate limit can reach.
+  void updateBounds();
+  double commandPeriodS() const;
+  /// Virtual space: the mapped tensions moved no further from the applied ones than the rate allows.
+  void keepTensionRate(TensionRequest& request) const;
+  /// r_dtau sum |tau_i - tau_{i-1}|^2 and (if gradient is non-null) its gradient added in.
+  double tensionChangeCost(const double* z, double* gradient) const;
   double costAndGradient(const double* z, double* gradient);
   static double nloptObjective(unsigned n, const double* z, double* gradient, void* self);
   void stageInputAndJacobian(const double* z, VirtualInput& input,
@@ -134,7 +160,10 @@ class BilinearMpc final {
   // Problem data and workspace, sized once.
   TipState initial_state_;
   Eigen::Matrix3Xd reference_;
-  Eigen::VectorXd decision_, lower_bounds_, upper_bounds_, best_decision_, gradient_workspace_;
+  Eigen::VectorXd decision_, box_lower_, box_upper_, lower_bounds_, upper_bounds_, best_decision_,
+      gradient_workspace_;
+  Eigen::Vector3d applied_tensions_N_ = Eigen::Vector3d::Zero();
+  double tension_rate_limit_N_per_s_;
   double best_cost_ = 0.0;
   int evaluations_ = 0;
   std::vector<TipStepLinearization> steps_;

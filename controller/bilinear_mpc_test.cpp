@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace stylet {
@@ -33,7 +34,9 @@ TEST(BilinearMpc, CostGradientMatchesFiniteDifferences) {
       MpcSettings s;
       s.input_space = space;
       s.prediction_model = model;
+      s.tension_change_weight = 0.3;  // the change penalty's terms, from the applied tensions on
       BilinearMpc mpc(s, TensionMapping{});
+      mpc.setAppliedTensions(Eigen::Vector3d(1.0, 2.5, 0.2));
       const TipState x = makeTipState(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0.1, 0.2, 1).normalized());
       Eigen::Matrix3Xd ref(3, mpc.previewLength());
       for (int i = 0; i < ref.cols(); ++i) ref.col(i) = Eigen::Vector3d(2.0 + i, -1.0, 5.0 + 2 * i);
@@ -94,6 +97,57 @@ TEST(BilinearMpc, TensionAwarePlanStaysWithinTendonLimits) {
   EXPECT_GT(r.tensions.tensions_N(2), r.tensions.tensions_N(1));
 }
 
+// Every applied command keeps the rate from the one before, from zero tension at start-up on, and after the
+// host says it applied something else (a held or clamped command).
+TEST(BilinearMpc, TheRateLimitHoldsAtEveryStepAndTheTargetIsStillReached) {
+  MpcSettings s;
+  s.input_space = InputSpace::tendon_tensions;
+  s.position_weight = Eigen::Vector3d(100, 100, 100);
+  s.horizon = 20;
+  s.tension_change_weight = 1.0;
+  s.max_tension_rate_N_per_s = 20.0;  // 1 N per 50 ms step
+  BilinearMpc mpc(s, TensionMapping{});
+  const TensionMapping plant_mapping;
+  const Eigen::Vector3d target(5, -15, 150);
+  TipState x = makeTipState(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  Eigen::Matrix3Xd preview(3, mpc.previewLength());
+  preview.colwise() = target;
+  Eigen::Vector3d applied = Eigen::Vector3d::Zero();
+  double largest_change_N = 0.0;
+  for (int k = 0; k < 260; ++k) {
+    if (k == 100) {  // the host held an older command: the bound is kept from what it says it applied
+      applied = Eigen::Vector3d(0.0, 7.0, 0.0);
+      mpc.setAppliedTensions(applied);
+    }
+    const MpcStepResult r = mpc.solve(x, preview);
+    ASSERT_FALSE(mpcStatusIsFailure(r.status)) << k;
+    largest_change_N = std::max(largest_change_N, (r.tensions.tensions_N - applied).cwiseAbs().maxCoeff());
+    applied = r.tensions.tensions_N;
+    x = stepTipState(x, plant_mapping.virtualInputFromTensions(r.virtual_input(0), applied), s.sample_time_s,
+                     Discretization::euler_normalized);
+  }
+  EXPECT_LE(largest_change_N, 1.0 + 1e-12);
+  EXPECT_GT(largest_change_N, 0.5);  // the bound was reached, so it was the bound that held the change
+  EXPECT_LT((tipPosition(x) - target).norm(), 0.1);
+}
+
+TEST(BilinearMpc, ALowerRateLimitTightensAndAHigherOneDoesNot) {
+  MpcSettings s;
+  s.input_space = InputSpace::tendon_tensions;
+  s.max_tension_rate_N_per_s = 20.0;
+  BilinearMpc mpc(s, TensionMapping{});
+  mpc.limitTensionRate(50.0);
+  EXPECT_EQ(mpc.tensionRateLimit(), 20.0);
+  mpc.limitTensionRate(4.0);
+  EXPECT_EQ(mpc.tensionRateLimit(), 4.0);
+  EXPECT_THROW(mpc.limitTensionRate(0.0), std::invalid_argument);
+  Eigen::Matrix3Xd preview(3, mpc.previewLength());
+  preview.colwise() = Eigen::Vector3d(40, 0, 60);  // wants tendon 3 at its maximum at once
+  const MpcStepResult r = mpc.solve(makeTipState(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()), preview);
+  EXPECT_LE(r.tensions.tensions_N.maxCoeff(), 4.0 * s.sample_time_s + 1e-12);
+  EXPECT_NEAR(r.tensions.tensions_N(2), 4.0 * s.sample_time_s, 1e-9);
+}
+
 TEST(BilinearMpc, HeldModeIgnoresTheFuture) {
   MpcSettings s;
   s.reference_mode = ReferenceMode::held;
@@ -132,6 +186,8 @@ TEST(BilinearMpc, InvalidSettingsThrow) {
   EXPECT_THROW(make([](MpcSettings& s) { s.min_insertion_speed_mm_per_s = 30; }), std::invalid_argument);
   EXPECT_THROW(make([](MpcSettings& s) { s.solver.algorithm = "LD_NOPE"; }), std::invalid_argument);
   EXPECT_THROW(make([](MpcSettings& s) { s.solver.algorithm = "GN_DIRECT"; }), std::invalid_argument);
+  EXPECT_THROW(make([](MpcSettings& s) { s.max_tension_rate_N_per_s = 0.0; }), std::invalid_argument);
+  EXPECT_THROW(make([](MpcSettings& s) { s.tension_change_weight = -1.0; }), std::invalid_argument);
 }
 
 TEST(BilinearMpc, EveryGradientAlgorithmReachesTheSameAnswer) {

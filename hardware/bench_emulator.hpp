@@ -54,6 +54,14 @@ struct EmulatorSettings {
          "device.state_period_ms", [=](auto& s) -> auto& { return device(s).state_period_ms; }, "ms",
          "STATE every this long; also the emulated plant's step.")
         .within(1, 1000);
+    k.integer(
+         "device.max_tension_rate_N_per_s",
+         [=](auto& s) -> auto& { return device(s).max_tension_rate_mN_per_s; }, "N/s",
+         "The tension rate the device reports in the handshake (0: none); the host and the controller keep "
+         "within it.",
+         1e3)
+        .atLeast(0)
+        .atMost(1e6);
     const auto number = [&](const char* name, double ActuatorDynamics::*member, const char* unit,
                             const char* doc) {
       return k.number(

@@ -85,7 +85,8 @@ void BenchFirmware::handle(const sbp_frame& frame, std::uint64_t now_us) {
                                  description_.min_speed_um_per_s,
                                  description_.max_depth_um,
                                  description_.watchdog_ms,
-                                 description_.state_period_ms};
+                                 description_.state_period_ms,
+                                 description_.max_tension_rate_mN_per_s};
       sbp_frame out;
       sbp_make_device_info(&out, sequence_++, &info);
       send(out);

@@ -23,6 +23,7 @@ struct BenchDeviceDescription {
   std::int32_t max_depth_um = 280000;
   std::uint16_t watchdog_ms = 100;
   std::uint16_t state_period_ms = 5;
+  std::uint32_t max_tension_rate_mN_per_s = 200000;  ///< what the tension loops follow (the actuators')
 };
 
 /// One line per thing the firmware did on its own (watchdog, expiry, faults), for the emulator's log.

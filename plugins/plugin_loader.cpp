@@ -149,7 +149,22 @@ class ControllerPlugin final : public TipController {
   ~ControllerPlugin() override { api_.destroy(instance_); }
 
   ControllerTiming timing() const override { return timing_; }
+  void setLimits(const ActuationLimits& limits) override {
+    if (api_.set_limits == nullptr) return;  // a 4.0-4.3 plugin: it plans with its own keys
+    stylet_actuation_limits l{};
+    l.struct_size = sizeof(l);
+    l.max_tension_N = limits.max_tension_N;
+    l.max_tension_rate_N_per_s = limits.max_tension_rate_N_per_s;
+    l.min_insertion_speed_mm_per_s = limits.min_insertion_speed_mm_per_s;
+    l.max_insertion_speed_mm_per_s = limits.max_insertion_speed_mm_per_s;
+    check(api_.set_limits(instance_, &l), "set_limits");
+  }
   void reset() override { check(api_.reset(instance_), "reset"); }
+  void commandSent(const Command& command) override {
+    if (api_.command_sent == nullptr) return;
+    const stylet_command c = toAbi(command);
+    check(api_.command_sent(instance_, &c), "command_sent");
+  }
   Command update(const Measurement& measurement, const Eigen::Matrix3Xd& preview,
                  ControllerReport& report) override {
     const stylet_measurement m = toAbi(measurement);
@@ -241,8 +256,13 @@ class DriverPlugin final : public PlantDriver {
     const stylet_status status = api_.device_limits(instance_, &l);
     if (status == STYLET_NOT_SUPPORTED) return std::nullopt;
     check(status, "device_limits");
-    return DeviceLimits{l.max_tension_N, l.max_insertion_speed_mm_per_s, l.min_insertion_speed_mm_per_s,
+    DeviceLimits limits{l.max_tension_N, l.max_insertion_speed_mm_per_s, l.min_insertion_speed_mm_per_s,
                         l.max_depth_mm};
+    // A 4.0-4.3 driver leaves the rate zero (the host zero-fills): none said.
+    if (STYLET_HAS_MEMBER(&l, stylet_device_limits, max_tension_rate_N_per_s) &&
+        l.max_tension_rate_N_per_s > 0.0)
+      limits.max_tension_rate_N_per_s = l.max_tension_rate_N_per_s;
+    return limits;
   }
 
  private:

@@ -139,7 +139,8 @@ sbp_decode_result sbp_decode(sbp_decoder* decoder, const uint8_t** data, size_t*
 
 /* Messages: fixed layouts, lengths checked on reading. */
 #define HELLO_BYTES 6u
-#define DEVICE_INFO_BYTES 31u
+#define DEVICE_INFO_BYTES 35u
+#define DEVICE_INFO_BYTES_BEFORE_RATE 31u /* firmwares before the tension rate field */
 #define STATE_BYTES 66u
 #define COMMAND_BYTES 24u
 #define ACK_BYTES 4u
@@ -186,11 +187,14 @@ void sbp_make_device_info(sbp_frame* frame, uint16_t sequence, const sbp_device_
   putS32(&w, m->max_depth_um);
   put16(&w, m->watchdog_ms);
   put16(&w, m->state_period_ms);
+  put32(&w, m->max_tension_rate_mN_per_s);
 }
 
 int sbp_read_device_info(const sbp_frame* frame, sbp_device_info* m) {
   reader r;
-  if (opened(frame, SBP_DEVICE_INFO, DEVICE_INFO_BYTES, &r)) return -1;
+  const int short_form = frame->type == SBP_DEVICE_INFO && frame->length == DEVICE_INFO_BYTES_BEFORE_RATE;
+  if (opened(frame, SBP_DEVICE_INFO, short_form ? DEVICE_INFO_BYTES_BEFORE_RATE : DEVICE_INFO_BYTES, &r))
+    return -1;
   m->protocol_version = get16(&r);
   m->firmware_version = get32(&r);
   m->host_session = get32(&r);
@@ -201,6 +205,7 @@ int sbp_read_device_info(const sbp_frame* frame, sbp_device_info* m) {
   m->max_depth_um = getS32(&r);
   m->watchdog_ms = get16(&r);
   m->state_period_ms = get16(&r);
+  m->max_tension_rate_mN_per_s = short_form ? 0u : get32(&r);
   return 0;
 }
 

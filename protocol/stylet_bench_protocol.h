@@ -110,6 +110,9 @@ typedef struct {
   int32_t max_depth_um;
   uint16_t watchdog_ms; /* no frame from the host for this long: safe state, SBP_FAULT_WATCHDOG latched */
   uint16_t state_period_ms;
+  /* The fastest change of a tension the device's tension loops follow; 0: not said. Appended in stylet 0.13:
+   * a firmware of before sends the 31-byte form without it, which sbp_read_device_info reads as 0. */
+  uint32_t max_tension_rate_mN_per_s;
 } sbp_device_info;
 
 typedef struct {

@@ -99,7 +99,8 @@ TEST(BenchProtocol, EveryMessageRoundTrips) {
   EXPECT_EQ(command_back.tension_mN[2], 7000);
   EXPECT_EQ(command_back.valid_until_us, 123456789012ull);
 
-  const sbp_device_info info{SBP_PROTOCOL_VERSION, 0x010203, 77, 1, 7000, 24000, -5000, 300000, 100, 10};
+  const sbp_device_info info{
+      SBP_PROTOCOL_VERSION, 0x010203, 77, 1, 7000, 24000, -5000, 300000, 100, 10, 150000};
   sbp_make_device_info(&frame, 1, &info);
   decoded = decodeAll(bytesOf(frame));
   sbp_device_info info_back{};
@@ -108,6 +109,18 @@ TEST(BenchProtocol, EveryMessageRoundTrips) {
   EXPECT_EQ(info_back.host_session, 77u);
   EXPECT_EQ(info_back.min_speed_um_per_s, -5000);
   EXPECT_EQ(info_back.watchdog_ms, 100);
+  EXPECT_EQ(info_back.max_tension_rate_mN_per_s, 150000u);
+  // A firmware of before the rate field sends 31 bytes: read, the rate not said.
+  sbp_frame short_form = frame;
+  sbp_make_device_info(&short_form, 1, &info);
+  short_form.length = 31;
+  sbp_device_info short_back{};
+  short_back.max_tension_rate_mN_per_s = 1;
+  ASSERT_EQ(sbp_read_device_info(&decodeAll(bytesOf(short_form)).frames.at(0), &short_back), 0);
+  EXPECT_EQ(short_back.max_tension_rate_mN_per_s, 0u);
+  EXPECT_EQ(short_back.state_period_ms, 10);
+  short_form.length = 33;  // neither form
+  EXPECT_EQ(sbp_read_device_info(&decodeAll(bytesOf(short_form)).frames.at(0), &short_back), -1);
 
   const sbp_hello hello{SBP_PROTOCOL_VERSION, 0xDEADBEEF};
   sbp_make_hello(&frame, 2, &hello);

@@ -13,8 +13,11 @@ GaussianTipSensor::GaussianTipSensor(const GaussianSensorSettings& settings)
   }
 }
 
-SensorReading GaussianTipSensor::observe(const Measurement& truth, const PlantShape&, double) {
+SensorReading GaussianTipSensor::observe(const Measurement& truth, const PlantShape&, double time_s) {
   Measurement seen = truth;
+  const double since_dropout_s = time_s - settings_.dropout_start_s;
+  if (since_dropout_s >= 0.0 && since_dropout_s < settings_.dropout_duration_s)
+    return {seen, 0.0, false, "dropout", false, truth.tip_position_mm};
   if (settings_.position_noise_std_mm > 0.0) {
     for (int i = 0; i < 3; ++i)
       seen.tip_position_mm(i) += settings_.position_noise_std_mm * normal_(generator_);

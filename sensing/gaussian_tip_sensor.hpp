@@ -3,6 +3,7 @@
 /// A tip sensor that adds Gaussian noise from a fixed seed to the true tip position and direction.
 
 #include <cstdint>
+#include <limits>
 #include <random>
 
 #include "simulation/tip_sensor.hpp"
@@ -13,6 +14,9 @@ struct GaussianSensorSettings {
   double position_noise_std_mm = 0.0;    ///< per axis
   double direction_noise_std_rad = 0.0;  ///< per axis, direction renormalised afterwards
   std::uint64_t seed = 1;
+  /// A sensor outage: no reading from dropout_start_s for dropout_duration_s (the host holds the last one).
+  double dropout_start_s = std::numeric_limits<double>::infinity();
+  double dropout_duration_s = 0.0;
 
   /// Its `sensor` keys (apps/scenario/settings_keys.hpp); defaults are the initialisers above.
   template <typename Keys>
@@ -22,6 +26,10 @@ struct GaussianSensorSettings {
     k.number("direction_noise_std_rad", &S::direction_noise_std_rad, "rad", "Per-axis direction noise.")
         .atLeast(0);
     k.integer("seed", &S::seed, "", "Random seed; equal seeds give equal runs.").atLeast(0);
+    k.number("dropout_start_s", &S::dropout_start_s, "s",
+             "Start of an outage with no reading (the host holds the last one); .inf: none.")
+        .atLeast(0);
+    k.number("dropout_duration_s", &S::dropout_duration_s, "s", "Length of that outage.").atLeast(0);
   }
 };
 

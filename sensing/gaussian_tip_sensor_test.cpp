@@ -34,5 +34,18 @@ TEST(GaussianTipSensor, NoiseIsSeededAndResettable) {
   EXPECT_THROW(GaussianTipSensor(GaussianSensorSettings{-1.0, 0.0, 1}), std::invalid_argument);
 }
 
+TEST(GaussianTipSensor, ADropoutGivesNoReadingForItsDurationOnly) {
+  GaussianSensorSettings settings;
+  settings.dropout_start_s = 1.0;
+  settings.dropout_duration_s = 0.25;
+  GaussianTipSensor sensor(settings);
+  const Measurement truth;
+  const PlantShape none;
+  EXPECT_TRUE(sensor.observe(truth, none, 0.95).valid);
+  EXPECT_FALSE(sensor.observe(truth, none, 1.0).valid);
+  EXPECT_STREQ(sensor.observe(truth, none, 1.2).status, "dropout");
+  EXPECT_TRUE(sensor.observe(truth, none, 1.25).valid);
+}
+
 }  // namespace
 }  // namespace stylet

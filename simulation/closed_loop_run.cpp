@@ -31,6 +31,11 @@ double previewStepS(const ControllerTiming& timing, double loop_period_s) {
   return timing.prediction_step_s > 0.0 ? timing.prediction_step_s : loop_period_s;
 }
 
+ActuationLimits actuationLimits(const SafetyLimits& limits) {
+  return {limits.max_tension_N, limits.max_tension_rate_N_per_s, limits.min_insertion_speed_mm_per_s,
+          limits.max_insertion_speed_mm_per_s};
+}
+
 ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
                                 const ReferenceTrajectory& reference, TipSensor& sensor,
                                 const SafetyLimiter& limiter, const ClosedLoopSettings& settings,
@@ -62,6 +67,7 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
   double last_valid_time_s = 0.0, last_valid_latency_s = 0.0;
   try {
     plant.start();
+    controller.setLimits(actuationLimits(plant.limits()));
     controller.reset();
     sensor.reset();
   } catch (const std::exception& e) {
@@ -189,6 +195,11 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
     record.clamped = limited.clamped;
     record.deadline_missed = paced && monotonicSeconds() - t0 > origin_s + (k + 1) * ts;
     if (auto problem = notify(record)) return finish(k, true, *problem);
+    try {
+      controller.commandSent(record.command);
+    } catch (const std::exception& e) {
+      return finish(k, true, std::string("controller failed: ") + e.what());
+    }
     try {
       plant.send(record.command);
       previous_command = record.command;

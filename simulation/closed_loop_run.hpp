@@ -88,6 +88,8 @@ std::optional<std::string> timingProblem(const ControllerTiming& timing, double 
 
 /// The step the reference preview is sampled at.
 double previewStepS(const ControllerTiming& timing, double loop_period_s);
+/// What a controller is told the host enforces (TipController::setLimits).
+ActuationLimits actuationLimits(const SafetyLimits& limits);
 
 /// Runs the loop through the host's safety layer: the plant is started, limited and shut down by `plant`.
 ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,

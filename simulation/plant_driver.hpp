@@ -6,6 +6,7 @@
 /// PlantError when the plant fails, release() included: a failed safe stop is reported, never ignored.
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,7 @@ struct DeviceLimits {
   double max_tension_N = 0.0;
   double max_insertion_speed_mm_per_s = 0.0, min_insertion_speed_mm_per_s = 0.0;
   double max_depth_mm = 0.0;
+  double max_tension_rate_N_per_s = std::numeric_limits<double>::infinity();  ///< +inf: none said
 };
 
 class PlantDriver {

@@ -37,7 +37,7 @@ void RunMetrics::onStep(const StepRecord& r) {
     const double change = std::abs(c.tendon_tensions_N(j) - previous_tensions_N_(j));
     tendon.largest_step_change_N = std::max(tendon.largest_step_change_N, change);
     tendon.total_variation_N += change;
-    if (change > kTensionJumpThresholdN) ++tendon.jumps;
+    if (change > kTensionJumpThresholdN + kTensionJumpRoundingN) ++tendon.jumps;
   }
   previous_tensions_N_ = c.tendon_tensions_N;
   stats_.solve_times_us.push_back(r.solve_time_us);

@@ -18,6 +18,8 @@ namespace stylet {
 /// A change of a tendon's commanded tension above this between two steps counts as a jump: more than a
 /// load-cell tension loop with finite bandwidth follows in one 50 ms period.
 constexpr double kTensionJumpThresholdN = 1.0;
+/// A change at a 1 N rate bound, (applied + 1 N) - applied in doubles, can exceed 1 N by a rounding error.
+constexpr double kTensionJumpRoundingN = 1e-9;
 
 /// How smooth one tendon's commanded tension was: from step to step, the first command against the released
 /// start (0 N).

@@ -20,6 +20,8 @@ std::string SafetySupervisor::tighten(const DeviceLimits& device) {
   lower(l.max_tension_N, device.max_tension_N, "max_tension_N");
   lower(l.max_insertion_speed_mm_per_s, device.max_insertion_speed_mm_per_s, "max_insertion_speed_mm_per_s");
   lower(l.max_depth_mm, device.max_depth_mm, "max_depth_mm");
+  if (device.max_tension_rate_N_per_s > 0.0)
+    lower(l.max_tension_rate_N_per_s, device.max_tension_rate_N_per_s, "max_tension_rate_N_per_s");
   if (std::isfinite(device.min_insertion_speed_mm_per_s) &&
       device.min_insertion_speed_mm_per_s > l.min_insertion_speed_mm_per_s) {
     changed << (changed.tellp() > 0 ? ", " : "") << "min_insertion_speed_mm_per_s "

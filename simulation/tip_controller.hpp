@@ -21,11 +21,23 @@ struct ControllerTiming {
   double prediction_step_s = 0.0;  ///< 0: the host's loop period
 };
 
+/// What the host enforces on every command it sends: the tighter of its safety limits and the device's.
+struct ActuationLimits {
+  double max_tension_N = 0.0;
+  double max_tension_rate_N_per_s = 0.0;  ///< +inf: none
+  double min_insertion_speed_mm_per_s = 0.0, max_insertion_speed_mm_per_s = 0.0;
+};
+
 class TipController {
  public:
   virtual ~TipController() = default;
   virtual ControllerTiming timing() const = 0;
+  /// Once the plant has started (its device's limits are in), before reset(); a controller plans within them.
+  virtual void setLimits(const ActuationLimits& /*limits*/) {}
   virtual void reset() = 0;
+  /// The command the host sends after update(): clamped to the limits, or the previous one held when
+  /// update() was late.
+  virtual void commandSent(const Command& /*command*/) {}
   /// reference_preview_mm: timing().preview_length columns, prediction_step_s apart.
   virtual Command update(const Measurement& measurement, const Eigen::Matrix3Xd& reference_preview_mm,
                          ControllerReport& report) = 0;

@@ -8,6 +8,7 @@
 #include <spawn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -272,6 +273,27 @@ INSTANTIATE_TEST_SUITE_P(
                       FaultCase{"motor_stall", "motor_stall@1", "motor stall", 0.1},
                       FaultCase{"die", "die@1", "closed", 0.1}),
     [](const ::testing::TestParamInfo<FaultCase>& param) { return std::string(param.param.name); });
+
+// The device says in its handshake how fast its tension loops follow; the host enforces that and tells the
+// controller, which plans within it, so no command is clamped and none changes faster.
+TEST(BenchCli, TheDevicesTensionRateReachesTheController) {
+  const fs::path dir = freshDir("bench_device_rate", true);
+  const std::string rate = " --set emulator.device.max_tension_rate_N_per_s=6";  // 0.3 N per 50 ms step
+  Emulator emulator(dir / "emulator",
+                    rate + (kRealTimeBuild ? "" : " --set emulator.device.watchdog_ms=1000"));
+  const auto bench = runStylet(runOn(emulator, dir / "bench"));
+  const std::string emulator_log = emulator.stop();
+  ASSERT_EQ(bench.exit_code, 0) << bench.output << emulator_log;
+  const std::string events = readFile(dir / "bench" / "events.log");
+  EXPECT_NE(events.find("max_tension_rate_N_per_s inf -> 6"), std::string::npos) << events;
+  const auto b = summary(dir / "bench");
+  EXPECT_EQ(b["safety_clamped_steps"], 0);
+  double largest_N = 0.0;
+  for (const auto& tendon : b["tension_smoothness"]["tendons"])
+    largest_N = std::max(largest_N, tendon["largest_step_change_N"].get<double>());
+  EXPECT_LE(largest_N, 0.3 + 1e-9);
+  EXPECT_GT(largest_N, 0.25);  // the device's bound, not the controller's own 1 N, held the change
+}
 
 TEST(BenchCli, DuplicatedFramesAreHarmlessAndNoCommandIsAppliedTwice) {
   const fs::path dir = freshDir("bench_duplicates", true);

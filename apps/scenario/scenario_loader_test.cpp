@@ -43,7 +43,9 @@ TEST(ScenarioLoader, ShippedScenariosLoadAndResolveEveryDefault) {
   EXPECT_EQ(s.steps, 210);
   EXPECT_FALSE(s.resolved["controller"]["sample_time_s"])
       << "no default: the MPC predicts at the loop period";
-  EXPECT_EQ(s.resolved["controller"]["solver"]["algorithm"].as<std::string>(), "LD_MMA");
+  // auto: LD_MMA in the paper's virtual input space, the one the paper's figures were measured with.
+  EXPECT_EQ(s.resolved["controller"]["solver"]["algorithm"].as<std::string>(), "auto");
+  EXPECT_EQ(s.resolved["controller"]["max_tension_rate_N_per_s"].as<double>(), 20.0);
   EXPECT_DOUBLE_EQ(s.safety.controller_deadline_s, 0.05);
   std::vector<KeySpec> keys = hostScenarioKeys();
   for (const auto& spec : keySpecsOf(inspectPlugin(PluginKind::driver, "geometric").keys, "plant"))

@@ -277,6 +277,7 @@ class BenchDriver final : public sdk::Driver {
     limits.max_insertion_speed_mm_per_s = 1e-3 * info_.max_speed_um_per_s;
     limits.min_insertion_speed_mm_per_s = 1e-3 * info_.min_speed_um_per_s;
     limits.max_depth_mm = 1e-3 * info_.max_depth_um;
+    limits.max_tension_rate_N_per_s = 1e-3 * info_.max_tension_rate_mN_per_s;  // 0: not said
     return STYLET_OK;
   }
 

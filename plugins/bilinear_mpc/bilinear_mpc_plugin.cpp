@@ -9,6 +9,12 @@
 namespace stylet {
 namespace {
 
+// The plugin's tension-space defaults keep the commands within what a tendon drive follows: 1 N per 50 ms
+// step at most, and a change penalty that makes the optimum move smoothly instead of between the box's
+// corners (docs/tension_aware_mpc.md). The library's own defaults (none) leave the paper's problem as it is.
+constexpr double kShippedTensionChangeWeight = 20.0;  // 1/N^2
+constexpr double kShippedTensionRateNPerS = 20.0;
+
 MpcSettings readMpcSettings(const sdk::Config& config) {
   MpcSettings s;
   s.horizon = static_cast<int>(config.integer("horizon"));
@@ -21,12 +27,21 @@ MpcSettings readMpcSettings(const sdk::Config& config) {
   s.virtual_input_weight = toVector3(config.vector3("virtual_input_weight"));
   s.tension_space_speed_weight = config.number("tension_space_speed_weight");
   s.tension_space_tension_weight = config.number("tension_space_tension_weight");
+  s.tension_change_weight = config.number("tension_change_weight");
+  s.max_tension_rate_N_per_s = config.number("max_tension_rate_N_per_s");
+  s.command_period_s = config.loopPeriodS();
+  s.limit_mapped_tension_rate = config.boolean("limit_mapped_tension_rate");
   s.min_insertion_speed_mm_per_s = config.number("min_insertion_speed_mm_per_s");
   s.max_insertion_speed_mm_per_s = config.number("max_insertion_speed_mm_per_s");
   if (!(s.min_insertion_speed_mm_per_s < s.max_insertion_speed_mm_per_s))
     throw ConfigError("min_insertion_speed_mm_per_s: must be below max_insertion_speed_mm_per_s");
   s.max_bend_rate_rad_per_s = config.number("max_bend_rate_rad_per_s");
   s.solver.algorithm = config.text("solver.algorithm");
+  // LD_MMA gives the paper's figures; on the tension-space problem (smooth, box-bounded) LD_LBFGS converges
+  // at every step in half the evaluations where LD_MMA stops at its budget on a third of them
+  // (docs/tension_aware_mpc.md).
+  if (s.solver.algorithm == "auto")
+    s.solver.algorithm = s.input_space == InputSpace::virtual_rates ? "LD_MMA" : "LD_LBFGS";
   s.solver.relative_x_tolerance = config.number("solver.relative_x_tolerance");
   s.solver.relative_cost_tolerance = config.number("solver.relative_cost_tolerance");
   s.solver.max_evaluations = static_cast<int>(config.integer("solver.max_evaluations"));
@@ -47,7 +62,14 @@ class MpcController final : public sdk::Controller {
   sdk::ControllerTiming timing() const override {
     return {static_cast<uint32_t>(mpc_.previewLength()), mpc_.settings().sample_time_s};
   }
+  void setLimits(const stylet_actuation_limits& limits) override {
+    if (limits.max_tension_rate_N_per_s > 0.0 && std::isfinite(limits.max_tension_rate_N_per_s))
+      mpc_.limitTensionRate(limits.max_tension_rate_N_per_s);
+  }
   void reset() override { mpc_.reset(); }
+  void commandSent(const stylet_command& command) override {
+    mpc_.setAppliedTensions(Eigen::Vector3d(command.tendon_tension_N));
+  }
   void update(const stylet_measurement& measurement, const double* preview_mm, uint32_t preview_count,
               stylet_command& command, stylet_controller_report& report) override;
 
@@ -123,6 +145,19 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
   k.number("tension_space_tension_weight", "1/N^2", sdk::yamlNumber(d.tension_space_tension_weight),
            "Weight on |tau|^2 (tension input space); picks the least common-mode tension.")
       .atLeast(0.0);
+  k.number("tension_change_weight", "1/N^2", sdk::yamlNumber(kShippedTensionChangeWeight),
+           "Weight on each stage's change of tension, the first from the tensions applied now (tension input "
+           "space); keeps the plan off the box corners.")
+      .atLeast(0.0);
+  k.number(
+       "max_tension_rate_N_per_s", "N/s", sdk::yamlNumber(kShippedTensionRateNPerS),
+       "Fastest change of a tension the plan may ask for (tension input space); the host's "
+       "safety.max_tension_rate_N_per_s or the device's own rate limit, if lower, tighten it. .inf: none.")
+      .above(0.0)
+      .allowInfinity();
+  k.boolean("limit_mapped_tension_rate", "false",
+            "Virtual input space: the tensions mapped from the plan also keep max_tension_rate_N_per_s (the "
+            "plan, and a plant that applies virtual inputs, are unchanged).");
   k.number("min_insertion_speed_mm_per_s", "mm/s", sdk::yamlNumber(d.min_insertion_speed_mm_per_s),
            "Lower bound on u_s.")
       .atLeast(-1000.0)
@@ -137,8 +172,11 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
       .atMost(1000.0);
   declareMappingKeys(k, "mapping.", "controller");
   // The plugin's solver defaults are the ones the paper's figures were measured with (LD_MMA reports
-  // convergence at every step); the library's own defaults favour speed.
-  k.text("solver.algorithm", "LD_MMA", "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ.");
+  // convergence at every step of the virtual-space problem); the library's own defaults favour speed.
+  k.text(
+      "solver.algorithm", "auto",
+      "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ; auto: LD_MMA in the virtual input "
+      "space, LD_LBFGS in the tension space.");
   k.number("solver.relative_x_tolerance", "", "1e-8", "NLopt xtol_rel.").atLeast(0.0).atMost(1.0);
   k.number("solver.relative_cost_tolerance", "", "1e-10", "NLopt ftol_rel.").atLeast(0.0).atMost(1.0);
   k.integer("solver.max_evaluations", "500",
@@ -156,4 +194,4 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
 STYLET_CONTROLLER_PLUGIN(stylet::MpcController, "bilinear_mpc",
                          "Bilinear MPC of the OncoReach stylet (virtual or tension input space), NLopt, with "
                          "tendon mapping",
-                         "4.0.0")
+                         "4.1.0")

@@ -148,6 +148,8 @@ class Controller final {
                             ": no controller plugin (only closed loops have one)");
     file_ = locatePlugin(PluginKind::controller, scenario_->controller_plugin).string();
     controller_ = loadControllerPlugin(file_, scenario_->controller_config);
+    // The scenario's safety limits; a run adds the device's own once its plant has started.
+    controller_->setLimits(actuationLimits(scenario_->safety));
     timing_ = controller_->timing();
     if (auto problem = timingProblem(timing_, scenario_->sample_time_s))
       throw PluginLoadError(file_ + ": " + *problem);

@@ -9,9 +9,9 @@ plant:
   driver: bench
   connection: serial
 controller:
-  input_space: virtual
-  horizon: 5
-  position_weight: [100, 100, 200]
+  input_space: tensions
+  horizon: 20
+  position_weight: [100, 100, 100]
   max_insertion_speed_mm_per_s: 20
   mapping:
     calibration_file: ../multibody/calibrated/default_calibration.yaml

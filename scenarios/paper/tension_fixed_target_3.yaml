@@ -17,6 +17,10 @@ controller:
   position_weight: [100, 100, 100]
   tension_space_speed_weight: 1
   tension_space_tension_weight: 1e-3
+  # The paper's geometric model has no tendon drive: as compared with the paper since 0.9, without the change
+  # penalty and rate limit the plugin defaults to for plants with one (docs/tension_aware_mpc.md).
+  tension_change_weight: 0
+  max_tension_rate_N_per_s: .inf
   min_insertion_speed_mm_per_s: -1
   max_insertion_speed_mm_per_s: 24
 reference:

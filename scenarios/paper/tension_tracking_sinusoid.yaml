@@ -13,6 +13,10 @@ controller:
   horizon: 5
   reference_mode: preview
   position_weight: [100, 100, 100]
+  # The paper's geometric model has no tendon drive: as compared with the paper since 0.9, without the change
+  # penalty and rate limit the plugin defaults to for plants with one (docs/tension_aware_mpc.md).
+  tension_change_weight: 0
+  max_tension_rate_N_per_s: .inf
 reference:
   type: sinusoid
   axial_speed_mm_per_s: 20

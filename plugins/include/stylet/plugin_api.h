@@ -23,7 +23,8 @@
  *  7. STYLET_PLUGIN_API_VERSION_MINOR counts what 4.x added: a minor version only appends members (rule 2)
  *     and optional functions, each marked "added in 4.N" where it is declared. A plugin built against any
  *     4.x header loads in every 4.x host; each side finds what the other lacks by struct_size. 4.1: the
- *     driver's device_limits. 4.2: stylet_config.value_size. 4.3: the driver's applied_inputs.
+ *     driver's device_limits. 4.2: stylet_config.value_size. 4.3: the driver's applied_inputs. 4.4: the
+ *     controller's set_limits and command_sent; stylet_device_limits.max_tension_rate_N_per_s.
  *
  * Units: mm, s, rad, N. Time in measurements and commands is the driver's (device) clock.
  */
@@ -38,7 +39,7 @@ extern "C" {
 #endif
 
 #define STYLET_PLUGIN_ABI_VERSION 4u
-#define STYLET_PLUGIN_API_VERSION_MINOR 3u
+#define STYLET_PLUGIN_API_VERSION_MINOR 4u
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 /* True when the struct at ptr (with its struct_size) holds `member` of `type` whole. */
@@ -172,6 +173,17 @@ typedef struct stylet_controller_timing {
   double prediction_step_s; /* the step the controller plans with (> 0); the preview is sampled at it */
 } stylet_controller_timing;
 
+/* What the host enforces on every command it sends, the tighter of its safety limits and the device's own,
+ * for a controller to plan within (added in 4.4). */
+typedef struct stylet_actuation_limits {
+  uint32_t struct_size;
+  uint32_t reserved;
+  double max_tension_N;
+  double max_tension_rate_N_per_s; /* change from one command to the next, per second; +inf: none */
+  double min_insertion_speed_mm_per_s;
+  double max_insertion_speed_mm_per_s;
+} stylet_actuation_limits;
+
 typedef struct stylet_controller_api {
   uint32_t abi_version; /* STYLET_PLUGIN_ABI_VERSION */
   uint32_t struct_size; /* sizeof(stylet_controller_api) */
@@ -193,6 +205,12 @@ typedef struct stylet_controller_api {
                           stylet_controller_report* report);
   const char* (*status_name)(uint32_t solver_status);
   const char* (*last_error)(const void* instance);
+  /* Optional (added in 4.4): the limits the host enforces, once the plant has started (so the device's own
+   * are in) and before reset(). */
+  stylet_status (*set_limits)(void* instance, const stylet_actuation_limits* limits);
+  /* Optional (added in 4.4): the command the host sent after update(): clamped to its limits, or the
+   * previous one held when update() was late. The reference a controller's rate bound starts from. */
+  stylet_status (*command_sent)(void* instance, const stylet_command* command);
 } stylet_controller_api;
 
 #define STYLET_CONTROLLER_API_MIN_SIZE \
@@ -262,6 +280,8 @@ typedef struct stylet_device_limits {
   double max_insertion_speed_mm_per_s;
   double min_insertion_speed_mm_per_s;
   double max_depth_mm; /* stage travel */
+  /* Added in 4.4: the fastest change of a commanded tension the device accepts or follows; 0: none said. */
+  double max_tension_rate_N_per_s;
 } stylet_device_limits;
 
 typedef struct stylet_driver_api {

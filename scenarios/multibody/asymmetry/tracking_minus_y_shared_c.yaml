@@ -16,6 +16,13 @@ controller:
   horizon: 5
   prediction_model: exact
   position_weight: [100, 100, 100]
+  # The asymmetry study's 5-stage runs, as measured before 0.13.0's tension-space defaults (the rate-aware
+  # ones are tuned for 20 stages: at 5 the change penalty outweighs the short horizon's lateral reach; and
+  # LD_LBFGS, converging further, ends the shared-c +y run closer than LD_MMA did: docs/tension_aware_mpc.md).
+  tension_change_weight: 0
+  max_tension_rate_N_per_s: .inf
+  solver:
+    algorithm: LD_MMA
   max_insertion_speed_mm_per_s: 20
   mapping:
     calibration_file: ../calibrated/default_calibration.yaml

@@ -103,6 +103,20 @@ struct ControllerGlue {
       return STYLET_OK;
     });
   }
+  static stylet_status setLimits(void* p, const stylet_actuation_limits* limits) {
+    return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
+      if (limits == nullptr) throw Error(STYLET_INVALID_INPUT, "set_limits: null argument");
+      self(p)->controller->setLimits(readSized(*limits));
+      return STYLET_OK;
+    });
+  }
+  static stylet_status commandSent(void* p, const stylet_command* command) {
+    return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
+      if (command == nullptr) throw Error(STYLET_INVALID_INPUT, "command_sent: null argument");
+      self(p)->controller->commandSent(readSized(*command));
+      return STYLET_OK;
+    });
+  }
   static stylet_status update(void* p, const stylet_measurement* measurement, const double* preview,
                               uint32_t preview_count, stylet_command* command,
                               stylet_controller_report* report) {
@@ -329,6 +343,8 @@ stylet_controller_api makeControllerApi(const char* name, const char* descriptio
   api.reset = &G::reset;
   api.update = &G::update;
   api.status_name = &detail::StatusNames<T>::name;
+  api.set_limits = &G::setLimits;
+  api.command_sent = &G::commandSent;
   return api;
 }
 
