@@ -93,7 +93,11 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
               std::isfinite(s.solver.relative_cost_tolerance) && s.solver.relative_cost_tolerance >= 0.0,
           "solver tolerances must be finite and >= 0");
   require(std::isfinite(s.solver.max_time_s) && s.solver.max_time_s >= 0.0, "solver max time must be >= 0 s");
-  const nlopt_algorithm algorithm = nlopt_algorithm_from_string(s.solver.algorithm.c_str());
+  const bool ilqr = s.solver.algorithm == kBoxIlqrAlgorithm;
+  require(!ilqr || s.input_space == InputSpace::tendon_tensions,
+          "the box_ilqr solver is for the tension input space");
+  const nlopt_algorithm algorithm =
+      ilqr ? NLOPT_LD_LBFGS : nlopt_algorithm_from_string(s.solver.algorithm.c_str());
   require(static_cast<int>(algorithm) >= 0, "unknown NLopt algorithm name");
   const std::string algorithm_name = nlopt_algorithm_to_string(algorithm);
   require(algorithm_name.rfind("LD_", 0) == 0 || algorithm_name.rfind("LN_", 0) == 0,
@@ -122,6 +126,14 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
   input_jacobians_.resize(static_cast<std::size_t>(s.horizon));
   stage_inputs_.resize(static_cast<std::size_t>(s.horizon));
 
+  if (ilqr) {
+    ilqr_ = std::make_unique<TensionSpaceIlqr>(
+        TensionSpaceProblem{s.horizon, s.sample_time_s, s.prediction_model, s.position_weight,
+                            s.tension_space_speed_weight, s.tension_space_tension_weight,
+                            s.tension_change_weight},
+        mapping_);
+    return;
+  }
   nlopt_->opt = nlopt_create(algorithm, static_cast<unsigned>(n));
   require(nlopt_->opt != nullptr, "NLopt could not create the optimizer");
   nlopt_set_lower_bounds(nlopt_->opt, lower_bounds_.data());
@@ -167,6 +179,7 @@ void BilinearMpc::updateBounds() {
       upper_bounds_(index) = std::min(box_upper_(index), applied + reach_N);
     }
   }
+  if (nlopt_->opt == nullptr) return;
   nlopt_set_lower_bounds(nlopt_->opt, lower_bounds_.data());
   nlopt_set_upper_bounds(nlopt_->opt, upper_bounds_.data());
 }
@@ -314,6 +327,49 @@ bool BilinearMpc::isStationary(double cost) {
   return largest <= kStationaryGradientTolerance * (1.0 + std::abs(cost));
 }
 
+MpcStatus BilinearMpc::solveWithNlopt(double& cost) {
+  MpcStatus status = MpcStatus::converged;
+  evaluations_ = 0;
+  best_cost_ = std::numeric_limits<double>::infinity();
+  const nlopt_result code = nlopt_optimize(nlopt_->opt, decision_.data(), &cost);
+  if (std::isfinite(best_cost_) && best_cost_ < cost) {
+    decision_ = best_decision_;
+    cost = best_cost_;
+  }
+  switch (code) {
+    case NLOPT_SUCCESS:
+    case NLOPT_STOPVAL_REACHED:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+      status = MpcStatus::converged;
+      break;
+    case NLOPT_MAXEVAL_REACHED:
+      status = MpcStatus::max_evaluations;
+      break;
+    case NLOPT_MAXTIME_REACHED:
+      status = MpcStatus::max_time;
+      break;
+    case NLOPT_ROUNDOFF_LIMITED:
+      status = MpcStatus::roundoff_limited;
+      break;
+    default:
+      // Quasi-Newton line searches report a generic failure when they cannot improve an optimum further:
+      // call it converged only if the point satisfies first-order optimality.
+      status = isStationary(cost) ? MpcStatus::converged : MpcStatus::solver_failure;
+      break;
+  }
+  return status;
+}
+
+MpcStatus BilinearMpc::solveWithIlqr(double& cost) {
+  const IlqrOutcome outcome =
+      ilqr_->solve(initial_state_, reference_, applied_tensions_N_, lower_bounds_, upper_bounds_, decision_,
+                   settings_.solver.relative_cost_tolerance, settings_.solver.max_evaluations);
+  evaluations_ = outcome.rollouts;
+  cost = outcome.cost;
+  return outcome.converged ? MpcStatus::converged : MpcStatus::max_evaluations;
+}
+
 MpcStepResult BilinearMpc::solve(const TipState& measured_state,
                                  const Eigen::Ref<const Eigen::Matrix3Xd>& reference_preview_mm) {
   MpcStepResult result;
@@ -336,36 +392,8 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   }
   updateBounds();
   decision_ = decision_.cwiseMax(lower_bounds_).cwiseMin(upper_bounds_);
-  evaluations_ = 0;
-  best_cost_ = std::numeric_limits<double>::infinity();
   double cost = 0.0;
-  const nlopt_result code = nlopt_optimize(nlopt_->opt, decision_.data(), &cost);
-  if (std::isfinite(best_cost_) && best_cost_ < cost) {
-    decision_ = best_decision_;
-    cost = best_cost_;
-  }
-  switch (code) {
-    case NLOPT_SUCCESS:
-    case NLOPT_STOPVAL_REACHED:
-    case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED:
-      result.status = MpcStatus::converged;
-      break;
-    case NLOPT_MAXEVAL_REACHED:
-      result.status = MpcStatus::max_evaluations;
-      break;
-    case NLOPT_MAXTIME_REACHED:
-      result.status = MpcStatus::max_time;
-      break;
-    case NLOPT_ROUNDOFF_LIMITED:
-      result.status = MpcStatus::roundoff_limited;
-      break;
-    default:
-      // Quasi-Newton line searches report a generic failure when they cannot improve an optimum further:
-      // call it converged only if the point satisfies first-order optimality.
-      result.status = isStationary(cost) ? MpcStatus::converged : MpcStatus::solver_failure;
-      break;
-  }
+  result.status = ilqr_ ? solveWithIlqr(cost) : solveWithNlopt(cost);
   if (!std::isfinite(cost) || !decision_.allFinite()) {
     result.status = MpcStatus::solver_failure;
     decision_.setZero();

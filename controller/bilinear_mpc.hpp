@@ -22,6 +22,7 @@
 
 #include "controller/geometric_model.hpp"
 #include "controller/tension_mapping.hpp"
+#include "controller/tension_space_ilqr.hpp"
 
 namespace stylet {
 
@@ -40,8 +41,11 @@ enum class InputSpace {
 std::optional<InputSpace> parseInputSpace(std::string_view name);
 std::string_view inputSpaceName(InputSpace space);
 
+/// MpcSolverSettings::algorithm of the tension space's own solver (tension_space_ilqr.hpp).
+inline constexpr const char* kBoxIlqrAlgorithm = "box_ilqr";
+
 struct MpcSolverSettings {
-  std::string algorithm = "LD_LBFGS";  ///< an NLopt gradient-based algorithm name
+  std::string algorithm = "LD_LBFGS";  ///< an NLopt gradient-based algorithm name, or kBoxIlqrAlgorithm
   double relative_x_tolerance = 1e-8;
   double relative_cost_tolerance = 1e-12;
   int max_evaluations = 400;
@@ -137,6 +141,8 @@ class BilinearMpc final {
 
  private:
   struct NloptHandle;
+  MpcStatus solveWithNlopt(double& cost);
+  MpcStatus solveWithIlqr(double& cost);
   /// Largest free projected-gradient entry allowed, relative to 1 + |J|, to accept a stalled solve.
   static constexpr double kStationaryGradientTolerance = 1e-6;
   bool isStationary(double cost);
@@ -156,6 +162,7 @@ class BilinearMpc final {
   TensionMapping mapping_;
   int stage_size_;
   std::unique_ptr<NloptHandle> nlopt_;
+  std::unique_ptr<TensionSpaceIlqr> ilqr_;  ///< with kBoxIlqrAlgorithm, instead of NLopt
 
   // Problem data and workspace, sized once.
   TipState initial_state_;

@@ -37,11 +37,10 @@ MpcSettings readMpcSettings(const sdk::Config& config) {
     throw ConfigError("min_insertion_speed_mm_per_s: must be below max_insertion_speed_mm_per_s");
   s.max_bend_rate_rad_per_s = config.number("max_bend_rate_rad_per_s");
   s.solver.algorithm = config.text("solver.algorithm");
-  // LD_MMA gives the paper's figures; on the tension-space problem (smooth, box-bounded) LD_LBFGS converges
-  // at every step in half the evaluations where LD_MMA stops at its budget on a third of them
-  // (docs/tension_aware_mpc.md).
+  // LD_MMA gives the paper's figures; the tension-space problem has its own solver, which reaches NLopt's
+  // optimum in 3-4 rollouts where LD_LBFGS needs ~33 evaluations and LD_MMA ~210 (docs/tension_aware_mpc.md).
   if (s.solver.algorithm == "auto")
-    s.solver.algorithm = s.input_space == InputSpace::virtual_rates ? "LD_MMA" : "LD_LBFGS";
+    s.solver.algorithm = s.input_space == InputSpace::virtual_rates ? "LD_MMA" : kBoxIlqrAlgorithm;
   s.solver.relative_x_tolerance = config.number("solver.relative_x_tolerance");
   s.solver.relative_cost_tolerance = config.number("solver.relative_cost_tolerance");
   s.solver.max_evaluations = static_cast<int>(config.integer("solver.max_evaluations"));
@@ -175,10 +174,14 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
   // convergence at every step of the virtual-space problem); the library's own defaults favour speed.
   k.text(
       "solver.algorithm", "auto",
-      "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ; auto: LD_MMA in the virtual input "
-      "space, LD_LBFGS in the tension space.");
+      "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ, or box_ilqr (the tension space's "
+      "box-constrained Gauss-Newton DDP); auto: LD_MMA in the virtual input space, box_ilqr in the tension "
+      "space.");
   k.number("solver.relative_x_tolerance", "", "1e-8", "NLopt xtol_rel.").atLeast(0.0).atMost(1.0);
-  k.number("solver.relative_cost_tolerance", "", "1e-10", "NLopt ftol_rel.").atLeast(0.0).atMost(1.0);
+  k.number("solver.relative_cost_tolerance", "", "1e-10",
+           "NLopt ftol_rel; box_ilqr stops when an iteration gains less than this share of the cost.")
+      .atLeast(0.0)
+      .atMost(1.0);
   k.integer("solver.max_evaluations", "500",
             "Objective evaluations per solve; the best point so far is used when reached.")
       .atLeast(1)
