@@ -208,7 +208,8 @@ bool TensionSpaceIlqr::backwardPass(const Eigen::VectorXd& lower, const Eigen::V
     const Vector4 low = lower.segment<4>(4 * i) - v, high = upper.segment<4>(4 * i) - v;
     Vector4 k = -(inverse * Qu);
     Matrix49 K;
-    if ((k.array() >= low.array()).all() && (k.array() <= high.array()).all()) {
+    const bool unconstrained = (k.array() >= low.array()).all() && (k.array() <= high.array()).all();
+    if (unconstrained) {
       K = -inverse.lazyProduct(Qux);  // the unconstrained step lies in the box: every input free
     } else {
       k = feedforward_[si];  // last iteration's step: a good start for the box QP
@@ -235,10 +236,16 @@ bool TensionSpaceIlqr::backwardPass(const Eigen::VectorXd& lower, const Eigen::V
     feedback_[si] = K;
     expected_linear_ += k.dot(Qu);
     expected_quadratic_ += 0.5 * k.dot(Quu * k);
-    const Matrix94 KtQuu = K.transpose().lazyProduct(Quu);
-    value_gradient = Qx + KtQuu * k + K.transpose() * Qu + Qux.transpose() * k;
-    value_hessian =
-        Qxx + KtQuu.lazyProduct(K) + K.transpose().lazyProduct(Qux) + Qux.transpose().lazyProduct(K);
+    if (unconstrained && regularization == 0.0) {
+      // k = -Quu^-1 Qu and K = -Quu^-1 Qux: the general update below reduces to this.
+      value_gradient = Qx + K.transpose() * Qu;
+      value_hessian = Qxx + Qux.transpose().lazyProduct(K);
+    } else {
+      const Matrix94 KtQuu = K.transpose().lazyProduct(Quu);
+      value_gradient = Qx + KtQuu * k + K.transpose() * Qu + Qux.transpose() * k;
+      value_hessian =
+          Qxx + KtQuu.lazyProduct(K) + K.transpose().lazyProduct(Qux) + Qux.transpose().lazyProduct(K);
+    }
     value_hessian = 0.5 * (value_hessian + value_hessian.transpose()).eval();
   }
   return true;
