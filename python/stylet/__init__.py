@@ -201,16 +201,27 @@ class Run:
 
     ``log`` maps each log.csv column to an array (numbers as float64, empty cells NaN; text columns such as
     ``status`` as fixed-width str arrays). ``shapes``, where the plant reported its shape
-    (centerline.csv), is a list of (step, time_s, points) with points an N x 3 array [mm], base first.
+    (centerline.csv), is a list of (step, time_s, points) with points an N x 3 array [mm], base first; it is
+    read on first use, so a run whose shapes are not needed loads at the speed of its log.
     ``dir`` is the run folder (None for a run held in memory).
     """
 
     def __init__(self, folder: str, summary: Dict[str, Any], log: Dict[str, np.ndarray],
-                 shapes: Optional[List[Tuple[int, float, np.ndarray]]]):
+                 shapes_file: Optional[str] = None):
         self.dir: Optional[str] = folder
         self.summary = summary
         self.log = log
-        self.shapes = shapes
+        self._shapes_file = shapes_file
+        self._shapes: Optional[List[Tuple[int, float, np.ndarray]]] = None
+
+    @property
+    def shapes(self) -> Optional[List[Tuple[int, float, np.ndarray]]]:
+        """centerline.csv as (step, time_s, N x 3 points [mm]) per recorded step, or None without one."""
+        if self._shapes is None and self._shapes_file is not None:
+            self._shapes = _shapes(self._shapes_file)
+            if self._shapes is None:
+                self._shapes_file = None  # no such file: stays None without looking again
+        return self._shapes
 
     state = property(lambda self: self.summary.get("state"),
                      doc="finished, stopped (a safe stop), failed or interrupted.")
@@ -244,7 +255,7 @@ def load_run(folder: str) -> Run:
         raise OutputError(f"{summary_file}: not a run's summary: {error}") from None
     log_file = os.path.join(folder, "log.csv")
     log = _read_columns(log_file) if os.path.exists(log_file) else {}
-    return Run(folder, summary, log, _shapes(os.path.join(folder, "centerline.csv")))
+    return Run(folder, summary, log, os.path.join(folder, "centerline.csv"))
 
 
 class Observation:

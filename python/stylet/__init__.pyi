@@ -44,7 +44,8 @@ class Run:
     dir: Optional[str]
     summary: Dict[str, Any]
     log: Dict[str, np.ndarray]
-    shapes: Optional[List[Tuple[int, float, np.ndarray]]]
+    @property
+    def shapes(self) -> Optional[List[Tuple[int, float, np.ndarray]]]: ...
     state: str  # read-only
     stop_reason: str  # read-only
 
