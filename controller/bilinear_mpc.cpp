@@ -225,12 +225,7 @@ void BilinearMpc::stageInputAndJacobian(const double* z, VirtualInput& input,
     jacobian.leftCols<3>().setIdentity();
     return;
   }
-  const Eigen::Vector3d tensions(z[1], z[2], z[3]);
-  const Eigen::Vector2d curvature = mapping_.curvatureFromTensions(tensions);
-  input << z[0], z[0] * curvature.x(), z[0] * curvature.y();
-  jacobian(0, 0) = 1.0;
-  jacobian.block<2, 1>(1, 0) = curvature;
-  jacobian.block<2, 3>(1, 1) = z[0] * mapping_.curvatureJacobian(tensions);
+  input = mapping_.virtualInputFromTensions(z[0], Eigen::Vector3d(z[1], z[2], z[3]), &jacobian);
 }
 
 VirtualInput BilinearMpc::stageVirtualInput(const Eigen::Ref<const Eigen::VectorXd>& decision,

@@ -38,8 +38,15 @@ Eigen::Matrix<double, 2, 3> TensionMapping::curvatureJacobian(const Eigen::Vecto
 }
 
 VirtualInput TensionMapping::virtualInputFromTensions(double insertion_speed_mm_per_s,
-                                                      const Eigen::Vector3d& tensions_N) const {
+                                                      const Eigen::Vector3d& tensions_N,
+                                                      Eigen::Matrix<double, 3, 4>* jacobian) const {
   const Eigen::Vector2d curvature = curvatureFromTensions(tensions_N);
+  if (jacobian != nullptr) {
+    jacobian->setZero();
+    (*jacobian)(0, 0) = 1.0;
+    jacobian->block<2, 1>(1, 0) = curvature;
+    jacobian->block<2, 3>(1, 1) = insertion_speed_mm_per_s * curvatureJacobian(tensions_N);
+  }
   return {insertion_speed_mm_per_s, curvature.x() * insertion_speed_mm_per_s,
           curvature.y() * insertion_speed_mm_per_s};
 }

@@ -43,9 +43,9 @@ class TensionMapping final {
   Eigen::Vector2d curvatureFromTensions(const Eigen::Vector3d& tensions_N) const;
   /// d(kappa_x, kappa_y)/d tau [1/(mm N)].
   Eigen::Matrix<double, 2, 3> curvatureJacobian(const Eigen::Vector3d& tensions_N) const;
-  /// Forward map eq. 10: (u_s, u_x, u_y).
-  VirtualInput virtualInputFromTensions(double insertion_speed_mm_per_s,
-                                        const Eigen::Vector3d& tensions_N) const;
+  /// Forward map eq. 10: (u_s, u_x, u_y); with jacobian non-null also d(u_s, u_x, u_y)/d(u_s, tau_1..3).
+  VirtualInput virtualInputFromTensions(double insertion_speed_mm_per_s, const Eigen::Vector3d& tensions_N,
+                                        Eigen::Matrix<double, 3, 4>* jacobian = nullptr) const;
 
   /// Inverse map: bounded least squares min |kappa(tau) - kappa_ref| with 0 <= tau <= max_tension_N; among
   /// the minimizers (the common-mode null space) the least total tension.

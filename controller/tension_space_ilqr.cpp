@@ -79,18 +79,6 @@ TensionSpaceIlqr::TensionSpaceIlqr(const TensionSpaceProblem& problem, const Ten
   feedback_.resize(n);
 }
 
-VirtualInput TensionSpaceIlqr::stageInput(const Vector4& v, Eigen::Matrix<double, 3, 4>* jacobian) const {
-  const Eigen::Vector3d tensions = v.tail<3>();
-  const Eigen::Vector2d curvature = mapping_.curvatureFromTensions(tensions);
-  if (jacobian != nullptr) {
-    jacobian->setZero();
-    (*jacobian)(0, 0) = 1.0;
-    jacobian->block<2, 1>(1, 0) = curvature;
-    jacobian->block<2, 3>(1, 1) = v(0) * mapping_.curvatureJacobian(tensions);
-  }
-  return VirtualInput(v(0), v(0) * curvature.x(), v(0) * curvature.y());
-}
-
 double TensionSpaceIlqr::stageCost(int stage, const TipState& state, const Eigen::Vector3d& previous_tensions,
                                    const Vector4& v) const {
   const Eigen::Vector3d error = tipPosition(state) - reference_.col(stage);
@@ -111,8 +99,9 @@ double TensionSpaceIlqr::rollout(const Eigen::VectorXd& decision) {
     const auto si = static_cast<std::size_t>(i);
     const Vector4 v = decision.segment<4>(4 * i);
     cost += stageCost(i, states[si], previous, v);
-    const TipStepLinearization step = linearizeTipStep(states[si], stageInput(v, &mapping_jacobian),
-                                                       problem_.sample_time_s, problem_.prediction_model);
+    const TipStepLinearization step =
+        linearizeTipStep(states[si], mapping_.virtualInputFromTensions(v(0), v.tail<3>(), &mapping_jacobian),
+                         problem_.sample_time_s, problem_.prediction_model);
     state_jacobians_[si] = step.wrt_state;
     input_jacobians_[si] = step.wrt_input * mapping_jacobian;
     states[si + 1] = step.next_state;
@@ -141,9 +130,9 @@ double TensionSpaceIlqr::rolloutCandidate(double step, const Eigen::VectorXd& lo
             .cwiseMin(upper.segment<4>(4 * i));
     candidate_decision_.segment<4>(4 * i) = v;
     cost += stageCost(i, candidate_states_[si], previous, v);
-    const TipStepLinearization linear =
-        linearizeTipStep(candidate_states_[si], stageInput(v, &mapping_jacobian), problem_.sample_time_s,
-                         problem_.prediction_model);
+    const TipStepLinearization linear = linearizeTipStep(
+        candidate_states_[si], mapping_.virtualInputFromTensions(v(0), v.tail<3>(), &mapping_jacobian),
+        problem_.sample_time_s, problem_.prediction_model);
     candidate_state_jacobians_[si] = linear.wrt_state;
     candidate_input_jacobians_[si] = linear.wrt_input * mapping_jacobian;
     candidate_states_[si + 1] = linear.next_state;

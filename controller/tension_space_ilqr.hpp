@@ -62,7 +62,6 @@ class TensionSpaceIlqr final {
   double rolloutCandidate(double step, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
   /// Riccati recursion with a box QP per stage; false when a stage's Hessian is not positive definite.
   bool backwardPass(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double regularization);
-  VirtualInput stageInput(const Vector4& v, Eigen::Matrix<double, 3, 4>* jacobian) const;
   double stageCost(int stage, const TipState& state, const Eigen::Vector3d& previous_tensions,
                    const Vector4& v) const;
 
