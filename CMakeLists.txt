@@ -76,6 +76,7 @@ include(cmake/styletPlugin.cmake)
 
 add_subdirectory(common)
 add_subdirectory(realtime)
+add_subdirectory(anatomy)
 add_subdirectory(controller)
 add_subdirectory(plugins)
 add_subdirectory(simulation)

@@ -5,7 +5,7 @@ packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libnlopt-cx
           nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox clang-format clang
           libsimbody-dev libosmesa6-dev libpng-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
           libopencv-dev time slurm-wlm munge pybind11-dev python3-pybind11 python3-numpy python3-pytest
-          python3-matplotlib)
+          python3-matplotlib libfcl-dev libassimp-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
