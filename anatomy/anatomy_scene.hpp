@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "anatomy/insertion_template.hpp"
 #include "anatomy/organ_at_risk.hpp"
 
 namespace stylet {
@@ -29,5 +30,14 @@ class AnatomyScene final {
   std::vector<OrganAtRisk> organs_;
   double needle_radius_mm_ = 0.0;
 };
+
+/// A point of the patient frame in the frame of `hole` (origin at the hole, z along the template's axis).
+Eigen::Vector3d seenFromHole(const Eigen::Vector3d& patient_mm, const InsertionTemplate& grid,
+                             const TemplateHole& hole);
+/// The organs (patient frame) moved into the frame of `hole`. Throws std::invalid_argument as
+/// makeOrganGeometry.
+AnatomyScene sceneSeenFromHole(const std::vector<OrganAtRisk>& organs, const InsertionTemplate& grid,
+                               const TemplateHole& hole, double needle_radius_mm,
+                               const MeshOrganFactory& meshes = {});
 
 }  // namespace stylet

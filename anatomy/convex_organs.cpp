@@ -48,6 +48,7 @@ class SphereOrgan final : public OrganGeometry {
   double toSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override {
     return (closestOnSegment(center_, a, b) - center_).norm() - radius_;
   }
+  BoundingBall boundingBall() const override { return {center_, radius_}; }
 
  private:
   Eigen::Vector3d center_;
@@ -62,6 +63,9 @@ class CapsuleOrgan final : public OrganGeometry {
     const Eigen::Vector3d axis = end_ - start_;
     return fromBall(p, closestOnSegment(p, start_, end_), radius_,
                     axis.squaredNorm() > 0.0 ? perpendicular(axis) : Eigen::Vector3d::UnitX());
+  }
+  BoundingBall boundingBall() const override {
+    return {0.5 * (start_ + end_), 0.5 * (end_ - start_).norm() + radius_};
   }
 
  private:
@@ -114,6 +118,7 @@ class EllipsoidOrgan final : public OrganGeometry {
     d.gradient = axes_ * local;
     return d;
   }
+  BoundingBall boundingBall() const override { return {center_, radii_.maxCoeff()}; }
 
  private:
   Eigen::Vector3d center_;

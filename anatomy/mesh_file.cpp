@@ -12,8 +12,11 @@ TriangleMesh readMeshFile(const std::string& path) {
   // Identical vertices joined, so a closed STL (which repeats each vertex per triangle) is closed here too.
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw MeshFileError(path + ": not a mesh file Assimp reads: " + importer.GetErrorString());
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    const std::string reason = importer.GetErrorString();
+    throw MeshFileError(path + ": not a mesh file Assimp reads (" +
+                        (reason.empty() ? std::string("no reader knows this format") : reason) + ")");
+  }
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh& part = *scene->mMeshes[m];

@@ -35,7 +35,12 @@ class MeshOrgan final : public OrganGeometry {
     tree_.endModel();
     tree_.computeLocalAABB();
     computePseudoNormals();
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& v : mesh.vertices_mm) box.extend(v);
+    ball_ = {box.center(), 0.5 * box.diagonal().norm()};
   }
+
+  BoundingBall boundingBall() const override { return ball_; }
 
   SignedDistance toPoint(const Eigen::Vector3d& p) const override {
     fcl::DistanceRequestd request(true, true);
@@ -120,6 +125,7 @@ class MeshOrgan final : public OrganGeometry {
   }
 
   TriangleMesh mesh_;
+  BoundingBall ball_;
   fcl::BVHModel<fcl::OBBRSSd> tree_;
   fcl::Sphered probe_{kProbeRadiusMm};
   std::vector<Eigen::Vector3d> face_normals_, vertex_normals_;

@@ -17,7 +17,7 @@ OrganShape movedShape(const OrganShape& shape, const Eigen::Matrix3d& rotation,
   return moved;
 }
 
-std::unique_ptr<OrganGeometry> makeOrganGeometry(const OrganShape& shape) {
+std::unique_ptr<OrganGeometry> makeOrganGeometry(const OrganShape& shape, const MeshOrganFactory& meshes) {
   switch (shape.kind) {
     case OrganShapeKind::sphere:
       return makeSphereOrgan(shape.center_mm, shape.radius_mm);
@@ -27,17 +27,25 @@ std::unique_ptr<OrganGeometry> makeOrganGeometry(const OrganShape& shape) {
       return makeEllipsoidOrgan(shape.center_mm, shape.axes, shape.radii_mm);
     case OrganShapeKind::mesh:
       if (!shape.mesh) throw std::invalid_argument("a mesh organ without a mesh");
-      return makeMeshOrgan(*shape.mesh);
+      if (!meshes) throw std::invalid_argument("no mesh geometry available for a mesh organ");
+      return meshes(*shape.mesh);
   }
   throw std::invalid_argument("unknown organ shape");
 }
 
-OrganAtRisk makeOrganAtRisk(std::string name, OrganShape shape, double margin_mm) {
+OrganAtRisk makeOrganAtRisk(std::string name, OrganShape shape, double margin_mm,
+                            const MeshOrganFactory& meshes) {
   if (!(margin_mm >= 0.0) || !std::isfinite(margin_mm))
     throw std::invalid_argument(name + ": the margin must be finite and >= 0 mm");
   OrganAtRisk organ{std::move(name), std::move(shape), margin_mm, nullptr};
-  organ.geometry = makeOrganGeometry(organ.shape);
+  organ.geometry = makeOrganGeometry(organ.shape, meshes);
   return organ;
+}
+
+OrganAtRisk movedOrgan(const OrganAtRisk& organ, const Eigen::Matrix3d& rotation,
+                       const Eigen::Vector3d& translation_mm, const MeshOrganFactory& meshes) {
+  return makeOrganAtRisk(organ.name, movedShape(organ.shape, rotation, translation_mm), organ.margin_mm,
+                         meshes);
 }
 
 }  // namespace stylet

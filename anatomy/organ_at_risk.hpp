@@ -4,6 +4,7 @@
 /// a scenario gives and the controller ABI passes) with the distance geometry made from it.
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -27,8 +28,13 @@ struct OrganShape {
 /// The shape moved rigidly: p -> rotation * p + translation_mm.
 OrganShape movedShape(const OrganShape& shape, const Eigen::Matrix3d& rotation,
                       const Eigen::Vector3d& translation_mm);
-/// Throws std::invalid_argument when the shape is not a valid one (radii, a mesh that is not closed).
-std::unique_ptr<OrganGeometry> makeOrganGeometry(const OrganShape& shape);
+/// What makes a mesh's geometry (makeMeshOrgan, which needs FCL: the host reaches it through its mesh module,
+/// so that the primitives need no library).
+using MeshOrganFactory = std::function<std::unique_ptr<OrganGeometry>(const TriangleMesh&)>;
+
+/// Throws std::invalid_argument when the shape is not a valid one (radii, a mesh that is not closed, a mesh
+/// without a factory).
+std::unique_ptr<OrganGeometry> makeOrganGeometry(const OrganShape& shape, const MeshOrganFactory& meshes);
 
 struct OrganAtRisk {
   std::string name;
@@ -38,6 +44,10 @@ struct OrganAtRisk {
 };
 
 /// An organ with its geometry made. Throws std::invalid_argument as makeOrganGeometry.
-OrganAtRisk makeOrganAtRisk(std::string name, OrganShape shape, double margin_mm);
+OrganAtRisk makeOrganAtRisk(std::string name, OrganShape shape, double margin_mm,
+                            const MeshOrganFactory& meshes = {});
+/// The same organ moved rigidly (p -> rotation * p + translation_mm), its geometry made anew.
+OrganAtRisk movedOrgan(const OrganAtRisk& organ, const Eigen::Matrix3d& rotation,
+                       const Eigen::Vector3d& translation_mm, const MeshOrganFactory& meshes = {});
 
 }  // namespace stylet

@@ -16,12 +16,19 @@ struct SignedDistance {
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  ///< unit; the direction the distance grows fastest
 };
 
+struct BoundingBall {
+  Eigen::Vector3d center_mm = Eigen::Vector3d::Zero();
+  double radius_mm = 0.0;
+};
+
 class OrganGeometry {
  public:
   virtual ~OrganGeometry() = default;
   virtual SignedDistance toPoint(const Eigen::Vector3d& point_mm) const = 0;
   /// The smallest signed distance of any point of the segment a-b (a needle's piece of centerline).
   virtual double toSegment(const Eigen::Vector3d& a_mm, const Eigen::Vector3d& b_mm) const;
+  /// A ball holding the whole organ: distance to it bounds the distance to the organ from below.
+  virtual BoundingBall boundingBall() const = 0;
 };
 
 /// A ball.
@@ -34,7 +41,7 @@ std::unique_ptr<OrganGeometry> makeEllipsoidOrgan(const Eigen::Vector3d& center_
                                                   const Eigen::Matrix3d& axes,
                                                   const Eigen::Vector3d& radii_mm);
 /// A closed triangle surface (meshProblem() empty); distances through FCL's bounding-volume tree, the sign
-/// from angle-weighted pseudo-normals.
+/// from angle-weighted pseudo-normals. In stylet_anatomy_mesh (FCL), not stylet_anatomy.
 std::unique_ptr<OrganGeometry> makeMeshOrgan(const TriangleMesh& mesh);
 
 }  // namespace stylet

@@ -13,6 +13,12 @@ add_library(stylet_app_io STATIC io/helper_program.cpp io/run_folder.cpp io/sha2
   io/output_is_input.cpp io/child_process.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_app_io PUBLIC stylet_checked_output PRIVATE stylet_warnings)
+# Finds and opens the host's modules (stylet-media.so, stylet-mesh.so).
+add_library(stylet_host_module STATIC io/host_module.cpp)
+target_compile_definitions(stylet_host_module PRIVATE STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}"
+                           STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
+target_include_directories(stylet_host_module PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_host_module PRIVATE stylet_app_io stylet_warnings ${CMAKE_DL_LIBS})
 # The signal handlers and what arrived: one per process, the host's.
 add_library(stylet_interruption STATIC io/interruption.cpp)
 target_include_directories(stylet_interruption PUBLIC ${PROJECT_SOURCE_DIR})
@@ -51,13 +57,27 @@ install(TARGETS stylet_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
 
 # The host's side: finds and loads stylet-media.so.
 add_library(stylet_media_loader STATIC media/media_module.cpp media/media_fingerprint.cpp)
-target_compile_definitions(stylet_media_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS}
-  STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}" STYLET_RELATIVE_MODULE_DIR="../${CMAKE_INSTALL_LIBDIR}/stylet")
+target_compile_definitions(stylet_media_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS})
 target_link_libraries(stylet_media_loader PUBLIC stylet_simulation stylet_camera Eigen3::Eigen stylet_interruption
-                      PRIVATE stylet_app_io stylet_warnings ${CMAKE_DL_LIBS})
+                      PRIVATE stylet_host_module stylet_warnings)
 target_include_directories(stylet_media_loader PUBLIC ${PROJECT_SOURCE_DIR})
+# stylet-mesh.so: organ meshes (Assimp, FCL), opened when a scenario names a mesh; and the host's side.
+add_library(stylet_mesh MODULE mesh/mesh_module_entry.cpp mesh/mesh_fingerprint.cpp)
+set_target_properties(stylet_mesh PROPERTIES PREFIX "" OUTPUT_NAME stylet-mesh CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(stylet_mesh PRIVATE ${STYLET_MEDIA_DEFINITIONS})
+target_link_libraries(stylet_mesh PRIVATE stylet_anatomy_mesh stylet_warnings)
+if(NOT STYLET_PLUGIN_ALLOW_UNDEFINED)
+  target_link_options(stylet_mesh PRIVATE -Wl,--no-undefined)
+endif()
+install(TARGETS stylet_mesh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+add_library(stylet_mesh_loader STATIC mesh/mesh_module.cpp mesh/mesh_fingerprint.cpp)
+target_compile_definitions(stylet_mesh_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS})
+target_link_libraries(stylet_mesh_loader PUBLIC stylet_anatomy stylet_host_module PRIVATE stylet_warnings)
+
 add_library(stylet_app STATIC
   scenario/scenario_schema.cpp
+  scenario/anatomy_loading.cpp
   scenario/host_scenario_keys.cpp
   scenario/plugin_keys.cpp
   scenario/yaml_tree.cpp
@@ -91,6 +111,7 @@ add_library(stylet_app STATIC
   study/convergence_report.cpp
   study/paired_report.cpp
   study/slurm_submission.cpp
+  run/organ_clearance_trace.cpp
   run/scenario_runner.cpp
   emulate/emulated_plant.cpp
   emulate/emulate_command.cpp
@@ -106,7 +127,7 @@ add_library(stylet_app STATIC
   summarize/summarize_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_sensing stylet_shape_frames stylet_run_log stylet_media_loader stylet_app_io stylet_interruption yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_sensing stylet_shape_frames stylet_run_log stylet_media_loader stylet_mesh_loader stylet_host_module stylet_app_io stylet_interruption yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 # The command line: one file per subcommand registers its arguments through cli/command_line.hpp; CLI11 is
@@ -134,7 +155,7 @@ add_executable(stylet stylet_main.cpp)
 target_link_libraries(stylet PRIVATE stylet_cli stylet_warnings)
 # The plugins are runtime dependencies: build them with the command.
 add_dependencies(stylet stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody stylet_driver_bench
-                 stylet_media)
+                 stylet_media stylet_mesh)
 install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)

@@ -13,5 +13,6 @@ target_compile_definitions(stylet_controller PUBLIC $<$<CONFIG:Release>:EIGEN_NO
 stylet_add_test(geometric_model_test geometric_model_test.cpp stylet_controller)
 stylet_add_test(tension_mapping_test tension_mapping_test.cpp stylet_controller)
 stylet_add_test(bilinear_mpc_test bilinear_mpc_test.cpp stylet_controller)
+stylet_add_test(bilinear_mpc_clearance_test bilinear_mpc_clearance_test.cpp stylet_controller)
 stylet_add_test(tension_space_ilqr_test tension_space_ilqr_test.cpp stylet_controller)
 stylet_add_test(calibration_fit_test calibration_fit_test.cpp stylet_controller)

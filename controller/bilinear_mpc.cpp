@@ -41,8 +41,14 @@ std::string_view mpcStatusName(MpcStatus status) {
       return "solver_failure";
     case MpcStatus::invalid_input:
       return "invalid_input";
+    case MpcStatus::infeasible:
+      return "infeasible";
   }
   return "unknown";
+}
+
+bool takesInequalityConstraints(std::string_view name) {
+  return name == "LD_SLSQP" || name == "LD_MMA" || name == "LD_CCSAQ" || name == "LN_COBYLA";
 }
 
 struct BilinearMpc::NloptHandle {
@@ -102,6 +108,9 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
   const std::string algorithm_name = nlopt_algorithm_to_string(algorithm);
   require(algorithm_name.rfind("LD_", 0) == 0 || algorithm_name.rfind("LN_", 0) == 0,
           "NLopt algorithm must be a local one (LD_* or LN_*)");
+  require(takesInequalityConstraints(s.solver.constrained_algorithm),
+          "solver.constrained_algorithm must take inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ, "
+          "LN_COBYLA)");
 
   const int n = decisionSize();
   decision_ = Eigen::VectorXd::Zero(n);
@@ -134,18 +143,95 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
         mapping_);
     return;
   }
-  nlopt_->opt = nlopt_create(algorithm, static_cast<unsigned>(n));
-  require(nlopt_->opt != nullptr, "NLopt could not create the optimizer");
-  nlopt_set_lower_bounds(nlopt_->opt, lower_bounds_.data());
-  nlopt_set_upper_bounds(nlopt_->opt, upper_bounds_.data());
-  nlopt_set_min_objective(nlopt_->opt, &BilinearMpc::nloptObjective, this);
-  nlopt_set_xtol_rel(nlopt_->opt, s.solver.relative_x_tolerance);
-  nlopt_set_ftol_rel(nlopt_->opt, s.solver.relative_cost_tolerance);
-  nlopt_set_maxeval(nlopt_->opt, s.solver.max_evaluations);
-  if (s.solver.max_time_s > 0.0) nlopt_set_maxtime(nlopt_->opt, s.solver.max_time_s);
+  nlopt_ = makeNlopt(algorithm_name);
 }
 
 BilinearMpc::~BilinearMpc() = default;
+
+std::unique_ptr<BilinearMpc::NloptHandle> BilinearMpc::makeNlopt(const std::string& algorithm_name) {
+  const MpcSolverSettings& solver = settings_.solver;
+  auto handle = std::make_unique<NloptHandle>();
+  handle->opt = nlopt_create(nlopt_algorithm_from_string(algorithm_name.c_str()),
+                             static_cast<unsigned>(decisionSize()));
+  require(handle->opt != nullptr, "NLopt could not create the optimizer");
+  nlopt_set_lower_bounds(handle->opt, lower_bounds_.data());
+  nlopt_set_upper_bounds(handle->opt, upper_bounds_.data());
+  nlopt_set_min_objective(handle->opt, &BilinearMpc::nloptObjective, this);
+  nlopt_set_xtol_rel(handle->opt, solver.relative_x_tolerance);
+  nlopt_set_ftol_rel(handle->opt, solver.relative_cost_tolerance);
+  nlopt_set_maxeval(handle->opt, solver.max_evaluations);
+  if (solver.max_time_s > 0.0) nlopt_set_maxtime(handle->opt, solver.max_time_s);
+  return handle;
+}
+
+void BilinearMpc::setClearanceConstraints(std::vector<ClearanceConstraint> constraints) {
+  for (const ClearanceConstraint& c : constraints)
+    require(static_cast<bool>(c.signed_distance) && std::isfinite(c.required_mm),
+            "a clearance constraint needs a distance function and a finite required clearance");
+  constraints_ = std::move(constraints);
+  constrained_nlopt_.reset();
+  if (constraints_.empty()) return;
+  const std::string& name = settings_.solver.constrained_algorithm;
+  require(takesInequalityConstraints(name),
+          "solver.constrained_algorithm must take inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ, "
+          "LN_COBYLA)");
+  const int n = decisionSize();
+  const auto m = static_cast<unsigned>(settings_.horizon * static_cast<int>(constraints_.size()));
+  sensitivity_.setZero(6, n);
+  sensitivity_next_.setZero(6, n);
+  clearance_values_.setZero(m);
+  constrained_nlopt_ = makeNlopt(name);
+  const std::vector<double> tolerances(m, kClearanceToleranceMm);
+  nlopt_add_inequality_mconstraint(constrained_nlopt_->opt, m, &BilinearMpc::nloptClearance, this,
+                                   tolerances.data());
+}
+
+void BilinearMpc::evaluateClearance(const double* z, double* values, double* jacobian) {
+  const int n = decisionSize();
+  const int count = static_cast<int>(constraints_.size());
+  TipState state = initial_state_;
+  sensitivity_.setZero();
+  VirtualInput input;
+  Eigen::Matrix<double, 3, 4> input_jacobian;
+  Eigen::Vector3d gradient;
+  for (int i = 0; i < settings_.horizon; ++i) {
+    stageInputAndJacobian(z + i * stage_size_, input, input_jacobian);
+    const TipStepLinearization step =
+        linearizeTipStep(state, input, settings_.sample_time_s, settings_.prediction_model);
+    if (jacobian != nullptr) {
+      // Forward sensitivities: S_{i+1} = A_i S_i + B_i dU_i/dz_i on stage i's columns.
+      sensitivity_next_.noalias() = step.wrt_state * sensitivity_;
+      sensitivity_next_.middleCols(i * stage_size_, stage_size_).noalias() +=
+          step.wrt_input * input_jacobian.leftCols(stage_size_);
+      sensitivity_.swap(sensitivity_next_);
+    }
+    state = step.next_state;
+    const Eigen::Vector3d tip = tipPosition(state);
+    for (int k = 0; k < count; ++k) {
+      const ClearanceConstraint& c = constraints_[static_cast<std::size_t>(k)];
+      const int row = i * count + k;
+      values[row] = c.required_mm - c.signed_distance(tip, gradient);
+      if (jacobian == nullptr) continue;
+      Eigen::Map<Eigen::RowVectorXd>(jacobian + static_cast<std::ptrdiff_t>(row) * n, n).noalias() =
+          -gradient.transpose() * sensitivity_.topRows<3>();
+    }
+  }
+}
+
+void BilinearMpc::nloptClearance(unsigned /*m*/, double* values, unsigned /*n*/, const double* z,
+                                 double* jacobian, void* self) {
+  static_cast<BilinearMpc*>(self)->evaluateClearance(z, values, jacobian);
+}
+
+void BilinearMpc::measureClearance(MpcStepResult& result) {
+  if (constraints_.empty()) return;
+  evaluateClearance(decision_.data(), clearance_values_.data(), nullptr);
+  Eigen::Index worst = 0;
+  result.clearance_shortfall_mm = clearance_values_.maxCoeff(&worst);
+  const int count = static_cast<int>(constraints_.size());
+  result.limiting_constraint = static_cast<int>(worst) % count;
+  result.limiting_stage = static_cast<int>(worst) / count + 1;
+}
 
 void BilinearMpc::reset() {
   decision_.setZero();
@@ -179,9 +265,11 @@ void BilinearMpc::updateBounds() {
       upper_bounds_(index) = std::min(box_upper_(index), applied + reach_N);
     }
   }
-  if (nlopt_->opt == nullptr) return;
-  nlopt_set_lower_bounds(nlopt_->opt, lower_bounds_.data());
-  nlopt_set_upper_bounds(nlopt_->opt, upper_bounds_.data());
+  for (NloptHandle* handle : {nlopt_.get(), constrained_nlopt_.get()}) {
+    if (handle == nullptr || handle->opt == nullptr) continue;
+    nlopt_set_lower_bounds(handle->opt, lower_bounds_.data());
+    nlopt_set_upper_bounds(handle->opt, upper_bounds_.data());
+  }
 }
 
 void BilinearMpc::keepTensionRate(TensionRequest& request) const {
@@ -286,9 +374,17 @@ double BilinearMpc::costAndGradient(const double* z, double* gradient) {
   return cost + tensionChangeCost(z, gradient);
 }
 
-double BilinearMpc::nloptObjective(unsigned /*n*/, const double* z, double* gradient, void* self) {
+double BilinearMpc::nloptObjective(unsigned n, const double* z, double* gradient, void* self) {
   auto* mpc = static_cast<BilinearMpc*>(self);
   const double cost = mpc->costAndGradient(z, gradient);
+  if (mpc->objective_scale_ != 1.0) {
+    // What NLopt sees; the best point is kept by the true cost.
+    if (gradient != nullptr)
+      for (unsigned i = 0; i < n; ++i) gradient[i] *= mpc->objective_scale_;
+    ++mpc->evaluations_;
+    if (cost < mpc->best_cost_) mpc->best_cost_ = cost;
+    return cost * mpc->objective_scale_;
+  }
   ++mpc->evaluations_;
   if (cost < mpc->best_cost_) {  // NLopt may return a worse point when it stops on a failure
     mpc->best_cost_ = cost;
@@ -322,12 +418,19 @@ bool BilinearMpc::isStationary(double cost) {
   return largest <= kStationaryGradientTolerance * (1.0 + std::abs(cost));
 }
 
-MpcStatus BilinearMpc::solveWithNlopt(double& cost) {
+MpcStatus BilinearMpc::solveWithNlopt(NloptHandle& handle, double& cost) {
   MpcStatus status = MpcStatus::converged;
   evaluations_ = 0;
   best_cost_ = std::numeric_limits<double>::infinity();
-  const nlopt_result code = nlopt_optimize(nlopt_->opt, decision_.data(), &cost);
-  if (std::isfinite(best_cost_) && best_cost_ < cost) {
+  // With constraints the cost is scaled to about 1 at the start: SLSQP's merit function weighs it against
+  // the clearances in mm, and a cost of 1e7 (a target 80 mm away) leaves its line search roundoff-limited.
+  objective_scale_ =
+      constraints_.empty() ? 1.0 : 1.0 / std::max(1.0, costAndGradient(decision_.data(), nullptr));
+  const nlopt_result code = nlopt_optimize(handle.opt, decision_.data(), &cost);
+  cost /= objective_scale_;
+  objective_scale_ = 1.0;
+  // The best objective seen may be infeasible: with constraints, NLopt's own answer is the one.
+  if (constraints_.empty() && std::isfinite(best_cost_) && best_cost_ < cost) {
     decision_ = best_decision_;
     cost = best_cost_;
   }
@@ -349,8 +452,11 @@ MpcStatus BilinearMpc::solveWithNlopt(double& cost) {
       break;
     default:
       // Quasi-Newton line searches report a generic failure when they cannot improve an optimum further:
-      // call it converged only if the point satisfies first-order optimality.
-      status = isStationary(cost) ? MpcStatus::converged : MpcStatus::solver_failure;
+      // call it converged only if the point satisfies first-order optimality (with constraints, the
+      // feasibility check after the solve judges the point).
+      status = !constraints_.empty() ? MpcStatus::roundoff_limited
+               : isStationary(cost)  ? MpcStatus::converged
+                                     : MpcStatus::solver_failure;
       break;
   }
   return status;
@@ -388,7 +494,11 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   updateBounds();
   decision_ = decision_.cwiseMax(lower_bounds_).cwiseMin(upper_bounds_);
   double cost = 0.0;
-  result.status = ilqr_ ? solveWithIlqr(cost) : solveWithNlopt(cost);
+  if (constrained_nlopt_) {
+    result.status = solveWithNlopt(*constrained_nlopt_, cost);
+  } else {
+    result.status = ilqr_ ? solveWithIlqr(cost) : solveWithNlopt(*nlopt_, cost);
+  }
   if (!std::isfinite(cost) || !decision_.allFinite()) {
     result.status = MpcStatus::solver_failure;
     decision_.setZero();
@@ -398,6 +508,8 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   warm_ = true;
   result.cost = cost;
   result.evaluations = evaluations_;
+  measureClearance(result);
+  if (result.clearance_shortfall_mm > kClearanceToleranceMm) result.status = MpcStatus::infeasible;
   result.virtual_input = stageVirtualInput(decision_, 0);
   if (settings_.input_space == InputSpace::virtual_rates) {
     result.tensions = mapping_.tensionsForVirtualInput(result.virtual_input);

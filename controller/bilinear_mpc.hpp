@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/clearance_constraint.hpp"
 #include "controller/geometric_model.hpp"
 #include "controller/tension_mapping.hpp"
 #include "controller/tension_space_ilqr.hpp"
@@ -46,6 +47,8 @@ inline constexpr const char* kBoxIlqrAlgorithm = "box_ilqr";
 
 struct MpcSolverSettings {
   std::string algorithm = "LD_LBFGS";  ///< an NLopt gradient-based algorithm name, or kBoxIlqrAlgorithm
+  /// With clearance constraints: an NLopt algorithm that takes inequality constraints.
+  std::string constrained_algorithm = "LD_SLSQP";
   double relative_x_tolerance = 1e-8;
   double relative_cost_tolerance = 1e-12;
   int max_evaluations = 400;
@@ -81,11 +84,15 @@ enum class MpcStatus {
   roundoff_limited,  ///< NLopt stopped on roundoff; best point used
   solver_failure,    ///< NLopt failed; best point used
   invalid_input,     ///< non-finite measurement or reference; zero command
+  infeasible,        ///< no plan found keeps every clearance; best point used (MpcStepResult says which)
 };
 std::string_view mpcStatusName(MpcStatus status);
 inline bool mpcStatusIsFailure(MpcStatus status) {
-  return status == MpcStatus::solver_failure || status == MpcStatus::invalid_input;
+  return status == MpcStatus::solver_failure || status == MpcStatus::invalid_input ||
+         status == MpcStatus::infeasible;
 }
+/// NLopt algorithms that take inequality constraints (the constrained solve's choices).
+bool takesInequalityConstraints(std::string_view nlopt_algorithm_name);
 
 struct MpcStepResult {
   VirtualInput virtual_input = VirtualInput::Zero();  ///< first stage, to apply now
@@ -93,6 +100,10 @@ struct MpcStepResult {
   double cost = 0.0;
   int evaluations = 0;
   MpcStatus status = MpcStatus::converged;
+  /// With clearance constraints: how far the plan falls short of the tightest one [mm] (<= 0: kept), which
+  /// constraint and at which stage (1..N).
+  double clearance_shortfall_mm = 0.0;
+  int limiting_constraint = -1, limiting_stage = -1;
 };
 
 class BilinearMpc final {
@@ -123,6 +134,16 @@ class BilinearMpc final {
   void limitTensionRate(double rate_N_per_s);
   double tensionRateLimit() const { return tension_rate_limit_N_per_s_; }
 
+  /// Every predicted tip position (stages 1..N) keeps each constraint's required distance; the solve then
+  /// uses settings().solver.constrained_algorithm. An empty list removes them. Throws std::invalid_argument
+  /// for an algorithm that takes no inequality constraints or a constraint without a distance.
+  void setClearanceConstraints(std::vector<ClearanceConstraint> constraints);
+  const std::vector<ClearanceConstraint>& clearanceConstraints() const { return constraints_; }
+  /// c_k = required - distance of each constraint k = (stage - 1) * constraints + constraint, and (if
+  /// jacobian is non-null, row-major constraints x decisionSize()) its gradient, for decision z (problem data
+  /// of the last solve or evaluateCost).
+  void evaluateClearance(const double* z, double* values, double* jacobian);
+
   /// One receding-horizon step from the measured state. reference_preview_mm has previewLength() columns,
   /// column i = p_ref(t_k + i Ts). Allocates nothing.
   MpcStepResult solve(const TipState& measured_state,
@@ -141,10 +162,17 @@ class BilinearMpc final {
 
  private:
   struct NloptHandle;
-  MpcStatus solveWithNlopt(double& cost);
+  std::unique_ptr<NloptHandle> makeNlopt(const std::string& algorithm_name);
+  MpcStatus solveWithNlopt(NloptHandle& handle, double& cost);
+  static void nloptClearance(unsigned m, double* values, unsigned n, const double* z, double* jacobian,
+                             void* self);
+  /// The tightest clearance of the plan in decision_ into result.
+  void measureClearance(MpcStepResult& result);
   MpcStatus solveWithIlqr(double& cost);
   /// Largest free projected-gradient entry allowed, relative to 1 + |J|, to accept a stalled solve.
   static constexpr double kStationaryGradientTolerance = 1e-6;
+  /// A clearance kept to within this [mm] is kept (NLopt's constraint tolerance and the feasibility check).
+  static constexpr double kClearanceToleranceMm = 1e-4;
   bool isStationary(double cost);
   /// Bounds of this solve: the static box, tensions narrowed to what the rate limit can reach.
   void updateBounds();
@@ -162,7 +190,12 @@ class BilinearMpc final {
   TensionMapping mapping_;
   int stage_size_;
   std::unique_ptr<NloptHandle> nlopt_;
-  std::unique_ptr<TensionSpaceIlqr> ilqr_;  ///< with kBoxIlqrAlgorithm, instead of NLopt
+  std::unique_ptr<NloptHandle> constrained_nlopt_;  ///< with clearance constraints, instead of the others
+  std::unique_ptr<TensionSpaceIlqr> ilqr_;          ///< with kBoxIlqrAlgorithm, instead of NLopt
+  std::vector<ClearanceConstraint> constraints_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> sensitivity_, sensitivity_next_;  ///< d state / d z
+  Eigen::VectorXd clearance_values_;
+  double objective_scale_ = 1.0;  ///< what NLopt's objective is multiplied by (constrained solves)
 
   // Problem data and workspace, sized once.
   TipState initial_state_;

@@ -159,6 +159,23 @@ class ControllerPlugin final : public TipController {
     l.max_insertion_speed_mm_per_s = limits.max_insertion_speed_mm_per_s;
     check(api_.set_limits(instance_, &l), "set_limits");
   }
+  std::optional<std::string> setObstacles(std::shared_ptr<const AnatomyScene> anatomy) override {
+    if (api_.set_obstacles == nullptr) return "the plugin (built before ABI 4.5) takes no organs at risk";
+    anatomy_ = std::move(anatomy);
+    obstacles_.clear();
+    for (const OrganAtRisk& organ : anatomy_->organs())
+      obstacles_.push_back({organ.name.c_str(), organ.margin_mm + anatomy_->needleRadiusMm(), &organDistance,
+                            organ.geometry.get()});
+    stylet_obstacles list{};
+    list.struct_size = sizeof(list);
+    list.obstacle_size = sizeof(stylet_obstacle);
+    list.count = static_cast<uint32_t>(obstacles_.size());
+    list.obstacles = obstacles_.data();
+    const stylet_status status = api_.set_obstacles(instance_, &list);
+    if (status == STYLET_NOT_SUPPORTED) return orEmpty(api_.last_error(instance_));
+    check(status, "set_obstacles");
+    return std::nullopt;
+  }
   void reset() override { check(api_.reset(instance_), "reset"); }
   void commandSent(const Command& command) override {
     if (api_.command_sent == nullptr) return;
@@ -192,10 +209,23 @@ class ControllerPlugin final : public TipController {
                             orEmpty(api_.last_error(instance_)));
     }
   }
+  // stylet_obstacle's distance: the organ's geometry, which the scene kept here keeps alive.
+  static stylet_status organDistance(const void* context, const double point_mm[3], double* distance_mm,
+                                     double gradient[3]) {
+    const Eigen::Vector3d point(point_mm[0], point_mm[1], point_mm[2]);
+    if (!point.allFinite()) return STYLET_INVALID_INPUT;
+    const SignedDistance d = static_cast<const OrganGeometry*>(context)->toPoint(point);
+    *distance_mm = d.distance_mm;
+    for (int i = 0; i < 3; ++i) gradient[i] = d.gradient[i];
+    return STYLET_OK;
+  }
+
   SharedLibrary library_;
   stylet_controller_api api_;
   void* instance_;
   ControllerTiming timing_;
+  std::shared_ptr<const AnatomyScene> anatomy_;
+  std::vector<stylet_obstacle> obstacles_;
 };
 
 class DriverPlugin final : public PlantDriver {

@@ -33,7 +33,7 @@ target_include_directories(stylet_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(stylet_python PRIVATE STYLET_BUILD_PLUGIN_DIR="${STYLET_OUTPUT_DIR}"
   STYLET_PYTHON_RELATIVE_PLUGIN_DIR="../../../../${CMAKE_INSTALL_LIBDIR}/stylet")
 add_dependencies(stylet_python stylet_controller_bilinear_mpc stylet_driver_geometric stylet_driver_multibody
-                 stylet_media)
+                 stylet_media stylet_mesh)
 
 # The pure-Python layer and the type stubs, copied beside the core.
 set(STYLET_PYTHON_FILES __init__.py __init__.pyi py.typed)

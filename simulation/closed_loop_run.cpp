@@ -68,6 +68,14 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
   try {
     plant.start();
     controller.setLimits(actuationLimits(plant.limits()));
+    if (settings.anatomy && !settings.anatomy->empty()) {
+      const std::optional<std::string> declined = controller.setObstacles(settings.anatomy);
+      if (event)
+        event(declined
+                  ? "organs at risk: " + *declined + "; the host's clearance guard alone keeps the margins"
+                  : "organs at risk: the controller keeps its distance from " +
+                        std::to_string(settings.anatomy->organs().size()) + " organ(s)");
+    }
     controller.reset();
     sensor.reset();
   } catch (const std::exception& e) {
@@ -84,6 +92,7 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
   };
   const double deadline_s = plant.limits().controller_deadline_s;
   const int max_overruns = plant.limits().max_consecutive_overruns;
+  const ClearanceGuard guard(settings.anatomy);
   std::optional<Command> previous_command;
   int overruns_in_a_row = 0;
   // Paced runs measure their jitter against the schedule origin + k Ts: the loop's start when the host paces
@@ -191,6 +200,10 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
       overruns_in_a_row = 0;
     }
     const LimitedCommand limited = record.overrun ? LimitedCommand{command, false} : plant.limit(command, ts);
+    if (auto problem = guard.refusal(record.truth, limited.command, ts)) {
+      notify(record);
+      return finish(k, true, *problem);
+    }
     record.command = plant.stamp(limited.command, record.truth.time_s, ts);
     record.clamped = limited.clamped;
     record.deadline_missed = paced && monotonicSeconds() - t0 > origin_s + (k + 1) * ts;

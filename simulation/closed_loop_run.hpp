@@ -8,9 +8,11 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "simulation/clearance_guard.hpp"
 #include "simulation/plant_driver.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safe_plant.hpp"
@@ -59,6 +61,8 @@ struct ClosedLoopSettings {
   bool wall_clock_pacing = false;
   /// Lifecycle transitions, the device's limits, overruns and the reason of a stop, as they happen.
   std::function<void(const std::string&)> event;
+  /// Organs at risk: a command that would carry the tip across a margin stops the run first.
+  std::shared_ptr<const AnatomyScene> anatomy;
 };
 
 /// Settings of a run of `steps` periods of sample_time_s, everything else at its default.

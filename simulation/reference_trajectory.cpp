@@ -27,6 +27,7 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec) : spec_(spec
   const double two_pi = 2.0 * std::numbers::pi;
   switch (spec_.type) {
     case ReferenceType::fixed:
+    case ReferenceType::anatomy_target:
       path_ = [target = spec_.target_mm](double) { return target; };
       break;
     case ReferenceType::line:

@@ -11,7 +11,8 @@
 
 namespace stylet {
 
-enum class ReferenceType { fixed, line, helix, sinusoid, polyline, waypoints_csv, arc };
+/// anatomy_target: a fixed target the loader takes from anatomy.target_mm, seen from the entry hole.
+enum class ReferenceType { fixed, line, helix, sinusoid, polyline, waypoints_csv, arc, anatomy_target };
 
 struct ReferenceSpec {
   ReferenceType type = ReferenceType::fixed;
@@ -45,8 +46,10 @@ struct ReferenceSpec {
                   {"sinusoid", T::sinusoid},
                   {"polyline", T::polyline},
                   {"csv", T::waypoints_csv},
-                  {"arc", T::arc}},
-                 "Kind of reference path.")
+                  {"arc", T::arc},
+                  {"anatomy_target", T::anatomy_target}},
+                 "Kind of reference path; anatomy_target: the fixed target anatomy.target_mm (patient frame) "
+                 "as seen from the entry hole anatomy.template.hole.")
         .required();
     k.vector3(
          "target_mm", &S::target_mm, "mm",

@@ -4,8 +4,12 @@
 /// update() throws ControllerError when the controller cannot give a usable command.
 
 #include <Eigen/Core>
+#include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
+#include "anatomy/anatomy_scene.hpp"
 #include "simulation/run_types.hpp"
 
 namespace stylet {
@@ -34,6 +38,11 @@ class TipController {
   virtual ControllerTiming timing() const = 0;
   /// Once the plant has started (its device's limits are in), before reset(); a controller plans within them.
   virtual void setLimits(const ActuationLimits& /*limits*/) {}
+  /// The organs at risk in the plant's frame (after setLimits, before reset()). Returns why the controller
+  /// does not keep its distance from them, or nothing when it does.
+  virtual std::optional<std::string> setObstacles(std::shared_ptr<const AnatomyScene> /*anatomy*/) {
+    return "this controller does not keep a distance from organs at risk";
+  }
   virtual void reset() = 0;
   /// The command the host sends after update(): clamped to the limits, or the previous one held when
   /// update() was late.

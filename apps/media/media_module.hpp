@@ -56,13 +56,9 @@ using MediaModuleEntry = const MediaModule* (*)(const char* host_fingerprint, co
 /// (media_fingerprint.cpp, compiled into both the host and the module.)
 std::string mediaModuleFingerprint();
 
-/// Loads the module on first use (beside the executable, or in <executable>/../lib/stylet, or the install
-/// folder, or a folder added below) and keeps it for the life of the process. Throws MediaModuleError.
+/// Loads the module on first use (where apps/io/host_module.hpp looks) and keeps it for the life of the
+/// process. Throws MediaModuleError.
 const MediaModule& mediaModule();
-
-/// One more folder to look in, for a host that is not the stylet executable (the Python package: its own
-/// installed tree, or the build tree).
-void addMediaModuleDirectory(const std::filesystem::path& dir);
 
 /// A subcommand made of the module: its exit code, or 1 with the reason on stderr when the module is missing.
 int runMediaCommand(const std::function<int(const MediaModule&)>& command);

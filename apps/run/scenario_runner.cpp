@@ -216,6 +216,26 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
                          {"readings", st.sensed_rows},
                          {"invalid_steps", st.sensor_invalid_rows}};
   }
+  if (s.anatomy_scene) {
+    json organs = json::object();
+    for (const OrganClearance& c : r.clearances)
+      organs[c.name] = {
+          {"margin_mm", c.margin_mm},
+          {"min_clearance_mm", std::isfinite(c.min_clearance_mm) ? json(c.min_clearance_mm) : json()},
+          {"min_clearance_time_s", c.min_clearance_time_s},
+          {"violated", c.first_violation_time_s.has_value()},
+          {"first_violation_time_s", c.first_violation_time_s ? json(*c.first_violation_time_s) : json()}};
+    json anatomy = {{"entry_hole", s.entry_hole.label},
+                    {"needle_radius_mm", s.anatomy.needle_radius_mm},
+                    {"violation", clearanceViolation(r.clearances).has_value()},
+                    {"organs", organs}};
+    if (s.reference.type == ReferenceType::anatomy_target && !s.openLoop() &&
+        s.anatomy.target_radius_mm > 0) {
+      anatomy["target_radius_mm"] = s.anatomy.target_radius_mm;
+      anatomy["target_reached"] = st.rows > 0 && st.final_error_mm <= s.anatomy.target_radius_mm;
+    }
+    summary["anatomy"] = anatomy;
+  }
   json paper = json::object();
   if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
@@ -267,9 +287,14 @@ void closeOrStop(ClosedLoopOutcome& outcome, Close&& close) {
 void judge(const Scenario& scenario, RunReport& r) {
   const RunStatistics& st = r.statistics;
   const int steps = std::max(1, st.rows - 1);
+  const std::optional<std::string> violation = clearanceViolation(r.clearances);
   if (r.outcome.interrupted) {
     r.state = "interrupted";
     r.reason = r.outcome.stop_reason;
+  } else if (violation) {
+    r.state = "failed";
+    r.reason = *violation;
+    if (r.outcome.stopped_early) r.reason += "; and it stopped: " + r.outcome.stop_reason;
   } else if (r.outcome.stopped_early) {
     r.state = "stopped";
     r.reason = r.outcome.stop_reason;
@@ -328,6 +353,7 @@ void runAndJudge(const Scenario& scenario, LoadedPlugins& plugins, const std::fi
     return interruptionRequested() ? std::optional<std::string>(interruptionText()) : std::nullopt;
   };
   settings.wall_clock_pacing = scenario.wall_clock_pacing;
+  settings.anatomy = scenario.anatomy_scene;
   EventLog events(out_dir / "events.log", hardware);
   settings.event = [&events](const std::string& e) { events(e); };
   if (scenario.sched_fifo_priority > 0 || scenario.lock_memory) {
@@ -340,7 +366,8 @@ void runAndJudge(const Scenario& scenario, LoadedPlugins& plugins, const std::fi
   {
     ShapeTrace shape(log, *plugins.plant, out_dir, scenario.shape_every_steps, scenario.max_shape_points);
     ShapeFramesTrace frames(shape, *plugins.plant, out_dir, scenario.video);
-    ProgressObserver progress(frames, scenario.name, scenario.steps, show_progress);
+    OrganClearanceTrace clearance(frames, *plugins.plant, scenario.anatomy_scene, out_dir);
+    ProgressObserver progress(clearance, scenario.name, scenario.steps, show_progress);
     report.outcome =
         runClosedLoop(*plugins.plant, *plugins.controller, reference, *sensor, limiter, settings, progress);
     report.has_twist = shape.hasTwist();
@@ -348,6 +375,8 @@ void runAndJudge(const Scenario& scenario, LoadedPlugins& plugins, const std::fi
     report.shape_truncated = shape.truncated();
     closeOrStop(report.outcome, [&] { shape.close(); });
     closeOrStop(report.outcome, [&] { frames.close(); });
+    closeOrStop(report.outcome, [&] { clearance.close(); });
+    report.clearances = clearance.clearances();
   }
   closeOrStop(report.outcome, [&] { log.close(); });
   closeOrStop(report.outcome, [&] { events.close(); });

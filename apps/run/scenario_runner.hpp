@@ -8,6 +8,7 @@
 #include <string>
 
 #include "apps/io/run_folder.hpp"
+#include "apps/run/organ_clearance_trace.hpp"
 #include "apps/run/step_log.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "simulation/plant_driver.hpp"
@@ -47,6 +48,7 @@ struct RunReport {
   std::string scheduling = "off", memory = "off";  ///< realtime.sched_fifo_priority, realtime.lock_memory
   std::string plot_problem;                        ///< empty when the plots were written
   std::string video_problem;                       ///< empty when no video was asked for or it was written
+  std::vector<OrganClearance> clearances;          ///< per organ at risk, when the scenario has anatomy
 };
 
 /// Runs and writes into the claimed folder: summary.json first with state running, then the log and

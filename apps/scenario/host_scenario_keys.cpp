@@ -31,6 +31,15 @@ const SettingsKeys<EmulatorSettings>& emulatorKeys() {
   static const SettingsKeys<EmulatorSettings> keys("emulator");
   return keys;
 }
+const SettingsKeys<AnatomySettings>& anatomyKeys() {
+  static const SettingsKeys<AnatomySettings> keys("anatomy");
+  return keys;
+}
+// The organ keys as documented; the loader gives each organ of a scenario its own copy.
+const SettingsKeys<OrganSettings>& organKeys() {
+  static const SettingsKeys<OrganSettings> keys(kOrganSection + "." + kOrganKeyPlaceholder);
+  return keys;
+}
 const SettingsKeys<CalibrationSettings>& calibrationKeys() {
   static const SettingsKeys<CalibrationSettings> keys("calibration", "mode", {"calibration"});
   return keys;
@@ -39,8 +48,8 @@ const SettingsKeys<CalibrationSettings>& calibrationKeys() {
 // Sections in the order they are resolved and documented; a key's condition comes before it.
 int sectionRank(const std::string& path) {
   static const std::vector<std::string> order = {
-      "",         "plant",     "controller",  "reference", "sensor",  "safety", "realtime",
-      "emulator", "open_loop", "calibration", "compare",   "outputs", "paper"};
+      "",         "plant",    "controller", "reference",   "anatomy", "sensor",  "safety",
+      "realtime", "emulator", "open_loop",  "calibration", "compare", "outputs", "paper"};
   const std::size_t dot = path.find('.');
   const std::string section = dot == std::string::npos ? "" : path.substr(0, dot);
   const auto found = std::find(order.begin(), order.end(), section);
@@ -101,6 +110,8 @@ const std::vector<KeySpec>& hostScenarioKeys() {
     std::vector<KeySpec> k;
     append(k, scenarioKeys());
     append(k, referenceKeys());
+    append(k, anatomyKeys());
+    append(k, organKeys());
     for (KeySpec& spec : tipSensorKeys()) k.push_back(std::move(spec));
     append(k, safetyKeys());
     append(k, emulatorKeys());
@@ -120,6 +131,7 @@ const std::vector<KeySpec>& hostScenarioKeys() {
 void readHostSettings(const YAML::Node& resolved, Scenario& s) {
   scenarioKeys().readInto(resolved, s);
   referenceKeys().readInto(resolved, s.reference);
+  anatomyKeys().readInto(resolved, s.anatomy);
   safetyKeys().readInto(resolved, s.safety);
   emulatorKeys().readInto(resolved, s.emulator);
   calibrationKeys().readInto(resolved, s.calibration);
@@ -132,6 +144,8 @@ std::vector<std::string> hostDefaultsThatDiffer() {
   };
   add(scenarioKeys());
   add(referenceKeys());
+  add(anatomyKeys());
+  add(organKeys());
   add(safetyKeys());
   add(emulatorKeys());
   add(calibrationKeys());

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "anatomy/anatomy_scene.hpp"
 #include "apps/calibrate/calibration_settings.hpp"
+#include "apps/scenario/anatomy_settings.hpp"
 #include "apps/sensing/tip_sensor_registry.hpp"
 #include "hardware/bench_emulator.hpp"
 #include "plugins/plugin_configuration.hpp"
@@ -56,11 +58,15 @@ struct Scenario {
   bool wall_clock_pacing = false;  ///< realtime.pacing: wall_clock
   int sched_fifo_priority = 0;     ///< 0: the scheduler is left alone
   bool lock_memory = false;
-  std::string emulator_plant_scenario;   ///< for `stylet emulate`; empty: none given
-  EmulatorSettings emulator;             ///< the emulated device, actuators, tracker and faults
-  int emulator_sched_fifo_priority = 0;  ///< the emulated firmware loop's SCHED_FIFO priority; 0: none
-  std::string emulator_faults;           ///< as given; parsed into emulator.faults
-  CalibrationSettings calibration;       ///< with mode: calibration
+  std::string emulator_plant_scenario;      ///< for `stylet emulate`; empty: none given
+  EmulatorSettings emulator;                ///< the emulated device, actuators, tracker and faults
+  int emulator_sched_fifo_priority = 0;     ///< the emulated firmware loop's SCHED_FIFO priority; 0: none
+  std::string emulator_faults;              ///< as given; parsed into emulator.faults
+  CalibrationSettings calibration;          ///< with mode: calibration
+  AnatomySettings anatomy;                  ///< the anatomy section's own keys
+  std::vector<OrganAtRisk> organs_at_risk;  ///< as given, patient frame
+  std::shared_ptr<const AnatomyScene> anatomy_scene;  ///< the organs in the entry hole's frame; null: none
+  TemplateHole entry_hole;
   bool plots = true;
   bool video = false;  ///< shapes.csv every step and video.mp4 at the end
   int shape_every_steps = 10;

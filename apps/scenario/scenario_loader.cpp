@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "apps/io/run_folder.hpp"
+#include "apps/scenario/anatomy_loading.hpp"
 #include "apps/scenario/host_scenario_keys.hpp"
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario.hpp"
@@ -180,9 +181,10 @@ void checkPluginAccepts(const NamedPlugin& plugin, const std::string& section, c
 }
 
 // The host's keys plus the keys the scenario's plugins declare, and a note per plugin section.
-ScenarioSchema scenarioSchemaFor(const NamedPlugin& plant, const NamedPlugin& controller,
-                                 std::map<std::string, std::string>& notes) {
+ScenarioSchema scenarioSchemaFor(YAML::Node root, const NamedPlugin& plant, const NamedPlugin& controller,
+                                 std::map<std::string, std::string>& notes, ScenarioValidator& v) {
   std::vector<KeySpec> keys = hostScenarioKeys();
+  expandOrganKeys(root, keys, v);
   if (plant.info) {
     const auto specs = keySpecsOf(plant.info->keys, "plant");
     keys.insert(keys.end(), specs.begin(), specs.end());
@@ -314,7 +316,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
                                              PluginKind::controller, v, closed_loop_given);
   if (!v.problems.empty()) throw ScenarioError(v.problems);
   std::map<std::string, std::string> notes;
-  const ScenarioSchema schema = scenarioSchemaFor(plant, controller, notes);
+  const ScenarioSchema schema = scenarioSchemaFor(root, plant, controller, notes, v);
   v.walk(root, "", schema, notes);
   if (!v.problems.empty()) throw ScenarioError(v.problems);
 
@@ -347,6 +349,7 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
   readHostSettings(resolved, s);
   s.source_file = file;
   if (open_loop) checkOpenLoopProfile(root, v, s);
+  loadAnatomy(root, resolved, v, s);
   if (closed_loop) checkReference(resolved, root, v, s);
   if (closed_loop) {
     s.sensor = configureTipSensor(resolved, [&](const std::string& key, const std::string& what) {

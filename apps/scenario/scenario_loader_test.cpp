@@ -55,6 +55,7 @@ TEST(ScenarioLoader, ShippedScenariosLoadAndResolveEveryDefault) {
     keys.push_back(spec);
   for (const KeySpec& spec : keys) {
     if (spec.default_yaml.empty() || !spec.only_when_key.empty()) continue;
+    if (spec.path.find(kOrganKeyPlaceholder) != std::string::npos) continue;  // no organs in this scenario
     YAML::Node node = YAML::Clone(s.resolved);
     std::stringstream parts(spec.path);
     std::string part;

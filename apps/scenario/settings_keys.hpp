@@ -30,6 +30,7 @@
 
 #include "apps/scenario/plugin_keys.hpp"
 #include "apps/scenario/scenario_schema.hpp"
+#include "apps/scenario/yaml_tree.hpp"
 #include "stylet/sdk/config.hpp"
 #include "stylet/sdk/key_table.hpp"
 
@@ -105,7 +106,11 @@ class SettingsKeys final {
   explicit SettingsKeys(std::string section, std::string when_key = "",
                         std::vector<std::string> when_values = {})
       : section_(std::move(section)), when_key_(std::move(when_key)), when_values_(std::move(when_values)) {
-    Settings::declareKeys(*this);
+    // A settings struct used for several sections (one per organ) is told which one it declares.
+    if constexpr (requires { Settings::declareKeys(*this, section_); })
+      Settings::declareKeys(*this, section_);
+    else
+      Settings::declareKeys(*this);
     keys_ = readKeyTable(table_.data(), table_.size(), sizeof(stylet_config_key));
   }
 
@@ -133,7 +138,7 @@ class SettingsKeys final {
     return settings;
   }
   void readInto(const YAML::Node& resolved_root, Settings& settings) const {
-    const YAML::Node section = section_.empty() ? resolved_root : resolved_root[section_];
+    const YAML::Node section = section_.empty() ? resolved_root : lookup(resolved_root, section_);
     const PluginConfiguration values = configurationOf(section, keys_, 0.0, false);
     const sdk::Config config(values.view());
     for (const Binding& binding : bindings_)

@@ -1,7 +1,9 @@
 // The controller plugin: the bilinear MPC and the tension mapping behind the stylet controller ABI.
 
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "controller/bilinear_mpc.hpp"
 #include "plugins/plugin_config.hpp"
@@ -41,6 +43,7 @@ MpcSettings readMpcSettings(const sdk::Config& config) {
   // optimum in 3-4 rollouts where LD_LBFGS needs ~33 evaluations and LD_MMA ~210 (docs/tension_aware_mpc.md).
   if (s.solver.algorithm == "auto")
     s.solver.algorithm = s.input_space == InputSpace::virtual_rates ? "LD_MMA" : kBoxIlqrAlgorithm;
+  s.solver.constrained_algorithm = config.text("solver.constrained_algorithm");
   s.solver.relative_x_tolerance = config.number("solver.relative_x_tolerance");
   s.solver.relative_cost_tolerance = config.number("solver.relative_cost_tolerance");
   s.solver.max_evaluations = static_cast<int>(config.integer("solver.max_evaluations"));
@@ -50,7 +53,10 @@ MpcSettings readMpcSettings(const sdk::Config& config) {
 
 class MpcController final : public sdk::Controller {
  public:
-  explicit MpcController(const sdk::Config& config) : mpc_(makeMpc(config)) {}
+  explicit MpcController(const sdk::Config& config)
+      : mpc_(makeMpc(config)),
+        keep_clearance_(config.boolean("keep_clearance")),
+        clearance_buffer_mm_(config.number("clearance_buffer_mm")) {}
 
   static void declareKeys(sdk::KeyTable& keys);
   static const char* statusName(uint32_t status) {
@@ -65,6 +71,7 @@ class MpcController final : public sdk::Controller {
     if (limits.max_tension_rate_N_per_s > 0.0 && std::isfinite(limits.max_tension_rate_N_per_s))
       mpc_.limitTensionRate(limits.max_tension_rate_N_per_s);
   }
+  void setObstacles(const std::vector<sdk::Obstacle>& obstacles) override;
   void reset() override { mpc_.reset(); }
   void commandSent(const stylet_command& command) override {
     mpc_.setAppliedTensions(Eigen::Vector3d(command.tendon_tension_N));
@@ -83,7 +90,30 @@ class MpcController final : public sdk::Controller {
     }
   }
   BilinearMpc mpc_;
+  bool keep_clearance_;
+  double clearance_buffer_mm_;
 };
+
+void MpcController::setObstacles(const std::vector<sdk::Obstacle>& obstacles) {
+  if (!keep_clearance_)
+    throw sdk::Error(STYLET_NOT_SUPPORTED, "controller.keep_clearance is false: the plan ignores the organs");
+  std::vector<ClearanceConstraint> constraints;
+  for (const sdk::Obstacle& obstacle : obstacles) {
+    constraints.push_back({obstacle.name, obstacle.required_clearance_mm + clearance_buffer_mm_,
+                           [obstacle](const Eigen::Vector3d& p, Eigen::Vector3d& gradient) {
+                             const double point[3] = {p.x(), p.y(), p.z()};
+                             double g[3] = {0.0, 0.0, 0.0};
+                             const double d = obstacle.distance(point, g);
+                             gradient = Eigen::Vector3d(g[0], g[1], g[2]);
+                             return d;
+                           }});
+  }
+  try {
+    mpc_.setClearanceConstraints(std::move(constraints));
+  } catch (const std::invalid_argument& e) {
+    throw sdk::Error(STYLET_INVALID_CONFIG, std::string("set_obstacles: ") + e.what());
+  }
+}
 
 void MpcController::update(const stylet_measurement& measurement, const double* preview_mm,
                            uint32_t preview_count, stylet_command& command,
@@ -106,6 +136,17 @@ void MpcController::update(const stylet_measurement& measurement, const double* 
     throw sdk::Error(STYLET_INVALID_INPUT, "update: non-finite measurement or reference");
   if (result.status == MpcStatus::solver_failure && !std::isfinite(result.cost))
     throw sdk::Error(STYLET_SOLVER_FAILURE, "update: the solver found no finite solution");
+  if (result.status == MpcStatus::infeasible) {
+    const ClearanceConstraint& c =
+        mpc_.clearanceConstraints()[static_cast<std::size_t>(result.limiting_constraint)];
+    char text[256];
+    std::snprintf(
+        text, sizeof(text),
+        "update: no plan keeps the tip %.3f mm from %s (margin, needle radius and clearance_buffer_mm); "
+        "the best comes to %.3f mm at stage %d",
+        c.required_mm, c.name.c_str(), c.required_mm - result.clearance_shortfall_mm, result.limiting_stage);
+    throw sdk::Error(STYLET_SOLVER_FAILURE, text);
+  }
   command.insertion_speed_mm_per_s = result.virtual_input(0);
   command.bend_rate_rad_per_s[0] = result.virtual_input(1);
   command.bend_rate_rad_per_s[1] = result.virtual_input(2);
@@ -169,6 +210,15 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
            "Bound on |u_x| and |u_y| (virtual input space).")
       .atLeast(0.0)
       .atMost(1000.0);
+  k.boolean("keep_clearance", "true",
+            "With organs at risk (the scenario's anatomy): every predicted tip position keeps each organ's "
+            "margin plus the needle's radius plus clearance_buffer_mm (inequality constraints, exact "
+            "gradients); false: the plan ignores them and only the host's guard stops a run at a margin.");
+  k.number("clearance_buffer_mm", "mm", "0.25",
+           "Added to each organ's required clearance in the plan: room for the plant's departure from the "
+           "model and for the host's guard, which stops the run at the margin itself.")
+      .atLeast(0.0)
+      .atMost(100.0);
   declareMappingKeys(k, "mapping.", "controller");
   // The plugin's solver defaults are the ones the paper's figures were measured with (LD_MMA reports
   // convergence at every step of the virtual-space problem); the library's own defaults favour speed.
@@ -177,6 +227,10 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
       "NLopt local algorithm, e.g. LD_MMA, LD_LBFGS, LD_SLSQP, LD_CCSAQ, or box_ilqr (the tension space's "
       "box-constrained Gauss-Newton DDP); auto: LD_MMA in the virtual input space, box_ilqr in the tension "
       "space.");
+  k.text(
+      "solver.constrained_algorithm", d.solver.constrained_algorithm,
+      "NLopt algorithm used instead of solver.algorithm when the run has organs at risk and keep_clearance "
+      "is on: one that takes inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA).");
   k.number("solver.relative_x_tolerance", "", "1e-8", "NLopt xtol_rel.").atLeast(0.0).atMost(1.0);
   k.number("solver.relative_cost_tolerance", "", "1e-10",
            "NLopt ftol_rel; box_ilqr stops when an iteration gains less than this share of the cost.")
@@ -197,4 +251,4 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
 STYLET_CONTROLLER_PLUGIN(stylet::MpcController, "bilinear_mpc",
                          "Bilinear MPC of the OncoReach stylet (virtual or tension input space), NLopt, with "
                          "tendon mapping",
-                         "4.1.0")
+                         "4.2.0")

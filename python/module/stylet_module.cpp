@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "apps/io/run_folder.hpp"
-#include "apps/media/media_module.hpp"
+#include "apps/io/host_module.hpp"
 #include "apps/run/log_columns.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/stylet_version.hpp"
@@ -33,7 +33,7 @@ void addPackageSearchDirectories() {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) continue;
     stylet::addPluginSearchDirectory(dir);
-    stylet::addMediaModuleDirectory(dir);
+    stylet::addHostModuleDirectory(dir);
   }
 }
 

@@ -24,7 +24,8 @@
  *     and optional functions, each marked "added in 4.N" where it is declared. A plugin built against any
  *     4.x header loads in every 4.x host; each side finds what the other lacks by struct_size. 4.1: the
  *     driver's device_limits. 4.2: stylet_config.value_size. 4.3: the driver's applied_inputs. 4.4: the
- *     controller's set_limits and command_sent; stylet_device_limits.max_tension_rate_N_per_s.
+ *     controller's set_limits and command_sent; stylet_device_limits.max_tension_rate_N_per_s. 4.5: the
+ *     controller's set_obstacles (organs at risk).
  *
  * Units: mm, s, rad, N. Time in measurements and commands is the driver's (device) clock.
  */
@@ -39,7 +40,7 @@ extern "C" {
 #endif
 
 #define STYLET_PLUGIN_ABI_VERSION 4u
-#define STYLET_PLUGIN_API_VERSION_MINOR 4u
+#define STYLET_PLUGIN_API_VERSION_MINOR 5u
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 /* True when the struct at ptr (with its struct_size) holds `member` of `type` whole. */
@@ -184,6 +185,29 @@ typedef struct stylet_actuation_limits {
   double max_insertion_speed_mm_per_s;
 } stylet_actuation_limits;
 
+/* An organ at risk as a controller sees it (added in 4.5): the host evaluates its distance, so a controller
+ * needs no geometry library. In the plant's frame. */
+typedef struct stylet_obstacle {
+  const char* name;
+  /* The distance the needle's centerline keeps from the organ's surface: its margin plus the needle's
+   * radius [mm]. */
+  double required_clearance_mm;
+  /* Signed distance [mm] of point_mm from the surface (negative inside) and its gradient (a unit vector).
+   * Returns STYLET_OK or STYLET_INVALID_INPUT (non-finite point). Allocates nothing; safe to call from the
+   * thread that calls update(). */
+  stylet_status (*signed_distance)(const void* context, const double point_mm[3], double* distance_mm,
+                                   double gradient[3]);
+  const void* context;
+} stylet_obstacle;
+
+typedef struct stylet_obstacles {
+  uint32_t struct_size;
+  uint32_t obstacle_size; /* sizeof(stylet_obstacle) of the host's header: the stride (rule 5) */
+  uint32_t count;
+  uint32_t reserved;
+  const stylet_obstacle* obstacles; /* valid, with their contexts, until destroy() */
+} stylet_obstacles;
+
 typedef struct stylet_controller_api {
   uint32_t abi_version; /* STYLET_PLUGIN_ABI_VERSION */
   uint32_t struct_size; /* sizeof(stylet_controller_api) */
@@ -211,6 +235,10 @@ typedef struct stylet_controller_api {
   /* Optional (added in 4.4): the command the host sent after update(): clamped to its limits, or the
    * previous one held when update() was late. The reference a controller's rate bound starts from. */
   stylet_status (*command_sent)(void* instance, const stylet_command* command);
+  /* Optional (added in 4.5): the organs at risk of the run, after set_limits and before reset(), for a
+   * controller that keeps its distance. STYLET_NOT_SUPPORTED (with last_error saying why) when it does not
+   * keep them; the host then says so and its own guard alone stops a run before a margin. */
+  stylet_status (*set_obstacles)(void* instance, const stylet_obstacles* obstacles);
 } stylet_controller_api;
 
 #define STYLET_CONTROLLER_API_MIN_SIZE \

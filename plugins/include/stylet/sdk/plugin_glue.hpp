@@ -110,6 +110,26 @@ struct ControllerGlue {
       return STYLET_OK;
     });
   }
+  static stylet_status setObstacles(void* p, const stylet_obstacles* given) {
+    return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
+      if (given == nullptr) throw Error(STYLET_INVALID_INPUT, "set_obstacles: null argument");
+      const stylet_obstacles list = readSized(*given);
+      std::vector<Obstacle> obstacles;
+      for (uint32_t i = 0; i < list.count; ++i) {
+        // Each entry read with the host's stride, no further than this header's members (rule 5).
+        stylet_obstacle entry{};
+        std::memcpy(&entry,
+                    reinterpret_cast<const char*>(list.obstacles) + std::size_t{i} * list.obstacle_size,
+                    std::min<std::size_t>(list.obstacle_size, sizeof(entry)));
+        if (entry.signed_distance == nullptr)
+          throw Error(STYLET_INVALID_INPUT, "set_obstacles: an obstacle without a distance");
+        obstacles.push_back({entry.name ? entry.name : "", entry.required_clearance_mm, entry.signed_distance,
+                             entry.context});
+      }
+      self(p)->controller->setObstacles(obstacles);
+      return STYLET_OK;
+    });
+  }
   static stylet_status commandSent(void* p, const stylet_command* command) {
     return guarded(self(p)->last_error, STYLET_INTERNAL_ERROR, [&] {
       if (command == nullptr) throw Error(STYLET_INVALID_INPUT, "command_sent: null argument");
@@ -345,6 +365,7 @@ stylet_controller_api makeControllerApi(const char* name, const char* descriptio
   api.status_name = &detail::StatusNames<T>::name;
   api.set_limits = &G::setLimits;
   api.command_sent = &G::commandSent;
+  api.set_obstacles = &G::setObstacles;
   return api;
 }
 
