@@ -125,6 +125,7 @@ add_library(stylet_app STATIC
   run/log_columns.cpp
   sensing/tip_sensor_registry.cpp
   summarize/summarize_command.cpp
+  plan/plan_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
 target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_sensing stylet_shape_frames stylet_run_log stylet_media_loader stylet_mesh_loader stylet_host_module stylet_app_io stylet_interruption yaml-cpp::yaml-cpp
@@ -148,7 +149,8 @@ add_library(stylet_cli STATIC
   cli/bench_compare_cli.cpp
   cli/summarize_cli.cpp
   cli/plugins_cli.cpp
-  cli/schema_cli.cpp)
+  cli/schema_cli.cpp
+  cli/plan_cli.cpp)
 target_link_libraries(stylet_cli PUBLIC stylet_app PRIVATE CLI11::CLI11 stylet_warnings)
 
 add_executable(stylet stylet_main.cpp)

@@ -5,7 +5,8 @@ add_library(stylet_controller STATIC
   tension_mapping.cpp
   bilinear_mpc.cpp
   tension_space_ilqr.cpp
-  calibration_fit.cpp)
+  calibration_fit.cpp
+  entry_planner.cpp)
 target_include_directories(stylet_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_controller PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt stylet_warnings)
 target_compile_definitions(stylet_controller PUBLIC $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)

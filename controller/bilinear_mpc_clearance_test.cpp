@@ -13,10 +13,14 @@ namespace {
 
 // A ball as an obstacle: the tip's centerline keeps `required` from its surface.
 ClearanceConstraint ball(const Eigen::Vector3d& center, double radius, double required) {
-  return {"ball", required, [center, radius](const Eigen::Vector3d& p, Eigen::Vector3d& gradient) {
-            gradient = (p - center).normalized();
-            return (p - center).norm() - radius;
-          }};
+  ClearanceConstraint c;
+  c.name = "ball";
+  c.required_mm = required;
+  c.signed_distance = [center, radius](const Eigen::Vector3d& p, Eigen::Vector3d& gradient) {
+    gradient = (p - center).normalized();
+    return (p - center).norm() - radius;
+  };
+  return c;
 }
 
 MpcSettings settingsFor(InputSpace space) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <string>
 
 namespace stylet {
@@ -15,6 +16,10 @@ struct ClearanceConstraint {
   double required_mm = 0.0;  ///< the tip's centerline keeps at least this from the surface
   /// Returns the signed distance [mm] of point_mm and writes its gradient (unit) into gradient.
   std::function<double(const Eigen::Vector3d& point_mm, Eigen::Vector3d& gradient)> signed_distance;
+  /// A ball holding the obstacle, when known (radius -inf: none): distances to it bound the obstacle's from
+  /// below, so that far points need no exact query.
+  Eigen::Vector3d bound_center_mm = Eigen::Vector3d::Zero();
+  double bound_radius_mm = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace stylet

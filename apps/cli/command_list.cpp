@@ -5,6 +5,7 @@ namespace stylet {
 void addCommands(CommandLine& cli) {
   addRunCommand(cli);
   addValidateCommand(cli);
+  addPlanCommand(cli);
   addCalibrateCommand(cli);
   addCompareCommand(cli);
   addSweepCommand(cli);

@@ -25,6 +25,7 @@ void addBenchCompareCommand(CommandLine& cli);
 void addSummarizeCommand(CommandLine& cli);
 void addPluginsCommand(CommandLine& cli);
 void addSchemaCommand(CommandLine& cli);
+void addPlanCommand(CommandLine& cli);
 
 /// Every subcommand above, in the order `stylet --help` lists them.
 void addCommands(CommandLine& cli);

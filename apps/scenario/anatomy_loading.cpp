@@ -50,10 +50,6 @@ YAML::Node blame(const YAML::Node& root, const std::string& key, const std::stri
   return root;
 }
 
-MeshOrganFactory meshFactory() {
-  return [](const TriangleMesh& mesh) { return meshModule().make_mesh_organ(mesh); };
-}
-
 // The organ's shape in the patient frame; a mesh read from its file (problems at the file key).
 std::optional<OrganShape> organShape(const OrganSettings& o, const std::string& section,
                                      const YAML::Node& root, ScenarioValidator& v) {
@@ -96,6 +92,10 @@ std::optional<OrganShape> organShape(const OrganSettings& o, const std::string& 
 }
 
 }  // namespace
+
+MeshOrganFactory scenarioMeshFactory() {
+  return [](const TriangleMesh& mesh) { return meshModule().make_mesh_organ(mesh); };
+}
 
 void expandOrganKeys(YAML::Node root, std::vector<KeySpec>& keys, ScenarioValidator& v) {
   const std::string placeholder_section = kOrganSection + "." + kOrganKeyPlaceholder;
@@ -166,7 +166,7 @@ void loadAnatomy(const YAML::Node& root, const YAML::Node& resolved, ScenarioVal
   }
   const YAML::Node organs = lookup(resolved, kOrganSection);
   if (!organs || !organs.IsMap()) return;
-  const MeshOrganFactory meshes = meshFactory();
+  const MeshOrganFactory meshes = scenarioMeshFactory();
   for (auto it = organs.begin(); it != organs.end(); ++it) {
     const std::string name = it->first.Scalar();
     const std::string section = kOrganSection + "." + name;

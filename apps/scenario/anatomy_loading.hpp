@@ -19,6 +19,9 @@ namespace stylet {
 /// is not a word, is a problem in `v`.
 void expandOrganKeys(YAML::Node root, std::vector<KeySpec>& keys, ScenarioValidator& v);
 
+/// Mesh geometry through stylet-mesh.so (opened on first use; throws HostModuleError when it cannot be).
+MeshOrganFactory scenarioMeshFactory();
+
 /// Fills s.organs_at_risk, s.anatomy_scene and s.entry_hole from the resolved scenario (s.anatomy read);
 /// problems at their keys in `v`.
 void loadAnatomy(const YAML::Node& root, const YAML::Node& resolved, ScenarioValidator& v, Scenario& s);

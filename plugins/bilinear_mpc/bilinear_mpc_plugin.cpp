@@ -99,14 +99,17 @@ void MpcController::setObstacles(const std::vector<sdk::Obstacle>& obstacles) {
     throw sdk::Error(STYLET_NOT_SUPPORTED, "controller.keep_clearance is false: the plan ignores the organs");
   std::vector<ClearanceConstraint> constraints;
   for (const sdk::Obstacle& obstacle : obstacles) {
-    constraints.push_back({obstacle.name, obstacle.required_clearance_mm + clearance_buffer_mm_,
-                           [obstacle](const Eigen::Vector3d& p, Eigen::Vector3d& gradient) {
-                             const double point[3] = {p.x(), p.y(), p.z()};
-                             double g[3] = {0.0, 0.0, 0.0};
-                             const double d = obstacle.distance(point, g);
-                             gradient = Eigen::Vector3d(g[0], g[1], g[2]);
-                             return d;
-                           }});
+    ClearanceConstraint c;
+    c.name = obstacle.name;
+    c.required_mm = obstacle.required_clearance_mm + clearance_buffer_mm_;
+    c.signed_distance = [obstacle](const Eigen::Vector3d& p, Eigen::Vector3d& gradient) {
+      const double point[3] = {p.x(), p.y(), p.z()};
+      double g[3] = {0.0, 0.0, 0.0};
+      const double d = obstacle.distance(point, g);
+      gradient = Eigen::Vector3d(g[0], g[1], g[2]);
+      return d;
+    };
+    constraints.push_back(std::move(c));
   }
   try {
     mpc_.setClearanceConstraints(std::move(constraints));
