@@ -5,10 +5,12 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -21,6 +23,29 @@ namespace stylet {
 namespace {
 
 using EdgeKey = std::pair<std::uint32_t, std::uint32_t>;
+
+// The point of triangle abc nearest to p (by the region of the triangle's plane p projects into).
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denominator = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
 EdgeKey edgeKey(std::uint32_t u, std::uint32_t v) { return {std::min(u, v), std::max(u, v)}; }
 
 class MeshOrgan final : public OrganGeometry {
@@ -46,8 +71,18 @@ class MeshOrgan final : public OrganGeometry {
     fcl::DistanceRequestd request(true, true);
     request.gjk_solver_type = fcl::GST_INDEP;
     fcl::DistanceResultd result;
-    fcl::distance(&tree_, fcl::Transform3d::Identity(), &probe_, fcl::Transform3d(fcl::Translation3d(p)),
-                  request, result);
+    // The triangle nearest to the last query point bounds this one's distance: FCL then prunes every
+    // volume farther than that (queries along a path or within one solve are close to each other).
+    const std::uint32_t hint = last_triangle_.load(std::memory_order_relaxed);
+    const auto& tri = mesh_.triangles[hint];
+    const Eigen::Vector3d on_hint =
+        closestOnTriangle(p, mesh_.vertices_mm[tri[0]], mesh_.vertices_mm[tri[1]], mesh_.vertices_mm[tri[2]]);
+    result.update((p - on_hint).norm() - kProbeRadiusMm, &tree_, &probe_, static_cast<int>(hint), 0, on_hint,
+                  p);
+    fcl::distance<fcl::detail::GJKSolver_indep<double>>(&tree_, fcl::Transform3d::Identity(), &probe_,
+                                                        fcl::Transform3d(fcl::Translation3d(p)), &solver_,
+                                                        request, result);
+    last_triangle_.store(static_cast<std::uint32_t>(result.b1), std::memory_order_relaxed);
     const Eigen::Vector3d nearest = result.nearest_points[0];
     const Eigen::Vector3d offset = p - nearest;
     const double norm = offset.norm();
@@ -126,8 +161,10 @@ class MeshOrgan final : public OrganGeometry {
 
   TriangleMesh mesh_;
   BoundingBall ball_;
-  fcl::BVHModel<fcl::OBBRSSd> tree_;
+  fcl::BVHModel<fcl::kIOSd> tree_;
   fcl::Sphered probe_{kProbeRadiusMm};
+  fcl::detail::GJKSolver_indep<double> solver_;
+  mutable std::atomic<std::uint32_t> last_triangle_{0};  ///< a hint only: any value gives the right answer
   std::vector<Eigen::Vector3d> face_normals_, vertex_normals_;
   std::map<EdgeKey, Eigen::Vector3d> edge_normals_;
 };

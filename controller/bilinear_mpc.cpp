@@ -108,6 +108,8 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
   const std::string algorithm_name = nlopt_algorithm_to_string(algorithm);
   require(algorithm_name.rfind("LD_", 0) == 0 || algorithm_name.rfind("LN_", 0) == 0,
           "NLopt algorithm must be a local one (LD_* or LN_*)");
+  require(std::isfinite(s.solver.constrained_tolerance) && s.solver.constrained_tolerance > 0.0,
+          "solver.constrained_tolerance must be finite and > 0");
   require(takesInequalityConstraints(s.solver.constrained_algorithm),
           "solver.constrained_algorithm must take inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ, "
           "LN_COBYLA)");
@@ -143,12 +145,13 @@ BilinearMpc::BilinearMpc(const MpcSettings& settings, TensionMapping mapping)
         mapping_);
     return;
   }
-  nlopt_ = makeNlopt(algorithm_name);
+  nlopt_ = makeNlopt(algorithm_name, s.solver.relative_x_tolerance, s.solver.relative_cost_tolerance);
 }
 
 BilinearMpc::~BilinearMpc() = default;
 
-std::unique_ptr<BilinearMpc::NloptHandle> BilinearMpc::makeNlopt(const std::string& algorithm_name) {
+std::unique_ptr<BilinearMpc::NloptHandle> BilinearMpc::makeNlopt(const std::string& algorithm_name,
+                                                                 double x_tolerance, double cost_tolerance) {
   const MpcSolverSettings& solver = settings_.solver;
   auto handle = std::make_unique<NloptHandle>();
   handle->opt = nlopt_create(nlopt_algorithm_from_string(algorithm_name.c_str()),
@@ -157,8 +160,8 @@ std::unique_ptr<BilinearMpc::NloptHandle> BilinearMpc::makeNlopt(const std::stri
   nlopt_set_lower_bounds(handle->opt, lower_bounds_.data());
   nlopt_set_upper_bounds(handle->opt, upper_bounds_.data());
   nlopt_set_min_objective(handle->opt, &BilinearMpc::nloptObjective, this);
-  nlopt_set_xtol_rel(handle->opt, solver.relative_x_tolerance);
-  nlopt_set_ftol_rel(handle->opt, solver.relative_cost_tolerance);
+  nlopt_set_xtol_rel(handle->opt, x_tolerance);
+  nlopt_set_ftol_rel(handle->opt, cost_tolerance);
   nlopt_set_maxeval(handle->opt, solver.max_evaluations);
   if (solver.max_time_s > 0.0) nlopt_set_maxtime(handle->opt, solver.max_time_s);
   return handle;
@@ -176,11 +179,16 @@ void BilinearMpc::setClearanceConstraints(std::vector<ClearanceConstraint> const
           "solver.constrained_algorithm must take inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ, "
           "LN_COBYLA)");
   const int n = decisionSize();
-  const auto m = static_cast<unsigned>(settings_.horizon * static_cast<int>(constraints_.size()));
+  const auto rows = static_cast<Eigen::Index>(settings_.horizon * static_cast<int>(constraints_.size()));
   sensitivity_.setZero(6, n);
   sensitivity_next_.setZero(6, n);
-  clearance_values_.setZero(m);
-  constrained_nlopt_ = makeNlopt(name);
+  clearance_values_.setZero(rows);
+  warm_start_.setZero(n);
+  clearance_jacobian_.setZero(rows, n);
+  constrained_nlopt_ =
+      makeNlopt(name, settings_.solver.constrained_tolerance, settings_.solver.constrained_tolerance);
+  // One constraint per obstacle for NLopt: the smooth maximum over the stages (nloptClearance).
+  const auto m = static_cast<unsigned>(constraints_.size());
   const std::vector<double> tolerances(m, kClearanceToleranceMm);
   nlopt_add_inequality_mconstraint(constrained_nlopt_->opt, m, &BilinearMpc::nloptClearance, this,
                                    tolerances.data());
@@ -218,9 +226,33 @@ void BilinearMpc::evaluateClearance(const double* z, double* values, double* jac
   }
 }
 
-void BilinearMpc::nloptClearance(unsigned /*m*/, double* values, unsigned /*n*/, const double* z,
+// Per obstacle, the stages' constraints c_i aggregated as KS(c) = c_max + log(sum exp(rho (c_i - c_max))) /
+// rho, which is >= max c_i (and within log(N) / rho of it): KS <= 0 keeps every stage. SLSQP's subproblem
+// grows with the cube of its constraints; one per obstacle instead of one per stage and obstacle is ~2x
+// faster.
+void BilinearMpc::nloptClearance(unsigned /*m*/, double* values, unsigned n, const double* z,
                                  double* jacobian, void* self) {
-  static_cast<BilinearMpc*>(self)->evaluateClearance(z, values, jacobian);
+  auto* mpc = static_cast<BilinearMpc*>(self);
+  mpc->evaluateClearance(z, mpc->clearance_values_.data(),
+                         jacobian ? mpc->clearance_jacobian_.data() : nullptr);
+  const int count = static_cast<int>(mpc->constraints_.size());
+  const int stages = mpc->settings_.horizon;
+  for (int k = 0; k < count; ++k) {
+    double largest = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < stages; ++i) largest = std::max(largest, mpc->clearance_values_(i * count + k));
+    double sum = 0.0;
+    for (int i = 0; i < stages; ++i)
+      sum += std::exp(kClearanceSmoothingPerMm * (mpc->clearance_values_(i * count + k) - largest));
+    values[k] = largest + std::log(sum) / kClearanceSmoothingPerMm;
+    if (jacobian == nullptr) continue;
+    Eigen::Map<Eigen::RowVectorXd> row(jacobian + static_cast<std::ptrdiff_t>(k) * n, n);
+    row.setZero();
+    for (int i = 0; i < stages; ++i) {
+      const double weight =
+          std::exp(kClearanceSmoothingPerMm * (mpc->clearance_values_(i * count + k) - largest)) / sum;
+      row += weight * mpc->clearance_jacobian_.row(i * count + k);
+    }
+  }
 }
 
 void BilinearMpc::measureClearance(MpcStepResult& result) {
@@ -234,6 +266,7 @@ void BilinearMpc::measureClearance(MpcStepResult& result) {
 }
 
 void BilinearMpc::reset() {
+  last_solve_constrained_ = false;
   decision_.setZero();
   applied_tensions_N_.setZero();
   warm_ = false;
@@ -494,11 +527,33 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   updateBounds();
   decision_ = decision_.cwiseMax(lower_bounds_).cwiseMin(upper_bounds_);
   double cost = 0.0;
-  if (constrained_nlopt_) {
+  // With clearance constraints the unconstrained solver goes first: where its optimum keeps every clearance,
+  // no constraint is active and it is the constrained problem's optimum too (zero multipliers). A plan that
+  // comes too close is solved again with the constrained algorithm, from the shifted plan; while the last
+  // step needed that, the constrained solve goes straight away.
+  if (constrained_nlopt_ && !last_solve_constrained_) {
+    warm_start_ = decision_;
+    result.status = ilqr_ ? solveWithIlqr(cost) : solveWithNlopt(*nlopt_, cost);
+    result.constrained_solve = false;
+    if (std::isfinite(cost) && decision_.allFinite()) {
+      evaluateClearance(decision_.data(), clearance_values_.data(), nullptr);
+      result.constrained_solve = clearance_values_.maxCoeff() > 0.0;
+    }
+    if (result.constrained_solve) {
+      const int unconstrained_evaluations = evaluations_;
+      decision_ = warm_start_;
+      result.status = solveWithNlopt(*constrained_nlopt_, cost);
+      evaluations_ += unconstrained_evaluations;
+    }
+  } else if (constrained_nlopt_) {
     result.status = solveWithNlopt(*constrained_nlopt_, cost);
+    // Active still? Else the next step tries the unconstrained optimum again.
+    evaluateClearance(decision_.data(), clearance_values_.data(), nullptr);
+    result.constrained_solve = clearance_values_.maxCoeff() > -kClearanceReleaseMm;
   } else {
     result.status = ilqr_ ? solveWithIlqr(cost) : solveWithNlopt(*nlopt_, cost);
   }
+  last_solve_constrained_ = result.constrained_solve;
   if (!std::isfinite(cost) || !decision_.allFinite()) {
     result.status = MpcStatus::solver_failure;
     decision_.setZero();

@@ -49,6 +49,9 @@ struct MpcSolverSettings {
   std::string algorithm = "LD_LBFGS";  ///< an NLopt gradient-based algorithm name, or kBoxIlqrAlgorithm
   /// With clearance constraints: an NLopt algorithm that takes inequality constraints.
   std::string constrained_algorithm = "LD_SLSQP";
+  /// Relative x and cost tolerance of the constrained solve (its cost scaled to ~1): SLSQP converges
+  /// superlinearly, 1e-5 takes ~6 evaluations where 1e-8 takes ~28 (bench/anatomy_benchmarks.cpp).
+  double constrained_tolerance = 1e-5;
   double relative_x_tolerance = 1e-8;
   double relative_cost_tolerance = 1e-12;
   int max_evaluations = 400;
@@ -104,6 +107,7 @@ struct MpcStepResult {
   /// constraint and at which stage (1..N).
   double clearance_shortfall_mm = 0.0;
   int limiting_constraint = -1, limiting_stage = -1;
+  bool constrained_solve = false;  ///< solved with the constraints (the unconstrained optimum came too close)
 };
 
 class BilinearMpc final {
@@ -162,7 +166,8 @@ class BilinearMpc final {
 
  private:
   struct NloptHandle;
-  std::unique_ptr<NloptHandle> makeNlopt(const std::string& algorithm_name);
+  std::unique_ptr<NloptHandle> makeNlopt(const std::string& algorithm_name, double x_tolerance,
+                                         double cost_tolerance);
   MpcStatus solveWithNlopt(NloptHandle& handle, double& cost);
   static void nloptClearance(unsigned m, double* values, unsigned n, const double* z, double* jacobian,
                              void* self);
@@ -173,6 +178,12 @@ class BilinearMpc final {
   static constexpr double kStationaryGradientTolerance = 1e-6;
   /// A clearance kept to within this [mm] is kept (NLopt's constraint tolerance and the feasibility check).
   static constexpr double kClearanceToleranceMm = 1e-4;
+  /// rho of the stages' smooth maximum per obstacle [1/mm]: at most log(N) / rho (0.08 mm at N = 5) more
+  /// conservative than the exact maximum.
+  static constexpr double kClearanceSmoothingPerMm = 20.0;
+  /// A constrained plan farther than this inside every required clearance [mm] lets the next step try the
+  /// unconstrained solver first again.
+  static constexpr double kClearanceReleaseMm = 0.05;
   bool isStationary(double cost);
   /// Bounds of this solve: the static box, tensions narrowed to what the rate limit can reach.
   void updateBounds();
@@ -194,7 +205,10 @@ class BilinearMpc final {
   std::unique_ptr<TensionSpaceIlqr> ilqr_;          ///< with kBoxIlqrAlgorithm, instead of NLopt
   std::vector<ClearanceConstraint> constraints_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> sensitivity_, sensitivity_next_;  ///< d state / d z
-  Eigen::VectorXd clearance_values_;
+  Eigen::VectorXd clearance_values_;                                         ///< one per stage and constraint
+  Eigen::VectorXd warm_start_;
+  bool last_solve_constrained_ = false;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> clearance_jacobian_;
   double objective_scale_ = 1.0;  ///< what NLopt's objective is multiplied by (constrained solves)
 
   // Problem data and workspace, sized once.

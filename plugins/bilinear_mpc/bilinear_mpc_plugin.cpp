@@ -44,6 +44,7 @@ MpcSettings readMpcSettings(const sdk::Config& config) {
   if (s.solver.algorithm == "auto")
     s.solver.algorithm = s.input_space == InputSpace::virtual_rates ? "LD_MMA" : kBoxIlqrAlgorithm;
   s.solver.constrained_algorithm = config.text("solver.constrained_algorithm");
+  s.solver.constrained_tolerance = config.number("solver.constrained_tolerance");
   s.solver.relative_x_tolerance = config.number("solver.relative_x_tolerance");
   s.solver.relative_cost_tolerance = config.number("solver.relative_cost_tolerance");
   s.solver.max_evaluations = static_cast<int>(config.integer("solver.max_evaluations"));
@@ -234,6 +235,10 @@ void MpcController::declareKeys(sdk::KeyTable& k) {
       "solver.constrained_algorithm", d.solver.constrained_algorithm,
       "NLopt algorithm used instead of solver.algorithm when the run has organs at risk and keep_clearance "
       "is on: one that takes inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA).");
+  k.number("solver.constrained_tolerance", "", sdk::yamlNumber(d.solver.constrained_tolerance),
+           "NLopt xtol_rel and ftol_rel of the constrained solve (its cost scaled to about 1 at the start).")
+      .above(0.0)
+      .atMost(1.0);
   k.number("solver.relative_x_tolerance", "", "1e-8", "NLopt xtol_rel.").atLeast(0.0).atMost(1.0);
   k.number("solver.relative_cost_tolerance", "", "1e-10",
            "NLopt ftol_rel; box_ilqr stops when an iteration gains less than this share of the cost.")
