@@ -92,7 +92,7 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
   };
   const double deadline_s = plant.limits().controller_deadline_s;
   const int max_overruns = plant.limits().max_consecutive_overruns;
-  const ClearanceGuard guard(settings.anatomy);
+  const ClearanceGuard guard(plant.limits().stop_before_organ_margin ? settings.anatomy : nullptr);
   std::optional<Command> previous_command;
   int overruns_in_a_row = 0;
   // Paced runs measure their jitter against the schedule origin + k Ts: the loop's start when the host paces

@@ -31,6 +31,8 @@ struct SafetyLimits {
   /// A command stays valid this many loop periods past the measurement it answers; the plant (the device)
   /// stops on its own when no newer one came by then.
   double command_lifetime_periods = 2.0;
+  /// With organs at risk: refuse a command that would carry the tip across a margin (ClearanceGuard).
+  bool stop_before_organ_margin = true;
 
   /// The scenario's `safety` keys, a line a member; defaults are the initialisers above
   /// (apps/scenario/settings_keys.hpp).
@@ -81,6 +83,10 @@ struct SafetyLimits {
          "Each command is valid this many loop periods past the measurement it answers; a driver (and the "
          "bench's firmware) stops on its own when no newer one came by then.")
         .within(1, 100);
+    k.boolean("stop_before_organ_margin", &S::stop_before_organ_margin,
+              "With organs at risk (anatomy): stop the run safely before a command carries the tip across an "
+              "organ's margin within the period. false only to study a controller that crosses (the crossing "
+              "then fails the run).");
   }
 };
 

@@ -229,10 +229,12 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
                     {"needle_radius_mm", s.anatomy.needle_radius_mm},
                     {"violation", clearanceViolation(r.clearances).has_value()},
                     {"organs", organs}};
-    if (s.reference.type == ReferenceType::anatomy_target && !s.openLoop() &&
-        s.anatomy.target_radius_mm > 0) {
+    if (s.anatomy_target_mm && st.rows > 0) {
+      // The target itself, whatever reference led there (a planned path ends on it).
+      const double error_mm = (st.final_position_mm - *s.anatomy_target_mm).norm();
+      anatomy["target_error_mm"] = error_mm;
       anatomy["target_radius_mm"] = s.anatomy.target_radius_mm;
-      anatomy["target_reached"] = st.rows > 0 && st.final_error_mm <= s.anatomy.target_radius_mm;
+      anatomy["target_reached"] = error_mm <= s.anatomy.target_radius_mm;
     }
     summary["anatomy"] = anatomy;
   }

@@ -155,6 +155,7 @@ void loadAnatomy(const YAML::Node& root, const YAML::Node& resolved, ScenarioVal
       return;
     }
     target = Eigen::Vector3d(a.target_mm[0], a.target_mm[1], a.target_mm[2]);
+    s.anatomy_target_mm = seenFromHole(*target, a.grid, *hole);
   }
   if (s.reference.type == ReferenceType::anatomy_target) {
     if (!target) {

@@ -67,6 +67,7 @@ struct Scenario {
   std::vector<OrganAtRisk> organs_at_risk;  ///< as given, patient frame
   std::shared_ptr<const AnatomyScene> anatomy_scene;  ///< the organs in the entry hole's frame; null: none
   TemplateHole entry_hole;
+  std::optional<Eigen::Vector3d> anatomy_target_mm;  ///< anatomy.target_mm in the entry hole's frame
   bool plots = true;
   bool video = false;  ///< shapes.csv every step and video.mp4 at the end
   int shape_every_steps = 10;

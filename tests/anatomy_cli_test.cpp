@@ -1,0 +1,118 @@
+// End-to-end tests of the clinical scenes: the plan, the needle's clearance measured on its whole shape, a
+// crossing that fails the run, the host's guard that stops one before the crossing, and the constrained MPC
+// along the plan keeping every margin (the figures of docs/anatomy.md, on the geometric plant).
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "tests/cli_helpers.hpp"
+
+namespace stylet {
+namespace {
+
+using test::freshDir;
+using test::runStylet;
+using test::summary;
+namespace fs = std::filesystem;
+
+const std::string kCervix = "scenarios/anatomy/cervix_geometric.yaml";
+
+// The smallest clearance the summary gives an organ, and whether its margin was crossed.
+double clearance(const nlohmann::json& s, const std::string& organ) {
+  return s["anatomy"]["organs"][organ]["min_clearance_mm"].get<double>();
+}
+bool crossed(const nlohmann::json& s, const std::string& organ) {
+  return s["anatomy"]["organs"][organ]["violated"].get<bool>();
+}
+
+TEST(AnatomyCli, ThePlannedPathReachesTheTargetKeepingEveryMarginAsPredicted) {
+  const fs::path dir = freshDir("anatomy_plan");
+  const auto plan = runStylet("plan " + kCervix + " --out " + (dir / "plan").string());
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "plan" / "plan.json"));
+  const std::string hole = report["chosen_hole"];
+  ASSERT_EQ(report["holes"].size(), 9u);
+  const auto run =
+      runStylet("run " + (dir / "plan" / "planned.yaml").string() + " --out " + (dir / "run").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json s = summary(dir / "run");
+  EXPECT_EQ(s["state"], "finished");
+  EXPECT_EQ(s["anatomy"]["entry_hole"], hole);
+  EXPECT_FALSE(s["anatomy"]["violation"].get<bool>());
+  EXPECT_TRUE(s["anatomy"]["target_reached"].get<bool>());
+  EXPECT_LT(s["final_error_mm"].get<double>(), 0.5);
+  for (const auto& h : report["holes"]) {
+    if (h["hole"] != hole) continue;
+    for (const auto& [organ, predicted] : h["organs"].items()) {
+      EXPECT_GE(clearance(s, organ), predicted["margin_mm"].get<double>()) << organ;
+      EXPECT_NEAR(clearance(s, organ), predicted["predicted_clearance_mm"].get<double>(), 0.5) << organ;
+    }
+  }
+  // clearance.csv, written as the run went: a row a step, a column an organ.
+  std::ifstream csv(dir / "run" / "clearance.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time_s,bladder_clearance_mm", 0), 0u) << header;
+}
+
+TEST(AnatomyCli, AStraightInsertionCrossesTheSigmoidsMarginAndFailsTheRunNamingIt) {
+  const fs::path dir = freshDir("anatomy_straight");
+  const auto run =
+      runStylet("run " + kCervix +
+                " --set reference.type=fixed --set reference.target_mm=[0,0,150]"
+                " --set controller.keep_clearance=false --set safety.stop_before_organ_margin=false"
+                " --out " +
+                dir.string());
+  EXPECT_NE(run.exit_code, 0) << run.output;
+  const nlohmann::json s = summary(dir);
+  EXPECT_EQ(s["state"], "failed");
+  EXPECT_TRUE(crossed(s, "sigmoid"));
+  EXPECT_LT(clearance(s, "sigmoid"), 2.0);
+  EXPECT_NE(s["stop_reason"].get<std::string>().find("sigmoid's margin of 2.000 mm"), std::string::npos)
+      << s["stop_reason"];
+}
+
+TEST(AnatomyCli, TheHostsGuardStopsAnUnconstrainedControllerBeforeTheMargin) {
+  const fs::path dir = freshDir("anatomy_guard");
+  const auto run =
+      runStylet("run " + kCervix + " --set controller.keep_clearance=false --out " + dir.string());
+  const nlohmann::json s = summary(dir);
+  EXPECT_EQ(s["state"], "stopped") << run.output;
+  EXPECT_TRUE(s["safe_state_reached"].get<bool>());
+  EXPECT_FALSE(s["anatomy"]["violation"].get<bool>());
+  EXPECT_NE(s["stop_reason"].get<std::string>().find("stopped before crossing small_bowel's margin"),
+            std::string::npos)
+      << s["stop_reason"];
+  std::ifstream events(dir / "events.log");
+  const std::string text((std::istreambuf_iterator<char>(events)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("controller.keep_clearance is false"), std::string::npos) << text;
+}
+
+TEST(AnatomyCli, WithNoHoleReachingTheTargetThePlanSaysSoPerHoleAndTheRunKeepsEveryMargin) {
+  const fs::path dir = freshDir("anatomy_unreachable");
+  const std::string scene = "scenarios/anatomy/cervix_unreachable.yaml";
+  const auto plan = runStylet("plan " + scene + " --out " + (dir / "plan").string());
+  EXPECT_EQ(plan.exit_code, 1) << plan.output;
+  EXPECT_NE(plan.output.find("no hole reaches the target"), std::string::npos) << plan.output;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(dir / "plan" / "plan.json"));
+  EXPECT_TRUE(report["chosen_hole"].is_null());
+  for (const auto& h : report["holes"]) EXPECT_FALSE(h["reachable"].get<bool>()) << h["hole"];
+  EXPECT_FALSE(fs::exists(dir / "plan" / "planned.yaml"));
+  // Steering at the target anyway: the constrained MPC halts short of the margins, the guard stops the rest.
+  for (const std::string keep : {"true", "false"}) {
+    const fs::path run_dir = dir / ("run_" + keep);
+    runStylet("run " + scene + " --set controller.keep_clearance=" + keep + " --out " + run_dir.string());
+    const nlohmann::json s = summary(run_dir);
+    EXPECT_FALSE(s["anatomy"]["violation"].get<bool>()) << keep;
+    EXPECT_FALSE(s["anatomy"]["target_reached"].get<bool>()) << keep;
+    EXPECT_TRUE(s["safe_state_reached"].get<bool>()) << keep;
+    if (keep == "false") {
+      EXPECT_EQ(s["state"], "stopped");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stylet
