@@ -4,6 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -123,9 +125,12 @@ void solveWithOrgans(benchmark::State& state, InputSpace space, bool constrained
   preview.colwise() = Eigen::Vector3d(0, 0, 120);
   std::size_t k = 0;
   long evaluations = 0, infeasible = 0, constrained_solves = 0;
+  std::vector<double> times_us;
   for (auto _ : state) {
     if (k == 0) mpc.reset();
+    const auto start = std::chrono::steady_clock::now();
     const MpcStepResult r = mpc.solve(states[k], preview);
+    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     benchmark::DoNotOptimize(r.virtual_input);
     evaluations += r.evaluations;
     infeasible += r.status == MpcStatus::infeasible ? 1 : 0;
@@ -139,6 +144,9 @@ void solveWithOrgans(benchmark::State& state, InputSpace space, bool constrained
   state.counters["constrained"] =
       benchmark::Counter(static_cast<double>(constrained_solves), benchmark::Counter::kAvgIterations);
   state.counters["states"] = static_cast<double>(states.size());
+  // The median a run's summary.json reports, beside Google Benchmark's mean.
+  std::nth_element(times_us.begin(), times_us.begin() + times_us.size() / 2, times_us.end());
+  state.counters["median_us"] = times_us.empty() ? 0.0 : times_us[times_us.size() / 2];
 }
 BENCHMARK_CAPTURE(solveWithOrgans, virtual_unconstrained, InputSpace::virtual_rates, false)
     ->Unit(benchmark::kMicrosecond);

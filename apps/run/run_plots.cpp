@@ -57,6 +57,18 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
        << " - insertion force'\nset xlabel 'stage travel [mm]'\nset ylabel 'force [N]'\n"
           "plot log u 22:29 every ::1 w l lw 2 t 'insertion force'\n";
   }
+  if (!content.organs.empty()) {
+    // clearance.csv: 1 time, then one column per organ; each organ's margin dashed in its colour.
+    gp << "set output 'clearance.png'\nset title '" << title
+       << " - clearance of the needle from each organ at risk'\nset xlabel 't [s]'\n"
+          "set ylabel 'clearance [mm]'\nset key top right\nset datafile separator ','\nplot ";
+    for (std::size_t i = 0; i < content.organs.size(); ++i) {
+      const auto& [name, margin] = content.organs[i];
+      gp << (i ? ", " : "") << "'clearance.csv' u 1:" << i + 2 << " every ::1 w l lw 2 lc " << i + 1 << " t '"
+         << name << "', " << margin << " w l dt 2 lc " << i + 1 << " t '" << name << " margin'";
+    }
+    gp << "\n";
+  }
   if (content.shape) {
     // centerline.csv columns: 1 step, 3 index, 4-6 x y z; twist.csv: 1 step, 2 time, 3 link, 4 twist.
     gp << "set output 'shape.png'\nset multiplot layout 1,2 title '" << title

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace stylet {
 
@@ -12,10 +14,12 @@ struct RunPlotContent {
   bool reference = true;         ///< plot the reference and the error (closed loop)
   bool shape = false;            ///< centerline.csv and twist.csv exist
   bool insertion_force = false;  ///< log.csv's insertion_force_N column is filled
+  /// Organs at risk in clearance.csv's column order: name and margin [mm] (clearance.png).
+  std::vector<std::pair<std::string, double>> organs;
 };
 
 /// Writes path_3d.png, error.png, virtual_inputs.png and tensions.png (and shape.png, twist.png,
-/// insertion_force.png when there are data for them) into run_dir from run_dir/log.csv.
+/// insertion_force.png, clearance.png when there are data for them) into run_dir from run_dir/log.csv.
 /// Returns an empty string on success, else why not (e.g. gnuplot missing); the run's data are unaffected.
 /// Throws OutputError when the script cannot be written.
 std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& title,
