@@ -12,6 +12,8 @@
 #                        the convergence of the multibody plant
 #   results/camera/      the bench through the rendered camera: calibration of both cameras from rendered
 #                        checkerboards, the closed loops through them (the moving target with video.mp4)
+#   results/anatomy/     the clinical scenes (scenarios/anatomy/): `stylet plan`, then a straight insertion, the
+#                        unconstrained MPC and the constrained MPC along the plan from the chosen hole
 #   results/bench/       the bench experiments through the bench driver and its emulator (a pseudo-terminal,
 #                        the multibody plant behind it) at 20 Hz in real time, against the same scenarios
 #                        simulated directly; the 100 Hz real-time loop over loopback TCP
@@ -41,6 +43,12 @@ echo "video of the multibody moving-target insertion through two cameras: result
 $stylet summarize results/paper/* results/multibody/default_insertion results/multibody/closed_loop_* \
   results/camera/closed_loop_* > results/headline.md
 echo "headline table: results/headline.md"
+for scene in cervix_geometric cervix_multibody cervix_camera; do
+  bash scripts/anatomy_scene.sh scenarios/anatomy/$scene.yaml
+done
+for scene in prostate_geometric prostate_multibody; do  # the controller's own buffer (docs/anatomy.md)
+  bash scripts/anatomy_scene.sh scenarios/anatomy/$scene.yaml --buffer 0.25
+done
 for scenario in fixed_target_plus_y fixed_target_minus_y moving_target realtime_100hz_tcp; do
   bash scripts/run_on_emulator.sh scenarios/bench/$scenario.yaml --out results/bench/$scenario
 done

@@ -425,8 +425,8 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
     }
   }
   if (scenario.plots && report.state != "interrupted") {
-    RunPlotContent content{!scenario.openLoop(), report.has_twist,
-                           report.statistics.max_insertion_force_N.has_value(), {}};
+    RunPlotContent content{
+        !scenario.openLoop(), report.has_twist, report.statistics.max_insertion_force_N.has_value(), {}};
     for (const OrganClearance& c : report.clearances) content.organs.emplace_back(c.name, c.margin_mm);
     report.plot_problem = writeRunPlots(out_dir, scenario.name, content);
   }
