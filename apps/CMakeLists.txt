@@ -45,15 +45,22 @@ target_include_directories(stylet_camera_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR
 set(STYLET_MEDIA_DEFINITIONS STYLET_PROJECT_VERSION="${PROJECT_VERSION}")
 # stylet-media.so: the camera commands and the camera sensor, loaded by the host when a command needs them,
 # so a run without a camera starts without OpenCV, FFmpeg and OSMesa.
-add_library(stylet_media MODULE media/media_module_entry.cpp media/media_fingerprint.cpp media/forwarded_interruption.cpp)
-set_target_properties(stylet_media PROPERTIES PREFIX "" OUTPUT_NAME stylet-media CXX_VISIBILITY_PRESET hidden
-                      VISIBILITY_INLINES_HIDDEN ON)
-target_compile_definitions(stylet_media PRIVATE ${STYLET_MEDIA_DEFINITIONS})
-target_link_libraries(stylet_media PRIVATE stylet_camera_app stylet_warnings)
-if(NOT STYLET_PLUGIN_ALLOW_UNDEFINED)
-  target_link_options(stylet_media PRIVATE -Wl,--no-undefined)
-endif()
-install(TARGETS stylet_media LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+# A module of the host (apps/io/host_module.hpp): OUTPUT.so from SOURCES, linked with the libraries after LINKS.
+function(stylet_add_host_module target output)
+  cmake_parse_arguments(MODULE "" "" "SOURCES;LINKS" ${ARGN})
+  add_library(${target} MODULE ${MODULE_SOURCES})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output} CXX_VISIBILITY_PRESET hidden
+                        VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_definitions(${target} PRIVATE ${STYLET_MEDIA_DEFINITIONS})
+  target_link_libraries(${target} PRIVATE ${MODULE_LINKS} stylet_warnings)
+  if(NOT STYLET_PLUGIN_ALLOW_UNDEFINED)
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+endfunction()
+stylet_add_host_module(stylet_media stylet-media
+  SOURCES media/media_module_entry.cpp media/media_fingerprint.cpp media/forwarded_interruption.cpp
+  LINKS stylet_camera_app)
 
 # The host's side: finds and loads stylet-media.so.
 add_library(stylet_media_loader STATIC media/media_module.cpp media/media_fingerprint.cpp)
@@ -62,15 +69,8 @@ target_link_libraries(stylet_media_loader PUBLIC stylet_simulation stylet_camera
                       PRIVATE stylet_host_module stylet_warnings)
 target_include_directories(stylet_media_loader PUBLIC ${PROJECT_SOURCE_DIR})
 # stylet-mesh.so: organ meshes (Assimp, FCL), opened when a scenario names a mesh; and the host's side.
-add_library(stylet_mesh MODULE mesh/mesh_module_entry.cpp mesh/mesh_fingerprint.cpp)
-set_target_properties(stylet_mesh PROPERTIES PREFIX "" OUTPUT_NAME stylet-mesh CXX_VISIBILITY_PRESET hidden
-                      VISIBILITY_INLINES_HIDDEN ON)
-target_compile_definitions(stylet_mesh PRIVATE ${STYLET_MEDIA_DEFINITIONS})
-target_link_libraries(stylet_mesh PRIVATE stylet_anatomy_mesh stylet_warnings)
-if(NOT STYLET_PLUGIN_ALLOW_UNDEFINED)
-  target_link_options(stylet_mesh PRIVATE -Wl,--no-undefined)
-endif()
-install(TARGETS stylet_mesh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylet)
+stylet_add_host_module(stylet_mesh stylet-mesh SOURCES mesh/mesh_module_entry.cpp mesh/mesh_fingerprint.cpp
+  LINKS stylet_anatomy_mesh)
 add_library(stylet_mesh_loader STATIC mesh/mesh_module.cpp mesh/mesh_fingerprint.cpp)
 target_compile_definitions(stylet_mesh_loader PRIVATE ${STYLET_MEDIA_DEFINITIONS})
 target_link_libraries(stylet_mesh_loader PUBLIC stylet_anatomy stylet_host_module PRIVATE stylet_warnings)

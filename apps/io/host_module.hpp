@@ -25,4 +25,19 @@ void addHostModuleDirectory(const std::filesystem::path& dir);
 void* openHostModuleEntry(const std::string& file_name, const char* entry_name, const std::string& what,
                           std::filesystem::path& opened_file);
 
+/// The module's table: its entry, `const Table* entry(const char* fingerprint, Services...)`, asked with the
+/// host's fingerprint. Throws HostModuleError when it cannot be opened or is from another build.
+template <typename Table, typename... Services>
+const Table* openHostModule(const std::string& file_name, const char* entry_name, const std::string& what,
+                            const std::string& fingerprint, Services... services) {
+  std::filesystem::path file;
+  void* entry = openHostModuleEntry(file_name, entry_name, what, file);
+  using Entry = const Table* (*)(const char*, Services...);
+  const Table* table = reinterpret_cast<Entry>(entry)(fingerprint.c_str(), services...);
+  if (!table)
+    throw HostModuleError(file.string() + ": from another build of stylet (this one is " + fingerprint +
+                          "); rebuild or reinstall stylet");
+  return table;
+}
+
 }  // namespace stylet

@@ -13,20 +13,13 @@ namespace {
 const MediaModule* loadMediaModule() {
   static const MediaHostServices services = {makeInterruptionImmediate, interruptionRequested,
                                              interruptionExitCode, interruptionText};
-  std::filesystem::path file;
-  void* entry = nullptr;
   try {
-    entry = openHostModuleEntry(kMediaModuleFileName, kMediaModuleEntryName,
-                                "the camera, video and tracking module", file);
+    return openHostModule<MediaModule>(kMediaModuleFileName, kMediaModuleEntryName,
+                                       "the camera, video and tracking module", mediaModuleFingerprint(),
+                                       &services);
   } catch (const HostModuleError& e) {
     throw MediaModuleError(e.what());
   }
-  const std::string fingerprint = mediaModuleFingerprint();
-  const MediaModule* module = reinterpret_cast<MediaModuleEntry>(entry)(fingerprint.c_str(), &services);
-  if (!module)
-    throw MediaModuleError(file.string() + ": from another build of stylet (this one is " + fingerprint +
-                           "); rebuild or reinstall stylet");
-  return module;
 }
 
 }  // namespace

@@ -3,23 +3,10 @@
 #include "apps/io/host_module.hpp"
 
 namespace stylet {
-namespace {
-
-const MeshModule* loadMeshModule() {
-  std::filesystem::path file;
-  void* entry = openHostModuleEntry(kMeshModuleFileName, kMeshModuleEntryName, "the organ mesh module", file);
-  const std::string fingerprint = meshModuleFingerprint();
-  const MeshModule* module = reinterpret_cast<MeshModuleEntry>(entry)(fingerprint.c_str());
-  if (!module)
-    throw HostModuleError(file.string() + ": from another build of stylet (this one is " + fingerprint +
-                          "); rebuild or reinstall stylet");
-  return module;
-}
-
-}  // namespace
 
 const MeshModule& meshModule() {
-  static const MeshModule* const module = loadMeshModule();
+  static const MeshModule* const module = openHostModule<MeshModule>(
+      kMeshModuleFileName, kMeshModuleEntryName, "the organ mesh module", meshModuleFingerprint());
   return *module;
 }
 
