@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "apps/io/run_folder.hpp"
 #include "apps/io/host_module.hpp"
+#include "apps/io/run_folder.hpp"
 #include "apps/run/log_columns.hpp"
 #include "apps/scenario/scenario.hpp"
 #include "apps/stylet_version.hpp"
