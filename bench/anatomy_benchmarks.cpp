@@ -130,7 +130,8 @@ void solveWithOrgans(benchmark::State& state, InputSpace space, bool constrained
     if (k == 0) mpc.reset();
     const auto start = std::chrono::steady_clock::now();
     const MpcStepResult r = mpc.solve(states[k], preview);
-    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    times_us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     benchmark::DoNotOptimize(r.virtual_input);
     evaluations += r.evaluations;
     infeasible += r.status == MpcStatus::infeasible ? 1 : 0;
