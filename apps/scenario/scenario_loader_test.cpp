@@ -8,6 +8,12 @@
 #include "apps/scenario/scenario.hpp"
 #include "plugins/plugin_loader.hpp"
 
+// This test opens stylet-media.so (the camera scenarios) and stylet-mesh.so (the meshes) in one process,
+// where LeakSanitizer's scan of dynamic thread-local storage crashes at exit (glibc 2.36): it does not scan
+// TLS here (what system libraries keep only there is suppressed in scripts/lsan.supp). Read only in sanitizer
+// builds.
+extern "C" const char* __lsan_default_options() { return "use_tls=0"; }
+
 namespace stylet {
 namespace {
 
