@@ -547,14 +547,14 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
     }
   } else if (constrained_nlopt_) {
     result.status = solveWithNlopt(*constrained_nlopt_, cost);
-    // Active still? Else the next step tries the unconstrained optimum again.
-    evaluateClearance(decision_.data(), clearance_values_.data(), nullptr);
-    result.constrained_solve = clearance_values_.maxCoeff() > -kClearanceReleaseMm;
+    result.constrained_solve = true;
   } else {
     result.status = ilqr_ ? solveWithIlqr(cost) : solveWithNlopt(*nlopt_, cost);
   }
+  const bool was_constrained = last_solve_constrained_;
   last_solve_constrained_ = result.constrained_solve;
   if (!std::isfinite(cost) || !decision_.allFinite()) {
+    if (was_constrained) last_solve_constrained_ = false;  // no plan to judge: try the unconstrained one
     result.status = MpcStatus::solver_failure;
     decision_.setZero();
     warm_ = false;
@@ -564,6 +564,10 @@ MpcStepResult BilinearMpc::solve(const TipState& measured_state,
   result.cost = cost;
   result.evaluations = evaluations_;
   measureClearance(result);
+  // Solved with the constraints straight away: while the plan stays within kClearanceReleaseMm of a required
+  // clearance it goes on so; farther, the next step tries the unconstrained optimum again.
+  if (was_constrained && constrained_nlopt_)
+    last_solve_constrained_ = result.constrained_solve = result.clearance_shortfall_mm > -kClearanceReleaseMm;
   if (result.clearance_shortfall_mm > kClearanceToleranceMm) result.status = MpcStatus::infeasible;
   result.virtual_input = stageVirtualInput(decision_, 0);
   if (settings_.input_space == InputSpace::virtual_rates) {
