@@ -10,8 +10,8 @@ controller:
   input_space: tensions
   horizon: 20
   position_weight: [100, 100, 100]
-  # A planned path bends all the way: at the plugin's 20 1/N^2 the plan lags it by 1.5 mm at the end, at 1
-  # it follows to 0.002 mm without a tension jump (docs/anatomy.md, "Controller settings").
+  # A planned path bends all the way: at the plugin's 20 1/N^2 the run lags it by 2.6 mm at the end, at 1 it
+  # follows to 0.011 mm without a tension jump (docs/anatomy.md, "Controller settings").
   tension_change_weight: 1
   max_insertion_speed_mm_per_s: 20
   mapping:
