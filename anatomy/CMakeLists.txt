@@ -9,7 +9,10 @@ add_library(stylet_anatomy STATIC
   convex_organs.cpp
   organ_at_risk.cpp
   anatomy_scene.cpp
-  insertion_template.cpp)
+  insertion_template.cpp
+  organ_surface.cpp
+  contour_lines.cpp
+  organ_outline.cpp)
 target_include_directories(stylet_anatomy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_anatomy PUBLIC Eigen3::Eigen PRIVATE stylet_warnings)
 target_compile_definitions(stylet_anatomy PUBLIC $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
@@ -20,3 +23,6 @@ target_link_libraries(stylet_anatomy_mesh PUBLIC stylet_anatomy PRIVATE fcl assi
 stylet_add_test(organ_geometry_test organ_geometry_test.cpp stylet_anatomy_mesh)
 stylet_add_test(insertion_template_test insertion_template_test.cpp stylet_anatomy)
 stylet_add_test(mesh_file_test mesh_file_test.cpp stylet_anatomy_mesh)
+stylet_add_test(organ_surface_test organ_surface_test.cpp stylet_anatomy)
+stylet_add_test(contour_lines_test contour_lines_test.cpp stylet_anatomy)
+stylet_add_test(organ_outline_test organ_outline_test.cpp stylet_anatomy)

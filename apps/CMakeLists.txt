@@ -29,6 +29,11 @@ add_library(stylet_run_log STATIC video/run_log.cpp)
 target_include_directories(stylet_run_log PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_run_log PUBLIC stylet_simulation PRIVATE stylet_warnings)
 
+# organs.csv, the organs' surfaces a run writes and `stylet video` (in stylet-media.so) draws.
+add_library(stylet_organ_surfaces STATIC run/organ_surfaces_file.cpp)
+target_include_directories(stylet_organ_surfaces PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(stylet_organ_surfaces PUBLIC stylet_anatomy PRIVATE stylet_checked_output stylet_warnings)
+
 # The camera commands (camera-calibrate, track, video) and image files. OpenCV and OSMesa stay behind these
 # files and the libraries below.
 add_library(stylet_camera_app STATIC
@@ -37,7 +42,7 @@ add_library(stylet_camera_app STATIC
   camera/camera_calibrate_command.cpp
   camera/track_command.cpp
   video/video_command.cpp)
-target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_camera_setup stylet_sensing stylet_camera_sensor stylet_shape_frames stylet_video_overlay stylet_video stylet_run_log stylet_app_io
+target_link_libraries(stylet_camera_app PUBLIC stylet_render stylet_tracking stylet_camera_setup stylet_sensing stylet_camera_sensor stylet_shape_frames stylet_video_overlay stylet_video stylet_run_log stylet_organ_surfaces stylet_app_io
                       PRIVATE ${OpenCV_LIBS} stylet_warnings)
 target_include_directories(stylet_camera_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
@@ -85,6 +90,7 @@ add_library(stylet_app STATIC
   scenario/scenario_loader.cpp
   run/step_log.cpp
   run/gnuplot.cpp
+  run/organ_plot_outlines.cpp
   run/run_plots.cpp
   calibrate/trajectory_csv.cpp
   calibrate/calibration_command.cpp
@@ -128,7 +134,7 @@ add_library(stylet_app STATIC
   plan/plan_command.cpp
   ${STYLET_VERSION_SOURCE})
 add_dependencies(stylet_app stylet_version_source)
-target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_sensing stylet_shape_frames stylet_run_log stylet_media_loader stylet_mesh_loader stylet_host_module stylet_app_io stylet_interruption yaml-cpp::yaml-cpp
+target_link_libraries(stylet_app PUBLIC stylet_simulation stylet_realtime stylet_bench_emulator stylet_plugin_loader stylet_plugin_support stylet_sensing stylet_shape_frames stylet_run_log stylet_organ_surfaces stylet_media_loader stylet_mesh_loader stylet_host_module stylet_app_io stylet_interruption yaml-cpp::yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json stylet_warnings)
 
 # The command line: one file per subcommand registers its arguments through cli/command_line.hpp; CLI11 is
@@ -163,6 +169,7 @@ install(TARGETS stylet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 stylet_add_test(scenario_loader_test scenario/scenario_loader_test.cpp stylet_app)
 stylet_add_test(settings_keys_test scenario/settings_keys_test.cpp stylet_app)
 stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
+stylet_add_test(organ_surfaces_file_test run/organ_surfaces_file_test.cpp stylet_organ_surfaces)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(run_folder_test io/run_folder_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)

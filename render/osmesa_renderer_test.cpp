@@ -121,6 +121,36 @@ TEST(OsMesaRenderer, TranslucentBoxTintsWhatIsBehindIt) {
   EXPECT_NEAR(behind[2], 255 / 2, 4);
 }
 
+// A closed translucent surface (an octahedron, counter-clockwise from outside) tints what is behind it once,
+// as the box does: its triangles turned away from the eye are not drawn.
+TEST(OsMesaRenderer, TranslucentSurfaceTintsOnce) {
+  OsMesaRenderer renderer(testCamera(false));
+  Scene scene = spheres({{0, 0, 105}});
+  SceneSurface octahedron;
+  octahedron.colour = {0.0f, 0.0f, 1.0f, 0.5f};
+  const Eigen::Vector3d center(20, 0, 105);
+  for (const int sx : {-1, 1})
+    for (const int sy : {-1, 1})
+      for (const int sz : {-1, 1}) {
+        const Eigen::Vector3d x = center + 15.0 * sx * Eigen::Vector3d::UnitX(),
+                              y = center + 15.0 * sy * Eigen::Vector3d::UnitY(),
+                              z = center + 15.0 * sz * Eigen::Vector3d::UnitZ();
+        for (const auto& corner : sx* sy* sz > 0 ? std::vector{x, y, z} : std::vector{x, z, y})
+          octahedron.corners_mm.push_back(corner);
+      }
+  scene.surfaces.push_back(octahedron);
+  RgbImage tinted;
+  renderer.render(scene, tinted);
+  const Eigen::Vector2d c = *testCamera(false).project({0, 0, 105});
+  const std::uint8_t* behind = tinted.row(int(c.y())) + 3 * int(c.x());
+  const std::uint8_t* around = tinted.row(int(c.y()) + 20) + 3 * int(c.x());
+  const std::uint8_t* outside = tinted.row(int(c.y()) + 60) + 3 * int(c.x());
+  EXPECT_LT(behind[0], 20);
+  EXPECT_NEAR(around[0], 230 / 2, 4);
+  EXPECT_NEAR(around[2], 230 / 2 + 255 / 2, 4);
+  EXPECT_NEAR(outside[2], 230, 4);  // beyond the octahedron's outline: the background untouched
+}
+
 // A ribbon's anti-aliased edges put its centre line and its end where the camera projects them.
 TEST(OsMesaRenderer, RibbonEdgesAreSubPixelExact) {
   const Camera camera = testCamera(false);

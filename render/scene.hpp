@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// A plain scene description for the renderer: tubes along polylines, spheres, boxes and rectangles with
+/// A plain scene description for the renderer: tubes along polylines, spheres, boxes, rectangles and
+/// triangle surfaces with
 /// colours and translucency. It knows no plant and no Simbody; apps/ builds it from a plant's shape. Units:
 /// mm.
 
@@ -50,11 +51,19 @@ struct SceneRectangle {
   Rgba second_colour{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
+/// A surface given as triangles, three corners each, counter-clockwise seen from outside (an organ), drawn
+/// flat; a translucent one shows the eye only the triangles facing it.
+struct SceneSurface {
+  std::vector<Eigen::Vector3d> corners_mm;
+  Rgba colour;
+};
+
 struct Scene {
   std::vector<SceneTube> tubes;
   std::vector<SceneSphere> spheres;
   std::vector<SceneBox> boxes;
   std::vector<SceneRectangle> rectangles;
+  std::vector<SceneSurface> surfaces;
   Rgba background{0.85f, 0.85f, 0.85f, 1.0f};
   float ambient = 0.45f;  ///< share of the colour lit regardless of the lights
   /// Two lights, each two-sided, the brighter one counts: a headlight at the camera and a room light from
@@ -66,6 +75,7 @@ struct Scene {
     spheres.clear();
     boxes.clear();
     rectangles.clear();
+    surfaces.clear();
   }
 };
 

@@ -148,6 +148,17 @@ void addRectangle(TriangleSink& sink, const SceneRectangle& r) {
   addQuad(sink, corners, r.u_axis.cross(r.v_axis).normalized(), r.colour, patterns);
 }
 
+void addSurface(TriangleSink& sink, const SceneSurface& surface, const MeshViewpoint& view) {
+  const auto& c = surface.corners_mm;
+  for (std::size_t i = 0; i + 2 < c.size(); i += 3) {
+    const Eigen::Vector3d normal = (c[i + 1] - c[i]).cross(c[i + 2] - c[i]);
+    if (!(normal.norm() > 0.0)) continue;                                            // no area, no direction
+    if (surface.colour.a < 1.0f && normal.dot(view.eye_mm - c[i]) <= 0.0) continue;  // facing away
+    const Eigen::Vector3d n = normal.normalized();
+    sink.triangle(c[i], c[i + 1], c[i + 2], n, n, n, surface.colour);
+  }
+}
+
 // A strip through the tube's axis facing the eye, one pixel wider than the tube each side (and past its far
 // end) so that the fragment shader can fade its edges by their distance from the axis.
 void addRibbon(TriangleSink& sink, const SceneTube& tube, const MeshViewpoint& view) {
@@ -220,6 +231,8 @@ void buildSceneMesh(const Scene& scene, const MeshDetail& detail, const MeshView
     }
     for (const auto& s : scene.spheres)
       if (passOf(s.colour, false) == pass) addSphere(sink, s, detail.sphere_slices, detail.sphere_stacks);
+    for (const auto& s : scene.surfaces)
+      if (passOf(s.colour, false) == pass) addSurface(sink, s, view);
     if (pass == Pass::plain) mesh.plain_vertex_count = mesh.vertexCount() - first;
     if (pass == Pass::checker) mesh.checker_vertex_count = mesh.vertexCount() - first;
     if (pass == Pass::ribbon) mesh.ribbon_vertex_count = mesh.vertexCount() - first;

@@ -53,10 +53,22 @@ void marker(cv::Mat& image, const Camera& camera, const Eigen::Vector3d& point, 
   }
 }
 
+void label(cv::Mat& image, const Camera& camera, const VideoLabel& l) {
+  const auto pixel = camera.project(l.at_mm);
+  if (!pixel || !camera.insideImage(*pixel)) return;
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(l.text, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
+  const cv::Point at(static_cast<int>(std::lround(pixel->x())) - size.width / 2,
+                     static_cast<int>(std::lround(pixel->y())) + size.height / 2);
+  cv::putText(image, l.text, at + cv::Point(1, 1), cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 2, cv::LINE_AA);
+  cv::putText(image, l.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(l.rgb[0], l.rgb[1], l.rgb[2]), 1,
+              cv::LINE_AA);
+}
+
 }  // namespace
 
 void composeVideoFrame(const RgbImage& render, const Camera& camera, const std::vector<LoggedStep>& log,
-                       std::size_t index, RgbImage& frame) {
+                       std::size_t index, const std::vector<VideoLabel>& labels, RgbImage& frame) {
   const int width = render.width, height = render.height;
   if (frame.width != width || frame.height != height + kPlotStripHeightPx)
     frame.resize(width, height + kPlotStripHeightPx);
@@ -66,6 +78,7 @@ void composeVideoFrame(const RgbImage& render, const Camera& camera, const std::
   cv::Mat strip = image(cv::Rect(0, height, width, kPlotStripHeightPx));
   strip.setTo(cv::Scalar(35, 35, 40));
   const LoggedStep& s = log[index];
+  for (const VideoLabel& l : labels) label(view, camera, l);
   marker(view, camera, s.tip_mm, false, kGreen);
   marker(view, camera, s.measured_mm, true, kRed);
   char line[160];

@@ -91,6 +91,6 @@ add_test(NAME SlurmStudy.AJobArrayGivesTheLocalTableAndAResubmissionRunsOnlyWhat
 set_tests_properties(SlurmStudy.AJobArrayGivesTheLocalTableAndAResubmissionRunsOnlyWhatIsMissing PROPERTIES
                      ENVIRONMENT "STYLET=$<TARGET_FILE:stylet>;STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}"
                      SKIP_RETURN_CODE 77 TIMEOUT 1500)
-stylet_add_test(anatomy_cli_test anatomy_cli_test.cpp stylet_app)
+stylet_add_test(anatomy_cli_test anatomy_cli_test.cpp stylet_app stylet_camera_app)
 target_compile_definitions(anatomy_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
 add_dependencies(anatomy_cli_test stylet)

@@ -1,12 +1,16 @@
 // End-to-end tests of the clinical scenes: the plan, the needle's clearance measured on its whole shape, a
-// crossing that fails the run, the host's guard that stops one before the crossing, and the constrained MPC
-// along the plan keeping every margin (the figures of docs/anatomy.md, on the geometric plant).
+// crossing that fails the run, the host's guard that stops one before the crossing, the constrained MPC
+// along the plan keeping every margin (the figures of docs/anatomy.md, on the geometric plant), and the
+// drawings of the organs in the path plot and the video.
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
+#include "apps/camera/image_io.hpp"
+#include "apps/run/organ_surfaces_file.hpp"
+#include "render/bench_cameras.hpp"
 #include "tests/cli_helpers.hpp"
 
 namespace stylet {
@@ -112,6 +116,57 @@ TEST(AnatomyCli, WithNoHoleReachingTheTargetThePlanSaysSoPerHoleAndTheRunKeepsEv
       EXPECT_EQ(s["state"], "stopped");
     }
   }
+}
+
+// The run with video writes its organs' surfaces; the video draws each one translucent in its colour over
+// what is behind it (the same frame without organs.csv is the comparison), and the path plot outlines and
+// names every organ in 3-D and in both camera planes.
+TEST(AnatomyCli, TheVideoAndThePathPlotDrawEveryOrganTranslucentAndNamed) {
+  const fs::path dir = freshDir("anatomy_drawings");
+  const auto run = runStylet("run " + kCervix + " --set duration_s=1 --set outputs.video=true --out " +
+                             (dir / "run").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<OrganDrawing> organs = readOrganSurfaces(dir / "run" / "organs.csv");
+  ASSERT_EQ(organs.size(), 4u);
+  const char* names[] = {"bladder", "rectum", "sigmoid", "small_bowel"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(organs[i].name, names[i]);
+    EXPECT_GT(organs[i].corners_mm.size(), 300u);
+  }
+  const auto video = [&](const std::string& frames) {
+    const auto r = runStylet("video " + (dir / "run").string() + " --out " +
+                             (dir / (frames + ".mp4")).string() + " --png " + (dir / frames).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return readImageFile(dir / frames / "frame_00000.png");
+  };
+  const RgbImage with = video("with_organs");
+  fs::rename(dir / "run" / "organs.csv", dir / "organs.csv");
+  const RgbImage without = video("without_organs");
+  // Inside the bladder's outline, below its name: redder than the bare scene, but not opaque.
+  Eigen::Vector3d bladder = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : organs[0].corners_mm) bladder += p;
+  bladder /= static_cast<double>(organs[0].corners_mm.size());
+  const Eigen::Vector2d at = *benchTopCamera().project(bladder) + Eigen::Vector2d(0.0, 25.0);
+  const std::uint8_t* tinted = with.row(static_cast<int>(at.y())) + 3 * static_cast<int>(at.x());
+  const std::uint8_t* bare = without.row(static_cast<int>(at.y())) + 3 * static_cast<int>(at.x());
+  EXPECT_GT(tinted[0] - tinted[1], bare[0] - bare[1] + 40);
+  EXPECT_GT(tinted[1], 0.4 * bare[1]);               // what is behind still shows through
+  const std::uint8_t* corner = with.row(5) + 3 * 5;  // far from every organ: untouched
+  const std::uint8_t* bare_corner = without.row(5) + 3 * 5;
+  EXPECT_EQ(std::vector<int>(corner, corner + 3), std::vector<int>(bare_corner, bare_corner + 3));
+  // The path plot: every organ outlined in both camera planes and named.
+  std::ifstream script(dir / "run" / "plots.gp");
+  const std::string gp((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string block = "$organ" + std::to_string(i + 1);
+    for (const char* plane : {"_rings << EOD\n", "_zx << EOD\n", "_zy_margin << EOD\n"}) {
+      const std::size_t at_block = gp.find(block + plane);
+      ASSERT_NE(at_block, std::string::npos) << block << plane;
+      EXPECT_NE(gp.compare(gp.find('\n', at_block) + 1, 3, "EOD"), 0) << block << plane << " is empty";
+    }
+    EXPECT_NE(gp.find(std::string("'") + names[i] + "' at "), std::string::npos) << names[i];
+  }
+  EXPECT_TRUE(fs::exists(dir / "run" / "path_3d.png"));
 }
 
 }  // namespace

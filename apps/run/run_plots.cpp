@@ -1,9 +1,58 @@
 #include "apps/run/run_plots.hpp"
 
+#include <cstdio>
+
 #include "apps/run/gnuplot.hpp"
 #include "common/checked_output.hpp"
+#include "common/organ_colours.hpp"
 
 namespace stylet {
+namespace {
+
+std::string colourOf(std::size_t organ) {
+  const Rgb8 c = organColour(organ);
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "#%02x%02x%02x", c[0], c[1], c[2]);
+  return hex;
+}
+
+// A gnuplot data block of polylines (comma-separated, one blank line between lines).
+template <typename Line>
+void dataBlock(std::ostream& gp, const std::string& name, const std::vector<Line>& lines) {
+  gp << '$' << name << " << EOD\n";
+  for (const Line& line : lines) {
+    for (const auto& p : line) {
+      for (int k = 0; k < p.size(); ++k) gp << (k ? "," : "") << p[k];
+      gp << '\n';
+    }
+    gp << '\n';
+  }
+  gp << "EOD\n";
+}
+
+// The organs' names for one camera plane's panel (`zx`: the side camera's, else the top camera's).
+void organPanel(std::ostream& gp, const std::vector<OrganPlotOutlines>& organs, bool zx) {
+  gp << "unset label\n";
+  for (std::size_t i = 0; i < organs.size(); ++i) {
+    const Eigen::Vector3d& at = organs[i].label_mm;
+    gp << "set label " << i + 1 << " '" << organs[i].name << "' at " << at.z() << ','
+       << (zx ? at.x() : at.y()) << " center front tc rgb '" << colourOf(i) << "'\n";
+  }
+}
+
+// The organs' curves of one plane's panel, each followed by a comma: drawn under the path.
+std::string organCurves(const std::vector<OrganPlotOutlines>& organs, const char* plane) {
+  std::string curves;
+  for (std::size_t i = 0; i < organs.size(); ++i) {
+    const std::string block = "$organ" + std::to_string(i + 1) + "_" + plane, colour = colourOf(i);
+    curves += block + " u 1:2 w filledcurves closed fs transparent solid 0.25 noborder lc rgb '" + colour +
+              "' t '" + organs[i].name + "', " + block + " u 1:2 w l lw 1 lc rgb '" + colour + "' notitle, " +
+              block + "_margin u 1:2 w l dt 2 lw 1 lc rgb '" + colour + "' notitle, ";
+  }
+  return curves;
+}
+
+}  // namespace
 
 std::string writeRunPlots(const std::filesystem::path& run_dir, const std::string& raw_title,
                           const RunPlotContent& content) {
@@ -17,23 +66,41 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
   gp << "set datafile separator ','\n"
         "set terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\n"
         "set grid\nset key top left\n"
-        "log = 'log.csv'\n"
-        "set output 'path_3d.png'\n"
-        "set multiplot layout 1,3 title '"
-     << title
-     << " - tip path'\n"
-        "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]' rotate\nset view 60,30\n"
-     << "ref = " << (has_reference ? 1 : 0)
-     << "\n"
-        "if (ref) { splot log u 3:4:5 every ::1 w l lw 2 t 'tip', log u 9:10:11 every ::1 w l dt 2 lw 2 t "
-        "'reference' } else { splot log u 3:4:5 every ::1 w l lw 2 t 'tip' }\n"
-        "set xlabel 'z [mm]'\nset ylabel 'x [mm]'\n"
-        "if (ref) { plot log u 5:3 every ::1 w l lw 2 t 'tip', log u 11:9 every ::1 w l dt 2 lw 2 t "
-        "'reference' } else { plot log u 5:3 every ::1 w l lw 2 t 'tip' }\n"
-        "set ylabel 'y [mm]'\n"
-        "if (ref) { plot log u 5:4 every ::1 w l lw 2 t 'tip', log u 11:10 every ::1 w l dt 2 lw 2 t "
-        "'reference' } else { plot log u 5:4 every ::1 w l lw 2 t 'tip' }\n"
-        "unset multiplot\n"
+        "log = 'log.csv'\n";
+  const auto& organs = content.organs;
+  std::string rings;  // the organs' cross-sections in the 3-D view
+  for (std::size_t i = 0; i < organs.size(); ++i) {
+    const std::string n = "organ" + std::to_string(i + 1);
+    dataBlock(gp, n + "_rings", organs[i].rings);
+    dataBlock(gp, n + "_zx", organs[i].zx);
+    dataBlock(gp, n + "_zx_margin", organs[i].zx_margin);
+    dataBlock(gp, n + "_zy", organs[i].zy);
+    dataBlock(gp, n + "_zy_margin", organs[i].zy_margin);
+    rings += ", $" + n + "_rings u 1:2:3 w l lw 1 lc rgb '" + colourOf(i) + "' t '" + organs[i].name + "'";
+  }
+  // The tip (black) and the reference (blue, dashed) over the organs, in 3-D and in the cameras' planes.
+  const auto path = [&](const char* tip, const char* reference) {
+    std::string curves = std::string("log u ") + tip + " every ::1 w l lw 2 lc rgb 'black' t 'tip'";
+    if (has_reference)
+      curves +=
+          std::string(", log u ") + reference + " every ::1 w l dt 2 lw 2 lc rgb '#1f77b4' t 'reference'";
+    return curves;
+  };
+  gp << "set output 'path_3d.png'\nset multiplot layout 1,3 title '" << title << " - tip path'\n"
+     << "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset zlabel 'z [mm]' rotate\nset view 60,30\nunset label\n";
+  for (std::size_t i = 0; i < organs.size(); ++i) {
+    const Eigen::Vector3d& at = organs[i].label_mm;
+    gp << "set label " << i + 1 << " '" << organs[i].name << "' at " << at.x() << ',' << at.y() << ','
+       << at.z() << " center front tc rgb '" << colourOf(i) << "'\n";
+  }
+  gp << "splot " << path("3:4:5", "9:10:11") << rings << "\n";
+  organPanel(gp, organs, true);
+  gp << "set title 'side camera plane'\nset xlabel 'z [mm]'\nset ylabel 'x [mm]'\nplot "
+     << organCurves(organs, "zx") << path("5:3", "11:9") << "\n";
+  organPanel(gp, organs, false);
+  gp << "set title 'top camera plane'\nset ylabel 'y [mm]'\nplot " << organCurves(organs, "zy")
+     << path("5:4", "11:10") << "\nunset title\nunset label\n";
+  gp << "unset multiplot\n"
         "set terminal pngcairo size 900,420 font 'Sans,10' noenhanced\n";
   if (has_reference) {
     gp << "set output 'error.png'\nset title '" << title
@@ -63,9 +130,11 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
        << " - clearance of the needle from each organ at risk'\nset xlabel 't [s]'\n"
           "set ylabel 'clearance [mm]'\nset key top right\nset datafile separator ','\nplot ";
     for (std::size_t i = 0; i < content.organs.size(); ++i) {
-      const auto& [name, margin] = content.organs[i];
-      gp << (i ? ", " : "") << "'clearance.csv' u 1:" << i + 2 << " every ::1 w l lw 2 lc " << i + 1 << " t '"
-         << name << "', " << margin << " w l dt 2 lc " << i + 1 << " t '" << name << " margin'";
+      const OrganPlotOutlines& organ = content.organs[i];
+      const std::string colour = "lc rgb '" + colourOf(i) + "'";
+      gp << (i ? ", " : "") << "'clearance.csv' u 1:" << i + 2 << " every ::1 w l lw 2 " << colour << " t '"
+         << organ.name << "', " << organ.margin_mm << " w l dt 2 " << colour << " t '" << organ.name
+         << " margin'";
     }
     gp << "\n";
   }

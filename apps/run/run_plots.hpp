@@ -4,8 +4,9 @@
 
 #include <filesystem>
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "apps/run/organ_plot_outlines.hpp"
 
 namespace stylet {
 
@@ -14,8 +15,8 @@ struct RunPlotContent {
   bool reference = true;         ///< plot the reference and the error (closed loop)
   bool shape = false;            ///< centerline.csv and twist.csv exist
   bool insertion_force = false;  ///< log.csv's insertion_force_N column is filled
-  /// Organs at risk in clearance.csv's column order: name and margin [mm] (clearance.png).
-  std::vector<std::pair<std::string, double>> organs;
+  /// Organs at risk in clearance.csv's column order (clearance.png; drawn in path_3d.png).
+  std::vector<OrganPlotOutlines> organs;
 };
 
 /// Writes path_3d.png, error.png, virtual_inputs.png and tensions.png (and shape.png, twist.png,

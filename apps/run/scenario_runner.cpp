@@ -8,6 +8,7 @@
 #include "apps/io/interruption.hpp"
 #include "apps/io/sha256.hpp"
 #include "apps/media/media_module.hpp"
+#include "apps/run/organ_surfaces_file.hpp"
 #include "apps/run/run_plots.hpp"
 #include "apps/stylet_version.hpp"
 #include "common/checked_output.hpp"
@@ -342,6 +343,8 @@ void runAndJudge(const Scenario& scenario, LoadedPlugins& plugins, const std::fi
   writeFileAtomically(
       out_dir / "scenario.resolved.yaml",
       "# " + scenario.source_file + " with every default filled in\n" + emitYaml(scenario.resolved));
+  if (scenario.video && scenario.anatomy_scene)  // for the video to draw the organs
+    writeOrganSurfaces(out_dir / "organs.csv", scenario.anatomy_scene->organs());
   const ReferenceTrajectory reference(scenario.reference);
   const std::unique_ptr<TipSensor> sensor = makeTipSensor(scenario);
   const SafetyLimiter limiter(scenario.safety);
@@ -427,7 +430,9 @@ RunReport runScenario(const Scenario& scenario, LoadedPlugins& plugins, const Ru
   if (scenario.plots && report.state != "interrupted") {
     RunPlotContent content{
         !scenario.openLoop(), report.has_twist, report.statistics.max_insertion_force_N.has_value(), {}};
-    for (const OrganClearance& c : report.clearances) content.organs.emplace_back(c.name, c.margin_mm);
+    if (scenario.anatomy_scene)
+      for (const OrganAtRisk& organ : scenario.anatomy_scene->organs())
+        content.organs.push_back(organPlotOutlines(organ));
     report.plot_problem = writeRunPlots(out_dir, scenario.name, content);
   }
   return report;

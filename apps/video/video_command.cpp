@@ -9,7 +9,9 @@
 #include "apps/camera/image_io.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/io/command_input_error.hpp"
+#include "apps/run/organ_surfaces_file.hpp"
 #include "apps/video/run_log.hpp"
+#include "common/organ_colours.hpp"
 #include "render/bench_cameras.hpp"
 #include "render/bench_scene.hpp"
 #include "render/osmesa_renderer.hpp"
@@ -56,6 +58,19 @@ void addReference(Scene& scene, const std::vector<LoggedStep>& log, std::size_t 
   scene.spheres.push_back({log[index].reference_mm, 1.5, {0.95f, 0.55f, 0.1f, 1.0f}});
 }
 
+// The organs at risk the run wrote (organs.csv), translucent in their colours, each named at its centre.
+void drawOrgans(const std::vector<OrganDrawing>& organs, std::vector<SceneSurface>& surfaces,
+                std::vector<VideoLabel>& labels) {
+  for (std::size_t i = 0; i < organs.size(); ++i) {
+    const Rgb8 rgb = organColour(i);
+    surfaces.push_back({organs[i].corners_mm, {rgb[0] / 255.0f, rgb[1] / 255.0f, rgb[2] / 255.0f, 0.35f}});
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : organs[i].corners_mm) center += p;
+    if (!organs[i].corners_mm.empty()) center /= static_cast<double>(organs[i].corners_mm.size());
+    labels.push_back({organs[i].name, center, rgb});
+  }
+}
+
 }  // namespace
 
 void makeRunVideo(const VideoOptions& o) {
@@ -74,6 +89,9 @@ void makeRunVideo(const VideoOptions& o) {
   const std::vector<LoggedStep> log = readRunLog(dir / "log.csv");
   const std::vector<ShapeFrame> shapes = readShapeFrames(dir / "shapes.csv");
   if (shapes.empty()) throw CommandInputError((dir / "shapes.csv").string() + ": no shapes recorded");
+  const std::vector<OrganDrawing> organs = fs::exists(dir / "organs.csv", ec)
+                                               ? readOrganSurfaces(dir / "organs.csv")
+                                               : std::vector<OrganDrawing>{};
   const Camera camera = videoCamera(o);
   const fs::path out = o.out_file.empty() ? dir / "video.mp4" : fs::path(o.out_file);
   if (out.extension() != ".mp4") throw CommandInputError("--out: the video file must end in .mp4");
@@ -86,6 +104,9 @@ void makeRunVideo(const VideoOptions& o) {
   VideoEncoder encoder(out, camera.intrinsics.width_px, camera.intrinsics.height_px + kPlotStripHeightPx,
                        {rate, 20});
   Scene scene;
+  std::vector<SceneSurface> organ_surfaces;
+  std::vector<VideoLabel> labels;
+  drawOrgans(organs, organ_surfaces, labels);
   RgbImage render, frame;
   std::size_t shape_index = 0;
   for (std::size_t i = 0; i < log.size(); ++i) {
@@ -95,8 +116,9 @@ void makeRunVideo(const VideoOptions& o) {
     addBenchFixtures(scene);
     addDetailedStylet(scene, shapes[shape_index].shape);
     addReference(scene, log, i);
+    scene.surfaces = organ_surfaces;
     renderer.render(scene, render);
-    composeVideoFrame(render, camera, log, i, frame);
+    composeVideoFrame(render, camera, log, i, labels, frame);
     encoder.addFrame(frame);
     if (!o.png_dir.empty()) {
       char name[32];
