@@ -6,6 +6,8 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_shape_distance_traversal_node-inl.h>
+#include <fcl/narrowphase/detail/traversal/traversal_recurse.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <Eigen/Geometry>
@@ -48,6 +50,36 @@ Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
 }
 EdgeKey edgeKey(std::uint32_t u, std::uint32_t v) { return {std::min(u, v), std::max(u, v)}; }
 
+using MeshProbeNode = fcl::detail::MeshShapeDistanceTraversalNode<fcl::kIOSd, fcl::Sphered,
+                                                                  fcl::detail::GJKSolver_indep<double>>;
+
+// FCL's traversal of a mesh's tree for one point, in the mesh's frame: the bounding volumes tested as they
+// are (fcl::distance's kIOS traversal copies and moves each one first, a third of a query's time) by the
+// point's distance to their balls, and at the leaves the triangle's exact closest point in place of the
+// general sphere-triangle test.
+class PointDistanceNode final : public MeshProbeNode {
+ public:
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+
+  // A kIOS volume lies within a few balls and a box: the point is at least as far from it as from the
+  // farthest of them (kIOS::distance uses the balls only, through a general pair loop).
+  double BVTesting(int b1, int) const override {
+    const fcl::kIOSd& bv = model1->getBV(b1).bv;
+    double bound = 0.0;
+    for (unsigned int i = 0; i < bv.num_spheres; ++i)
+      bound = std::max(bound, (bv.spheres[i].o - point).norm() - bv.spheres[i].r);
+    const Eigen::Vector3d local = bv.obb.axis.transpose() * (point - bv.obb.To);  // and within its box
+    return std::max(bound, (local.cwiseAbs() - bv.obb.extent).cwiseMax(0.0).norm());
+  }
+
+  void leafTesting(int b1, int) const override {
+    const int t = model1->getBV(b1).primitiveId();
+    const fcl::Triangle& tri = tri_indices[t];
+    const Eigen::Vector3d q = closestOnTriangle(point, vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]);
+    result->update((point - q).norm(), model1, model2, t, fcl::DistanceResultd::NONE, q, point);
+  }
+};
+
 class MeshOrgan final : public OrganGeometry {
  public:
   explicit MeshOrgan(const TriangleMesh& mesh) : mesh_(mesh) {
@@ -60,6 +92,16 @@ class MeshOrgan final : public OrganGeometry {
     tree_.endModel();
     tree_.computeLocalAABB();
     computePseudoNormals();
+    // Every k-th triangle's centroid, about kSampledTriangles of them.
+    const std::size_t stride = std::max<std::size_t>(1, mesh.triangles.size() / kSampledTriangles);
+    for (std::size_t t = 0; t < mesh.triangles.size(); t += stride)
+      sample_triangles_.push_back(static_cast<std::uint32_t>(t));
+    sample_centroids_.resize(3, static_cast<Eigen::Index>(sample_triangles_.size()));
+    for (std::size_t i = 0; i < sample_triangles_.size(); ++i) {
+      const auto& tri = mesh.triangles[sample_triangles_[i]];
+      sample_centroids_.col(static_cast<Eigen::Index>(i)) =
+          (mesh.vertices_mm[tri[0]] + mesh.vertices_mm[tri[1]] + mesh.vertices_mm[tri[2]]) / 3.0;
+    }
     Eigen::AlignedBox3d box;
     for (const Eigen::Vector3d& v : mesh.vertices_mm) box.extend(v);
     ball_ = {box.center(), 0.5 * box.diagonal().norm()};
@@ -68,20 +110,40 @@ class MeshOrgan final : public OrganGeometry {
   BoundingBall boundingBall() const override { return ball_; }
 
   SignedDistance toPoint(const Eigen::Vector3d& p) const override {
-    fcl::DistanceRequestd request(true, true);
-    request.gjk_solver_type = fcl::GST_INDEP;
+    const fcl::DistanceRequestd request(true);
     fcl::DistanceResultd result;
-    // The triangle nearest to the last query point bounds this one's distance: FCL then prunes every
-    // volume farther than that (queries along a path or within one solve are close to each other).
-    const std::uint32_t hint = last_triangle_.load(std::memory_order_relaxed);
-    const auto& tri = mesh_.triangles[hint];
-    const Eigen::Vector3d on_hint =
-        closestOnTriangle(p, mesh_.vertices_mm[tri[0]], mesh_.vertices_mm[tri[1]], mesh_.vertices_mm[tri[2]]);
-    result.update((p - on_hint).norm() - kProbeRadiusMm, &tree_, &probe_, static_cast<int>(hint), 0, on_hint,
-                  p);
-    fcl::distance<fcl::detail::GJKSolver_indep<double>>(&tree_, fcl::Transform3d::Identity(), &probe_,
-                                                        fcl::Transform3d(fcl::Translation3d(p)), &solver_,
-                                                        request, result);
+    // Two guesses at the nearest triangle bound the distance from above, and FCL prunes every volume
+    // farther than the better one: the last query's nearest (queries along a path or within one solve are
+    // close to each other) and the nearest of a sparse sample of the triangles (for a query far from the
+    // last one).
+    std::uint32_t hint = last_triangle_.load(std::memory_order_relaxed);
+    Eigen::Vector3d on_hint = closestOn(hint, p);
+    Eigen::Index sample = 0;
+    (sample_centroids_.colwise() - p).colwise().squaredNorm().minCoeff(&sample);
+    if (const std::uint32_t guess = sample_triangles_[static_cast<std::size_t>(sample)]; guess != hint) {
+      const Eigen::Vector3d on_guess = closestOn(guess, p);
+      if ((p - on_guess).squaredNorm() < (p - on_hint).squaredNorm()) hint = guess, on_hint = on_guess;
+    }
+    result.update((p - on_hint).norm(), &tree_, &probe_, static_cast<int>(hint), 0, on_hint, p);
+    // The node set up as fcl::detail::initialize would for a mesh at the identity (its declaration and
+    // definition differ in FCL 0.7's headers, so that it cannot be called); the probe's bounding volume is
+    // the point itself (computeBV would fit one to twelve points around it; kIOS distances use its balls).
+    PointDistanceNode node;
+    node.point = p;
+    node.request = request;
+    node.result = &result;
+    node.model1 = &tree_;
+    node.tf1 = fcl::Transform3d::Identity();
+    node.model2 = &probe_;
+    node.tf2 = fcl::Transform3d(fcl::Translation3d(p));
+    node.vertices = tree_.vertices;
+    node.tri_indices = tree_.tri_indices;
+    node.model2_bv.num_spheres = 1;
+    node.model2_bv.spheres[0].o = p;
+    node.model2_bv.spheres[0].r = 0.0;
+    node.model2_bv.obb.To = p;
+    node.model2_bv.obb.extent.setZero();
+    fcl::detail::distance(&node, nullptr, 2);
     last_triangle_.store(static_cast<std::uint32_t>(result.b1), std::memory_order_relaxed);
     const Eigen::Vector3d nearest = result.nearest_points[0];
     const Eigen::Vector3d offset = p - nearest;
@@ -117,6 +179,13 @@ class MeshOrgan final : public OrganGeometry {
 
  private:
   static constexpr double kProbeRadiusMm = 1e-6;
+  static constexpr std::size_t kSampledTriangles = 128;
+
+  Eigen::Vector3d closestOn(std::uint32_t t, const Eigen::Vector3d& p) const {
+    const auto& tri = mesh_.triangles[t];
+    return closestOnTriangle(p, mesh_.vertices_mm[tri[0]], mesh_.vertices_mm[tri[1]],
+                             mesh_.vertices_mm[tri[2]]);
+  }
 
   void computePseudoNormals() {
     const auto& v = mesh_.vertices_mm;
@@ -163,10 +232,11 @@ class MeshOrgan final : public OrganGeometry {
   BoundingBall ball_;
   fcl::BVHModel<fcl::kIOSd> tree_;
   fcl::Sphered probe_{kProbeRadiusMm};
-  fcl::detail::GJKSolver_indep<double> solver_;
   mutable std::atomic<std::uint32_t> last_triangle_{0};  ///< a hint only: any value gives the right answer
   std::vector<Eigen::Vector3d> face_normals_, vertex_normals_;
   std::map<EdgeKey, Eigen::Vector3d> edge_normals_;
+  std::vector<std::uint32_t> sample_triangles_;
+  Eigen::Matrix3Xd sample_centroids_;  ///< of sample_triangles_, one a column
 };
 
 }  // namespace

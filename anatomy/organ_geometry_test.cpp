@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -122,6 +123,41 @@ TEST(OrganGeometry, AMeshGivesTheSignedDistanceOfTheSolidItBoundsAtFacesEdgesAnd
   EXPECT_NEAR(box->toPoint({3, 4, 0}).distance_mm, std::sqrt(2.0), 1e-9);
   expectGradientMatches(*box, {3, 4, 5});
   expectGradientMatches(*box, {0.5, 0.2, 3.5});
+}
+
+// The distance from p to triangle abc by another route than the organ's: inside the triangle's prism the
+// distance to its plane, else the nearest of its three edges.
+double triangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  const Eigen::Vector3d q = p - n.dot(p - a) * n;
+  const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                      (a - c).cross(q - c).dot(n) >= 0;
+  if (inside) return std::abs(n.dot(p - a));
+  const auto toEdge = [&p](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+    const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+    return (p - (u + t * (v - u))).norm();
+  };
+  return std::min({toEdge(a, b), toEdge(b, c), toEdge(c, a)});
+}
+
+// The tree's pruning (its own bounds on each volume, the guesses it starts from) never loses the nearest
+// triangle: a 10^4-triangle mesh against every triangle, for points along a path and scattered.
+TEST(OrganGeometry, AFineMeshsDistanceIsTheNearestOfAllItsTriangles) {
+  const TriangleMesh surface = ellipsoidMesh({0, 0, 0}, {30, 18, 25}, 71, 71);
+  const auto organ = makeMeshOrgan(surface);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(-45, 45);
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d p =
+        i < 150 ? Eigen::Vector3d(8.0 + 3.0 * std::sin(0.1 * i), -25.0, -40.0 + 0.5 * i)
+                : Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random));
+    double nearest = 1e300;
+    for (const auto& t : surface.triangles)
+      nearest = std::min(nearest, triangleDistance(p, surface.vertices_mm[t[0]], surface.vertices_mm[t[1]],
+                                                   surface.vertices_mm[t[2]]));
+    EXPECT_NEAR(std::abs(organ->toPoint(p).distance_mm), nearest, 1e-9) << p.transpose();
+  }
 }
 
 TEST(OrganGeometry, SegmentsAreMeasuredWholeNotAtTheirEnds) {
