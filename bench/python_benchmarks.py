@@ -14,6 +14,8 @@ import subprocess
 import tempfile
 import time
 
+import numpy
+
 import stylet
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -46,6 +48,14 @@ def step_overhead(steps, repeats):
           f"of sim.step(virtual_inputs=...) {best_keywords * 1e6:.2f} us/step (+{(best_keywords - best_cpp) * 1e6:.2f} us)")
 
 
+def fresh_memory_ms(megabytes):
+    """What this machine charges for new memory written once (its page faults), measured first thing in the
+    process: the floor under a first load, whatever the parse."""
+    start = time.perf_counter()
+    numpy.ones(megabytes * 1024 * 1024 // 8)
+    return (time.perf_counter() - start) * 1e3
+
+
 def log_load(rows, repeats):
     with tempfile.TemporaryDirectory(prefix="stylet_bench_") as folder:
         subprocess.run([STYLET, "run", SCENARIO, "--out", folder, "--set", f"steps={rows - 1}", "--set",
@@ -73,8 +83,10 @@ def main():
     parser.add_argument("--rows", type=int, default=100001)
     parser.add_argument("--repeats", type=int, default=5)
     arguments = parser.parse_args()
+    fresh = fresh_memory_ms(32)
     step_overhead(arguments.steps, arguments.repeats)
     log_load(arguments.rows, arguments.repeats)
+    print(f"32 MB of new memory written once (the process's first): {fresh:.1f} ms")
 
 
 if __name__ == "__main__":

@@ -114,7 +114,24 @@ struct ParsedRows {
   std::size_t rows = 0;
   std::optional<RowProblem> problem;
 };
-ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& columns, std::size_t first) {
+// Maps in the pages of rows [first, last) of every numeric column at once, a system call a column: on this VM
+// a page's first write costs ~8 us when it faults alone, about half that populated with the rest (a hint:
+// without MADV_POPULATE_WRITE, Linux < 5.14, the pages fault as they are written).
+void populateRows(std::vector<LogColumn>& columns, std::size_t first, std::size_t last) {
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  for (LogColumn& c : columns) {
+    if (c.text || last <= first) continue;
+    const auto begin = reinterpret_cast<std::uintptr_t>(c.numbers.data() + first);
+    const auto stop = reinterpret_cast<std::uintptr_t>(c.numbers.data() + last);
+    const std::uintptr_t aligned = (begin + page - 1) / page * page, aligned_stop = stop / page * page;
+    if (aligned_stop > aligned)
+      madvise(reinterpret_cast<void*>(aligned), aligned_stop - aligned, MADV_POPULATE_WRITE);
+  }
+}
+
+ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& columns, std::size_t first,
+                     std::size_t lines) {
+  populateRows(columns, first, first + lines);
   ParsedRows parsed;
   std::size_t row = first;
   for (std::size_t line = 0; at < end; ++line) {
@@ -135,7 +152,7 @@ ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& co
         const char* comma =
             static_cast<const char*>(std::memchr(field, ',', static_cast<std::size_t>(stop - field)));
         field_end = comma ? comma : stop;
-        column.texts[row].assign(field, field_end);
+        column.texts[row] = {field, field_end};
       } else {
         field_end = readNumericCell(field, stop, column.numbers[row]);
       }
@@ -153,14 +170,25 @@ ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& co
   return parsed;
 }
 
-// Past this many rows the parse is split over two threads.
-constexpr std::size_t kRowsForTwoThreads = 20000;
+// Line breaks in [begin, end), by memchr (vectorised), a call a line.
+std::size_t countLines(const char* begin, const char* end) {
+  std::size_t lines = 0;
+  for (const char* p = begin; p < end; ++lines) {
+    p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!p) break;
+    ++p;
+  }
+  return lines;
+}
+
+// Past this size (some 7000 rows of a closed loop's log) the file is read by two threads.
+constexpr std::size_t kBytesForTwoThreads = 2u << 20;
 
 }  // namespace
 
 std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
-  const MappedFile file(log_csv);
-  const std::string_view text = file.text();
+  const auto file = std::make_shared<const MappedFile>(log_csv);
+  const std::string_view text = file->text();
   const char* const end = text.data() + text.size();
   std::vector<LogColumn> columns;
   // The header: the columns' names.
@@ -171,7 +199,7 @@ std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
   if (header.empty()) throw LogColumnsError(log_csv.string() + ": empty (no header)");
   for (std::size_t start = 0;;) {
     const std::size_t comma = header.find(',', start);
-    columns.push_back({std::string(header.substr(start, comma - start)), false, {}, {}});
+    columns.push_back({std::string(header.substr(start, comma - start)), false, {}, {}, {}});
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -193,15 +221,20 @@ std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
   }
   // Two halves at a line boundary, parsed at once, each into its own rows of the same columns (an empty line,
   // which takes no row, leaves a gap that is closed afterwards).
+  // A long file is split in two halves at the first line break past its middle, each counted and then parsed
+  // by a thread of its own (the first pass over a mapped file is mostly page faults).
   const char* middle = end;
-  const std::size_t first_lines = static_cast<std::size_t>(std::count(rows_begin, end, '\n'));
-  if (first_lines >= kRowsForTwoThreads) {
-    middle = static_cast<const char*>(
-        std::memchr(rows_begin + (end - rows_begin) / 2, '\n',
-                    static_cast<std::size_t>(end - (rows_begin + (end - rows_begin) / 2))));
-    middle = middle ? middle + 1 : end;
+  if (static_cast<std::size_t>(end - rows_begin) >= kBytesForTwoThreads) {
+    const char* half = rows_begin + (end - rows_begin) / 2;
+    half = static_cast<const char*>(std::memchr(half, '\n', static_cast<std::size_t>(end - half)));
+    middle = half ? half + 1 : end;
   }
-  const std::size_t lines_before_middle = static_cast<std::size_t>(std::count(rows_begin, middle, '\n'));
+  std::size_t lines_after_middle = 0;
+  std::thread counter;
+  if (middle < end) counter = std::thread([&] { lines_after_middle = countLines(middle, end); });
+  const std::size_t lines_before_middle = countLines(rows_begin, middle);
+  if (counter.joinable()) counter.join();
+  const std::size_t first_lines = lines_before_middle + lines_after_middle;
   const std::size_t capacity = first_lines + 1;
   for (LogColumn& c : columns) {
     if (c.text)
@@ -212,8 +245,9 @@ std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
   ParsedRows second;
   std::thread other;
   if (middle < end)
-    other = std::thread([&] { second = parseRows(middle, end, columns, lines_before_middle); });
-  const ParsedRows first = parseRows(rows_begin, middle, columns, 0);
+    other = std::thread(
+        [&] { second = parseRows(middle, end, columns, lines_before_middle, lines_after_middle + 1); });
+  const ParsedRows first = parseRows(rows_begin, middle, columns, 0, lines_before_middle);
   if (other.joinable()) other.join();
   if (first.problem || second.problem) {
     const std::size_t line =
@@ -230,10 +264,12 @@ std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
                   cells.begin() + static_cast<long>(first.rows));
       cells.resize(first.rows + second.rows);
     };
-    if (c.text)
+    if (c.text) {
       close(c.texts);
-    else
+      c.text_source = file;
+    } else {
       close(c.numbers);
+    }
   }
   return columns;
 }

@@ -5,8 +5,12 @@
 /// package, which hands the columns to NumPy without a Python object per row.
 
 #include <filesystem>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace stylet {
@@ -16,11 +20,42 @@ class LogColumnsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Leaves new elements uninitialised (value-initialisation still zeroes): the parse writes every cell, so
+/// each page of a column is first touched by the thread that parses its rows, not zero-filled beforehand by
+/// one thread (on this VM a fresh page costs ~8 us to touch: most of a cold 10^5-row load).
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using NumberColumn = std::vector<double, UninitialisedAllocator<double>>;
+/// A text cell: where it lies in the mapped file (no initialiser, so that a column of them needs none).
+struct TextCell {
+  const char* begin;
+  const char* end;
+  std::string_view view() const { return {begin, static_cast<std::size_t>(end - begin)}; }
+};
+using TextColumn = std::vector<TextCell, UninitialisedAllocator<TextCell>>;
+
 struct LogColumn {
   std::string name;
-  bool text = false;            ///< the first row's cell was not a number
-  std::vector<double> numbers;  ///< numeric columns
-  std::vector<std::string> texts;
+  bool text = false;     ///< the first row's cell was not a number
+  NumberColumn numbers;  ///< numeric columns
+  TextColumn texts;      ///< text columns: views of the file, which `text_source` keeps mapped
+  std::shared_ptr<const void> text_source;
 };
 
 /// Throws LogColumnsError naming the file and line for a file that cannot be read or a row whose field

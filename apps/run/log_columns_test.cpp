@@ -20,9 +20,12 @@ TEST(LogColumns, NumbersAndTextsByColumnWithEmptyCellsAsNaN) {
   ASSERT_EQ(columns.size(), 4u);
   EXPECT_EQ(columns[0].name, "step");
   EXPECT_FALSE(columns[1].text);
-  EXPECT_EQ(columns[1].numbers, (std::vector<double>{1.5, -2e-3}));
+  EXPECT_EQ(std::vector<double>(columns[1].numbers.begin(), columns[1].numbers.end()),
+            (std::vector<double>{1.5, -2e-3}));
   EXPECT_TRUE(columns[2].text);
-  EXPECT_EQ(columns[2].texts, (std::vector<std::string>{"converged", "max_evaluations"}));
+  ASSERT_EQ(columns[2].texts.size(), 2u);
+  EXPECT_EQ(columns[2].texts[0].view(), "converged");
+  EXPECT_EQ(columns[2].texts[1].view(), "max_evaluations");
   ASSERT_EQ(columns[3].numbers.size(), 2u);
   EXPECT_TRUE(std::isnan(columns[3].numbers[0]));  // an empty first cell does not make a column text
   EXPECT_EQ(columns[3].numbers[1], 0.25);
@@ -52,10 +55,11 @@ TEST(LogColumns, DecimalsReadBackAsTheSameDoublesAsTheGeneralParser) {
   }
 }
 
-// Past kRowsForTwoThreads rows the file is parsed in two halves at once: the same columns in the same order,
-// an empty line in the first half leaving no gap, and a bad row in the second half named by its own line.
+// Past kBytesForTwoThreads (2 MB; this file is 2.6 MB) the file is parsed in two halves at once: the same
+// columns in the same order, an empty line in the first half leaving no gap, and a bad row in the second half
+// named by its own line.
 TEST(LogColumns, ALongLogParsedInTwoHalvesGivesTheSameColumnsInOrder) {
-  const int rows = 50000;
+  const int rows = 150000;
   std::string text = "step,value,status\n";
   for (int i = 0; i < rows; ++i) {
     text += std::to_string(i) + "," + std::to_string(i) + ".25," + (i % 2 ? "odd" : "even") + "\n";
@@ -67,16 +71,16 @@ TEST(LogColumns, ALongLogParsedInTwoHalvesGivesTheSameColumnsInOrder) {
   for (int i = 0; i < rows; i += 997) {
     EXPECT_EQ(columns[0].numbers[static_cast<std::size_t>(i)], i);
     EXPECT_EQ(columns[1].numbers[static_cast<std::size_t>(i)], i + 0.25);
-    EXPECT_EQ(columns[2].texts[static_cast<std::size_t>(i)], i % 2 ? "odd" : "even");
+    EXPECT_EQ(columns[2].texts[static_cast<std::size_t>(i)].view(), i % 2 ? "odd" : "even");
   }
   EXPECT_EQ(columns[0].numbers.back(), rows - 1);
   std::string ragged = text;
-  ragged.insert(ragged.rfind("49000,"), "1,2\n");  // line 2 + 49000 rows + the empty line
+  ragged.insert(ragged.rfind("\n149000,") + 1, "1,2\n");  // line 2 + 149000 rows + the empty line
   try {
     readLogColumns(writeLog("long_ragged", ragged));
     FAIL();
   } catch (const LogColumnsError& e) {
-    EXPECT_NE(std::string(e.what()).find("long_ragged.csv:49003: 2 fields, the header has 3"),
+    EXPECT_NE(std::string(e.what()).find("long_ragged.csv:149003: 2 fields, the header has 3"),
               std::string::npos)
         << e.what();
   }

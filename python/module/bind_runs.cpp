@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <memory>
+#include <thread>
 
 #include "apps/io/run_folder.hpp"
 #include "apps/run/log_columns.hpp"
@@ -22,21 +23,17 @@ namespace {
 
 using ScenarioPointer = std::shared_ptr<Scenario>;
 
-// A text column as a NumPy array of fixed-width strings, filled in place (no Python object per row).
-py::array textArray(const std::vector<std::string>& texts) {
-  std::size_t width = 1;
-  for (const std::string& t : texts) width = std::max(width, t.size());
-  py::array out(py::dtype("<U" + std::to_string(width)),
-                py::array::ShapeContainer{static_cast<py::ssize_t>(texts.size())});
-  auto* cells = static_cast<char32_t*>(out.mutable_data());
+// A text column's cells into a NumPy array of fixed-width strings (no Python object per row).
+void fillTextArray(const TextColumn& texts, std::size_t width, char32_t* cells) {
   std::memset(cells, 0, texts.size() * width * sizeof(char32_t));
-  for (std::size_t i = 0; i < texts.size(); ++i)
-    for (std::size_t j = 0; j < texts[i].size(); ++j)
-      cells[i * width + j] = static_cast<unsigned char>(texts[i][j]);
-  return out;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    const std::string_view text = texts[i].view();
+    for (std::size_t j = 0; j < text.size(); ++j) cells[i * width + j] = static_cast<unsigned char>(text[j]);
+  }
 }
 
-// The columns of a CSV file the host writes (log.csv, centerline.csv), by name.
+// The columns of a CSV file the host writes (log.csv, centerline.csv), by name. The numeric columns' arrays
+// take their storage (no copy); the text columns' arrays are filled two at a time without the GIL.
 py::dict readColumns(const std::string& file) {
   std::vector<LogColumn> columns;
   {
@@ -44,16 +41,37 @@ py::dict readColumns(const std::string& file) {
     columns = readLogColumns(file);
   }
   py::dict out;
+  struct TextFill {
+    const LogColumn* column;
+    std::size_t width;
+    char32_t* cells;
+  };
+  std::vector<TextFill> fills;
   for (LogColumn& c : columns) {
     if (c.text) {
-      out[py::str(c.name)] = textArray(c.texts);
+      std::size_t width = 1;
+      for (const TextCell& t : c.texts) width = std::max(width, t.view().size());
+      py::array array(py::dtype("<U" + std::to_string(width)),
+                      py::array::ShapeContainer{static_cast<py::ssize_t>(c.texts.size())});
+      fills.push_back({&c, width, static_cast<char32_t*>(array.mutable_data())});
+      out[py::str(c.name)] = array;
     } else {
-      // The array takes the column's storage: no copy of the numbers.
-      auto* owned = new std::vector<double>(std::move(c.numbers));
-      const py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+      auto* owned = new NumberColumn(std::move(c.numbers));
+      const py::capsule owner(owned, [](void* p) { delete static_cast<NumberColumn*>(p); });
       out[py::str(c.name)] =
           py::array_t<double>(static_cast<py::ssize_t>(owned->size()), owned->data(), owner);
     }
+  }
+  {
+    py::gil_scoped_release release;
+    const auto fillEvery = [&fills](std::size_t first) {
+      for (std::size_t i = first; i < fills.size(); i += 2)
+        fillTextArray(fills[i].column->texts, fills[i].width, fills[i].cells);
+    };
+    std::thread other;
+    if (fills.size() > 1) other = std::thread(fillEvery, 1);
+    fillEvery(0);
+    if (other.joinable()) other.join();
   }
   return out;
 }
