@@ -17,20 +17,22 @@ double enclosedVolume(const TriangleMesh& mesh) {
   return volume;
 }
 
-void expectOnTheSurface(const OrganShape& shape, const TriangleMesh& surface) {
+// The shape's surface is closed, turns outward (its volume positive, within 1 % of `volume_mm3`) and has
+// every vertex on the shape's own surface.
+void expectTheSurfaceOf(const OrganShape& shape, double volume_mm3) {
+  const TriangleMesh surface = organSurface(shape);
+  EXPECT_EQ(meshProblem(surface), "");
   const OrganAtRisk organ = makeOrganAtRisk("organ", shape, 1.0);
   for (const Eigen::Vector3d& v : surface.vertices_mm)
     ASSERT_NEAR(organ.geometry->toPoint(v).distance_mm, 0.0, 1e-6);
+  EXPECT_NEAR(enclosedVolume(surface), volume_mm3, 0.01 * volume_mm3);
 }
 
 TEST(OrganSurface, ASphereIsAClosedOutwardSurfaceOnItsSphere) {
   OrganShape sphere;
   sphere.center_mm = {1.0, -2.0, 30.0};
   sphere.radius_mm = 6.0;
-  const TriangleMesh surface = organSurface(sphere);
-  EXPECT_EQ(meshProblem(surface), "");
-  expectOnTheSurface(sphere, surface);
-  EXPECT_NEAR(enclosedVolume(surface), 4.0 / 3.0 * std::numbers::pi * 216.0, 0.01 * 905.0);
+  expectTheSurfaceOf(sphere, 4.0 / 3.0 * std::numbers::pi * 216.0);
 }
 
 TEST(OrganSurface, ARotatedEllipsoidKeepsItsAxes) {
@@ -39,10 +41,7 @@ TEST(OrganSurface, ARotatedEllipsoidKeepsItsAxes) {
   ellipsoid.center_mm = {5.0, 0.0, 80.0};
   ellipsoid.radii_mm = {20.0, 8.0, 5.0};
   ellipsoid.axes = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  const TriangleMesh surface = organSurface(ellipsoid);
-  EXPECT_EQ(meshProblem(surface), "");
-  expectOnTheSurface(ellipsoid, surface);
-  EXPECT_NEAR(enclosedVolume(surface), 4.0 / 3.0 * std::numbers::pi * 800.0, 0.01 * 3351.0);
+  expectTheSurfaceOf(ellipsoid, 4.0 / 3.0 * std::numbers::pi * 800.0);
 }
 
 TEST(OrganSurface, ACapsuleIsACylinderBetweenTwoHemispheres) {
@@ -51,11 +50,7 @@ TEST(OrganSurface, ACapsuleIsACylinderBetweenTwoHemispheres) {
   capsule.start_mm = {0.0, 10.0, 20.0};
   capsule.end_mm = {30.0, 10.0, 60.0};  // 50 mm long, oblique
   capsule.radius_mm = 4.0;
-  const TriangleMesh surface = organSurface(capsule);
-  EXPECT_EQ(meshProblem(surface), "");
-  expectOnTheSurface(capsule, surface);
-  const double volume = std::numbers::pi * 16.0 * 50.0 + 4.0 / 3.0 * std::numbers::pi * 64.0;
-  EXPECT_NEAR(enclosedVolume(surface), volume, 0.01 * volume);
+  expectTheSurfaceOf(capsule, std::numbers::pi * 16.0 * 50.0 + 4.0 / 3.0 * std::numbers::pi * 64.0);
 }
 
 TEST(OrganSurface, AMeshOrganIsDrawnWithItsOwnTriangles) {
