@@ -98,9 +98,12 @@ void encodeOneFrame(benchmark::State& state) {
 }
 BENCHMARK(encodeOneFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// A camera sensor's step with a new frame every call (render, noise, track, locate) for 1 or 2 views, whole
+// frames (window 0) or the 128 px tracking window around the last tip (the default).
 void cameraSensorStep(benchmark::State& state) {
   CameraSensorSettings settings;
   settings.views = static_cast<int>(state.range(0));
+  settings.tracking_window_px = static_cast<int>(state.range(1));
   settings.frame_rate_hz = 1000.0;  // a new frame every call
   settings.latency_frames = 0;
   const std::unique_ptr<CameraTipSensor> sensor = makeCameraTipSensor(settings);
@@ -111,9 +114,14 @@ void cameraSensorStep(benchmark::State& state) {
     time_s += 0.05;
     benchmark::DoNotOptimize(sensor->observe(truth, defaultShape(), time_s));
   }
-  state.SetLabel(std::to_string(settings.views) + " view(s)");
+  state.SetLabel(std::to_string(settings.views) + " view(s), " +
+                 (settings.tracking_window_px > 0 ? "128 px window" : "whole frames"));
 }
-BENCHMARK(cameraSensorStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(cameraSensorStep)
+    ->ArgsProduct({{1, 2}, {0, 128}})
+    ->ArgNames({"views", "window"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace stylet

@@ -31,21 +31,26 @@ PixelNoise::PixelNoise(double std_levels, std::uint64_t seed)
 
 void PixelNoise::reset() { state_ = seed_; }
 
-void PixelNoise::apply(RgbImage& image) {
+void PixelNoise::apply(RgbImage& image, const ImageRegion* requested) {
   if (std_levels_ == 0.0) return;
+  const ImageRegion region = requested ? requested->clampedTo(image.width, image.height)
+                                       : ImageRegion{0, 0, image.width, image.height};
   // Four table indices from each 64-bit draw.
   std::uint64_t bits = 0;
   int left = 0;
-  for (std::uint8_t& channel : image.pixels) {
-    if (left == 0) {
-      bits = splitMix(state_);
-      left = 4;
+  for (int y = region.y; y < region.y + region.height; ++y) {
+    std::uint8_t* row = image.row(y) + 3 * region.x;
+    for (std::uint8_t* channel = row; channel < row + 3 * region.width; ++channel) {
+      if (left == 0) {
+        bits = splitMix(state_);
+        left = 4;
+      }
+      const int deviate = table_[bits & (kTableSize - 1)];
+      bits >>= 16;
+      --left;
+      const int value = *channel * 16 + deviate;
+      *channel = static_cast<std::uint8_t>(std::clamp((value + 8) >> 4, 0, 255));
     }
-    const int deviate = table_[bits & (kTableSize - 1)];
-    bits >>= 16;
-    --left;
-    const int value = channel * 16 + deviate;
-    channel = static_cast<std::uint8_t>(std::clamp((value + 8) >> 4, 0, 255));
   }
 }
 

@@ -18,7 +18,9 @@ class PixelNoise final {
   PixelNoise(double std_levels, std::uint64_t seed);
   /// Back to the first frame of the seed.
   void reset();
-  void apply(RgbImage& image);
+  /// Every channel of the image, or of the region's pixels only (the next frame's noise then continues from
+  /// fewer draws: equal seeds and equal regions give equal frames).
+  void apply(RgbImage& image, const ImageRegion* region = nullptr);
 
  private:
   double std_levels_;

@@ -28,6 +28,25 @@ TEST(PixelNoise, HasTheRequestedSpreadAndNoBias) {
   EXPECT_NEAR(std::sqrt(squares / n), 4.0, 0.15);  // rounding adds 1/12 level^2
 }
 
+TEST(PixelNoise, InARegionItNoisesThatRegionOnly) {
+  PixelNoise noise(4.0, 7);
+  RgbImage image = grey(128);
+  const ImageRegion region{150, 80, 100, 40};  // cut by the image's right and bottom edges
+  noise.apply(image, &region);
+  int changed_inside = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const bool inside = x >= 150 && y >= 80;
+      for (int c = 0; c < 3; ++c) {
+        if (!inside) {
+          ASSERT_EQ(image.row(y)[3 * x + c], 128) << x << "," << y;
+        }
+        changed_inside += inside && image.row(y)[3 * x + c] != 128 ? 1 : 0;
+      }
+    }
+  EXPECT_GT(changed_inside, 50 * 20 * 3 / 2);  // most of the 50 x 20 pixels inside
+}
+
 TEST(PixelNoise, EqualSeedsGiveEqualFramesAndFramesDiffer) {
   PixelNoise a(3.0, 11), b(3.0, 11), c(3.0, 12);
   RgbImage a1 = grey(100), a2 = grey(100), b1 = grey(100), c1 = grey(100);

@@ -311,8 +311,33 @@ OsMesaRenderer::OsMesaRenderer(const Camera& camera, const RenderSettings& setti
 
 OsMesaRenderer::~OsMesaRenderer() = default;
 
-void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
+namespace {
+
+// The canvas pixels the frame's pixels in `region` are resampled from (the region itself for an
+// undistorted camera), as a rectangle of the canvas.
+ImageRegion canvasRegion(const ImageRegion& region, const std::vector<RemapTap>& remap, int frame_width,
+                         int canvas_width, int canvas_height) {
+  if (remap.empty()) return region;
+  int x0 = canvas_width, y0 = canvas_height, x1 = -1, y1 = -1;
+  for (int v = region.y; v < region.y + region.height; ++v)
+    for (int u = region.x; u < region.x + region.width; ++u) {
+      const RemapTap& tap = remap[static_cast<std::size_t>(v) * frame_width + u];
+      if (tap.offset < 0) continue;
+      const int pixel = tap.offset / 4, ix = pixel % canvas_width, iy = pixel / canvas_width;
+      x0 = std::min(x0, ix), y0 = std::min(y0, iy), x1 = std::max(x1, ix + 1), y1 = std::max(y1, iy + 1);
+    }
+  if (x1 < 0) return {};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+}  // namespace
+
+void OsMesaRenderer::render(const Scene& scene, RgbImage& image, const ImageRegion* requested) {
   Gl& gl = *gl_;
+  const int w = camera_.intrinsics.width_px, h = camera_.intrinsics.height_px;
+  const ImageRegion region = requested ? requested->clampedTo(w, h) : ImageRegion{0, 0, w, h};
+  if (image.width != w || image.height != h) image.resize(w, h);
+  if (region.empty()) return;
   gl.makeCurrent();
   const MeshViewpoint viewpoint{camera_.pose.centerMm(), 1.0 / camera_.intrinsics.fx_px};
   buildSceneMesh(scene, settings_.detail, viewpoint, gl.mesh);
@@ -333,8 +358,17 @@ void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
       (clipFromCamera(k, settings_.near_mm, settings_.far_mm) * camera_from_world).cast<float>();
   const Eigen::Matrix3f rotation = camera_.pose.rotation.cast<float>();
 
+  // Canvas rows are framebuffer rows (clipFromCamera), so the scissor box is the canvas rectangle.
+  const ImageRegion box =
+      canvasRegion(region, gl.remap, w, k.width_px, k.height_px).clampedTo(k.width_px, k.height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, gl.multisample_framebuffer);
   glViewport(0, 0, k.width_px, k.height_px);
+  if (requested) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box.x, box.y, std::max(box.width, 1), std::max(box.height, 1));
+  } else {
+    glDisable(GL_SCISSOR_TEST);
+  }
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const Eigen::Vector3f room_light =
@@ -376,24 +410,25 @@ void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.multisample_framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl.resolve_framebuffer);
-  glBlitFramebuffer(0, 0, k.width_px, k.height_px, 0, 0, k.width_px, k.height_px, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
+  glBlitFramebuffer(box.x, box.y, box.x + box.width, box.y + box.height, box.x, box.y, box.x + box.width,
+                    box.y + box.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.resolve_framebuffer);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, k.width_px, k.height_px, GL_RGBA, GL_UNSIGNED_BYTE, gl.canvas_rgba.data());
+  glPixelStorei(GL_PACK_ROW_LENGTH, k.width_px);  // the box's rows land where they are in the canvas
+  glReadPixels(box.x, box.y, box.width, box.height, GL_RGBA, GL_UNSIGNED_BYTE,
+               gl.canvas_rgba.data() + (static_cast<std::size_t>(box.y) * k.width_px + box.x) * 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   if (glGetError() != GL_NO_ERROR)
     throw std::runtime_error("renderer: OpenGL reported an error while drawing");
 
-  const int w = camera_.intrinsics.width_px, h = camera_.intrinsics.height_px;
-  if (image.width != w || image.height != h) image.resize(w, h);
   const std::uint8_t* canvas = gl.canvas_rgba.data();
-  std::uint8_t* out = image.pixels.data();
-  const std::size_t count = static_cast<std::size_t>(w) * h;
   if (gl.remap.empty()) {
-    for (std::size_t i = 0; i < count; ++i) {
-      out[3 * i] = canvas[4 * i];
-      out[3 * i + 1] = canvas[4 * i + 1];
-      out[3 * i + 2] = canvas[4 * i + 2];
+    for (int v = region.y; v < region.y + region.height; ++v) {
+      const std::uint8_t* in = canvas + (static_cast<std::size_t>(v) * w + region.x) * 4;
+      std::uint8_t* out = image.row(v) + 3 * region.x;
+      for (int u = 0; u < region.width; ++u, in += 4, out += 3)
+        out[0] = in[0], out[1] = in[1], out[2] = in[2];
     }
     return;
   }
@@ -401,18 +436,21 @@ void OsMesaRenderer::render(const Scene& scene, RgbImage& image) {
   const std::uint8_t background[3] = {static_cast<std::uint8_t>(std::lround(scene.background.r * 255)),
                                       static_cast<std::uint8_t>(std::lround(scene.background.g * 255)),
                                       static_cast<std::uint8_t>(std::lround(scene.background.b * 255))};
-  for (std::size_t i = 0; i < count; ++i) {
-    const RemapTap& tap = gl.remap[i];
-    if (tap.offset < 0) {
-      std::copy(background, background + 3, out + 3 * i);
-      continue;
+  for (int v = region.y; v < region.y + region.height; ++v) {
+    std::uint8_t* out = image.row(v);
+    for (int u = region.x; u < region.x + region.width; ++u) {
+      const RemapTap& tap = gl.remap[static_cast<std::size_t>(v) * w + u];
+      if (tap.offset < 0) {
+        std::copy(background, background + 3, out + 3 * u);
+        continue;
+      }
+      const std::uint8_t* a = canvas + tap.offset;
+      const std::uint8_t* b = a + row;
+      const unsigned w0 = tap.weights[0], w1 = tap.weights[1], w2 = tap.weights[2], w3 = tap.weights[3];
+      for (int c = 0; c < 3; ++c)
+        out[3 * u + c] =
+            static_cast<std::uint8_t>((a[c] * w0 + a[4 + c] * w1 + b[c] * w2 + b[4 + c] * w3 + 128) >> 8);
     }
-    const std::uint8_t* a = canvas + tap.offset;
-    const std::uint8_t* b = a + row;
-    const unsigned w0 = tap.weights[0], w1 = tap.weights[1], w2 = tap.weights[2], w3 = tap.weights[3];
-    for (int c = 0; c < 3; ++c)
-      out[3 * i + c] =
-          static_cast<std::uint8_t>((a[c] * w0 + a[4 + c] * w1 + b[c] * w2 + b[4 + c] * w3 + 128) >> 8);
   }
 }
 

@@ -31,8 +31,10 @@ class OsMesaRenderer final {
   OsMesaRenderer(const OsMesaRenderer&) = delete;
   OsMesaRenderer& operator=(const OsMesaRenderer&) = delete;
 
-  /// Draws the scene into `image` (resized to the camera's resolution if it is not).
-  void render(const Scene& scene, RgbImage& image);
+  /// Draws the scene into `image` (resized to the camera's resolution if it is not). With a region, only
+  /// its pixels are drawn (the same values as in a whole frame; OpenGL draws only the canvas they need) and
+  /// the rest of `image` is left as it was: a tracker that looks at a window of the frame.
+  void render(const Scene& scene, RgbImage& image, const ImageRegion* region = nullptr);
   const Camera& camera() const { return camera_; }
 
  private:

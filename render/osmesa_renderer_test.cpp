@@ -186,6 +186,37 @@ TEST(OsMesaRenderer, RibbonEdgesAreSubPixelExact) {
   EXPECT_NEAR(column - 0.5 * step + step * covered, end_x + step * rim_px, 0.1);
 }
 
+// A region is drawn exactly as the whole frame draws it, through the distortion map, and nothing outside it
+// is touched (OpenGL draws only the canvas the region is resampled from).
+TEST(OsMesaRenderer, ARegionIsDrawnAsInTheWholeFrameAndNothingElse) {
+  const Camera camera = testCamera(true);
+  OsMesaRenderer renderer(camera);
+  Scene scene = spheres({{0, 0, 105}, {0, 40, 20}, {10, 20, 60}});
+  scene.boxes.push_back(
+      {{20, 0, 105}, {5, 30, 30}, Eigen::Quaterniond::Identity(), {0.0f, 0.0f, 1.0f, 0.5f}});
+  RgbImage whole, part;
+  renderer.render(scene, whole);
+  part.resize(whole.width, whole.height);
+  std::fill(part.pixels.begin(), part.pixels.end(), std::uint8_t{77});
+  for (const ImageRegion region : {ImageRegion{250, 180, 128, 128}, ImageRegion{-40, 400, 128, 128}}) {
+    renderer.render(scene, part, &region);
+    const ImageRegion inside = region.clampedTo(whole.width, whole.height);
+    for (int y = 0; y < whole.height; ++y)
+      for (int x = 0; x < whole.width; ++x) {
+        const bool in =
+            x >= inside.x && x < inside.x + inside.width && y >= inside.y && y < inside.y + inside.height;
+        for (int c = 0; c < 3; ++c) {
+          const bool drawn_before = x >= 250 && x < 378 && y >= 180 && y < 308;  // the first region
+          if (in) {
+            ASSERT_EQ(part.row(y)[3 * x + c], whole.row(y)[3 * x + c]) << x << "," << y;
+          } else if (!drawn_before) {
+            ASSERT_EQ(part.row(y)[3 * x + c], 77) << x << "," << y;
+          }
+        }
+      }
+  }
+}
+
 TEST(OsMesaRenderer, RefusesABadCamera) {
   Camera camera = testCamera(false);
   camera.intrinsics.fx_px = 0;

@@ -8,3 +8,4 @@ add_library(stylet_camera_sensor STATIC camera_tip_sensor.cpp)
 target_link_libraries(stylet_camera_sensor PUBLIC stylet_simulation stylet_tracking stylet_camera_setup PRIVATE stylet_render stylet_warnings)
 
 stylet_add_test(gaussian_tip_sensor_test gaussian_tip_sensor_test.cpp stylet_sensing)
+stylet_add_test(camera_tip_sensor_test camera_tip_sensor_test.cpp stylet_camera_sensor)

@@ -1,5 +1,6 @@
 #include "sensing/camera_tip_sensor.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -71,6 +72,7 @@ struct CameraTipSensor::State {
   std::vector<std::unique_ptr<OsMesaRenderer>> renderers;
   std::vector<TipTracker> trackers;
   std::vector<Eigen::Vector2d> behind_px;  ///< per view: a pixel far behind the needle's base
+  std::vector<std::optional<Eigen::Vector2d>> last_tip_px;  ///< per view: where the last frame found it
   std::vector<RgbImage> frames;
   RgbImage sub_frame;
   FrameAverager averager;
@@ -122,7 +124,8 @@ struct CameraTipSensor::State {
   }
 
   // The bench is built once; each frame only moves the needle (its points' storage is kept).
-  void renderView(std::size_t view, const std::vector<Eigen::Vector3d>& centerline, RgbImage& into) {
+  void renderView(std::size_t view, const std::vector<Eigen::Vector3d>& centerline, RgbImage& into,
+                  const ImageRegion* window = nullptr) {
     if (scene.tubes.empty()) {
       addBenchFixtures(scene);
       addCameraNeedle(scene, centerline, radius_mm);
@@ -130,7 +133,7 @@ struct CameraTipSensor::State {
     }
     scene.tubes[needle].points_mm.assign(centerline.begin(), centerline.end());
     scene.tubes[needle].radius_mm = radius_mm > 0.0 ? radius_mm : scene.tubes[needle].radius_mm;
-    renderers[view]->render(scene, into);
+    renderers[view]->render(scene, into, window);
   }
 };
 
@@ -147,6 +150,7 @@ CameraTipSensor::CameraTipSensor(const CameraSensorSettings& settings, std::vect
     s.trackers.emplace_back(settings.tracker);
     s.behind_px.push_back(*pixelBehindTheNeedle(settings, s.tracker_cameras[i]));
   }
+  s.last_tip_px.assign(views, std::nullopt);
   s.frames.resize(views);
 }
 
@@ -158,6 +162,7 @@ void CameraTipSensor::reset() {
   s.noise.reset();
   s.last_frame = std::numeric_limits<long>::min();
   s.last_reading = {};
+  std::fill(s.last_tip_px.begin(), s.last_tip_px.end(), std::nullopt);
 }
 
 SensorReading CameraTipSensor::observe(const Measurement& truth, const PlantShape& shape, double time_s) {
@@ -190,6 +195,20 @@ SensorReading CameraTipSensor::observe(const Measurement& truth, const PlantShap
   for (std::size_t view = 0; view < views; ++view) {
     RgbImage& image = s.frames[view];
     const int subframes = std::max(1, settings_.exposure_subframes);
+    // Where the tip was, the window is drawn, noised and tracked alone; the whole frame when that fails.
+    const int side = settings_.tracking_window_px;
+    if (side > 0 && subframes == 1 && s.last_tip_px[view]) {
+      const Eigen::Vector2d& last = *s.last_tip_px[view];
+      const ImageRegion window{static_cast<int>(std::lround(last.x())) - side / 2,
+                               static_cast<int>(std::lround(last.y())) - side / 2, side, side};
+      s.renderView(view, s.centerlineAt(exposure_end_s), image, &window);
+      s.noise.apply(image, &window);
+      observations[view] = s.trackers[view].track(image, s.behind_px[view], &window);
+      if (observations[view].found()) {
+        s.last_tip_px[view] = observations[view].tip_px;
+        continue;
+      }
+    }
     if (subframes == 1) {
       s.renderView(view, s.centerlineAt(exposure_end_s), image);
     } else {
@@ -203,6 +222,8 @@ SensorReading CameraTipSensor::observe(const Measurement& truth, const PlantShap
     }
     s.noise.apply(image);
     observations[view] = s.trackers[view].track(image, s.behind_px[view]);
+    s.last_tip_px[view] =
+        observations[view].found() ? std::optional<Eigen::Vector2d>(observations[view].tip_px) : std::nullopt;
   }
   SensorReading reading;
   reading.measurement = truth;

@@ -35,6 +35,7 @@ struct CameraSensorSettings {
   Eigen::Vector3d insertion_direction =
       Eigen::Vector3d::UnitZ();  ///< the tip is the needle's end farthest along it
   double needle_radius_mm = 0.65;
+  int tracking_window_px = 128;  ///< side of the square around the last tip that a frame computes; 0: all
   TrackerSettings tracker;
 
   /// Its `sensor` keys (apps/scenario/settings_keys.hpp); defaults are the initialisers above.
@@ -88,6 +89,13 @@ struct CameraSensorSettings {
     k.number("needle_radius_mm", &S::needle_radius_mm, "mm",
              "Outer radius of the needle as the camera sees it (corrects for its end face).")
         .within(0.01, 10);
+    k.integer(
+         "tracking_window_px", &S::tracking_window_px, "px",
+         "Side of the square around each view's last tracked tip that a frame renders, noises and "
+         "tracks (the rest of the frame is not computed: the tracker reads nothing else); a tip not "
+         "found well inside it is looked for in the whole frame, as are the first frame, the one after a "
+         "loss and frames with motion blur (exposure_subframes > 1). 0: every frame whole.")
+        .within(0, 100000);
     k.vector3(
          "tracker.channel_weights", [](auto& s) -> auto& { return s.tracker.channel_weights; }, "",
          "RGB decomposition: score = channel_offset + weights . (r, g, b) in 8-bit levels; the default "

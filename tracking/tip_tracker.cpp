@@ -28,6 +28,8 @@ const char* trackStatusName(TrackStatus status) {
       return "lost: several candidates";
     case TrackStatus::tip_outside_image:
       return "lost: tip outside the image";
+    case TrackStatus::tip_outside_window:
+      return "lost: tip outside the tracking window";
   }
   return "lost";
 }
@@ -66,12 +68,19 @@ TipTracker::~TipTracker() = default;
 TipTracker::TipTracker(TipTracker&&) noexcept = default;
 TipTracker& TipTracker::operator=(TipTracker&&) noexcept = default;
 
-TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& behind_px) {
+TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& behind_px,
+                                 const ImageRegion* requested) {
   Buffers& b = *buffers_;
   const TrackerSettings& s = settings_;
   TipObservation result;
-  if (frame.width <= 0 || frame.height <= 0) return result;
-  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.pixels.data()));
+  const ImageRegion window = requested ? requested->clampedTo(frame.width, frame.height)
+                                       : ImageRegion{0, 0, frame.width, frame.height};
+  if (window.empty()) return result;
+  // The images below are the window's (pixel (x, y) of the frame is their (x - ox, y - oy)); every position
+  // is the frame's, so that a window computes what the whole frame does, to the last digit.
+  const int ox = window.x, oy = window.y, width = window.width, height = window.height;
+  const cv::Mat whole(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.pixels.data()));
+  const cv::Mat rgb = whole(cv::Rect(window.x, window.y, width, height));
   const cv::Matx<float, 1, 4> decomposition(float(s.channel_weights[0]), float(s.channel_weights[1]),
                                             float(s.channel_weights[2]), float(s.channel_offset));
   cv::transform(rgb, b.score, decomposition);  // saturates to 0..255
@@ -88,15 +97,16 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& b
     b.components[label].area = b.stats.at<int>(label, cv::CC_STAT_AREA);
   }
   // Near and far ends of every component large enough to be (part of) the needle, seen from behind its base.
-  for (int y = 0; y < frame.height; ++y) {
+  for (int y = 0; y < height; ++y) {
     const int* row = b.labels.ptr<int>(y);
-    for (int x = 0; x < frame.width; ++x) {
+    for (int x = 0; x < width; ++x) {
       if (row[x] == 0) continue;
       Component& c = b.components[row[x]];
       if (c.area < s.min_area_px) continue;
-      const double distance = (Eigen::Vector2d(x, y) - behind_px).squaredNorm();
-      if (distance < c.near_distance) c.near_distance = distance, c.near_px = {x, y};
-      if (distance > c.far_distance) c.far_distance = distance, c.far_px = {x, y};
+      const Eigen::Vector2d p(x + ox, y + oy);
+      const double distance = (p - behind_px).squaredNorm();
+      if (distance < c.near_distance) c.near_distance = distance, c.near_px = p;
+      if (distance > c.far_distance) c.far_distance = distance, c.far_px = p;
     }
   }
   b.candidates.clear();
@@ -123,6 +133,17 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& b
   result.area_px = tip.area;
   const Eigen::Vector2d far = tip.far_px;
   const double margin = s.border_margin_px;
+  // A window's edge inside the frame must leave the refinement all it reads (the distal axis_length_px and
+  // the profiles beside and past the end), else the window may have cut the needle short.
+  const double room = margin + s.axis_length_px + 8.0;
+  const bool cut = (ox > 0 && far.x() - ox < room) || (oy > 0 && far.y() - oy < room) ||
+                   (ox + width < frame.width && far.x() > ox + width - 1 - room) ||
+                   (oy + height < frame.height && far.y() > oy + height - 1 - room);
+  if (cut) {
+    result.status = TrackStatus::tip_outside_window;
+    result.tip_px = far;
+    return result;
+  }
   if (far.x() < margin || far.y() < margin || far.x() > frame.width - 1 - margin ||
       far.y() > frame.height - 1 - margin) {
     result.status = TrackStatus::tip_outside_image;
@@ -133,27 +154,27 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& b
   // The distal axis: principal direction of the tip component's pixels within axis_length_px of its far end.
   const double length = s.axis_length_px;
   const int reach = static_cast<int>(std::ceil(length)) + 8;
-  const int x0 = std::max(0, int(far.x()) - reach), x1 = std::min(frame.width - 1, int(far.x()) + reach);
-  const int y0 = std::max(0, int(far.y()) - reach), y1 = std::min(frame.height - 1, int(far.y()) + reach);
+  const int x0 = std::max(ox, int(far.x()) - reach), x1 = std::min(ox + width - 1, int(far.x()) + reach);
+  const int y0 = std::max(oy, int(far.y()) - reach), y1 = std::min(oy + height - 1, int(far.y()) + reach);
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   int n = 0;
   b.distal_scores.clear();
   for (int y = y0; y <= y1; ++y) {
-    const int* labels = b.labels.ptr<int>(y);
-    const std::uint8_t* score = b.score.ptr<std::uint8_t>(y);
+    const int* labels = b.labels.ptr<int>(y - oy);
+    const std::uint8_t* score = b.score.ptr<std::uint8_t>(y - oy);
     for (int x = x0; x <= x1; ++x) {
-      if (labels[x] != tip.label || (Eigen::Vector2d(x, y) - far).norm() > length) continue;
+      if (labels[x - ox] != tip.label || (Eigen::Vector2d(x, y) - far).norm() > length) continue;
       mean += Eigen::Vector2d(x, y);
       ++n;
-      b.distal_scores.push_back(score[x]);
+      b.distal_scores.push_back(score[x - ox]);
     }
   }
   mean /= n;
   for (int y = y0; y <= y1; ++y) {
-    const int* labels = b.labels.ptr<int>(y);
+    const int* labels = b.labels.ptr<int>(y - oy);
     for (int x = x0; x <= x1; ++x) {
-      if (labels[x] != tip.label || (Eigen::Vector2d(x, y) - far).norm() > length) continue;
+      if (labels[x - ox] != tip.label || (Eigen::Vector2d(x, y) - far).norm() > length) continue;
       const Eigen::Vector2d d = Eigen::Vector2d(x, y) - mean;
       scatter += d * d.transpose();
     }
@@ -168,10 +189,10 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& b
   // level to the background's (the integral of the normalised step: exact for a symmetric blur of the edge).
   const auto sample = [&](const Eigen::Vector2d& p) -> std::optional<double> {
     const int ix = static_cast<int>(std::floor(p.x())), iy = static_cast<int>(std::floor(p.y()));
-    if (ix < 0 || iy < 0 || ix + 1 >= frame.width || iy + 1 >= frame.height) return std::nullopt;
+    if (ix < ox || iy < oy || ix + 1 >= ox + width || iy + 1 >= oy + height) return std::nullopt;
     const double fx = p.x() - ix, fy = p.y() - iy;
-    const std::uint8_t* r0 = b.score.ptr<std::uint8_t>(iy) + ix;
-    const std::uint8_t* r1 = b.score.ptr<std::uint8_t>(iy + 1) + ix;
+    const std::uint8_t* r0 = b.score.ptr<std::uint8_t>(iy - oy) + (ix - ox);
+    const std::uint8_t* r1 = b.score.ptr<std::uint8_t>(iy + 1 - oy) + (ix - ox);
     return (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
   };
   const double t_far = (far - mean).dot(axis);
@@ -250,11 +271,10 @@ TipObservation TipTracker::track(const RgbImage& frame, const Eigen::Vector2d& b
     result.status = TrackStatus::no_needle;  // no end: not a needle's tip
     return result;
   }
-  const double width = 2.0 * half_width;
   result.status = TrackStatus::found;
   result.tip_px = centre + *t_end * axis;
   result.axis = axis;
-  result.width_px = width;
+  result.width_px = 2.0 * half_width;
   return result;
 }
 

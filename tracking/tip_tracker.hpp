@@ -30,7 +30,7 @@ struct TrackerSettings {
   double axis_length_px = 24.0;   ///< distal length used for the axis and the sub-pixel end
 };
 
-enum class TrackStatus { found, no_needle, several_candidates, tip_outside_image };
+enum class TrackStatus { found, no_needle, several_candidates, tip_outside_image, tip_outside_window };
 const char* trackStatusName(TrackStatus status);
 
 struct TipObservation {
@@ -53,8 +53,11 @@ class TipTracker final {
   TipTracker(TipTracker&&) noexcept;
   TipTracker& operator=(TipTracker&&) noexcept;
   /// `behind_px`: a point behind the needle's base (far back along the insertion, usually outside the image);
-  /// the tip is the needle's end farthest from it.
-  TipObservation track(const RgbImage& frame, const Eigen::Vector2d& behind_px);
+  /// the tip is the needle's end farthest from it. With a window only its pixels are looked at, as if the
+  /// frame were cut to it: a tip too close to an edge of the window inside the frame to be refined is
+  /// tip_outside_window (look again in the whole frame).
+  TipObservation track(const RgbImage& frame, const Eigen::Vector2d& behind_px,
+                       const ImageRegion* window = nullptr);
   const TrackerSettings& settings() const { return settings_; }
 
  private:

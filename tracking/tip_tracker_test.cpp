@@ -46,6 +46,25 @@ TEST_F(TipTrackerTest, FindsStraightAndBentTipsToAThirdOfAPixel) {
       EXPECT_LT(planarError(arcNeedle(kappa, length)), 0.12) << "kappa " << kappa << " length " << length;
 }
 
+// In a window around the tip the tracker finds the tip the whole frame gives, to the last digit; a window
+// whose edge comes too close to the tip says so instead of refining a cut needle.
+TEST_F(TipTrackerTest, AWindowAroundTheTipFindsTheTipOfTheWholeFrame) {
+  for (const double kappa : {0.0, 2.6e-3, -2.6e-3}) {
+    const TipObservation whole = trackScene(benchScene({arcNeedle(kappa, 150.0)}));
+    ASSERT_TRUE(whole.found());
+    const ImageRegion window{static_cast<int>(whole.tip_px.x()) - 64, static_cast<int>(whole.tip_px.y()) - 64,
+                             128, 128};
+    const TipObservation windowed = tracker_.track(frame_, entry(), &window);
+    ASSERT_TRUE(windowed.found()) << trackStatusName(windowed.status);
+    EXPECT_EQ(windowed.tip_px, whole.tip_px);
+    EXPECT_EQ(windowed.axis, whole.axis);
+    const ImageRegion short_of_it{static_cast<int>(whole.tip_px.x()) - 120,
+                                  static_cast<int>(whole.tip_px.y()) - 64, 136,
+                                  128};  // ends 16 px past the tip
+    EXPECT_EQ(tracker_.track(frame_, entry(), &short_of_it).status, TrackStatus::tip_outside_window);
+  }
+}
+
 TEST_F(TipTrackerTest, FindsATipNearTheImageBorder) {
   // 222 mm of insertion put the tip about 12 px from the right edge.
   const auto needle = arcNeedle(0.0, 222.0);
