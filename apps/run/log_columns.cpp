@@ -114,9 +114,9 @@ struct ParsedRows {
   std::size_t rows = 0;
   std::optional<RowProblem> problem;
 };
-// Maps in the pages of rows [first, last) of every numeric column at once, a system call a column: on this VM
-// a page's first write costs ~8 us when it faults alone, about half that populated with the rest (a hint:
-// without MADV_POPULATE_WRITE, Linux < 5.14, the pages fault as they are written).
+// Maps in the pages of rows [first, last) of every numeric column at once, a system call a column: cheaper
+// than a fault per page as each is first written (a hint: without MADV_POPULATE_WRITE, Linux < 5.14, the
+// pages fault as they are written).
 void populateRows(std::vector<LogColumn>& columns, std::size_t first, std::size_t last) {
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
   for (LogColumn& c : columns) {

@@ -22,7 +22,7 @@ class LogColumnsError : public std::runtime_error {
 
 /// Leaves new elements uninitialised (value-initialisation still zeroes): the parse writes every cell, so
 /// each page of a column is first touched by the thread that parses its rows, not zero-filled beforehand by
-/// one thread (on this VM a fresh page costs ~8 us to touch: most of a cold 10^5-row load).
+/// one thread (new pages are dear on a VM: most of a cold 10^5-row load, docs/python.md).
 template <typename T>
 struct UninitialisedAllocator : std::allocator<T> {
   template <typename U>
