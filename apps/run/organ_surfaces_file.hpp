@@ -2,8 +2,8 @@
 /// @file
 /// organs.csv: each organ at risk's surface as triangles in the run's frame (anatomy/organ_surface.hpp),
 /// written when a run with organs that records video (outputs.video) starts, so that `stylet video` draws
-/// them from the run folder alone. One
-/// row a triangle: organ,margin_mm,x1_mm,y1_mm,z1_mm,x2_mm,y2_mm,z2_mm,x3_mm,y3_mm,z3_mm.
+/// them from the run folder alone. One row a triangle:
+/// organ,margin_mm,x1_mm,y1_mm,z1_mm,x2_mm,y2_mm,z2_mm,x3_mm,y3_mm,z3_mm.
 
 #include <Eigen/Core>
 #include <filesystem>
