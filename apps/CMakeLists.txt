@@ -128,6 +128,7 @@ add_library(stylet_app STATIC
   scenario/validate_command.cpp
   plugins/plugins_command.cpp
   run/summary_file.cpp
+  run/column_memory.cpp
   run/log_columns.cpp
   sensing/tip_sensor_registry.cpp
   summarize/summarize_command.cpp
@@ -182,6 +183,7 @@ stylet_add_test(runs_table_test study/runs_table_test.cpp stylet_app)
 stylet_add_test(slurm_submission_test study/slurm_submission_test.cpp stylet_app)
 stylet_add_test(study_status_test study/study_status_test.cpp stylet_app)
 stylet_add_test(tip_path_metrics_test study/tip_path_metrics_test.cpp stylet_app)
+stylet_add_test(column_memory_test run/column_memory_test.cpp stylet_app)
 stylet_add_test(log_columns_test run/log_columns_test.cpp stylet_app)
 stylet_add_test(convergence_analysis_test study/convergence_analysis_test.cpp stylet_app)
 stylet_add_test(study_expression_test study/study_expression_test.cpp stylet_app)

@@ -3,7 +3,8 @@
 - the step API: a Python loop of Simulation.step on the geometric plant against the same loop in C++
   (SafePlant::step and the checked measurement, through the same object), per step;
 - a run's log into NumPy: load_run of a 10^5-step run (log.csv written by `stylet run`), and the parse of its
-  log.csv alone (apps/run/log_columns.cpp with the arrays made of it: the machine's own speed shows in it).
+  log.csv alone (apps/run/log_columns.cpp with the arrays made of it: the machine's own speed shows in it), and
+  a user's first load: load_run in new interpreters that have only imported stylet.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_benchmarks.py [--steps 20000] [--repeats 5]
 """
@@ -11,6 +12,7 @@
 import argparse
 import os
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -56,12 +58,23 @@ def fresh_memory_ms(megabytes):
     return (time.perf_counter() - start) * 1e3
 
 
+def first_load_in_a_new_interpreter_ms(folder):
+    """A user's first load: a new interpreter that has imported stylet (the import not timed) loads the run."""
+    code = ("import time, stylet; start = time.perf_counter(); stylet.load_run(%r); "
+            "print((time.perf_counter() - start) * 1e3)" % folder)
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(stylet.__file__))))
+    return float(out.stdout)
+
+
 def log_load(rows, repeats):
     with tempfile.TemporaryDirectory(prefix="stylet_bench_") as folder:
         subprocess.run([STYLET, "run", SCENARIO, "--out", folder, "--set", f"steps={rows - 1}", "--set",
                         "outputs.plots=false", "--set", "outputs.shape_every_steps=0"],
                        check=True, capture_output=True)
         size_mb = os.path.getsize(os.path.join(folder, "log.csv")) / 1e6
+        os.sync()  # the file written back first: its write-back would otherwise share the cores with the load
+        fresh = sorted(first_load_in_a_new_interpreter_ms(folder) for _ in range(repeats))
         times, parse = [], []
         for _ in range(repeats):
             start = time.perf_counter()
@@ -74,7 +87,8 @@ def log_load(rows, repeats):
         columns = len(run.log)
         print(f"load_run of a {len(run.log['step'])}-row log.csv ({columns} columns, {size_mb:.1f} MB) into NumPy: "
               f"first {times[0] * 1e3:.1f} ms, best {min(times) * 1e3:.1f} ms of {repeats}; the log.csv parse "
-              f"alone best {min(parse) * 1e3:.1f} ms")
+              f"alone best {min(parse) * 1e3:.1f} ms; the first load_run of a new interpreter, {repeats} of them: "
+              f"median {fresh[len(fresh) // 2]:.1f} ms, {fresh[0]:.1f}-{fresh[-1]:.1f}")
 
 
 def main():

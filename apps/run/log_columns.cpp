@@ -34,7 +34,7 @@ class MappedFile final {
     }
     size_ = static_cast<std::size_t>(status.st_size);
     if (size_ > 0) {
-      void* data = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+      void* data = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
       if (data == MAP_FAILED) {
         close(fd);
         throw LogColumnsError(file.string() + ": cannot be read");
@@ -114,24 +114,7 @@ struct ParsedRows {
   std::size_t rows = 0;
   std::optional<RowProblem> problem;
 };
-// Maps in the pages of rows [first, last) of every numeric column at once, a system call a column: cheaper
-// than a fault per page as each is first written (a hint: without MADV_POPULATE_WRITE, Linux < 5.14, the
-// pages fault as they are written).
-void populateRows(std::vector<LogColumn>& columns, std::size_t first, std::size_t last) {
-  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-  for (LogColumn& c : columns) {
-    if (c.text || last <= first) continue;
-    const auto begin = reinterpret_cast<std::uintptr_t>(c.numbers.data() + first);
-    const auto stop = reinterpret_cast<std::uintptr_t>(c.numbers.data() + last);
-    const std::uintptr_t aligned = (begin + page - 1) / page * page, aligned_stop = stop / page * page;
-    if (aligned_stop > aligned)
-      madvise(reinterpret_cast<void*>(aligned), aligned_stop - aligned, MADV_POPULATE_WRITE);
-  }
-}
-
-ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& columns, std::size_t first,
-                     std::size_t lines) {
-  populateRows(columns, first, first + lines);
+ParsedRows parseRows(const char* at, const char* end, std::vector<LogColumn>& columns, std::size_t first) {
   ParsedRows parsed;
   std::size_t row = first;
   for (std::size_t line = 0; at < end; ++line) {
@@ -236,18 +219,30 @@ std::vector<LogColumn> readLogColumns(const std::filesystem::path& log_csv) {
   if (counter.joinable()) counter.join();
   const std::size_t first_lines = lines_before_middle + lines_after_middle;
   const std::size_t capacity = first_lines + 1;
+  const auto numeric = static_cast<std::size_t>(
+      std::count_if(columns.begin(), columns.end(), [](const LogColumn& c) { return !c.text; }));
+  const auto memory = std::make_shared<const ColumnMemory>(numeric * capacity * sizeof(double));
+  auto* next_cells = static_cast<double*>(memory->data());
   for (LogColumn& c : columns) {
-    if (c.text)
+    if (c.text) {
       c.texts.resize(capacity);
-    else
-      c.numbers.resize(capacity);
+    } else {
+      c.numbers = NumberColumn(memory, next_cells, capacity);
+      next_cells += capacity;
+    }
   }
+  // Each thread first maps in its half of the numeric block (the columns lie one after another, so a half
+  // of the block is not a half of the rows: only which thread takes a page's fault differs).
+  const std::size_t half_bytes = memory->bytes() / 2;
   ParsedRows second;
   std::thread other;
   if (middle < end)
-    other = std::thread(
-        [&] { second = parseRows(middle, end, columns, lines_before_middle, lines_after_middle + 1); });
-  const ParsedRows first = parseRows(rows_begin, middle, columns, 0, lines_before_middle);
+    other = std::thread([&] {
+      memory->populate(half_bytes, memory->bytes());
+      second = parseRows(middle, end, columns, lines_before_middle);
+    });
+  memory->populate(0, middle < end ? half_bytes : memory->bytes());
+  const ParsedRows first = parseRows(rows_begin, middle, columns, 0);
   if (other.joinable()) other.join();
   if (first.problem || second.problem) {
     const std::size_t line =

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "apps/run/column_memory.hpp"
+
 namespace stylet {
 
 class LogColumnsError : public std::runtime_error {
@@ -20,9 +22,7 @@ class LogColumnsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Leaves new elements uninitialised (value-initialisation still zeroes): the parse writes every cell, so
-/// each page of a column is first touched by the thread that parses its rows, not zero-filled beforehand by
-/// one thread (new pages are dear on a VM: most of a cold 10^5-row load, docs/python.md).
+/// Leaves new elements uninitialised (value-initialisation still zeroes): the parse writes every cell.
 template <typename T>
 struct UninitialisedAllocator : std::allocator<T> {
   template <typename U>
@@ -41,7 +41,28 @@ struct UninitialisedAllocator : std::allocator<T> {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 };
-using NumberColumn = std::vector<double, UninitialisedAllocator<double>>;
+/// A numeric column: its cells, a stretch of the block that all numeric columns of its log share (and keep
+/// alive: a NumPy array made of `data()` holds `memory()`).
+class NumberColumn {
+ public:
+  NumberColumn() = default;
+  NumberColumn(std::shared_ptr<const ColumnMemory> memory, double* cells, std::size_t size)
+      : memory_(std::move(memory)), cells_(cells), size_(size) {}
+  double* data() const { return cells_; }
+  std::size_t size() const { return size_; }
+  double& operator[](std::size_t i) const { return cells_[i]; }
+  double* begin() const { return cells_; }
+  double* end() const { return cells_ + size_; }
+  double& back() const { return cells_[size_ - 1]; }
+  /// Keeps the first `size` cells.
+  void resize(std::size_t size) { size_ = size < size_ ? size : size_; }
+  const std::shared_ptr<const ColumnMemory>& memory() const { return memory_; }
+
+ private:
+  std::shared_ptr<const ColumnMemory> memory_;
+  double* cells_ = nullptr;
+  std::size_t size_ = 0;
+};
 /// A text cell: where it lies in the mapped file (no initialiser, so that a column of them needs none).
 struct TextCell {
   const char* begin;

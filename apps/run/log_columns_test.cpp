@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 
 namespace stylet {
 namespace {
@@ -53,6 +54,30 @@ TEST(LogColumns, DecimalsReadBackAsTheSameDoublesAsTheGeneralParser) {
     EXPECT_EQ(columns[0].numbers[i], std::stod(cells[i])) << cells[i];
     EXPECT_EQ(std::signbit(columns[0].numbers[i]), std::signbit(std::stod(cells[i]))) << cells[i];
   }
+}
+
+// Digits are read eight at a time where a row has eight characters left: random decimals of every length
+// and point position, each followed by the rest of a long row, read back as std::stod reads them.
+TEST(LogColumns, DecimalsOfEveryLengthInsideLongRowsReadBackAsTheGeneralParserReadsThem) {
+  std::mt19937 random(7);
+  std::string text = "a,b,c\n";
+  std::vector<std::string> cells;
+  for (int row = 0; row < 3000; ++row) {
+    for (int c = 0; c < 3; ++c) {
+      const int digits = 1 + static_cast<int>(random() % 18);
+      const int point = static_cast<int>(random() % static_cast<unsigned>(digits + 1));
+      std::string cell = random() % 2 ? "-" : "";
+      for (int d = 0; d < digits; ++d) {
+        if (d == point && d > 0) cell += '.';
+        cell += static_cast<char>('0' + random() % 10);
+      }
+      cells.push_back(cell);
+      text += cell + (c < 2 ? "," : "\n");
+    }
+  }
+  const auto columns = readLogColumns(writeLog("decimal_lengths", text));
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    ASSERT_EQ(columns[i % 3].numbers[i / 3], std::stod(cells[i])) << cells[i];
 }
 
 // Past kBytesForTwoThreads (2 MB; this file is 2.6 MB) the file is parsed in two halves at once: the same

@@ -23,12 +23,14 @@ namespace {
 
 using ScenarioPointer = std::shared_ptr<Scenario>;
 
-// A text column's cells into a NumPy array of fixed-width strings (no Python object per row).
+// A text column's cells into a NumPy array of fixed-width strings (no Python object per row): each cell's
+// characters and then its padding, so that every byte is written once.
 void fillTextArray(const TextColumn& texts, std::size_t width, char32_t* cells) {
-  std::memset(cells, 0, texts.size() * width * sizeof(char32_t));
   for (std::size_t i = 0; i < texts.size(); ++i) {
     const std::string_view text = texts[i].view();
-    for (std::size_t j = 0; j < text.size(); ++j) cells[i * width + j] = static_cast<unsigned char>(text[j]);
+    char32_t* cell = cells + i * width;
+    for (std::size_t j = 0; j < text.size(); ++j) cell[j] = static_cast<unsigned char>(text[j]);
+    std::fill(cell + text.size(), cell + width, U'\0');
   }
 }
 
@@ -41,32 +43,50 @@ py::dict readColumns(const std::string& file) {
     columns = readLogColumns(file);
   }
   py::dict out;
+  // The text arrays' storage is one block of fresh memory too (huge pages when large, as for the numbers),
+  // a stretch an array, each array keeping the block alive.
+  std::vector<std::size_t> widths(columns.size(), 1);
+  std::size_t text_bytes = 0;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (!columns[i].text) continue;
+    for (const TextCell& t : columns[i].texts) widths[i] = std::max(widths[i], t.view().size());
+    text_bytes += columns[i].texts.size() * widths[i] * sizeof(char32_t);
+  }
+  const auto text_memory = std::make_shared<const ColumnMemory>(text_bytes);
+  const auto keepAlive = [](std::shared_ptr<const ColumnMemory> memory) {
+    return py::capsule(new std::shared_ptr<const ColumnMemory>(std::move(memory)),
+                       [](void* p) { delete static_cast<std::shared_ptr<const ColumnMemory>*>(p); });
+  };
   struct TextFill {
     const LogColumn* column;
     std::size_t width;
     char32_t* cells;
+    std::size_t offset, bytes;  // the cells' stretch of text_memory
   };
   std::vector<TextFill> fills;
-  for (LogColumn& c : columns) {
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const LogColumn& c = columns[i];
     if (c.text) {
-      std::size_t width = 1;
-      for (const TextCell& t : c.texts) width = std::max(width, t.view().size());
-      py::array array(py::dtype("<U" + std::to_string(width)),
-                      py::array::ShapeContainer{static_cast<py::ssize_t>(c.texts.size())});
-      fills.push_back({&c, width, static_cast<char32_t*>(array.mutable_data())});
-      out[py::str(c.name)] = array;
-    } else {
-      auto* owned = new NumberColumn(std::move(c.numbers));
-      const py::capsule owner(owned, [](void* p) { delete static_cast<NumberColumn*>(p); });
-      out[py::str(c.name)] =
-          py::array_t<double>(static_cast<py::ssize_t>(owned->size()), owned->data(), owner);
+      auto* cells = reinterpret_cast<char32_t*>(static_cast<char*>(text_memory->data()) + offset);
+      const std::size_t bytes = c.texts.size() * widths[i] * sizeof(char32_t);
+      fills.push_back({&c, widths[i], cells, offset, bytes});
+      offset += bytes;
+      out[py::str(c.name)] = py::array(py::dtype("<U" + std::to_string(widths[i])),
+                                       py::array::ShapeContainer{static_cast<py::ssize_t>(c.texts.size())},
+                                       cells, keepAlive(text_memory));
+    } else {  // every numeric column is a stretch of the log's numeric block
+      out[py::str(c.name)] = py::array_t<double>(static_cast<py::ssize_t>(c.numbers.size()), c.numbers.data(),
+                                                 keepAlive(c.numbers.memory()));
     }
   }
   {
     py::gil_scoped_release release;
-    const auto fillEvery = [&fills](std::size_t first) {
-      for (std::size_t i = first; i < fills.size(); i += 2)
+    const auto fillEvery = [&fills, &text_memory](std::size_t first) {
+      for (std::size_t i = first; i < fills.size(); i += 2) {
+        text_memory->populate(fills[i].offset, fills[i].offset + fills[i].bytes);
         fillTextArray(fills[i].column->texts, fills[i].width, fills[i].cells);
+      }
     };
     std::thread other;
     if (fills.size() > 1) other = std::thread(fillEvery, 1);
