@@ -220,6 +220,7 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
     } catch (const std::exception& e) {
       return finish(k, true, std::string("plant failed: ") + e.what());
     }
+    sensor.commandApplied(record.command, record.truth.time_s);
   }
   return finish(settings.steps, false, {});
 }

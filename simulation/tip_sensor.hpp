@@ -30,6 +30,9 @@ class TipSensor {
   /// True if observe() needs the plant's shape; otherwise it gets an empty one.
   virtual bool needsShape() const { return false; }
   virtual SensorReading observe(const Measurement& truth, const PlantShape& shape, double time_s) = 0;
+  /// The command the host applied, held from time_s (the plant's clock) until the next one: a sensor that
+  /// estimates the tip from the model (sensing/model_tip_estimator) predicts with it; others ignore it.
+  virtual void commandApplied(const Command& /*command*/, double /*time_s*/) {}
 };
 
 }  // namespace stylet

@@ -383,6 +383,32 @@ TEST(KeyRangeWalk, EverySensorKeyAtTheEndsOfItsRange) {
   EXPECT_GT(walked, 40);
 }
 
+// The same for the estimator's keys, over a noisy sensor.
+TEST(KeyRangeWalk, EveryEstimatorKeyAtTheEndsOfItsRange) {
+  const fs::path dir = freshDir("estimator_range_walk");
+  const std::string scenario = "scenarios/multibody/closed_loop_fixed_target_plus_y.yaml";
+  int walked = 0;
+  for (const stylet::KeySpec& key : stylet::documentedScenarioKeys()) {
+    if (key.path.rfind("estimator.", 0) != 0) continue;
+    for (const std::string& value : stylet::test::rangeEnds(key)) {
+      const fs::path out = dir / ("run_" + std::to_string(walked++));
+      const Result r = shell("timeout 300 " + std::string(STYLET_BINARY) + " run " + scenario +
+                             " --set sensor.type=gaussian --set sensor.position_noise_std_mm=0.03 --set "
+                             "estimator.type=model --set duration_s=0.5 --set outputs.plots=false --set " +
+                             quoted(key.path + "=" + value) + " --out " + out.string());
+      const std::string what = key.path + "=" + value + "\n" + r.output;
+      EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 2) << r.exit_code << " " << what;
+      if (r.exit_code == 2) {
+        EXPECT_NE(r.output.find("estimator."), std::string::npos) << what;
+      }
+      if (fs::exists(out / "summary.json")) {
+        EXPECT_NE(summary(out)["state"], "running") << what;
+      }
+    }
+  }
+  EXPECT_GE(walked, 10);
+}
+
 // The exit codes a user's script may see (docs/architecture.md): anything else is a crash, and 124 here a
 // hang past the minute every one of these inputs is refused or run within.
 bool knownExitCode(int code) { return code == 0 || code == 1 || code == 2 || code == 130 || code == 143; }

@@ -16,6 +16,7 @@
 #include "realtime/realtime_setup.hpp"
 #include "render/shape_frames.hpp"
 #include "sensing/ideal_tip_sensor.hpp"
+#include "sensing/model_tip_estimator.hpp"
 
 namespace stylet {
 namespace {
@@ -135,9 +136,12 @@ class ShapeFramesTrace final : public StepObserver {
   std::unique_ptr<ShapeFramesWriter> writer_;
 };
 
-// Open-loop runs have no sensor of their own: the plant's truth is logged as measured.
+// Open-loop runs have no sensor of their own: the plant's truth is logged as measured. With estimator.type
+// model the controller is given the estimate made of the sensor's readings.
 std::unique_ptr<TipSensor> makeTipSensor(const Scenario& s) {
-  return s.sensor ? s.sensor->make() : std::make_unique<IdealTipSensor>();
+  std::unique_ptr<TipSensor> sensor = s.sensor ? s.sensor->make() : std::make_unique<IdealTipSensor>();
+  if (s.estimator.type == "model") return std::make_unique<ModelTipEstimator>(std::move(sensor), s.estimator);
+  return sensor;
 }
 
 void writeSummary(const std::filesystem::path& file, const Scenario& s, const LoadedPlugins& plugins,
@@ -211,7 +215,9 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
   if (r.shape_truncated) summary["centerline_truncated_at_points"] = s.max_shape_points;
   if (st.max_insertion_force_N) summary["max_insertion_force_N"] = *st.max_insertion_force_N;
   if (!s.openLoop()) {
+    // With an estimator the errors are the estimate's, against the tip at the time it is given.
     summary["sensor"] = {{"type", s.sensor_type},
+                         {"estimator", s.estimator.type},
                          {"rms_error_mm", st.rms_sensing_error_mm},
                          {"max_error_mm", st.max_sensing_error_mm},
                          {"readings", st.sensed_rows},

@@ -23,6 +23,10 @@ const SettingsKeys<ReferenceSpec>& referenceKeys() {
   static const SettingsKeys<ReferenceSpec> keys("reference", "mode", kClosedLoop);
   return keys;
 }
+const SettingsKeys<TipEstimatorSettings>& estimatorKeys() {
+  static const SettingsKeys<TipEstimatorSettings> keys("estimator", "mode", kClosedLoop);
+  return keys;
+}
 const SettingsKeys<SafetyLimits>& safetyKeys() {
   static const SettingsKeys<SafetyLimits> keys("safety");
   return keys;
@@ -48,7 +52,7 @@ const SettingsKeys<CalibrationSettings>& calibrationKeys() {
 // Sections in the order they are resolved and documented; a key's condition comes before it.
 int sectionRank(const std::string& path) {
   static const std::vector<std::string> order = {
-      "",         "plant",    "controller", "reference",   "anatomy", "sensor",  "safety",
+      "",         "plant",    "controller", "reference",   "anatomy", "sensor",  "estimator", "safety",
       "realtime", "emulator", "open_loop",  "calibration", "compare", "outputs", "paper"};
   const std::size_t dot = path.find('.');
   const std::string section = dot == std::string::npos ? "" : path.substr(0, dot);
@@ -113,6 +117,7 @@ const std::vector<KeySpec>& hostScenarioKeys() {
     append(k, anatomyKeys());
     append(k, organKeys());
     for (KeySpec& spec : tipSensorKeys()) k.push_back(std::move(spec));
+    append(k, estimatorKeys());
     append(k, safetyKeys());
     append(k, emulatorKeys());
     append(k, calibrationKeys());
@@ -132,6 +137,7 @@ void readHostSettings(const YAML::Node& resolved, Scenario& s) {
   scenarioKeys().readInto(resolved, s);
   referenceKeys().readInto(resolved, s.reference);
   anatomyKeys().readInto(resolved, s.anatomy);
+  estimatorKeys().readInto(resolved, s.estimator);
   safetyKeys().readInto(resolved, s.safety);
   emulatorKeys().readInto(resolved, s.emulator);
   calibrationKeys().readInto(resolved, s.calibration);
@@ -146,6 +152,7 @@ std::vector<std::string> hostDefaultsThatDiffer() {
   add(referenceKeys());
   add(anatomyKeys());
   add(organKeys());
+  add(estimatorKeys());
   add(safetyKeys());
   add(emulatorKeys());
   add(calibrationKeys());

@@ -16,6 +16,7 @@
 #include "apps/sensing/tip_sensor_registry.hpp"
 #include "hardware/bench_emulator.hpp"
 #include "plugins/plugin_configuration.hpp"
+#include "sensing/model_tip_estimator.hpp"
 #include "simulation/open_loop_profile.hpp"
 #include "simulation/reference_trajectory.hpp"
 #include "simulation/safety_limiter.hpp"
@@ -33,9 +34,9 @@ class ScenarioError : public std::runtime_error {
 };
 
 /// A scenario as the host reads it. Its own keys are declared below, a line a member (defaults: the
-/// initialisers); the sections with a settings struct of their own (reference, safety, emulator, calibration)
-/// declare theirs beside their members (apps/scenario/host_scenario_keys.cpp gathers them), and each sensor
-/// its own (apps/sensing/tip_sensor_registry.cpp).
+/// initialisers); the sections with a settings struct of their own (reference, estimator, safety, emulator,
+/// calibration) declare theirs beside their members (apps/scenario/host_scenario_keys.cpp gathers them), and
+/// each sensor its own (apps/sensing/tip_sensor_registry.cpp).
 struct Scenario {
   std::string source_file;
   std::string name, description;
@@ -54,6 +55,7 @@ struct Scenario {
   ReferenceSpec reference;
   std::string sensor_type;                         ///< sensor.type, closed loops only
   std::shared_ptr<const ConfiguredSensor> sensor;  ///< closed loops: makes the run's tip sensor
+  TipEstimatorSettings estimator;                  ///< closed loops: what the controller is given of it
   SafetyLimits safety;
   bool wall_clock_pacing = false;  ///< realtime.pacing: wall_clock
   int sched_fifo_priority = 0;     ///< 0: the scheduler is left alone

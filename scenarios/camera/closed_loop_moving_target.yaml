@@ -28,3 +28,7 @@ sensor:
   camera_file: calibrated/bench_cameras.yaml
   frame_rate_hz: 30
   latency_frames: 1
+# What the controller is given: the tip estimated from the model and the commands, each camera reading
+# taken at the time its frame was exposed (docs/sensing.md).
+estimator:
+  type: model
