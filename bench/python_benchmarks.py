@@ -86,7 +86,8 @@ def log_load(rows, repeats):
             parse.append(time.perf_counter() - start)
         columns = len(run.log)
         print(f"load_run of a {len(run.log['step'])}-row log.csv ({columns} columns, {size_mb:.1f} MB) into NumPy: "
-              f"first {times[0] * 1e3:.1f} ms, best {min(times) * 1e3:.1f} ms of {repeats}; the log.csv parse "
+              f"first {times[0] * 1e3:.1f} ms, median {sorted(times)[len(times) // 2] * 1e3:.1f}, best "
+              f"{min(times) * 1e3:.1f} ms of {repeats} (each into new memory); the log.csv parse "
               f"alone best {min(parse) * 1e3:.1f} ms; the first load_run of a new interpreter, {repeats} of them: "
               f"median {fresh[len(fresh) // 2]:.1f} ms, {fresh[0]:.1f}-{fresh[-1]:.1f}")
 

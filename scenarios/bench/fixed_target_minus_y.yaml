@@ -29,3 +29,8 @@ emulator:
 reference:
   type: fixed
   target_mm: [0, -25, 180]
+# What the controller is given: the bench tracker's tip filtered through the model and the commands applied
+# (docs/sensing.md); 0.02 mm per axis is the emulated tracker's noise.
+estimator:
+  type: model
+  position_noise_mm: 0.02

@@ -28,3 +28,8 @@ reference:
   speed_mm_per_s: 20
   radius_mm: 2.5
   pitch_mm: 250
+# What the controller is given: the bench tracker's tip filtered through the model and the commands applied
+# (docs/sensing.md); 0.02 mm per axis is the emulated tracker's noise.
+estimator:
+  type: model
+  position_noise_mm: 0.02
