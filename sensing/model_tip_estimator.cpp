@@ -8,6 +8,8 @@
 namespace stylet {
 namespace {
 
+constexpr std::size_t kMaxHeldCommands = 4096;
+
 bool positiveFinite(double value) { return value > 0.0 && std::isfinite(value); }
 
 // The covariance of a reading: position then direction, independent per axis.
@@ -40,6 +42,10 @@ void ModelTipEstimator::reset() {
 void ModelTipEstimator::commandApplied(const Command& command, double time_s) {
   while (!commands_.empty() && commands_.back().from_s >= time_s) commands_.pop_back();  // replaced
   commands_.push_back({time_s, command.virtual_input});
+  // Without new readings the history would grow for the whole run: a reading older than the oldest command
+  // kept is carried with that command (kMaxHeldCommands periods is minutes at the shipped rates).
+  if (commands_.size() > kMaxHeldCommands)
+    commands_.erase(commands_.begin(), commands_.end() - static_cast<long>(kMaxHeldCommands));
 }
 
 TipState ModelTipEstimator::propagate(TipState state, double from_s, double to_s,
