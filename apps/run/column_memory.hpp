@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// New memory for a log's numeric columns, one block for all of them, column after column.
+/// New memory for a log's columns: one block for all its numeric columns, column after column (and, in the
+/// Python package, one for its str arrays).
 
 #include <cstddef>
 
@@ -8,8 +9,9 @@ namespace stylet {
 
 /// A block of fresh anonymous memory, not initialised (every cell is written by the parse). A large block
 /// (>= 4 MB) is aligned to 2 MB and asked of the kernel in transparent huge pages (MADV_HUGEPAGE: honoured
-/// where /sys/kernel/mm/transparent_hugepage/enabled is "madvise" or "always"): a 10^5-row log's 32 MB then
-/// costs 16 page faults instead of 8000, which on a VM is most of a cold load (docs/python.md).
+/// where /sys/kernel/mm/transparent_hugepage/enabled is "madvise" or "always"): a 10^5-row log's 32 MB are
+/// then 16 huge pages, not 8192 small ones each faulted in, which on a VM was most of a cold load
+/// (docs/python.md).
 class ColumnMemory final {
  public:
   /// Throws std::bad_alloc when the system has no such memory.
