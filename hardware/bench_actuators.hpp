@@ -20,6 +20,8 @@ struct ActuatorReadings {
   std::uint8_t measured = 0;               ///< SBP_MEASURED_* bits
   std::int32_t tip_um[3] = {0, 0, 0};
   std::int32_t tip_direction_ppm[3] = {0, 0, 1000000};
+  /// When the tracker acquired the tip, on the device's clock (with SBP_MEASURED_TIP_AGE in measured).
+  std::uint64_t tip_acquired_us = 0;
   std::int32_t insertion_force_mN = 0;
   std::uint32_t faults =
       0;  ///< faults the actuators detect themselves (SBP_FAULT_MOTOR_STALL, SBP_FAULT_SENSOR)

@@ -196,6 +196,10 @@ void BenchFirmware::tick(std::uint64_t now_us) {
     state.tip_direction_ppm[i] = readings.tip_direction_ppm[i];
   }
   state.measured = readings.measured;
+  // The age on the undistorted clock, so that a clock fault moves the STATE's time but not the tip's age.
+  if ((readings.measured & SBP_MEASURED_TIP_AGE) != 0)
+    state.tip_age_us = static_cast<std::uint32_t>(
+        std::min<std::uint64_t>(slot_us - std::min(slot_us, readings.tip_acquired_us), UINT32_MAX));
   state.insertion_force_mN = readings.insertion_force_mN;
   state.faults = faults_;
   state.enabled = enabled_ ? 1 : 0;

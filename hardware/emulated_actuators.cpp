@@ -86,6 +86,7 @@ void EmulatedActuators::finishStep(const Measurement& plant_after) {
   if (dynamics_.tip_rate_hz > 0.0 && t.time_s + 1e-9 >= next_tip_s_) {
     next_tip_s_ += 1.0 / dynamics_.tip_rate_hz;
     TipSample sample{};
+    sample.acquired_s = t.time_s;
     sample.ready_s = t.time_s + dynamics_.tip_latency_s;
     Eigen::Vector3d direction = last_.tip_direction;
     for (int i = 0; i < 3; ++i) {
@@ -117,7 +118,8 @@ ActuatorReadings EmulatedActuators::read() {
     r.tension_mN[i] = stuck_[i] ? stuck_reading_mN_[i] : quantised(reading, dynamics_.load_cell_resolution_N);
   }
   if (has_tip_) {
-    r.measured |= SBP_MEASURED_TIP;
+    r.measured |= SBP_MEASURED_TIP | SBP_MEASURED_TIP_AGE;
+    r.tip_acquired_us = static_cast<std::uint64_t>(std::llround(1e6 * std::max(0.0, tip_.acquired_s)));
     for (int i = 0; i < 3; ++i) {
       r.tip_um[i] = tip_.tip_um[i];
       r.tip_direction_ppm[i] = tip_.direction_ppm[i];

@@ -75,7 +75,7 @@ class EmulatedActuators final : public BenchActuators {
   std::uint64_t plant_sequence_ = 0;
   double next_tip_s_ = 0.0;
   struct TipSample {
-    double ready_s;
+    double acquired_s, ready_s;
     std::int32_t tip_um[3], direction_ppm[3];
   };
   std::deque<TipSample> tips_in_flight_;

@@ -16,8 +16,9 @@ stylet_measurement toAbi(const Measurement& m) {
   out.insertion_force_N = m.insertion_force_N;
   out.sequence = m.sequence;
   out.applied_command_sequence = m.applied_command_sequence;
+  out.tip_age_s = m.tip_age_s;
   out.valid_fields = STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION |
-                     STYLET_MEASURED_STAGE_POSITION |
+                     STYLET_MEASURED_STAGE_POSITION | STYLET_MEASURED_TIP_AGE |
                      (m.has_tendon_tensions ? static_cast<uint32_t>(STYLET_MEASURED_TENDON_TENSIONS) : 0u) |
                      (m.has_insertion_force ? static_cast<uint32_t>(STYLET_MEASURED_INSERTION_FORCE) : 0u);
   return out;
@@ -36,6 +37,9 @@ Measurement fromAbi(const stylet_measurement& m) {
   out.has_tendon_tensions = (m.valid_fields & STYLET_MEASURED_TENDON_TENSIONS) != 0;
   out.has_insertion_force = (m.valid_fields & STYLET_MEASURED_INSERTION_FORCE) != 0;
   if (out.has_insertion_force) out.insertion_force_N = m.insertion_force_N;
+  // A 4.0-4.5 side never sets the bit (and may not have the member): its tip is as old as time_s.
+  if ((m.valid_fields & STYLET_MEASURED_TIP_AGE) != 0 && STYLET_HAS_MEMBER(&m, stylet_measurement, tip_age_s))
+    out.tip_age_s = m.tip_age_s;
   return out;
 }
 

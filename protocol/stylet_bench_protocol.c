@@ -141,7 +141,8 @@ sbp_decode_result sbp_decode(sbp_decoder* decoder, const uint8_t** data, size_t*
 #define HELLO_BYTES 6u
 #define DEVICE_INFO_BYTES 35u
 #define DEVICE_INFO_BYTES_BEFORE_RATE 31u /* firmwares before the tension rate field */
-#define STATE_BYTES 66u
+#define STATE_BYTES 70u
+#define STATE_BYTES_BEFORE_TIP_AGE 66u /* firmwares before the tip's age field */
 #define COMMAND_BYTES 24u
 #define ACK_BYTES 4u
 #define HEARTBEAT_BYTES 8u
@@ -225,12 +226,14 @@ void sbp_make_state(sbp_frame* frame, uint16_t sequence, const sbp_state* m) {
   put32(&w, m->faults);
   put8(&w, m->enabled);
   put16(&w, m->applied_command_sequence);
+  put32(&w, m->tip_age_us);
 }
 
 int sbp_read_state(const sbp_frame* frame, sbp_state* m) {
   reader r;
   int i;
-  if (opened(frame, SBP_STATE, STATE_BYTES, &r)) return -1;
+  const int short_form = frame->type == SBP_STATE && frame->length == STATE_BYTES_BEFORE_TIP_AGE;
+  if (opened(frame, SBP_STATE, short_form ? STATE_BYTES_BEFORE_TIP_AGE : STATE_BYTES, &r)) return -1;
   m->device_time_us = get64(&r);
   m->state_counter = get16(&r);
   m->stage_position_um = getS32(&r);
@@ -243,6 +246,8 @@ int sbp_read_state(const sbp_frame* frame, sbp_state* m) {
   m->faults = get32(&r);
   m->enabled = get8(&r);
   m->applied_command_sequence = get16(&r);
+  m->tip_age_us = short_form ? 0u : get32(&r);
+  if (short_form) m->measured = (uint8_t)(m->measured & ~SBP_MEASURED_TIP_AGE);
   return 0;
 }
 

@@ -49,6 +49,8 @@ typedef enum {
 /* Bits of SBP_STATE.measured. */
 #define SBP_MEASURED_TIP 0x01u   /* tip_um and tip_direction_ppm hold the bench tracker's tip */
 #define SBP_MEASURED_FORCE 0x02u /* insertion_force_mN holds the stage load cell's reading */
+/* tip_age_us says how old the tip is (added in stylet 0.17; a firmware of before never sets it). */
+#define SBP_MEASURED_TIP_AGE 0x04u
 
 /* Results in SBP_ACK.result. */
 #define SBP_ACK_ACCEPTED 0u
@@ -128,6 +130,10 @@ typedef struct {
   uint32_t faults;
   uint8_t enabled;
   uint16_t applied_command_sequence;
+  /* How long before device_time_us the tracker acquired the tip (its frame's exposure), when measured has
+   * SBP_MEASURED_TIP_AGE. Appended in stylet 0.17: a firmware of before sends the 66-byte form without it,
+   * which sbp_read_state reads as 0 with that bit cleared. */
+  uint32_t tip_age_us;
 } sbp_state;
 
 typedef struct {

@@ -47,7 +47,7 @@ sbp_state sampleState() {
   s.tension_mN[0] = 7000;
   s.tension_mN[1] = -3;
   s.tension_mN[2] = 2147483647;
-  s.measured = SBP_MEASURED_TIP | SBP_MEASURED_FORCE;
+  s.measured = SBP_MEASURED_TIP | SBP_MEASURED_FORCE | SBP_MEASURED_TIP_AGE;
   s.tip_direction_ppm[0] = -1000000;
   s.tip_direction_ppm[1] = 123456;
   s.tip_direction_ppm[2] = 2147483647;
@@ -58,6 +58,7 @@ sbp_state sampleState() {
   s.faults = SBP_FAULT_WATCHDOG | SBP_FAULT_MOTOR_STALL;
   s.enabled = 1;
   s.applied_command_sequence = 4321;
+  s.tip_age_us = 4000000001u;
   return s;
 }
 
@@ -84,11 +85,24 @@ TEST(BenchProtocol, EveryMessageRoundTrips) {
     EXPECT_EQ(back.tip_um[i], state.tip_um[i]);
     EXPECT_EQ(back.tip_direction_ppm[i], state.tip_direction_ppm[i]);
   }
-  EXPECT_EQ(back.measured, SBP_MEASURED_TIP | SBP_MEASURED_FORCE);
+  EXPECT_EQ(back.measured, SBP_MEASURED_TIP | SBP_MEASURED_FORCE | SBP_MEASURED_TIP_AGE);
   EXPECT_EQ(back.insertion_force_mN, state.insertion_force_mN);
   EXPECT_EQ(back.faults, state.faults);
   EXPECT_EQ(back.enabled, 1);
   EXPECT_EQ(back.applied_command_sequence, state.applied_command_sequence);
+  EXPECT_EQ(back.tip_age_us, 4000000001u);
+  // A firmware of before the tip's age sends 66 bytes: read, the age not said (its bit cleared, whatever
+  // the byte held), every other field as sent.
+  sbp_frame state_short_form = frame;
+  state_short_form.length = 66;
+  sbp_state state_short_back{};
+  state_short_back.tip_age_us = 1;
+  ASSERT_EQ(sbp_read_state(&decodeAll(bytesOf(state_short_form)).frames.at(0), &state_short_back), 0);
+  EXPECT_EQ(state_short_back.tip_age_us, 0u);
+  EXPECT_EQ(state_short_back.measured, SBP_MEASURED_TIP | SBP_MEASURED_FORCE);
+  EXPECT_EQ(state_short_back.applied_command_sequence, state.applied_command_sequence);
+  state_short_form.length = 68;  // neither form
+  EXPECT_EQ(sbp_read_state(&decodeAll(bytesOf(state_short_form)).frames.at(0), &state_short_back), -1);
 
   const sbp_command command{-1000, {0, 3500, 7000}, 123456789012ull};
   sbp_make_command(&frame, 65535, &command);

@@ -17,7 +17,7 @@ SensorReading GaussianTipSensor::observe(const Measurement& truth, const PlantSh
   Measurement seen = truth;
   const double since_dropout_s = time_s - settings_.dropout_start_s;
   if (since_dropout_s >= 0.0 && since_dropout_s < settings_.dropout_duration_s)
-    return {seen, 0.0, false, "dropout", false, truth.tip_position_mm};
+    return {seen, truth.tip_age_s, false, "dropout", false, truth.tip_position_mm};
   if (settings_.position_noise_std_mm > 0.0) {
     for (int i = 0; i < 3; ++i)
       seen.tip_position_mm(i) += settings_.position_noise_std_mm * normal_(generator_);
@@ -27,7 +27,7 @@ SensorReading GaussianTipSensor::observe(const Measurement& truth, const PlantSh
       seen.tip_direction(i) += settings_.direction_noise_std_rad * normal_(generator_);
     seen.tip_direction.normalize();
   }
-  return {seen, 0.0, true, "gaussian", true, truth.tip_position_mm};
+  return {seen, truth.tip_age_s, true, "gaussian", true, truth.tip_position_mm};
 }
 
 }  // namespace stylet

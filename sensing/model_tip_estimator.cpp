@@ -37,6 +37,7 @@ void ModelTipEstimator::reset() {
   sensor_->reset();
   commands_.clear();
   estimate_.reset();
+  last_acquired_s_.reset();
 }
 
 void ModelTipEstimator::commandApplied(const Command& command, double time_s) {
@@ -100,13 +101,20 @@ void ModelTipEstimator::update(const Measurement& reading, double acquired_s) {
 
 SensorReading ModelTipEstimator::observe(const Measurement& truth, const PlantShape& shape, double time_s) {
   SensorReading reading = sensor_->observe(truth, shape, time_s);
-  if (reading.valid && reading.fresh)
-    update(reading.measurement, time_s - reading.latency_s - settings_.added_latency_s);
+  const double acquired_s = time_s - reading.latency_s - settings_.added_latency_s;
+  // A device repeats its latest tip in every state until the tracker's next frame: a reading acquired no
+  // later than the last one used is that frame again, not a new measurement.
+  const bool repeated = last_acquired_s_ && acquired_s <= *last_acquired_s_ + 1e-6;
+  if (reading.valid && reading.fresh && !repeated) {
+    update(reading.measurement, acquired_s);
+    last_acquired_s_ = acquired_s;
+  }
   if (!reading.valid || !estimate_) return reading;
   const TipState now = propagate(estimate_->state, estimate_->time_s, time_s);
   reading.measurement.tip_position_mm = tipPosition(now);
   reading.measurement.tip_direction = tipDirection(now).normalized();
   reading.latency_s = 0.0;  // an estimate of the tip now
+  reading.measurement.tip_age_s = 0.0;
   if (reading.acquired_truth_mm) reading.acquired_truth_mm = truth.tip_position_mm;
   return reading;
 }

@@ -85,6 +85,7 @@ class ModelTipEstimator final : public TipSensor {
   TipEstimatorSettings settings_;
   std::vector<HeldCommand> commands_;  ///< oldest first, back to the estimate's time
   std::optional<Estimate> estimate_;
+  std::optional<double> last_acquired_s_;  ///< when the last reading used was acquired
 };
 
 }  // namespace stylet

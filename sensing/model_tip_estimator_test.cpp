@@ -23,7 +23,7 @@ class DelayedTruthSensor final : public TipSensor {
         fresh_every_(fresh_every) {}
   void reset() override {
     past_.clear();
-    calls_ = 0;
+    calls_ = held_steps_ = 0;
     generator_.seed(3);
   }
   SensorReading observe(const Measurement& truth, const PlantShape&, double) override {
@@ -37,11 +37,19 @@ class DelayedTruthSensor final : public TipSensor {
     }
     reading.measurement = last_;
     reading.latency_s = reported_latency_s_;
+    if (reading.fresh) {
+      held_steps_ = 0;
+    } else if (repeats_as_device_does) {
+      // As a bench does: its latest tip in every state, marked new, older by the time since it came.
+      reading.fresh = true;
+      reading.latency_s += ++held_steps_ * kStepS;
+    }
     reading.acquired_truth_mm = past_.front().tip_position_mm;
     reading.valid = valid;
     return reading;
   }
   bool valid = true;
+  bool repeats_as_device_does = false;
 
  private:
   int delay_steps_;
@@ -49,7 +57,7 @@ class DelayedTruthSensor final : public TipSensor {
   int fresh_every_;
   std::deque<Measurement> past_;
   Measurement last_;
-  int calls_ = 0;
+  int calls_ = 0, held_steps_ = 0;
   std::mt19937_64 generator_{3};
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
@@ -129,6 +137,20 @@ TEST(ModelTipEstimator, AHeldReadingGivesThePredictionAndAnInvalidOneStaysInvali
   EXPECT_TRUE(lossy.observe(truth, PlantShape{}, 0.0).valid);
   sensor->valid = false;
   EXPECT_FALSE(lossy.observe(truth, PlantShape{}, kStepS).valid);
+}
+
+TEST(ModelTipEstimator, AFrameRepeatedWithItsGrowingAgeIsUsedOnce) {
+  // A noisy reading every third step. Marked held, or repeated as new with its age growing (a bench's
+  // STATEs between tracker frames): the same estimates, since the repeats carry the same acquisition time.
+  ModelTipEstimator held(std::make_unique<DelayedTruthSensor>(1, kStepS, 0.03, 3), modelEstimator());
+  auto inner = std::make_unique<DelayedTruthSensor>(1, kStepS, 0.03, 3);
+  inner->repeats_as_device_does = true;
+  ModelTipEstimator repeated(std::move(inner), modelEstimator());
+  const std::vector<double> from_held = estimateErrors(held, 90),
+                            from_repeated = estimateErrors(repeated, 90);
+  ASSERT_EQ(from_held.size(), from_repeated.size());
+  for (std::size_t k = 0; k < from_held.size(); ++k) EXPECT_NEAR(from_repeated[k], from_held[k], 1e-12) << k;
+  EXPECT_GT(rms(from_held, 10), 0.0);  // noise there is, so a second use of a frame would show
 }
 
 TEST(ModelTipEstimator, AfterAResetTheFirstReadingIsTakenAsItIs) {

@@ -13,6 +13,7 @@ void RunMetrics::onStep(const StepRecord& r) {
   ++stats_.rows;
   stats_.final_error_mm = r.error_mm;
   stats_.final_position_mm = t.tip_position_mm;
+  stats_.final_tip_age_s = t.tip_age_s;
   stats_.max_error_mm = std::max(stats_.max_error_mm, r.error_mm);
   squared_error_sum_ += r.error_mm * r.error_mm;
   stats_.rms_error_mm = std::sqrt(squared_error_sum_ / stats_.rows);

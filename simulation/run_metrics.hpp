@@ -33,6 +33,7 @@ struct RunStatistics {
   int rows = 0;
   double final_error_mm = 0.0, max_error_mm = 0.0, rms_error_mm = 0.0, max_tension_N = 0.0;
   Eigen::Vector3d final_position_mm = Eigen::Vector3d::Zero();
+  double final_tip_age_s = 0.0;  ///< how old the plant said its final tip was (a tracker's latency; 0: none)
   std::vector<double> solve_times_us;
   std::map<std::string, int> solver_status_counts;
   int solver_failures = 0, unreachable_steps = 0, clamped_steps = 0;

@@ -18,6 +18,8 @@ struct Measurement {
   std::uint64_t applied_command_sequence = 0;  ///< the last command the plant applied
   Eigen::Vector3d tip_position_mm = Eigen::Vector3d::Zero();
   Eigen::Vector3d tip_direction = Eigen::Vector3d::UnitZ();
+  double tip_age_s =
+      0.0;  ///< how long before time_s the tip was acquired (a tracker's latency; 0: at time_s)
   double stage_position_mm = 0.0;
   Eigen::Vector3d tendon_tensions_N = Eigen::Vector3d::Zero();
   bool has_tendon_tensions = false;

@@ -12,15 +12,19 @@ foreach(variant_name IN ITEMS "0;valid" "1;no_entry" "2;abi3" "3;bad_size" "4;na
 endforeach()
 
 # An older and a newer ABI 4 header, derived from the real one: the older lacks the driver's optional
-# members (the 4.0 minimum), the newer appends members to the driver table, the measurement and the command.
+# members and the measurement's tip age (the 4.0 minimum), the newer appends members to the driver table, the measurement and the command.
 file(READ ${PROJECT_SOURCE_DIR}/plugins/include/stylet/plugin_api.h api_header)
 string(REGEX REPLACE "  /\\* Optional: the plant's shape[^}]*} stylet_driver_api;" "} stylet_driver_api;"
        older_header "${api_header}")
+# (and the measurement of before 4.6, without the tip's age)
+string(REGEX REPLACE "  /\\* Added in 4.6 \\(STYLET_MEASURED_TIP_AGE\\)[^;]*tip_age_s;\n" ""
+       older_header "${older_header}")
+string(FIND "${older_header}" "tip_age_s;" older_has_tip_age)
 string(REPLACE "} stylet_driver_api;" "  stylet_status (*future_call)(void* instance);\n} stylet_driver_api;"
        newer_header "${api_header}")
 string(REPLACE "} stylet_measurement;" "  double future_quality;\n} stylet_measurement;" newer_header "${newer_header}")
 string(REPLACE "} stylet_command;" "  double future_limit;\n} stylet_command;" newer_header "${newer_header}")
-if(older_header STREQUAL api_header OR newer_header STREQUAL api_header)
+if(older_header STREQUAL api_header OR newer_header STREQUAL api_header OR NOT older_has_tip_age EQUAL -1)
   message(FATAL_ERROR "tests/CMakeLists.txt: could not derive the older/newer ABI headers")
 endif()
 foreach(age IN ITEMS older newer)

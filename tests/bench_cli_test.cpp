@@ -192,6 +192,11 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
     }
     EXPECT_LT(distance, 1.0);
   }
+  // The tracker's tip comes with its age (protocol STATE tip_age_us): its 33 ms latency plus up to a frame
+  // (30 Hz) and a STATE period (5 ms) since; the simulated plant's tip is current.
+  EXPECT_GE(b["final_tip_age_s"].get<double>(), 0.033 - 1e-6);
+  EXPECT_LE(b["final_tip_age_s"].get<double>(), 0.033 + 1.0 / 30.0 + 0.005 + 1e-6);
+  EXPECT_EQ(d["final_tip_age_s"].get<double>(), 0.0);
   // Paced by the device's clock: real time, jitter measured, no command applied twice.
   EXPECT_EQ(b["realtime"]["pacing"], "device");
   EXPECT_GE(b["wall_time_s"].get<double>(), 0.95 * b["simulated_time_s"].get<double>());
@@ -211,6 +216,7 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
                 (kRealTimeBuild ? " --max-difference-mm 1" : ""));
   EXPECT_EQ(compared.exit_code, 0) << compared.output;
   EXPECT_NE(compared.output.find(" yes "), std::string::npos) << compared.output;
+  EXPECT_NE(compared.output.find("tracked - sim then"), std::string::npos) << compared.output;
   fs::remove(dir / "bench" / "emulator.csv");
   const auto missing =
       runStylet("bench-compare " + (dir / "bench").string() + " " + (dir / "direct").string());

@@ -199,6 +199,8 @@ TEST(PluginAbi, DriversBuiltAgainstAnOlderAndANewerHeaderRunTheLoop) {
     EXPECT_GT(observer.last.truth.tip_position_mm.z(), 20.0) << age;  // it inserted
     EXPECT_EQ(observer.last.truth.applied_command_sequence, 40u)
         << age << ": every command applied once, in order";
+    // The tip's age (4.6) crosses from the newer driver; the older one has no such member: age 0.
+    EXPECT_EQ(observer.last.truth.tip_age_s, age == "newer" ? 0.025 : 0.0) << age;
     PlantShape shape;
     EXPECT_FALSE(plant->readShape(shape)) << age << ": neither has a shape function";
   }

@@ -56,6 +56,22 @@ Eigen::Vector3d trueTipAt(const fs::path& csv, double time_s) {
   return tip;
 }
 
+// The simulated run's true tip at time_s after its first step, between its logged steps by linear
+// interpolation (a 50 ms step at 20 mm/s is 1 mm of a curve whose radius is tens of mm: the chord is within
+// a micrometre of it).
+Eigen::Vector3d simulatedTipAt(const std::vector<LoggedStep>& steps, const fs::path& run, double time_s) {
+  if (steps.empty()) throw CommandInputError((run / "log.csv").string() + ": no steps");
+  const double t = steps.front().time_s + time_s;
+  if (t <= steps.front().time_s) return steps.front().tip_mm;
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    if (steps[i].time_s < t) continue;
+    const double span = steps[i].time_s - steps[i - 1].time_s;
+    const double w = span > 0.0 ? (t - steps[i - 1].time_s) / span : 1.0;
+    return (1.0 - w) * steps[i - 1].tip_mm + w * steps[i].tip_mm;
+  }
+  return steps.back().tip_mm;
+}
+
 // The first place two YAML trees differ ("reference.target_mm[1]: 10 vs -10"), or nothing.
 std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node& b,
                                            const std::string& path) {
@@ -115,8 +131,9 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
     return kExitBadInput;
   }
   int code = kExitOk;
-  std::printf("%-26s %-9s %14s %14s %18s %18s %11s %7s\n", "bench run", "same .so", "bench err mm",
-              "sim err mm", "tracked tip - sim", "true tip - sim mm", "jitter p99", "misses");
+  std::printf("%-26s %-9s %14s %14s %18s %18s %18s %11s %7s\n", "bench run", "same .so", "bench err mm",
+              "sim err mm", "tracked tip - sim", "tracked - sim then", "true tip - sim mm", "jitter p99",
+              "misses");
   try {
     for (std::size_t i = 0; i < options.run_folders.size(); i += 2) {
       const fs::path bench = options.run_folders[i], sim = options.run_folders[i + 1];
@@ -126,6 +143,12 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
       if (steps.empty()) throw CommandInputError((bench / "log.csv").string() + ": no steps");
       const Eigen::Vector3d sim_tip = position(s, sim);
       const double tracked = (position(b, bench) - sim_tip).norm();
+      // The tracker's tip against the simulated one when the tracker acquired it (a bench of before 0.17
+      // does not say how old its tip is: then as at the last step).
+      const double tip_age_s = b.value("final_tip_age_s", 0.0);
+      const double run_s = b.at("steps_planned").get<double>() * b.at("sample_time_s").get<double>();
+      const double tracked_then =
+          (position(b, bench) - simulatedTipAt(readRunLog(sim / "log.csv"), sim, run_s - tip_age_s)).norm();
       const double truth = (trueTipAt(bench / "emulator.csv", steps.back().time_s) - sim_tip).norm();
       const bool same =
           b.value("plugins_sha256", nlohmann::json::object()).value("controller", nlohmann::json()) ==
@@ -133,9 +156,10 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
           !b["plugins_sha256"]["controller"].is_null();
       const auto& rt = b.value("realtime", nlohmann::json::object());
       const double jitter = rt.contains("loop_jitter_ms") ? rt["loop_jitter_ms"].value("p99", NAN) : NAN;
-      std::printf("%-26s %-9s %14.3f %14.3f %18.3f %18.3f %8.3f ms %7d\n", bench.filename().string().c_str(),
-                  same ? "yes" : "NO", b.value("final_error_mm", NAN), s.value("final_error_mm", NAN),
-                  tracked, truth, jitter, rt.value("deadline_misses", 0));
+      std::printf("%-26s %-9s %14.3f %14.3f %18.3f %18.3f %18.3f %8.3f ms %7d\n",
+                  bench.filename().string().c_str(), same ? "yes" : "NO", b.value("final_error_mm", NAN),
+                  s.value("final_error_mm", NAN), tracked, tracked_then, truth, jitter,
+                  rt.value("deadline_misses", 0));
       if (!same || (options.max_difference_mm > 0.0 && !(truth <= options.max_difference_mm)))
         code = kExitRunStopped;
     }

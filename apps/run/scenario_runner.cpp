@@ -159,6 +159,7 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
       {"max_error_mm", s.openLoop() ? json() : json(st.max_error_mm)},
       {"rms_error_mm", s.openLoop() ? json() : json(st.rms_error_mm)},
       {"final_position_mm", {st.final_position_mm.x(), st.final_position_mm.y(), st.final_position_mm.z()}},
+      {"final_tip_age_s", st.final_tip_age_s},
       {"max_tension_N", st.max_tension_N},
       {"solve_time_us",
        {{"median", r.median_solve_us}, {"p99", r.p99_solve_us}, {"max", percentile(st.solve_times_us, 1.0)}}},

@@ -87,8 +87,10 @@ class BenchDriver final : public sdk::Driver {
                 "STATE without a new counter this long (a hung device) is a device failure.")
         .above(0)
         .atMost(10);
-    keys.number("max_tip_age_s", "s", "0.5",
-                "The bench tracker's tip older than this (lost, or never seen) is a device failure.")
+    keys.number(
+            "max_tip_age_s", "s", "0.5",
+            "The bench tracker's tip older than this (its latency as the device reports it, plus the time "
+            "since it last came; lost, or never seen) is a device failure.")
         .above(0)
         .atMost(60);
     keys.boolean(
@@ -179,18 +181,25 @@ class BenchDriver final : public sdk::Driver {
       last_tip_ = st;
       last_tip_device_s_ = m.time_s;
     }
+    // The tip's age: what the device says of its acquisition (a firmware of before says nothing: as old as
+    // the STATE that carried it), plus the time since that STATE.
+    double tip_age_s = 0.0;
     if (last_tip_) {
-      m.valid_fields |= STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION;
+      m.valid_fields |=
+          STYLET_MEASURED_TIP_POSITION | STYLET_MEASURED_TIP_DIRECTION | STYLET_MEASURED_TIP_AGE;
       for (int i = 0; i < 3; ++i) {
         m.tip_position_mm[i] = 1e-3 * last_tip_->tip_um[i];
         m.tip_direction[i] = 1e-6 * last_tip_->tip_direction_ppm[i];
       }
+      tip_age_s = m.time_s - last_tip_device_s_ +
+                  ((last_tip_->measured & SBP_MEASURED_TIP_AGE) != 0 ? 1e-6 * last_tip_->tip_age_us : 0.0);
+      m.tip_age_s = tip_age_s;
     }
     if (st.measured & SBP_MEASURED_FORCE) {
       m.valid_fields |= STYLET_MEASURED_INSERTION_FORCE;
       m.insertion_force_N = 1e-3 * st.insertion_force_mN;
     }
-    if (!last_tip_ || m.time_s - last_tip_device_s_ > s_.max_tip_age_s)
+    if (!last_tip_ || tip_age_s > s_.max_tip_age_s)
       throw Error(STYLET_DEVICE_FAILURE,
                   "read_measurement: the bench tracker has not reported the tip for more "
                   "than max_tip_age_s = " +

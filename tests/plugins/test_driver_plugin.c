@@ -59,6 +59,8 @@ static stylet_status readMeasurement(void* i, stylet_measurement* m) {
 #ifdef STYLET_TEST_NEWER_HEADER
   /* A member the host may not have: written only when the host's struct holds it (rule 4). */
   if (STYLET_HAS_MEMBER(m, stylet_measurement, future_quality)) m->future_quality = 1.0;
+  m->valid_fields |= STYLET_MEASURED_TIP_AGE; /* a tracker's latency (4.6) */
+  m->tip_age_s = 0.025;
 #endif
   return STYLET_OK;
 }

@@ -25,7 +25,7 @@
  *     4.x header loads in every 4.x host; each side finds what the other lacks by struct_size. 4.1: the
  *     driver's device_limits. 4.2: stylet_config.value_size. 4.3: the driver's applied_inputs. 4.4: the
  *     controller's set_limits and command_sent; stylet_device_limits.max_tension_rate_N_per_s. 4.5: the
- *     controller's set_obstacles (organs at risk).
+ *     controller's set_obstacles (organs at risk). 4.6: stylet_measurement.tip_age_s (a tracker's latency).
  *
  * Units: mm, s, rad, N. Time in measurements and commands is the driver's (device) clock.
  */
@@ -40,7 +40,7 @@ extern "C" {
 #endif
 
 #define STYLET_PLUGIN_ABI_VERSION 4u
-#define STYLET_PLUGIN_API_VERSION_MINOR 5u
+#define STYLET_PLUGIN_API_VERSION_MINOR 6u
 #define STYLET_EXPORT __attribute__((visibility("default")))
 
 /* True when the struct at ptr (with its struct_size) holds `member` of `type` whole. */
@@ -123,7 +123,8 @@ enum {
   STYLET_MEASURED_STAGE_POSITION = 1u << 2,
   STYLET_MEASURED_TENDON_TENSIONS = 1u << 3,
   STYLET_MEASURED_INSERTION_FORCE = 1u << 4,
-  STYLET_MEASURED_HOST_TIME = 1u << 5
+  STYLET_MEASURED_HOST_TIME = 1u << 5,
+  STYLET_MEASURED_TIP_AGE = 1u << 6 /* added in 4.6 */
 };
 
 typedef struct stylet_measurement {
@@ -138,6 +139,9 @@ typedef struct stylet_measurement {
   double insertion_force_N;          /* axial force the stage pushes the stylet with */
   uint64_t sequence;                 /* counts measurements from 1; repeats mean stale data */
   uint64_t applied_command_sequence; /* the last command the device applied; 0 for none */
+  /* Added in 4.6 (STYLET_MEASURED_TIP_AGE): how long before time_s the tip position and direction were
+   * acquired, e.g. a tracker's latency plus its frame's age. Without the bit: acquired at time_s. */
+  double tip_age_s;
 } stylet_measurement;
 
 /* A command carries both representations; a plant uses the one its configuration names. */
