@@ -221,6 +221,7 @@ void bindStepping(py::module_& m) {
       .def_readonly("sequence", &Measurement::sequence)
       .def_readonly("tip_mm", &Measurement::tip_position_mm)
       .def_readonly("direction", &Measurement::tip_direction)
+      .def_readonly("tip_age_s", &Measurement::tip_age_s)
       .def_readonly("stage_mm", &Measurement::stage_position_mm)
       .def_property_readonly("tensions_N",
                              [](const Measurement& x) -> std::optional<Eigen::Vector3d> {

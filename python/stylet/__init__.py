@@ -260,8 +260,9 @@ def load_run(folder: str) -> Run:
 
 class Observation:
     """What the plant reports after a step (the host's Measurement): ``tip_mm`` and ``direction`` (unit),
-    ``time_s`` (the plant's clock), ``stage_mm``, ``tensions_N`` (measured, or None), ``insertion_force_N``
-    (or None). Make one yourself to call a controller on a state of your own."""
+    ``time_s`` (the plant's clock), ``tip_age_s`` (how long before ``time_s`` the tip was acquired: a bench
+    tracker's latency; 0 for a simulator), ``stage_mm``, ``tensions_N`` (measured, or None),
+    ``insertion_force_N`` (or None). Make one yourself to call a controller on a state of your own."""
 
     def __init__(self, tip_mm=(0.0, 0.0, 0.0), direction=(0.0, 0.0, 1.0), time_s: float = 0.0,
                  stage_mm: float = 0.0, tensions_N=None, _core=None):
@@ -272,6 +273,8 @@ class Observation:
     tip_mm = property(lambda self: self._core.tip_mm, doc="Tip position [mm].")
     direction = property(lambda self: self._core.direction, doc="Tip direction (unit vector).")
     time_s = property(lambda self: self._core.time_s, doc="The plant's clock [s].")
+    tip_age_s = property(lambda self: self._core.tip_age_s,
+                         doc="How long before time_s the tip was acquired [s] (a tracker's latency; 0: at time_s).")
     stage_mm = property(lambda self: self._core.stage_mm, doc="Insertion stage position [mm].")
     tensions_N = property(lambda self: self._core.tensions_N, doc="Measured tendon tensions [N], or None.")
     insertion_force_N = property(lambda self: self._core.insertion_force_N,

@@ -57,6 +57,7 @@ class Observation:
     tip_mm: np.ndarray  # read-only
     direction: np.ndarray  # read-only
     time_s: float  # read-only
+    tip_age_s: float  # read-only
     stage_mm: float  # read-only
     tensions_N: Optional[np.ndarray]  # read-only
     insertion_force_N: Optional[float]  # read-only

@@ -72,6 +72,7 @@ def test_the_geometric_plant_takes_virtual_inputs_and_gives_the_reference():
     with stylet.Simulation(scenario) as sim:
         first = sim.reset()
         assert np.allclose(first.tip_mm, 0.0) and np.allclose(first.direction, [0, 0, 1])
+        assert first.tip_age_s == 0.0  # a simulator's tip is current
         preview = sim.reference_preview(controller)
         assert preview.shape == (3, 6)
         assert np.allclose(preview[:, 1], sim.reference(0.05))
