@@ -224,6 +224,54 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
   EXPECT_NE(missing.output.find("emulator.csv: cannot be read"), std::string::npos) << missing.output;
 }
 
+// The tracker's last tip is compared with the simulated tip of the moment the tracker acquired it (the run's
+// end less the tip's age), between the simulated run's logged steps; the column before compares it with the
+// simulated tip at the end. A bench run made of a simulated one: its final tip is the simulated tip of 1.5
+// steps before the end, 75 ms old.
+TEST(BenchCompare, TheTrackedTipIsComparedWithTheSimulatedOneWhenTheTrackerAcquiredIt) {
+  const fs::path dir = freshDir("bench_compare_tip_age", true);
+  const auto r = runStylet(
+      "run scenarios/multibody/closed_loop_moving_target.yaml --set duration_s=0.5 --set outputs.plots=false "
+      "--out " +
+      (dir / "sim").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  fs::copy(dir / "sim", dir / "bench");
+  std::vector<std::vector<double>> tips;  // x, y, z of each logged step
+  std::ifstream log(dir / "sim" / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  while (std::getline(log, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    std::vector<double> row;
+    for (int column = 0; column < 5 && std::getline(cells, cell, ','); ++column)
+      row.push_back(std::stod(cell));
+    tips.push_back({row[2], row[3], row[4]});
+  }
+  ASSERT_EQ(tips.size(), 11u);
+  std::vector<double> tracked(3), end = tips.back();
+  for (int i = 0; i < 3; ++i) tracked[static_cast<std::size_t>(i)] = 0.5 * (tips[8][i] + tips[9][i]);
+  nlohmann::json bench = summary(dir / "bench");
+  bench["final_tip_age_s"] = 0.075;
+  bench["final_position_mm"] = tracked;
+  std::ofstream(dir / "bench" / "summary.json") << bench.dump(2);
+  std::ofstream(dir / "bench" / "emulator.csv")
+      << "t,1,2,3,4,5,6,7,8,9,10,11,x,y,z\n"
+      << "0.5,0,0,0,0,0,0,0,0,0,0,0," << end[0] << ',' << end[1] << ',' << end[2] << "\n";
+  const auto compared = runStylet("bench-compare " + (dir / "bench").string() + " " + (dir / "sim").string());
+  ASSERT_EQ(compared.exit_code, 0) << compared.output;
+  std::stringstream row(compared.output.substr(compared.output.find("\nbench ") + 1));
+  std::string name, same;
+  double bench_error = 0, sim_error = 0, tracked_minus_sim = 0, tracked_then = 0, true_minus_sim = 0;
+  row >> name >> same >> bench_error >> sim_error >> tracked_minus_sim >> tracked_then >> true_minus_sim;
+  EXPECT_EQ(name, "bench") << compared.output;
+  const double trailing = std::hypot(end[0] - tracked[0], end[1] - tracked[1], end[2] - tracked[2]);
+  EXPECT_GT(trailing, 1.0);  // 75 ms at 20 mm/s
+  EXPECT_NEAR(tracked_minus_sim, trailing, 0.001) << compared.output;
+  EXPECT_LT(tracked_then, 0.001) << compared.output;
+  EXPECT_LT(true_minus_sim, 0.001) << compared.output;
+}
+
 struct FaultCase {
   const char* name;
   const char* fault;
