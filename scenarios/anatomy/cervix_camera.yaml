@@ -27,6 +27,10 @@ sensor:
   camera_file: ../camera/calibrated/bench_cameras.yaml
   frame_rate_hz: 30
   latency_frames: 1
+# The controller is given the tip estimator's output: the camera's readings filtered through the model and
+# the commands applied, their latency taken out (docs/sensing.md), as in ../camera/closed_loop_moving_target.yaml.
+estimator:
+  type: model
 anatomy:
   needle_radius_mm: 0.75
   target_mm: [6, 4, 150]
