@@ -198,6 +198,7 @@ struct BenchEmulator::Impl {
     const FaultEvent* overshoot = active(FaultKind::tension_overshoot);
     actuators.setTensionGain(overshoot != nullptr ? overshoot->value : 1.0);
     actuators.stallMotor(active(FaultKind::motor_stall) != nullptr);
+    actuators.loseTracker(active(FaultKind::tracker_lost) != nullptr);
   }
   void logRow(const ActuatorTruth& t) {
     if (log == nullptr) return;

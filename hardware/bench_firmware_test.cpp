@@ -212,6 +212,26 @@ TEST_F(FirmwareTest, ALateTickKeepsTheStateGridsPhase) {
   EXPECT_EQ(lastState().device_time_us, 15'000u);
 }
 
+// STATE says how old its tip is, from the slot it is stamped with, on the clock as it runs: a clock fault
+// moves the STATE's time, not the age.
+TEST_F(FirmwareTest, TheStateSaysHowLongAgoTheTrackerAcquiredItsTip) {
+  actuators.readings.measured = SBP_MEASURED_TIP | SBP_MEASURED_TIP_AGE;
+  actuators.readings.tip_acquired_us = 3'000;
+  firmware.tick(0);
+  EXPECT_EQ(lastState().tip_age_us, 0u);  // acquired after the slot: no negative age
+  firmware.tick(12'000);                  // the 10 ms slot, sent late
+  EXPECT_EQ(lastState().tip_age_us, 7'000u);
+  EXPECT_EQ(lastState().measured, SBP_MEASURED_TIP | SBP_MEASURED_TIP_AGE);
+  firmware.distortClock(false, 1'000'000);
+  firmware.tick(15'000);
+  EXPECT_EQ(lastState().device_time_us, 1'015'000u);
+  EXPECT_EQ(lastState().tip_age_us, 12'000u);
+  actuators.readings.measured = SBP_MEASURED_TIP;  // an actuator side that does not know: no age said
+  firmware.tick(20'000);
+  EXPECT_EQ(lastState().tip_age_us, 0u);
+  EXPECT_EQ(lastState().measured, SBP_MEASURED_TIP);
+}
+
 TEST_F(FirmwareTest, ANewSessionWhileEnabledStopsTheActuators) {
   request(SBP_ENABLE, 0);
   command(3000, 10, 90'000, 2);

@@ -36,6 +36,8 @@ void EmulatedActuators::setTensionGain(double gain) { tension_gain_ = gain; }
 
 void EmulatedActuators::stallMotor(bool stalled) { motor_stalled_ = stalled; }
 
+void EmulatedActuators::loseTracker(bool lost) { tracker_lost_ = lost; }
+
 void EmulatedActuators::step(double dt_s) {
   plant_.writeCommand(beginStep(dt_s));
   plant_.advance(dt_s);
@@ -82,9 +84,11 @@ void EmulatedActuators::finishStep(const Measurement& plant_after) {
   plant_time_s_ = last_.time_s;
   for (int i = 0; i < 3; ++i) t.tip_mm[i] = last_.tip_position_mm(i);
 
-  // The tracker: a frame every 1/rate, reported after the latency.
-  if (dynamics_.tip_rate_hz > 0.0 && t.time_s + 1e-9 >= next_tip_s_) {
-    next_tip_s_ += 1.0 / dynamics_.tip_rate_hz;
+  // The tracker: a frame every 1/rate, reported after the latency; while it has lost the tip, its frames
+  // hold none (the schedule goes on, so a found tip comes at the rate again, not in a burst).
+  const bool frame_due = dynamics_.tip_rate_hz > 0.0 && t.time_s + 1e-9 >= next_tip_s_;
+  if (frame_due) next_tip_s_ += 1.0 / dynamics_.tip_rate_hz;
+  if (frame_due && !tracker_lost_) {
     TipSample sample{};
     sample.acquired_s = t.time_s;
     sample.ready_s = t.time_s + dynamics_.tip_latency_s;

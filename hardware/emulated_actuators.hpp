@@ -60,6 +60,7 @@ class EmulatedActuators final : public BenchActuators {
   void stickLoadCell(int tendon, bool stuck);  ///< the reading holds while the tension changes
   void setTensionGain(double gain);  ///< the tension loop settles at gain x setpoint (overshoot > 1)
   void stallMotor(bool stalled);
+  void loseTracker(bool lost);  ///< no new frames: the last tip stays, growing older
 
  private:
   PlantDriver& plant_;
@@ -69,7 +70,7 @@ class EmulatedActuators final : public BenchActuators {
   ActuatorSetpoint setpoint_;
   ActuatorTruth truth_;
   double tension_gain_ = 1.0, stalled_for_s_ = 0.0, plant_time_s_ = 0.0;
-  bool motor_stalled_ = false, stall_detected_ = false;
+  bool motor_stalled_ = false, stall_detected_ = false, tracker_lost_ = false;
   bool stuck_[3] = {false, false, false};
   std::int32_t stuck_reading_mN_[3] = {0, 0, 0};
   std::uint64_t plant_sequence_ = 0;

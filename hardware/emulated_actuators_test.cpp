@@ -138,11 +138,34 @@ TEST(EmulatedActuators, TheTipIsReportedAtTheTrackersRateAfterItsLatency) {
   a.step(1e-3);  // 31 ms: the frame taken at 1 ms arrives
   ActuatorReadings r = a.read();
   ASSERT_NE(r.measured & SBP_MEASURED_TIP, 0);
-  EXPECT_EQ(r.tip_um[2], 10);                 // the tip at 1 ms, not now
+  EXPECT_EQ(r.tip_um[2], 10);  // the tip at 1 ms, not now
+  EXPECT_NE(r.measured & SBP_MEASURED_TIP_AGE, 0);
+  EXPECT_EQ(r.tip_acquired_us, 1000u);        // and when it was taken
   for (int i = 0; i < 59; ++i) a.step(1e-3);  // 90 ms: the frame taken at 50 ms arrived at 80 ms
   r = a.read();
   EXPECT_EQ(r.tip_um[2], 500);
+  EXPECT_EQ(r.tip_acquired_us, 50'000u);
   EXPECT_EQ(r.tip_direction_ppm[2], 1000000);
+}
+
+TEST(EmulatedActuators, ALostTrackerKeepsItsLastTipAndFindsTheTipAgainAtItsRate) {
+  StagePlant plant;
+  ActuatorDynamics d = quiet();
+  d.tip_rate_hz = 20.0;
+  d.tip_latency_s = 0.03;
+  EmulatedActuators a(plant, d);
+  a.apply(tensions(0, 10000));
+  for (int i = 0; i < 90; ++i) a.step(1e-3);  // 90 ms: the frame of 50 ms
+  a.loseTracker(true);
+  for (int i = 0; i < 300; ++i) a.step(1e-3);  // 390 ms: the frames of 100 to 350 ms never come
+  ActuatorReadings r = a.read();
+  EXPECT_EQ(r.tip_acquired_us, 50'000u);
+  EXPECT_EQ(r.tip_um[2], 500);
+  a.loseTracker(false);
+  for (int i = 0; i < 60; ++i) a.step(1e-3);  // 450 ms: the frame of 400 ms arrived at 430 ms
+  r = a.read();
+  EXPECT_EQ(r.tip_acquired_us, 400'000u);
+  EXPECT_EQ(r.tip_um[2], 4000);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ constexpr KindInfo kKinds[] = {
     {FaultKind::tension_stuck, "tension_stuck", 1, 1, 3},
     {FaultKind::tension_overshoot, "tension_overshoot", 1.5, 0, 10},
     {FaultKind::motor_stall, "motor_stall", 0, 0, 0},
+    {FaultKind::tracker_lost, "tracker_lost", 0, 0, 0},
     {FaultKind::die, "die", 0, 0, 0},
 };
 

@@ -15,6 +15,7 @@
 ///   tension_stuck     load cell VALUE (tendon 1-3, default 1) holds its reading
 ///   tension_overshoot the tension loop settles at VALUE x the setpoint (default 1.5)
 ///   motor_stall       the stage motor stops moving
+///   tracker_lost      the tracker sees no tip: STATE carries its last one, older each time
 ///   die               the emulator process exits at once, releasing nothing
 
 #include <cstdint>
@@ -38,6 +39,7 @@ enum class FaultKind {
   tension_stuck,
   tension_overshoot,
   motor_stall,
+  tracker_lost,
   die
 };
 

@@ -325,6 +325,7 @@ INSTANTIATE_TEST_SUITE_P(
                       FaultCase{"tension_stuck", "tension_stuck@0:1", "disagree with the commanded", 0.3},
                       FaultCase{"tension_overshoot", "tension_overshoot@0:1.6", "tension limit", 0.3},
                       FaultCase{"motor_stall", "motor_stall@1", "motor stall", 0.1},
+                      FaultCase{"tracker_lost", "tracker_lost@1", "more than max_tip_age_s", 0.5},
                       FaultCase{"die", "die@1", "closed", 0.1}),
     [](const ::testing::TestParamInfo<FaultCase>& param) { return std::string(param.param.name); });
 

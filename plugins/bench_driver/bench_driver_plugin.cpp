@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <stylet/plugin_sdk.hpp>
 
 #include "hardware/bench_host_session.hpp"
@@ -199,11 +200,13 @@ class BenchDriver final : public sdk::Driver {
       m.valid_fields |= STYLET_MEASURED_INSERTION_FORCE;
       m.insertion_force_N = 1e-3 * st.insertion_force_mN;
     }
-    if (!last_tip_ || tip_age_s > s_.max_tip_age_s)
-      throw Error(STYLET_DEVICE_FAILURE,
-                  "read_measurement: the bench tracker has not reported the tip for more "
-                  "than max_tip_age_s = " +
-                      std::to_string(s_.max_tip_age_s) + " s");
+    if (!last_tip_) throw Error(STYLET_DEVICE_FAILURE, "the bench tracker has not reported the tip");
+    if (tip_age_s > s_.max_tip_age_s) {
+      std::ostringstream why;
+      why << "the bench tracker's tip is " << tip_age_s
+          << " s old, more than max_tip_age_s = " << s_.max_tip_age_s << " s (has the tracker lost it?)";
+      throw Error(STYLET_DEVICE_FAILURE, why.str());
+    }
     if (!deadline_device_s_) deadline_device_s_ = m.time_s;  // advance() counts from the first measurement
   }
 
