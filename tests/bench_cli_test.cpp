@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "apps/scenario/plugin_keys.hpp"
+#include "apps/scenario/scenario.hpp"
 #include "hardware/byte_link.hpp"
+#include "plugins/plugin_loader.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/key_range_ends.hpp"
 
@@ -222,6 +224,34 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
       runStylet("bench-compare " + (dir / "bench").string() + " " + (dir / "direct").string());
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("emulator.csv: cannot be read"), std::string::npos) << missing.output;
+}
+
+// The loop paces itself on the device's STATEs. A host that reads late, after the next deadline has passed
+// (a stalled machine: this VM stalls 15-33 ms now and then), must start its next period with the next STATE,
+// not return at once with the one it just read (the run then stopped: "plant clock did not advance").
+TEST(BenchCli, AfterALateReadTheNextPeriodBeginsWithANewerState) {
+  const fs::path dir = freshDir("bench_late_read", true);
+  Emulator emulator(dir / "emulator");
+  const Scenario s = loadScenario(kBench, {"plant.device=" + emulator.device()});
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  plant->configure();
+  plant->activate();
+  plant->readMeasurement();
+  for (int k = 0; k < 4; ++k) {
+    plant->advance(s.sample_time_s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(70));  // past the next 50 ms deadline
+    // Read until every STATE sent meanwhile is in (a read takes what has arrived, a chunk at a time).
+    double late_s = plant->readMeasurement().time_s;
+    for (double again_s = -1.0; again_s != late_s;) {
+      again_s = late_s;
+      late_s = plant->readMeasurement().time_s;
+    }
+    plant->advance(s.sample_time_s);
+    EXPECT_GT(plant->readMeasurement().time_s, late_s) << k;
+  }
+  plant->deactivate();
+  plant->cleanup();
+  emulator.stop();
 }
 
 // The tracker's last tip is compared with the simulated tip of the moment the tracker acquired it (the run's

@@ -208,6 +208,7 @@ class BenchDriver final : public sdk::Driver {
       throw Error(STYLET_DEVICE_FAILURE, why.str());
     }
     if (!deadline_device_s_) deadline_device_s_ = m.time_s;  // advance() counts from the first measurement
+    last_read_device_s_ = m.time_s;
   }
 
   void write(const stylet_command& c) override {
@@ -260,12 +261,14 @@ class BenchDriver final : public sdk::Driver {
     if (!deadline_device_s_) throw Error(STYLET_INVALID_STATE, "advance: no measurement read yet");
     *deadline_device_s_ += duration_s;
     const double half_period = 0.5e-3 * info_.state_period_ms;
+    // A STATE at the deadline, and newer than the one last read: after a late step (a host stalled past the
+    // next deadline) the next period begins with the next STATE, late, not again with the one just read.
     guard("advance", [&] {
       for (;;) {
         session_->pump(0.0002);
         checkHealth();
-        if (1e-6 * double(session_->latestState()->state.device_time_us) >= *deadline_device_s_ - half_period)
-          return 0;
+        const double latest_s = 1e-6 * double(session_->latestState()->state.device_time_us);
+        if (latest_s >= *deadline_device_s_ - half_period && latest_s > last_read_device_s_) return 0;
       }
     });
   }
@@ -336,6 +339,7 @@ class BenchDriver final : public sdk::Driver {
   std::unique_ptr<BenchHostSession> session_;
   sbp_device_info info_{};
   std::optional<double> deadline_device_s_;
+  double last_read_device_s_ = -1.0;  // the device time of the STATE the last read() gave
   std::optional<sbp_state> last_tip_;
   double last_tip_device_s_ = 0.0;
 };
