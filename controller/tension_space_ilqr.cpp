@@ -12,8 +12,20 @@ namespace {
 
 using Vector4 = Eigen::Matrix<double, 4, 1>;
 using Matrix4 = Eigen::Matrix<double, 4, 4>;
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
+
+// H restricted to the free inputs, at the fixed size: a clamped input's row and column are the identity's,
+// so a solve with it gives the free inputs' solution and leaves a clamped input's zeroed entry at zero (Eigen
+// solves a block of run-time size through its general, packing path; a 4 x 4 has a closed-form inverse).
+Matrix4 freeBlock(const Matrix4& H, const std::array<bool, 4>& free) {
+  Matrix4 block = H;
+  for (int j = 0; j < 4; ++j) {
+    if (free[static_cast<std::size_t>(j)]) continue;
+    block.row(j).setZero();
+    block.col(j).setZero();
+    block(j, j) = 1.0;
+  }
+  return block;
+}
 
 // min 1/2 x'Hx + g'x over lower <= x <= upper by projected Newton (H positive definite, 4 variables): the
 // Newton step on the free variables, an Armijo search along the projected path; free[j] says which ended
@@ -24,25 +36,20 @@ void solveBoxQp(const Matrix4& H, const Vector4& g, const Vector4& lower, const 
   const auto value = [&](const Vector4& y) { return 0.5 * y.dot(H * y) + g.dot(y); };
   for (int iteration = 0; iteration < 30; ++iteration) {
     const Vector4 gradient = g + H * x;
+    Vector4 free_gradient = Vector4::Zero();
     int free_count = 0;
-    std::array<int, 4> index{};
     for (int j = 0; j < 4; ++j) {
       const bool clamped = (x(j) <= lower(j) && gradient(j) > 0.0) || (x(j) >= upper(j) && gradient(j) < 0.0);
       free[static_cast<std::size_t>(j)] = !clamped;
-      if (!clamped) index[static_cast<std::size_t>(free_count++)] = j;
+      if (!clamped) {
+        free_gradient(j) = gradient(j);
+        ++free_count;
+      }
     }
     if (free_count == 0) return;
-    SmallMatrix h(free_count, free_count);
-    SmallVector r(free_count);
-    for (int a = 0; a < free_count; ++a) {
-      r(a) = gradient(index[static_cast<std::size_t>(a)]);
-      for (int b = 0; b < free_count; ++b)
-        h(a, b) = H(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]);
-    }
-    if (r.norm() <= 1e-13 * (1.0 + g.norm())) return;
-    const SmallVector step = h.llt().solve(-r);
-    Vector4 search = Vector4::Zero();
-    for (int a = 0; a < free_count; ++a) search(index[static_cast<std::size_t>(a)]) = step(a);
+    if (free_gradient.norm() <= 1e-13 * (1.0 + g.norm())) return;
+    // A principal block of a positive definite H is positive definite too.
+    const Vector4 search = -(freeBlock(H, free).inverse() * free_gradient);
     const double before = value(x);
     double length = 1.0;
     Vector4 trial = x;
@@ -204,22 +211,11 @@ bool TensionSpaceIlqr::backwardPass(const Eigen::VectorXd& lower, const Eigen::V
       k = feedforward_[si];  // last iteration's step: a good start for the box QP
       std::array<bool, 4> free{};
       solveBoxQp(regularized, Qu, low, high, k, free);
-      K.setZero();
-      int free_count = 0;
-      std::array<int, 4> index{};
+      // The gains of the free inputs from their block of the Hessian; a clamped input has none.
+      Matrix49 coupling = Qux;
       for (int j = 0; j < 4; ++j)
-        if (free[static_cast<std::size_t>(j)]) index[static_cast<std::size_t>(free_count++)] = j;
-      if (free_count > 0) {
-        SmallMatrix h(free_count, free_count);
-        Eigen::Matrix<double, Eigen::Dynamic, 9, 0, 4, 9> coupling(free_count, 9);
-        for (int a = 0; a < free_count; ++a) {
-          coupling.row(a) = Qux.row(index[static_cast<std::size_t>(a)]);
-          for (int b = 0; b < free_count; ++b)
-            h(a, b) = regularized(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]);
-        }
-        const Eigen::Matrix<double, Eigen::Dynamic, 9, 0, 4, 9> gains = -h.llt().solve(coupling);
-        for (int a = 0; a < free_count; ++a) K.row(index[static_cast<std::size_t>(a)]) = gains.row(a);
-      }
+        if (!free[static_cast<std::size_t>(j)]) coupling.row(j).setZero();
+      K = -freeBlock(regularized, free).inverse().lazyProduct(coupling);
     }
     feedforward_[si] = k;
     feedback_[si] = K;
@@ -230,10 +226,11 @@ bool TensionSpaceIlqr::backwardPass(const Eigen::VectorXd& lower, const Eigen::V
       value_gradient = Qx + K.transpose() * Qu;
       value_hessian = Qxx + Qux.transpose().lazyProduct(K);
     } else {
-      const Matrix94 KtQuu = K.transpose().lazyProduct(Quu);
-      value_gradient = Qx + KtQuu * k + K.transpose() * Qu + Qux.transpose() * k;
-      value_hessian =
-          Qxx + KtQuu.lazyProduct(K) + K.transpose().lazyProduct(Qux) + Qux.transpose().lazyProduct(K);
+      // V' = Qxx + K'Quu K + K'Qux + Qux'K: with the symmetrisation below it is Qxx + K'(Quu K + 2 Qux),
+      // one product of 9 x 4 by 4 x 9 instead of three.
+      value_gradient = Qx + K.transpose() * (Quu * k + Qu) + Qux.transpose() * k;
+      const Matrix49 coupled = Quu.lazyProduct(K) + 2.0 * Qux;
+      value_hessian = Qxx + K.transpose().lazyProduct(coupled);
     }
     value_hessian = 0.5 * (value_hessian + value_hessian.transpose()).eval();
   }
