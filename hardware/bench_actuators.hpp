@@ -30,10 +30,11 @@ struct ActuatorReadings {
 class BenchActuators {
  public:
   virtual ~BenchActuators() = default;
-  /// Follow a new setpoint (the firmware has checked it against the device's limits).
-  virtual void apply(const ActuatorSetpoint& setpoint) = 0;
-  /// The safe state: tensions released, stage stopped.
-  virtual void safeStop() = 0;
+  /// Follow a new setpoint (the firmware has checked it against the device's limits) from now_us on the
+  /// device's clock (a firmware's drives act at once; an emulator integrates its plant with it from then).
+  virtual void apply(const ActuatorSetpoint& setpoint, std::uint64_t now_us) = 0;
+  /// The safe state from now_us: tensions released, stage stopped.
+  virtual void safeStop(std::uint64_t now_us) = 0;
   virtual ActuatorReadings read() = 0;
 };
 

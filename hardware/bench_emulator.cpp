@@ -25,13 +25,13 @@ namespace {
 class LockedActuators final : public BenchActuators {
  public:
   LockedActuators(EmulatedActuators& actuators, std::mutex& mutex) : actuators_(actuators), mutex_(mutex) {}
-  void apply(const ActuatorSetpoint& setpoint) override {
+  void apply(const ActuatorSetpoint& setpoint, std::uint64_t now_us) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    actuators_.apply(setpoint);
+    actuators_.apply(setpoint, now_us);
   }
-  void safeStop() override {
+  void safeStop(std::uint64_t now_us) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    actuators_.safeStop();
+    actuators_.safeStop(now_us);
   }
   ActuatorReadings read() override {
     const std::lock_guard<std::mutex> lock(mutex_);

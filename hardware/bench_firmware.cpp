@@ -23,7 +23,7 @@ BenchFirmware::BenchFirmware(const BenchDeviceDescription& description, BenchAct
                              FirmwareEventSink events)
     : description_(description), actuators_(actuators), send_(std::move(send)), events_(std::move(events)) {
   sbp_decoder_init(&decoder_);
-  actuators_.safeStop();
+  actuators_.safeStop(0);
 }
 
 void BenchFirmware::send(const sbp_frame& frame) {
@@ -37,7 +37,7 @@ void BenchFirmware::latch(std::uint32_t fault, std::uint64_t now_us, const std::
   faults_ |= fault;
   enabled_ = false;
   has_command_ = false;
-  actuators_.safeStop();
+  actuators_.safeStop(now_us);
   if (events_)
     events_(now_us, why + ": " + describe(fault) + " latched" +
                         (was_safe ? "" : "; tensions released, stage stopped"));
@@ -73,7 +73,7 @@ void BenchFirmware::handle(const sbp_frame& frame, std::uint64_t now_us) {
       if (enabled_) {
         enabled_ = false;
         has_command_ = false;
-        actuators_.safeStop();
+        actuators_.safeStop(now_us);
         if (events_) events_(now_us, "new session while enabled: tensions released, stage stopped, disabled");
       }
       const sbp_device_info info{SBP_PROTOCOL_VERSION,
@@ -107,7 +107,7 @@ void BenchFirmware::handle(const sbp_frame& frame, std::uint64_t now_us) {
     case SBP_DISABLE:
       enabled_ = false;
       has_command_ = false;
-      actuators_.safeStop();
+      actuators_.safeStop(now_us);
       acknowledge(frame, SBP_ACK_ACCEPTED);
       return;
     case SBP_ESTOP:
@@ -142,7 +142,7 @@ void BenchFirmware::handleCommand(const sbp_frame& frame, std::uint64_t now_us) 
   ActuatorSetpoint setpoint;
   setpoint.insertion_speed_um_per_s = command.insertion_speed_um_per_s;
   for (int i = 0; i < 3; ++i) setpoint.tension_mN[i] = command.tension_mN[i];
-  actuators_.apply(setpoint);
+  actuators_.apply(setpoint, now_us);
   last_applied_ = frame.sequence;
   has_applied_ = true;
   has_command_ = true;

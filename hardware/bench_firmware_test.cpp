@@ -9,11 +9,11 @@ namespace {
 
 class RecordingActuators final : public BenchActuators {
  public:
-  void apply(const ActuatorSetpoint& s) override {
+  void apply(const ActuatorSetpoint& s, std::uint64_t) override {
     setpoint = s;
     ++applied;
   }
-  void safeStop() override {
+  void safeStop(std::uint64_t) override {
     setpoint = ActuatorSetpoint{};
     ++safe_stops;
   }

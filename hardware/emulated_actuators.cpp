@@ -22,9 +22,13 @@ EmulatedActuators::EmulatedActuators(PlantDriver& plant, const ActuatorDynamics&
   truth_.stage_position_mm = truth_.motor_position_mm = last_.stage_position_mm;
 }
 
-void EmulatedActuators::apply(const ActuatorSetpoint& setpoint) { setpoint_ = setpoint; }
+void EmulatedActuators::apply(const ActuatorSetpoint& setpoint, std::uint64_t now_us) {
+  // Bounded: a plant thread that no longer steps would otherwise let them pile up (the newest is kept).
+  if (pending_.size() >= 4096) pending_.pop_front();
+  pending_.push_back({1e-6 * double(now_us), setpoint});
+}
 
-void EmulatedActuators::safeStop() { setpoint_ = ActuatorSetpoint{}; }
+void EmulatedActuators::safeStop(std::uint64_t now_us) { apply(ActuatorSetpoint{}, now_us); }
 
 void EmulatedActuators::stickLoadCell(int tendon, bool stuck) {
   const int i = std::clamp(tendon, 0, 2);
@@ -44,29 +48,47 @@ void EmulatedActuators::step(double dt_s) {
   finishStep(plant_.readMeasurement());
 }
 
-Command EmulatedActuators::beginStep(double dt_s) {
+void EmulatedActuators::advanceActuators(double duration_s) {
+  if (!(duration_s > 0.0)) return;
   ActuatorTruth& t = truth_;
   // Tension loops: first order towards the setpoint, rate limited.
-  const double alpha = 1.0 - std::exp(-2.0 * M_PI * dynamics_.tension_bandwidth_hz * dt_s);
-  const double max_change = dynamics_.tension_rate_limit_N_per_s * dt_s;
+  const double alpha = 1.0 - std::exp(-2.0 * M_PI * dynamics_.tension_bandwidth_hz * duration_s);
+  const double max_change = dynamics_.tension_rate_limit_N_per_s * duration_s;
   for (int i = 0; i < 3; ++i) {
-    t.setpoint_tension_N[i] = 1e-3 * setpoint_.tension_mN[i];
-    const double target = tension_gain_ * t.setpoint_tension_N[i];
+    const double target = tension_gain_ * 1e-3 * setpoint_.tension_mN[i];
     t.tension_N[i] += std::clamp(alpha * (target - t.tension_N[i]), -max_change, max_change);
   }
   // Stage: the motor follows the commanded speed within its limit; the stage follows the motor through the
   // lead screw's backlash.
-  t.setpoint_speed_mm_per_s = 1e-3 * setpoint_.insertion_speed_um_per_s;
+  const double setpoint_speed = 1e-3 * setpoint_.insertion_speed_um_per_s;
   const double speed = motor_stalled_ ? 0.0
-                                      : std::clamp(t.setpoint_speed_mm_per_s, -dynamics_.max_speed_mm_per_s,
+                                      : std::clamp(setpoint_speed, -dynamics_.max_speed_mm_per_s,
                                                    dynamics_.max_speed_mm_per_s);
-  t.motor_position_mm += speed * dt_s;
+  t.motor_position_mm += speed * duration_s;
   const double half_gap = 0.5 * dynamics_.backlash_mm;
-  const double previous_stage = t.stage_position_mm;
   t.stage_position_mm =
       std::clamp(t.stage_position_mm, t.motor_position_mm - half_gap, t.motor_position_mm + half_gap);
+  stalled_for_s_ = (std::abs(setpoint_speed) > 1e-6 && speed == 0.0) ? stalled_for_s_ + duration_s : 0.0;
+}
+
+Command EmulatedActuators::beginStep(double dt_s) {
+  ActuatorTruth& t = truth_;
+  // Each setpoint from when the firmware applied it, within the step (a step of the state period would
+  // otherwise move a command's effect by up to a period: 0.1 mm of insertion at 20 mm/s).
+  const double end_s = t.time_s + dt_s, previous_stage = t.stage_position_mm;
+  double at_s = t.time_s;
+  while (!pending_.empty() && pending_.front().from_s < end_s) {
+    const double from_s = std::max(at_s, pending_.front().from_s);
+    advanceActuators(from_s - at_s);
+    setpoint_ = pending_.front().setpoint;
+    pending_.pop_front();
+    at_s = from_s;
+  }
+  advanceActuators(end_s - at_s);
+  for (int i = 0; i < 3; ++i) t.setpoint_tension_N[i] = 1e-3 * setpoint_.tension_mN[i];
+  t.setpoint_speed_mm_per_s = 1e-3 * setpoint_.insertion_speed_um_per_s;
+  // The plant follows the stage's mean speed over the step: its travel is the stage's.
   const double stage_speed = dt_s > 0.0 ? (t.stage_position_mm - previous_stage) / dt_s : 0.0;
-  stalled_for_s_ = (std::abs(t.setpoint_speed_mm_per_s) > 1e-6 && speed == 0.0) ? stalled_for_s_ + dt_s : 0.0;
   stall_detected_ = stalled_for_s_ >= dynamics_.stall_detect_s;  // the firmware latches it
 
   Command command;

@@ -44,8 +44,10 @@ class EmulatedActuators final : public BenchActuators {
   /// plant: started (configured, reset, active), borrowed for the emulator's life.
   EmulatedActuators(PlantDriver& plant, const ActuatorDynamics& dynamics);
 
-  void apply(const ActuatorSetpoint& setpoint) override;
-  void safeStop() override;
+  /// A setpoint takes effect at now_us on the actuators' clock, the device's (within the step that covers
+  /// it).
+  void apply(const ActuatorSetpoint& setpoint, std::uint64_t now_us) override;
+  void safeStop(std::uint64_t now_us) override;
   ActuatorReadings read() override;
 
   /// Advances the actuators and the plant by dt_s. Throws PlantError when the plant fails.
@@ -67,7 +69,16 @@ class EmulatedActuators final : public BenchActuators {
   ActuatorDynamics dynamics_;
   std::mt19937_64 random_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  /// The tension loops and the stage over duration_s under setpoint_.
+  void advanceActuators(double duration_s);
+
   ActuatorSetpoint setpoint_;
+  struct TimedSetpoint {
+    double from_s;
+    ActuatorSetpoint setpoint;
+  };
+  std::deque<TimedSetpoint>
+      pending_;  ///< applied by the firmware, from a time the actuators have not reached
   ActuatorTruth truth_;
   double tension_gain_ = 1.0, stalled_for_s_ = 0.0, plant_time_s_ = 0.0;
   bool motor_stalled_ = false, stall_detected_ = false, tracker_lost_ = false;

@@ -48,8 +48,8 @@ struct TipEstimatorSettings {
         .above(0)
         .atMost(10);
     k.number("added_latency_s", &S::added_latency_s, "s",
-             "With type model: how much older the readings are than the sensor says (a bench tracker's "
-             "latency, which the device does not report).")
+             "With type model: how much older the readings are than the sensor says (e.g. a bench "
+             "whose firmware predates stylet 0.17 and does not report its tracker's latency).")
         .atLeast(0)
         .atMost(1);
   }

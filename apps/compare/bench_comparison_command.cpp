@@ -27,7 +27,10 @@ Eigen::Vector3d position(const nlohmann::json& summary, const fs::path& run) {
   return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
 }
 
-// The tip of the plant behind the emulator at device time time_s (the row nearest it in emulator.csv).
+// The tip of the plant behind the emulator at device time time_s. emulator.csv has a row every state period
+// (5 ms: 0.1 mm of insertion at 20 mm/s): the tip is carried from the last two rows at or before time_s along
+// their line (the row after it may already hold the stop the host's release caused), or is the nearest row
+// when there are not two.
 Eigen::Vector3d trueTipAt(const fs::path& csv, double time_s) {
   std::ifstream in(csv);
   if (!in)
@@ -35,22 +38,32 @@ Eigen::Vector3d trueTipAt(const fs::path& csv, double time_s) {
                             ": cannot be read (run the bench scenario with scripts/run_on_emulator.sh)");
   std::string line;
   std::getline(in, line);
-  double best = INFINITY;
-  Eigen::Vector3d tip = Eigen::Vector3d::Constant(NAN);
-  int number = 1;
+  std::optional<std::pair<double, Eigen::Vector3d>> older, before, after;
   while (std::getline(in, line)) {
-    ++number;
     std::vector<double> v;
     std::stringstream cells(line);
     std::string cell;
     while (std::getline(cells, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
     if (v.size() != 15) continue;  // the last row of a killed emulator may be cut off
-    if (std::abs(v[0] - time_s) < best) {
-      best = std::abs(v[0] - time_s);
-      tip = {v[12], v[13], v[14]};
+    const std::pair<double, Eigen::Vector3d> row{v[0], Eigen::Vector3d(v[12], v[13], v[14])};
+    if (!row.second.allFinite()) continue;
+    if (row.first > time_s) {
+      after = row;
+      break;
     }
+    older = before;
+    before = row;
   }
-  if (!tip.allFinite() || best > 0.1)
+  Eigen::Vector3d tip = Eigen::Vector3d::Constant(NAN);
+  if (older && before && time_s - before->first <= 0.1 && before->first > older->first) {
+    const double w = (time_s - before->first) / (before->first - older->first);
+    tip = before->second + w * (before->second - older->second);
+  } else if (before && time_s - before->first <= 0.1) {
+    tip = before->second;
+  } else if (after && after->first - time_s <= 0.1) {
+    tip = after->second;
+  }
+  if (!tip.allFinite())
     throw CommandInputError(csv.string() + ": no row near the bench run's last step at " +
                             std::to_string(time_s) + " s");
   return tip;
