@@ -149,12 +149,17 @@ TEST(EmulatedActuators, ASetpointTakesEffectWhenTheFirmwareAppliedIt) {
   EXPECT_NEAR(a.truth().setpoint_speed_mm_per_s, 0.0, 1e-12);
 }
 
-TEST(EmulatedActuators, TheTipIsReportedAtTheTrackersRateAfterItsLatency) {
-  StagePlant plant;
+// A tracker of 20 frames/s and 30 ms of latency.
+ActuatorDynamics slowTracker() {
   ActuatorDynamics d = quiet();
   d.tip_rate_hz = 20.0;
   d.tip_latency_s = 0.03;
-  EmulatedActuators a(plant, d);
+  return d;
+}
+
+TEST(EmulatedActuators, TheTipIsReportedAtTheTrackersRateAfterItsLatency) {
+  StagePlant plant;
+  EmulatedActuators a(plant, slowTracker());
   a.apply(tensions(0, 10000), nowUs(a));  // 10 mm/s
   for (int i = 0; i < 30; ++i) a.step(1e-3);
   EXPECT_EQ(a.read().measured & SBP_MEASURED_TIP, 0);
@@ -173,10 +178,7 @@ TEST(EmulatedActuators, TheTipIsReportedAtTheTrackersRateAfterItsLatency) {
 
 TEST(EmulatedActuators, ALostTrackerKeepsItsLastTipAndFindsTheTipAgainAtItsRate) {
   StagePlant plant;
-  ActuatorDynamics d = quiet();
-  d.tip_rate_hz = 20.0;
-  d.tip_latency_s = 0.03;
-  EmulatedActuators a(plant, d);
+  EmulatedActuators a(plant, slowTracker());
   a.apply(tensions(0, 10000), nowUs(a));
   for (int i = 0; i < 90; ++i) a.step(1e-3);  // 90 ms: the frame of 50 ms
   a.loseTracker(true);
