@@ -21,14 +21,7 @@ safety:
   workspace_min_mm: [-40, -40, -5]
   workspace_max_mm: [40, 40, 250]
   max_depth_mm: 250
-# The loop as a bench host should run it: SCHED_FIFO above every normal task (the emulator's plant thread
-# among them) with its memory locked, the emulated firmware above the loop; a host without the privilege
-# runs on and says so in summary.json.
-realtime:
-  sched_fifo_priority: 50
-  lock_memory: true
 emulator:
-  sched_fifo_priority: 60
   plant_scenario: ../multibody/closed_loop_moving_target.yaml
 reference:
   type: helix
