@@ -28,7 +28,12 @@ void EmulatedActuators::apply(const ActuatorSetpoint& setpoint, std::uint64_t no
   pending_.push_back({1e-6 * double(now_us), setpoint});
 }
 
-void EmulatedActuators::safeStop(std::uint64_t now_us) { apply(ActuatorSetpoint{}, now_us); }
+// At once, never deferred: a plant behind real time (a sanitized build) would otherwise hold the release
+// back.
+void EmulatedActuators::safeStop(std::uint64_t) {
+  pending_.clear();
+  setpoint_ = ActuatorSetpoint{};
+}
 
 void EmulatedActuators::stickLoadCell(int tendon, bool stuck) {
   const int i = std::clamp(tendon, 0, 2);
@@ -77,7 +82,8 @@ Command EmulatedActuators::beginStep(double dt_s) {
   // otherwise move a command's effect by up to a period: 0.1 mm of insertion at 20 mm/s).
   const double end_s = t.time_s + dt_s, previous_stage = t.stage_position_mm;
   double at_s = t.time_s;
-  while (!pending_.empty() && pending_.front().from_s < end_s) {
+  // A setpoint stamped beyond the next step means the plant's clock has fallen behind the device's: now.
+  while (!pending_.empty() && (pending_.front().from_s < end_s || pending_.front().from_s > end_s + dt_s)) {
     const double from_s = std::max(at_s, pending_.front().from_s);
     advanceActuators(from_s - at_s);
     setpoint_ = pending_.front().setpoint;
