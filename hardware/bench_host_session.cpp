@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include "realtime/monotonic_clock.hpp"
 
@@ -181,18 +182,31 @@ std::optional<std::uint8_t> BenchHostSession::ackOf(std::uint16_t sequence) cons
   return std::nullopt;
 }
 
-std::uint8_t BenchHostSession::request(std::uint8_t type, double timeout_s) {
-  sbp_frame frame;
-  const std::uint16_t sequence = sequence_++;
-  sbp_make_empty(&frame, type, sequence);
-  send(frame);
-  const double end = monotonicSeconds() + timeout_s;
-  while (!ackOf(sequence)) {
-    if (monotonicSeconds() >= end)
-      throw BenchError(link_->name() + ": no acknowledgement within " + std::to_string(timeout_s) + " s");
-    pump(0.002);
+std::uint8_t BenchHostSession::request(std::uint8_t type, double timeout_s, double resend_period_s) {
+  const auto sendOne = [&] {
+    sbp_frame frame;
+    const std::uint16_t sequence = sequence_++;
+    sbp_make_empty(&frame, type, sequence);
+    send(frame);
+    return sequence;
+  };
+  std::vector<std::uint16_t> sent{sendOne()};
+  const double start = monotonicSeconds(), end = start + timeout_s;
+  double next_resend = resend_period_s > 0.0 ? start + resend_period_s : end;
+  for (;;) {
+    for (const std::uint16_t sequence : sent)
+      if (const auto result = ackOf(sequence)) return *result;
+    const double now = monotonicSeconds();
+    if (now >= end)
+      throw BenchError(
+          link_->name() + ": no acknowledgement within " + std::to_string(timeout_s) + " s" +
+          (sent.size() > 1 ? " (sent " + std::to_string(sent.size()) + " times)" : std::string()));
+    if (now >= next_resend) {
+      sent.push_back(sendOne());
+      next_resend = now + resend_period_s;
+    }
+    pump(std::min(0.002, std::max(0.0, std::min(end, next_resend) - now)));
   }
-  return *ackOf(sequence);
 }
 
 std::uint16_t BenchHostSession::sendCommand(const sbp_command& command) {

@@ -37,8 +37,11 @@ class BenchHostSession {
   /// HELLO with a fresh session number, then DEVICE_INFO echoing it within timeout_s. Throws BenchError for
   /// silence, another protocol version or other units.
   sbp_device_info handshake(double timeout_s);
-  /// ENABLE, DISABLE, ESTOP or REARM, and its ACK result within timeout_s (throws BenchError on none).
-  std::uint8_t request(std::uint8_t type, double timeout_s);
+  /// ENABLE, DISABLE, ESTOP or REARM, and its ACK result within timeout_s (throws BenchError on none). With
+  /// resend_period_s > 0 the request goes again (a new sequence) each time that passes without an ACK, and
+  /// the first ACK of any copy answers: for DISABLE and ESTOP, which must get through a link that loses
+  /// frames and mean the same sent twice.
+  std::uint8_t request(std::uint8_t type, double timeout_s, double resend_period_s = 0.0);
   /// Sends a COMMAND; returns its sequence number.
   std::uint16_t sendCommand(const sbp_command& command);
   /// The ACK of `sequence` if it arrived (the first one: a duplicate cannot change it).

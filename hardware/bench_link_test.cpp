@@ -105,6 +105,35 @@ TEST(BenchLink, SilenceFromTheHostFiresTheDevicesWatchdog) {
   EXPECT_EQ(host.request(SBP_ENABLE, 0.5), SBP_ACK_ACCEPTED);
 }
 
+// On a link that flips a bit in 2 % of the bytes either way, a request or its ACK is lost about 40 % of the
+// time (9-13 of 20 sent once were answered in five runs); sent again each 10 ms until one copy is
+// acknowledged, every DISABLE gets through within 80 ms, under the device's 100 ms watchdog.
+TEST(BenchLink, ARequestSentAgainUntilAcknowledgedGetsThroughACorruptingLink) {
+  PseudoTerminal pty;
+  EmulatorSettings settings;
+  FaultEvent corrupting;
+  corrupting.kind = FaultKind::corrupt_bytes;
+  corrupting.value = 0.02;  // from the first ENABLE on
+  settings.faults.push_back(corrupting);
+  RunningEmulator device(pty.takeMaster(), settings);
+  BenchHostSession host(openSerialPort(pty.slavePath(), 115200), 0.02);
+  host.handshake(2.0);
+  ASSERT_EQ(host.request(SBP_ENABLE, 0.5, 0.01), SBP_ACK_ACCEPTED);
+  int answered = 0, once_answered = 0;
+  for (int k = 0; k < 20; ++k) {
+    try {
+      if (host.request(SBP_DISABLE, 0.08, 0.01) == SBP_ACK_ACCEPTED) ++answered;
+    } catch (const BenchError&) {
+    }
+    try {
+      if (host.request(SBP_DISABLE, 0.08) == SBP_ACK_ACCEPTED) ++once_answered;
+    } catch (const BenchError&) {
+    }
+  }
+  EXPECT_EQ(answered, 20);
+  EXPECT_LT(once_answered, 18);  // the link does corrupt: sent once, some are lost
+}
+
 TEST(BenchLink, ADeviceThatNeverAnswersFailsTheHandshakeWithTheReason) {
   PseudoTerminal pty;  // nobody serves the other end
   BenchHostSession host(openSerialPort(pty.slavePath(), 115200), 0.02);

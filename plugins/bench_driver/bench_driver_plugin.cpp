@@ -3,6 +3,7 @@
 // advance() waits on the device's clock, release() disables them (tensions released, stage stopped). The host
 // never re-arms, homes or resets it: a latched fault needs `rearm: true`, which a person sets.
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -276,7 +277,10 @@ class BenchDriver final : public sdk::Driver {
   void release() override {
     if (!session_) return;  // never connected: nothing to release
     try {
-      const std::uint8_t result = session_->request(SBP_DISABLE, s_.ack_timeout_s);
+      // Sent again each two state periods without an ACK (the device answers within one): a release on a
+      // link that corrupts frames gets through long before the watchdog's.
+      const double resend_period_s = std::max(0.002, 2e-3 * info_.state_period_ms);
+      const std::uint8_t result = session_->request(SBP_DISABLE, s_.ack_timeout_s, resend_period_s);
       if (result != SBP_ACK_ACCEPTED) throw BenchError("DISABLE " + ackResultText(result));
     } catch (const BenchError& e) {
       throw Error(STYLET_DEVICE_FAILURE, std::string("release: ") + e.what() + "; the device's watchdog (" +
