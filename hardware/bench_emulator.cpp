@@ -217,6 +217,11 @@ struct BenchEmulator::Impl {
       if (!physics_error.empty()) throw PlantError(physics_error);
     }
     applyFaults();
+    // What arrived while this loop was held up (it shares the machine; a microcontroller takes bytes in an
+    // interrupt) is received before the watchdog looks, so a late loop does not take its host for silent.
+    if (link != nullptr) {
+      if (std::string why = receive(0.0); !why.empty()) return why;
+    }
     firmware->tick(static_cast<std::uint64_t>(1e6 * deviceS()));
     enabled_now = firmware->enabled();
     faults_now = firmware->faults();
@@ -230,14 +235,22 @@ struct BenchEmulator::Impl {
       sleepUntilSeconds(monotonicSeconds() + wait_s);
       return {};
     }
+    if (std::string why = receive(wait_s); !why.empty()) return why;
+    return ended;
+  }
+  // Reads what arrives within wait_s, and all that is waiting, into the firmware; the link's error if it
+  // failed.
+  std::string receive(double wait_s) {
     std::uint8_t buffer[512];
     try {
-      const std::size_t got = link->read(buffer, sizeof(buffer), wait_s);
-      if (got > 0) incoming(buffer, got);
+      for (std::size_t got = sizeof(buffer); got == sizeof(buffer); wait_s = 0.0) {
+        got = link->read(buffer, sizeof(buffer), wait_s);
+        if (got > 0) incoming(buffer, got);
+      }
     } catch (const LinkError& e) {
       return e.what();
     }
-    return ended;
+    return {};
   }
 
   EmulatorSettings s;

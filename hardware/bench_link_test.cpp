@@ -30,7 +30,14 @@ class StillPlant final : public PlantDriver {
 struct RunningEmulator {
   RunningEmulator(std::unique_ptr<ByteLink> device_link, EmulatorSettings settings = {})
       : link(std::move(device_link)), emulator(plant, settings, [](const std::string&) {}) {
-    thread = std::thread([this] { emulator.serve(*link, [this] { return stop.load(); }); });
+    thread = std::thread([this] {
+      emulator.serve(*link, [this] {
+        // A test may hold the emulator's loop up once, as a busy machine would.
+        if (const double hold_s = hold_up_s.exchange(0.0); hold_s > 0.0)
+          sleepUntilSeconds(monotonicSeconds() + hold_s);
+        return stop.load();
+      });
+    });
   }
   ~RunningEmulator() {
     stop = true;
@@ -40,6 +47,7 @@ struct RunningEmulator {
   std::unique_ptr<ByteLink> link;
   BenchEmulator emulator;
   std::atomic<bool> stop{false};
+  std::atomic<double> hold_up_s{0.0};
   std::thread thread;
 };
 
@@ -132,6 +140,22 @@ TEST(BenchLink, ARequestSentAgainUntilAcknowledgedGetsThroughACorruptingLink) {
   }
   EXPECT_EQ(answered, 20);
   EXPECT_LT(once_answered, 18);  // the link does corrupt: sent once, some are lost
+}
+
+// The emulated firmware's loop shares the machine and may be held up; frames the host sent meanwhile wait in
+// the link and count (as a microcontroller takes bytes in an interrupt): the watchdog does not fire on a host
+// that kept sending.
+TEST(BenchLink, AHeldUpEmulatorLoopDoesNotTakeItsHostForSilent) {
+  PseudoTerminal pty;
+  RunningEmulator device(pty.takeMaster());
+  BenchHostSession host(openSerialPort(pty.slavePath(), 115200), 0.02);
+  host.handshake(2.0);
+  ASSERT_EQ(host.request(SBP_ENABLE, 0.5), SBP_ACK_ACCEPTED);
+  device.hold_up_s = 0.15;  // longer than the 100 ms watchdog
+  host.pump(0.4);           // heartbeats every 20 ms throughout
+  ASSERT_TRUE(host.latestState().has_value());
+  EXPECT_EQ(host.latestState()->state.faults, 0u) << faultText(host.latestState()->state.faults);
+  EXPECT_EQ(host.latestState()->state.enabled, 1);
 }
 
 TEST(BenchLink, ADeviceThatNeverAnswersFailsTheHandshakeWithTheReason) {

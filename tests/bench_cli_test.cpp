@@ -20,6 +20,7 @@
 #include "apps/scenario/scenario.hpp"
 #include "hardware/byte_link.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "realtime/monotonic_clock.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/key_range_ends.hpp"
 
@@ -249,6 +250,24 @@ TEST(BenchCli, AfterALateReadTheNextPeriodBeginsWithANewerState) {
     plant->advance(s.sample_time_s);
     EXPECT_GT(plant->readMeasurement().time_s, late_s) << k;
   }
+  plant->deactivate();
+  plant->cleanup();
+  emulator.stop();
+}
+
+// The run's first step begins on a STATE that arrives after the first read was asked for, not on the one the
+// host already had (up to a state period old, by the phase at which activation ended): the first command then
+// follows the device's clock by the link's round trip. The last STATE before the read came during activate().
+TEST(BenchCli, TheFirstReadOfARunWaitsForTheNextState) {
+  const fs::path dir = freshDir("bench_first_read", true);
+  Emulator emulator(dir / "emulator");
+  const Scenario s = loadScenario(kBench, {"plant.device=" + emulator.device()});
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  plant->configure();
+  plant->activate();
+  const double asked_s = monotonicSeconds();
+  const Measurement first = plant->readMeasurement();
+  EXPECT_GE(first.host_time_s, asked_s);
   plant->deactivate();
   plant->cleanup();
   emulator.stop();

@@ -28,19 +28,20 @@ struct BenchDriverSettings {
 std::int32_t toMicro(double value, double scale, const char* what) {
   const double scaled = std::round(value * scale);
   if (!std::isfinite(scaled) || std::abs(scaled) > 2.0e9)
-    throw Error(STYLET_INVALID_INPUT, std::string("write_command: ") + what + " out of range");
+    throw Error(STYLET_INVALID_INPUT, std::string(what) + " out of range");
   return static_cast<std::int32_t>(scaled);
 }
 
 class BenchDriver final : public sdk::Driver {
-  // A link or protocol failure inside a call, as the device failure that call reports.
+  // A link or protocol failure inside a call, as the device failure that call reports (the host's message
+  // names the call).
   template <typename Body>
-  auto guard(const char* call, Body&& body) {
-    if (!session_) throw Error(STYLET_INVALID_STATE, std::string(call) + ": not connected");
+  auto guard(Body&& body) {
+    if (!session_) throw Error(STYLET_INVALID_STATE, "not connected");
     try {
       return body();
     } catch (const BenchError& e) {
-      throw Error(STYLET_DEVICE_FAILURE, std::string(call) + ": " + e.what());
+      throw Error(STYLET_DEVICE_FAILURE, e.what());
     }
   }
 
@@ -114,7 +115,7 @@ class BenchDriver final : public sdk::Driver {
       link = s_.connection == "serial" ? openSerialPort(s_.device, s_.baud_rate)
                                        : connectTcp(s_.host, s_.port, s_.handshake_timeout_s);
     } catch (const LinkError& e) {
-      throw Error(STYLET_DEVICE_FAILURE, std::string("configure: ") + e.what());
+      throw Error(STYLET_DEVICE_FAILURE, e.what());
     }
     session_ = std::make_unique<BenchHostSession>(std::move(link), s_.heartbeat_period_s);
     session_->setClockJumpTolerance(s_.stale_state_timeout_s);
@@ -144,15 +145,13 @@ class BenchDriver final : public sdk::Driver {
       }
     } catch (const BenchError& e) {
       session_.reset();
-      throw Error(STYLET_DEVICE_FAILURE, std::string("configure: ") + e.what());
+      throw Error(STYLET_DEVICE_FAILURE, e.what());
     }
   }
 
   void activate() override {
-    const std::uint8_t result =
-        guard("activate", [&] { return session_->request(SBP_ENABLE, s_.ack_timeout_s); });
-    if (result != SBP_ACK_ACCEPTED)
-      throw Error(STYLET_DEVICE_FAILURE, "activate: ENABLE " + ackResultText(result));
+    const std::uint8_t result = guard([&] { return session_->request(SBP_ENABLE, s_.ack_timeout_s); });
+    if (result != SBP_ACK_ACCEPTED) throw Error(STYLET_DEVICE_FAILURE, "ENABLE " + ackResultText(result));
     deadline_device_s_.reset();
   }
 
@@ -166,9 +165,14 @@ class BenchDriver final : public sdk::Driver {
   }
 
   void read(stylet_measurement& m) override {
-    guard("read_measurement", [&] {
-      session_->pump(0.0);
-      checkHealth();
+    guard([&] {
+      // The run's first step begins on a STATE as it arrives: its command then follows the device's clock by
+      // the link's round trip, not by up to a state period more (the phase at which activation ended).
+      const double since = monotonicSeconds();
+      do {
+        session_->pump(deadline_device_s_ ? 0.0 : 0.0002);
+        checkHealth();
+      } while (!deadline_device_s_ && session_->lastFreshStateHostS() < since);
       return 0;
     });
     const ReceivedState& r = *session_->latestState();
@@ -224,19 +228,19 @@ class BenchDriver final : public sdk::Driver {
     if (const auto& latest = session_->latestState();
         latest && command.valid_until_us > latest->state.device_time_us + SBP_MAX_COMMAND_VALIDITY_US)
       throw Error(STYLET_INVALID_INPUT,
-                  "write_command: the command is valid " +
+                  "the command is valid " +
                       std::to_string(
                           1e-6 * static_cast<double>(command.valid_until_us - latest->state.device_time_us)) +
                       " s ahead of the device's clock, beyond the " +
                       std::to_string(1e-6 * SBP_MAX_COMMAND_VALIDITY_US) +
                       " s the device accepts (SBP_MAX_COMMAND_VALIDITY_US): lower "
                       "safety.command_lifetime_periods (its lifetime is that many sample periods)");
-    const std::uint16_t sequence = guard("write_command", [&] { return session_->sendCommand(command); });
+    const std::uint16_t sequence = guard([&] { return session_->sendCommand(command); });
     const double end = monotonicSeconds() + s_.ack_timeout_s;
     for (;;) {
       if (const auto result = session_->ackOf(sequence)) {
         if (*result != SBP_ACK_ACCEPTED)
-          throw Error(STYLET_DEVICE_FAILURE, "write_command: the device " + ackResultText(*result));
+          throw Error(STYLET_DEVICE_FAILURE, "the device " + ackResultText(*result));
         return;
       }
       // A lost ACK: the state's applied sequence tells whether the command took effect.
@@ -245,10 +249,9 @@ class BenchDriver final : public sdk::Driver {
           latest->host_time_s > end - s_.ack_timeout_s)
         return;
       if (monotonicSeconds() > end)
-        throw Error(STYLET_DEVICE_FAILURE, "write_command: no acknowledgement of command " +
-                                               std::to_string(sequence) + " within " +
-                                               std::to_string(s_.ack_timeout_s) + " s");
-      guard("write_command", [&] {
+        throw Error(STYLET_DEVICE_FAILURE, "no acknowledgement of command " + std::to_string(sequence) +
+                                               " within " + std::to_string(s_.ack_timeout_s) + " s");
+      guard([&] {
         session_->pump(0.0005);
         checkHealth();  // silence is found as fast while an ACK is awaited
         return 0;
@@ -259,12 +262,12 @@ class BenchDriver final : public sdk::Driver {
   // Waits until a state of device time >= the last deadline + duration arrives: paced by the device's clock
   // with absolute deadlines, so the loop does not drift.
   void advance(double duration_s) override {
-    if (!deadline_device_s_) throw Error(STYLET_INVALID_STATE, "advance: no measurement read yet");
+    if (!deadline_device_s_) throw Error(STYLET_INVALID_STATE, "no measurement read yet");
     *deadline_device_s_ += duration_s;
     const double half_period = 0.5e-3 * info_.state_period_ms;
     // A STATE at the deadline, and newer than the one last read: after a late step (a host stalled past the
     // next deadline) the next period begins with the next STATE, late, not again with the one just read.
-    guard("advance", [&] {
+    guard([&] {
       for (;;) {
         session_->pump(0.0002);
         checkHealth();
@@ -283,7 +286,7 @@ class BenchDriver final : public sdk::Driver {
       const std::uint8_t result = session_->request(SBP_DISABLE, s_.ack_timeout_s, resend_period_s);
       if (result != SBP_ACK_ACCEPTED) throw BenchError("DISABLE " + ackResultText(result));
     } catch (const BenchError& e) {
-      throw Error(STYLET_DEVICE_FAILURE, std::string("release: ") + e.what() + "; the device's watchdog (" +
+      throw Error(STYLET_DEVICE_FAILURE, std::string(e.what()) + "; the device's watchdog (" +
                                              std::to_string(info_.watchdog_ms) +
                                              " ms) releases the tendons if the link is gone");
     }
