@@ -16,6 +16,7 @@ stylet_add_test(reference_trajectory_test reference_trajectory_test.cpp stylet_s
 stylet_add_test(safety_limiter_test safety_limiter_test.cpp stylet_simulation)
 stylet_add_test(safety_supervisor_test safety_supervisor_test.cpp stylet_simulation)
 stylet_add_test(safe_plant_test safe_plant_test.cpp stylet_simulation)
+stylet_add_test(closed_loop_run_test closed_loop_run_test.cpp stylet_simulation)
 stylet_add_test(clearance_guard_test clearance_guard_test.cpp stylet_simulation)
 stylet_add_test(run_metrics_test run_metrics_test.cpp stylet_simulation)
 stylet_add_test(geometric_plant_test geometric_plant_test.cpp stylet_simulation)

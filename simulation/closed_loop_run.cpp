@@ -101,7 +101,7 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
   const bool hardware_paced = !settings.wall_clock_pacing && plant.capabilities().hardware;
   const bool paced = settings.wall_clock_pacing || hardware_paced;
   const double t0 = monotonicSeconds();
-  double origin_s = 0.0;
+  double origin_s = 0.0, first_plant_time_s = 0.0;
   for (int k = 0; k <= settings.steps; ++k) {
     if (settings.stop_request) {
       if (auto reason = settings.stop_request()) {
@@ -127,8 +127,13 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
       notify(record);
       return finish(k, true, *problem);
     }
-    // The reference is indexed by step, so the plant's clock jitter (hardware) does not shift it.
-    const double t_k = k * ts;
+    // The reference is sampled at the measurement's time on the run's clock (the plant's clock from its first
+    // reading): a device's STATE a slot off the grid (a host that woke late takes the newest one) is compared
+    // with where the target was at that moment, or the controller would see a moving target 5 ms behind the
+    // tip and slow down. On the grid, as simulators always are, that is k Ts exactly.
+    if (k == 0) first_plant_time_s = record.truth.time_s;
+    const double measured_run_s = record.truth.time_s - first_plant_time_s;
+    const double t_k = std::abs(measured_run_s - k * ts) < 1e-9 ? k * ts : measured_run_s;
     record.reference_mm = reference.positionAt(t_k);
     record.error_mm = (record.truth.tip_position_mm - record.reference_mm).norm();
     SensorReading reading;

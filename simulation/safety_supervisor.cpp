@@ -53,7 +53,9 @@ std::optional<std::string> SafetySupervisor::checkMeasurement(const Measurement&
       disagreeing_since_s_.reset();
     } else {
       if (!disagreeing_since_s_) disagreeing_since_s_ = m.time_s;
-      if (m.time_s - *disagreeing_since_s_ >= l.tension_disagreement_s) {
+      // Within a nanosecond: device times in microseconds, converted, differ by 0.24999999999999997 s where
+      // the clock says 0.25, and the stop would wait a period longer.
+      if (m.time_s - *disagreeing_since_s_ >= l.tension_disagreement_s - 1e-9) {
         std::ostringstream why;
         why << "measured tensions [" << m.tendon_tensions_N.transpose() << "] N disagree with the commanded ["
             << last_sent_->tendon_tensions_N.transpose() << "] N by " << gap << " N (more than "

@@ -86,6 +86,27 @@ TEST(SafetySupervisor, StopsWhenMeasuredTensionsDisagreeWithTheCommandForTooLong
   EXPECT_NE(why->find("disagree with the commanded"), std::string::npos) << *why;
 }
 
+// A device's clock counts microseconds: 370526 us less 120526 us is 0.25 s, though the two times converted
+// to seconds differ by 0.24999999999999997. The disagreement has lasted 0.25 s, and the stop comes now, not a
+// period later.
+TEST(SafetySupervisor, ADisagreementOfExactlyItsDurationOnAMicrosecondClockStops) {
+  SafetyLimits limits;
+  limits.tension_disagreement_s = 0.25;
+  SafetySupervisor safety(limits);
+  safety.noteSent(tensions(4, 0, 0));
+  Measurement m = at(1e-6 * 120526.0, 1);
+  m.has_tendon_tensions = true;
+  m.tendon_tensions_N = {0.0, 0.0, 0.0};
+  EXPECT_FALSE(safety.checkMeasurement(m));
+  m = at(1e-6 * 370526.0, 2);
+  m.has_tendon_tensions = true;
+  m.tendon_tensions_N = {0.0, 0.0, 0.0};
+  ASSERT_LT(m.time_s - 1e-6 * 120526.0, 0.25);  // the rounding this is about
+  const auto why = safety.checkMeasurement(m);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("disagree with the commanded"), std::string::npos) << *why;
+}
+
 TEST(SafetySupervisor, TheDevicesLowerLimitsApply) {
   SafetyLimits limits;  // 7 N, 25 mm/s, -5 mm/s, 300 mm
   SafetySupervisor safety(limits);

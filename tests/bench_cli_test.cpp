@@ -325,7 +325,7 @@ struct FaultCase {
   const char* name;
   const char* fault;
   const char* reason;  // in stop_reason
-  double detect_s;     // how long detection may take after the fault begins
+  double detect_s;     // how long detection may take after the fault begins (or becomes detectable)
 };
 
 class BenchFault : public ::testing::TestWithParam<FaultCase> {};
@@ -347,18 +347,27 @@ TEST_P(BenchFault, EndsInTheSafeStateWithItsReasonAndAnIntactLog) {
   const std::size_t at = emulator_log.find("fault injected");
   ASSERT_NE(at, std::string::npos) << emulator_log;
   const double injected_s = std::stod(emulator_log.substr(emulator_log.rfind("t=", at) + 2));
-  double safe_s = -1.0;
+  // A stuck load cell is found once the commanded tension leaves its held reading by more than the host's
+  // tolerance (safety.tension_tolerance_N, 1 N), which the rate-limited command takes a step or two to do.
+  const bool from_disagreement = std::string(c.name) == "tension_stuck";
+  double detectable_s = from_disagreement ? -1.0 : injected_s, held_N = 0.0, safe_s = -1.0;
   for (const EmulatorRow& r : emulatorRows(emulator.csv())) {
+    if (r.time_s < injected_s) {
+      held_N = r.tension_N[0];  // tendon 1's reading when it stuck
+      continue;
+    }
+    if (detectable_s < 0.0 && std::abs(r.setpoint_tension_N[0] - held_N) > 1.0) detectable_s = r.time_s;
     const bool released = r.enabled == 0 && r.setpoint_tension_N[0] == 0 && r.setpoint_tension_N[1] == 0 &&
                           r.setpoint_tension_N[2] == 0;
-    if (r.time_s >= injected_s && released) {
+    if (released) {
       safe_s = r.time_s;
       break;
     }
   }
   if (std::string(c.name) != "die") {  // a dead emulator logs nothing more
     ASSERT_GE(safe_s, 0.0) << "the device never reached its safe state\n" << emulator_log;
-    EXPECT_LE(safe_s - injected_s, c.detect_s + 0.05 + 0.02) << emulator_log;
+    ASSERT_GE(detectable_s, 0.0) << "the fault never became detectable\n" << emulator_log;
+    EXPECT_LE(safe_s - detectable_s, c.detect_s + 0.05 + 0.02) << emulator_log;
   }
 }
 
