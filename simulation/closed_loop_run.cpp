@@ -114,15 +114,18 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
     StepRecord record;
     record.step = k;
     record.wall_time_s = monotonicSeconds() - t0;
+    // A device-paced step begins when its reading is in: the first read may wait for the device's next state
+    // (the later ones waited in advance), and counted from before it the origin would be early by that wait.
+    double begun_s = record.wall_time_s;
     try {
       record.truth = plant.read();
+      if (hardware_paced) begun_s = monotonicSeconds() - t0;
       if (sensor.needsShape()) plant.driver().readShape(shape);
     } catch (const std::exception& e) {
       return finish(k, true, std::string("plant measurement failed: ") + e.what());
     }
-    if (hardware_paced)
-      origin_s = k == 0 ? record.wall_time_s : std::min(origin_s, record.wall_time_s - k * ts);
-    if (paced && k > 0) record.loop_jitter_s = record.wall_time_s - (origin_s + k * ts);
+    if (hardware_paced) origin_s = k == 0 ? begun_s : std::min(origin_s, begun_s - k * ts);
+    if (paced && k > 0) record.loop_jitter_s = begun_s - (origin_s + k * ts);
     if (auto problem = plant.checkMeasurement(record.truth)) {
       notify(record);
       return finish(k, true, *problem);

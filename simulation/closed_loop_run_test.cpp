@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
+
+#include "realtime/monotonic_clock.hpp"
 
 namespace stylet {
 namespace {
@@ -29,6 +32,35 @@ class LateSlotPlant final : public PlantDriver {
   int reads_ = 0;
 };
 
+// Hardware that paces the loop with its clock (advance waits for it, 20 ms a period) and whose first read
+// waits 40 ms for its next state, as the bench driver's does.
+class DevicePacedPlant final : public PlantDriver {
+ public:
+  PlantCapabilities capabilities() const override { return {false, true, false, false}; }
+  void reset() override {}
+  Measurement readMeasurement() override {
+    if (!start_s_) {
+      sleepUntilSeconds(monotonicSeconds() + 0.04);
+      start_s_ = monotonicSeconds();
+    }
+    Measurement m;
+    m.time_s = clock_s_;
+    m.tip_position_mm = {0.0, 0.0, 20.0 * clock_s_};
+    m.tip_direction = Eigen::Vector3d::UnitZ();
+    return m;
+  }
+  void writeCommand(const Command&) override {}
+  void advance(double duration_s) override {
+    clock_s_ += duration_s;
+    sleepUntilSeconds(*start_s_ + clock_s_);
+  }
+  void release() override {}
+
+ private:
+  std::optional<double> start_s_;
+  double clock_s_ = 0.0;
+};
+
 class PreviewRecordingController final : public TipController {
  public:
   ControllerTiming timing() const override { return {2, 0.0}; }
@@ -53,8 +85,11 @@ class AsMeasured final : public TipSensor {
 
 class ReferenceRecorder final : public StepObserver {
  public:
-  void onStep(const StepRecord& record) override { reference_z_mm.push_back(record.reference_mm.z()); }
-  std::vector<double> reference_z_mm;
+  void onStep(const StepRecord& record) override {
+    reference_z_mm.push_back(record.reference_mm.z());
+    loop_jitter_s.push_back(record.loop_jitter_s);
+  }
+  std::vector<double> reference_z_mm, loop_jitter_s;
 };
 
 // The moving target is sampled at the reading's time on the run's clock: at the late step 5 ms further on
@@ -80,6 +115,26 @@ TEST(ClosedLoopRun, TheReferenceIsSampledAtTheReadingsTimeOnTheRunsClock) {
       EXPECT_DOUBLE_EQ(controller.first_preview_z_mm[static_cast<std::size_t>(k)], 20.0 * run_time_s) << k;
     }
   }
+}
+
+// A device-paced step begins when its reading is in: the first read's 40 ms wait for the device is not jitter
+// of every step after it (counted from before that read, each would show some 40 ms). The median step is
+// compared, so that a stall of this shared machine does not decide it.
+TEST(ClosedLoopRun, TheFirstReadsWaitForTheDeviceIsNotCountedAsJitter) {
+  DevicePacedPlant plant;
+  PreviewRecordingController controller;
+  AsMeasured sensor;
+  ReferenceRecorder recorder;
+  ReferenceSpec line;
+  line.type = ReferenceType::line;
+  const ClosedLoopOutcome outcome =
+      runClosedLoop(plant, controller, ReferenceTrajectory(line), sensor, SafetyLimiter(SafetyLimits{}),
+                    loopSettings(0.02, 8), recorder);
+  ASSERT_FALSE(outcome.stopped_early) << outcome.stop_reason;
+  std::vector<double> jitter(recorder.loop_jitter_s.begin() + 1, recorder.loop_jitter_s.end());
+  ASSERT_EQ(jitter.size(), 8u);
+  std::nth_element(jitter.begin(), jitter.begin() + 4, jitter.end());
+  EXPECT_LT(jitter[4], 0.02);
 }
 
 }  // namespace
