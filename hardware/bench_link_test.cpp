@@ -93,12 +93,20 @@ TEST(BenchLink, AHostSessionRunsOverLoopbackTcp) {
   exerciseSession(host, device);
 }
 
-TEST(BenchLink, SilenceFromTheHostFiresTheDevicesWatchdog) {
+// A host session over a pseudo-terminal to an emulator, after the handshake, its actuators enabled.
+struct EnabledSession {
+  EnabledSession() {
+    host.handshake(2.0);
+    EXPECT_EQ(host.request(SBP_ENABLE, 0.5), SBP_ACK_ACCEPTED);
+  }
   PseudoTerminal pty;
-  RunningEmulator device(pty.takeMaster());
-  BenchHostSession host(openSerialPort(pty.slavePath(), 115200), 0.02);
-  host.handshake(2.0);
-  ASSERT_EQ(host.request(SBP_ENABLE, 0.5), SBP_ACK_ACCEPTED);
+  RunningEmulator device{pty.takeMaster()};
+  BenchHostSession host{openSerialPort(pty.slavePath(), 115200), 0.02};
+};
+
+TEST(BenchLink, SilenceFromTheHostFiresTheDevicesWatchdog) {
+  EnabledSession session;
+  BenchHostSession& host = session.host;
   sleepUntilSeconds(monotonicSeconds() + 0.2);  // no heartbeat for 200 ms
   host.pump(0.02);
   ASSERT_TRUE(host.latestState().has_value());
@@ -146,13 +154,10 @@ TEST(BenchLink, ARequestSentAgainUntilAcknowledgedGetsThroughACorruptingLink) {
 // the link and count (as a microcontroller takes bytes in an interrupt): the watchdog does not fire on a host
 // that kept sending.
 TEST(BenchLink, AHeldUpEmulatorLoopDoesNotTakeItsHostForSilent) {
-  PseudoTerminal pty;
-  RunningEmulator device(pty.takeMaster());
-  BenchHostSession host(openSerialPort(pty.slavePath(), 115200), 0.02);
-  host.handshake(2.0);
-  ASSERT_EQ(host.request(SBP_ENABLE, 0.5), SBP_ACK_ACCEPTED);
-  device.hold_up_s = 0.15;  // longer than the 100 ms watchdog
-  host.pump(0.4);           // heartbeats every 20 ms throughout
+  EnabledSession session;
+  BenchHostSession& host = session.host;
+  session.device.hold_up_s = 0.15;  // longer than the 100 ms watchdog
+  host.pump(0.4);                   // heartbeats every 20 ms throughout
   ASSERT_TRUE(host.latestState().has_value());
   EXPECT_EQ(host.latestState()->state.faults, 0u) << faultText(host.latestState()->state.faults);
   EXPECT_EQ(host.latestState()->state.enabled, 1);

@@ -227,6 +227,14 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
   EXPECT_NE(missing.output.find("emulator.csv: cannot be read"), std::string::npos) << missing.output;
 }
 
+// The scenario's bench driver, configured and activated.
+std::unique_ptr<PlantDriver> activeDriver(const Scenario& s) {
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  plant->configure();
+  plant->activate();
+  return plant;
+}
+
 // The loop paces itself on the device's STATEs. A host that reads late, after the next deadline has passed
 // (a stalled machine: this VM stalls 15-33 ms now and then), must start its next period with the next STATE,
 // not return at once with the one it just read (the run then stopped: "plant clock did not advance").
@@ -234,9 +242,7 @@ TEST(BenchCli, AfterALateReadTheNextPeriodBeginsWithANewerState) {
   const fs::path dir = freshDir("bench_late_read", true);
   Emulator emulator(dir / "emulator");
   const Scenario s = loadScenario(kBench, {"plant.device=" + emulator.device()});
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
-  plant->configure();
-  plant->activate();
+  const auto plant = activeDriver(s);
   plant->readMeasurement();
   for (int k = 0; k < 4; ++k) {
     plant->advance(s.sample_time_s);
@@ -261,10 +267,7 @@ TEST(BenchCli, AfterALateReadTheNextPeriodBeginsWithANewerState) {
 TEST(BenchCli, TheFirstReadOfARunWaitsForTheNextState) {
   const fs::path dir = freshDir("bench_first_read", true);
   Emulator emulator(dir / "emulator");
-  const Scenario s = loadScenario(kBench, {"plant.device=" + emulator.device()});
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
-  plant->configure();
-  plant->activate();
+  const auto plant = activeDriver(loadScenario(kBench, {"plant.device=" + emulator.device()}));
   const double asked_s = monotonicSeconds();
   const Measurement first = plant->readMeasurement();
   EXPECT_GE(first.host_time_s, asked_s);
