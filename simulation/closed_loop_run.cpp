@@ -138,7 +138,14 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
     const double measured_run_s = record.truth.time_s - first_plant_time_s;
     const double t_k = std::abs(measured_run_s - k * ts) < 1e-9 ? k * ts : measured_run_s;
     record.reference_mm = reference.positionAt(t_k);
-    record.error_mm = (record.truth.tip_position_mm - record.reference_mm).norm();
+    // The plant's tip against the target of when it was acquired: a bench tracker's tip is 33-66 ms old, and
+    // against the target of now it would trail a moving one by that age (1 mm at 20 mm/s) whatever the
+    // controller did. A simulator's tip has no age.
+    record.error_mm =
+        (record.truth.tip_position_mm -
+         (record.truth.tip_age_s > 0.0 ? reference.positionAt(std::max(0.0, t_k - record.truth.tip_age_s))
+                                       : record.reference_mm))
+            .norm();
     SensorReading reading;
     try {
       reading = sensor.observe(record.truth, shape, record.truth.time_s);

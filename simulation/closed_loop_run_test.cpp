@@ -11,14 +11,15 @@ namespace stylet {
 namespace {
 
 // A plant on a device's clock (it starts at 0.12 s) whose reading at one step comes a 5 ms slot late, as a
-// bench's STATE does when the host woke after the next one had arrived.
+// bench's STATE does when the host woke after the next one had arrived; its tip may be as old as a tracker's.
 class LateSlotPlant final : public PlantDriver {
  public:
   void reset() override {}
   Measurement readMeasurement() override {
     Measurement m;
     m.time_s = clock_s_ + (reads_++ == late_step ? 0.005 : 0.0);
-    m.tip_position_mm = {0.0, 0.0, 20.0 * (m.time_s - 0.12)};
+    m.tip_position_mm = {0.0, 0.0, 20.0 * std::max(0.0, m.time_s - 0.12 - tip_age_s)};
+    m.tip_age_s = tip_age_s;
     m.tip_direction = Eigen::Vector3d::UnitZ();
     return m;
   }
@@ -26,6 +27,7 @@ class LateSlotPlant final : public PlantDriver {
   void advance(double duration_s) override { clock_s_ += duration_s; }
   void release() override {}
   int late_step = 3;
+  double tip_age_s = 0.0;  ///< the tip as a tracker saw it this long before
 
  private:
   double clock_s_ = 0.12;
@@ -88,8 +90,9 @@ class ReferenceRecorder final : public StepObserver {
   void onStep(const StepRecord& record) override {
     reference_z_mm.push_back(record.reference_mm.z());
     loop_jitter_s.push_back(record.loop_jitter_s);
+    error_mm.push_back(record.error_mm);
   }
-  std::vector<double> reference_z_mm, loop_jitter_s;
+  std::vector<double> reference_z_mm, loop_jitter_s, error_mm;
 };
 
 // The moving target is sampled at the reading's time on the run's clock: at the late step 5 ms further on
@@ -114,6 +117,29 @@ TEST(ClosedLoopRun, TheReferenceIsSampledAtTheReadingsTimeOnTheRunsClock) {
     if (k < 6) {
       EXPECT_DOUBLE_EQ(controller.first_preview_z_mm[static_cast<std::size_t>(k)], 20.0 * run_time_s) << k;
     }
+  }
+}
+
+// A tracker's tip is 50 ms old: it is compared with the moving target of when it was acquired (where it is
+// exactly), not with the target of now, 1 mm further on at 20 mm/s.
+TEST(ClosedLoopRun, AnAgedTipIsComparedWithTheTargetOfWhenItWasAcquired) {
+  LateSlotPlant plant;
+  plant.late_step = -1;
+  plant.tip_age_s = 0.05;
+  PreviewRecordingController controller;
+  AsMeasured sensor;
+  ReferenceRecorder recorder;
+  ReferenceSpec line;
+  line.type = ReferenceType::line;
+  line.velocity_mm_per_s = {0.0, 0.0, 20.0};
+  const ClosedLoopOutcome outcome =
+      runClosedLoop(plant, controller, ReferenceTrajectory(line), sensor, SafetyLimiter(SafetyLimits{}),
+                    loopSettings(0.05, 6), recorder);
+  ASSERT_FALSE(outcome.stopped_early) << outcome.stop_reason;
+  ASSERT_EQ(recorder.error_mm.size(), 7u);
+  for (std::size_t k = 0; k < recorder.error_mm.size(); ++k) {
+    EXPECT_NEAR(recorder.error_mm[k], 0.0, 1e-9) << k;
+    EXPECT_NEAR(recorder.reference_z_mm[k], 20.0 * 0.05 * double(k), 1e-9) << k;  // the target of now
   }
 }
 
