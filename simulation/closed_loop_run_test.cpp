@@ -95,27 +95,33 @@ class ReferenceRecorder final : public StepObserver {
   std::vector<double> reference_z_mm, loop_jitter_s, error_mm;
 };
 
+// A run of `steps` periods after a line along z at 20 mm/s, each reading given to the controller as it is.
+struct RunAlongZ {
+  RunAlongZ(PlantDriver& plant, double sample_time_s, int steps) {
+    AsMeasured sensor;
+    ReferenceSpec line;
+    line.type = ReferenceType::line;  // its default velocity: 20 mm/s along z
+    outcome = runClosedLoop(plant, controller, ReferenceTrajectory(line), sensor,
+                            SafetyLimiter(SafetyLimits{}), loopSettings(sample_time_s, steps), recorder);
+  }
+  PreviewRecordingController controller;
+  ReferenceRecorder recorder;
+  ClosedLoopOutcome outcome;
+};
+
 // The moving target is sampled at the reading's time on the run's clock: at the late step 5 ms further on
 // (the tip is there too), at the others on the grid k Ts; the controller's preview starts at the same point.
 TEST(ClosedLoopRun, TheReferenceIsSampledAtTheReadingsTimeOnTheRunsClock) {
   LateSlotPlant plant;
-  PreviewRecordingController controller;
-  AsMeasured sensor;
-  ReferenceRecorder recorder;
-  ReferenceSpec line;
-  line.type = ReferenceType::line;
-  line.velocity_mm_per_s = {0.0, 0.0, 20.0};
-  SafetyLimits limits;
-  limits.max_insertion_speed_mm_per_s = 25.0;
-  const ClosedLoopOutcome outcome = runClosedLoop(plant, controller, ReferenceTrajectory(line), sensor,
-                                                  SafetyLimiter(limits), loopSettings(0.05, 6), recorder);
-  ASSERT_FALSE(outcome.stopped_early) << outcome.stop_reason;
-  ASSERT_EQ(recorder.reference_z_mm.size(), 7u);
+  const RunAlongZ run(plant, 0.05, 6);
+  ASSERT_FALSE(run.outcome.stopped_early) << run.outcome.stop_reason;
+  ASSERT_EQ(run.recorder.reference_z_mm.size(), 7u);
   for (int k = 0; k <= 6; ++k) {
     const double run_time_s = k * 0.05 + (k == plant.late_step ? 0.005 : 0.0);
-    EXPECT_DOUBLE_EQ(recorder.reference_z_mm[static_cast<std::size_t>(k)], 20.0 * run_time_s) << k;
+    EXPECT_DOUBLE_EQ(run.recorder.reference_z_mm[static_cast<std::size_t>(k)], 20.0 * run_time_s) << k;
     if (k < 6) {
-      EXPECT_DOUBLE_EQ(controller.first_preview_z_mm[static_cast<std::size_t>(k)], 20.0 * run_time_s) << k;
+      EXPECT_DOUBLE_EQ(run.controller.first_preview_z_mm[static_cast<std::size_t>(k)], 20.0 * run_time_s)
+          << k;
     }
   }
 }
@@ -126,20 +132,12 @@ TEST(ClosedLoopRun, AnAgedTipIsComparedWithTheTargetOfWhenItWasAcquired) {
   LateSlotPlant plant;
   plant.late_step = -1;
   plant.tip_age_s = 0.05;
-  PreviewRecordingController controller;
-  AsMeasured sensor;
-  ReferenceRecorder recorder;
-  ReferenceSpec line;
-  line.type = ReferenceType::line;
-  line.velocity_mm_per_s = {0.0, 0.0, 20.0};
-  const ClosedLoopOutcome outcome =
-      runClosedLoop(plant, controller, ReferenceTrajectory(line), sensor, SafetyLimiter(SafetyLimits{}),
-                    loopSettings(0.05, 6), recorder);
-  ASSERT_FALSE(outcome.stopped_early) << outcome.stop_reason;
-  ASSERT_EQ(recorder.error_mm.size(), 7u);
-  for (std::size_t k = 0; k < recorder.error_mm.size(); ++k) {
-    EXPECT_NEAR(recorder.error_mm[k], 0.0, 1e-9) << k;
-    EXPECT_NEAR(recorder.reference_z_mm[k], 20.0 * 0.05 * double(k), 1e-9) << k;  // the target of now
+  const RunAlongZ run(plant, 0.05, 6);
+  ASSERT_FALSE(run.outcome.stopped_early) << run.outcome.stop_reason;
+  ASSERT_EQ(run.recorder.error_mm.size(), 7u);
+  for (std::size_t k = 0; k < run.recorder.error_mm.size(); ++k) {
+    EXPECT_NEAR(run.recorder.error_mm[k], 0.0, 1e-9) << k;
+    EXPECT_NEAR(run.recorder.reference_z_mm[k], 20.0 * 0.05 * double(k), 1e-9) << k;  // the target of now
   }
 }
 
@@ -148,16 +146,9 @@ TEST(ClosedLoopRun, AnAgedTipIsComparedWithTheTargetOfWhenItWasAcquired) {
 // compared, so that a stall of this shared machine does not decide it.
 TEST(ClosedLoopRun, TheFirstReadsWaitForTheDeviceIsNotCountedAsJitter) {
   DevicePacedPlant plant;
-  PreviewRecordingController controller;
-  AsMeasured sensor;
-  ReferenceRecorder recorder;
-  ReferenceSpec line;
-  line.type = ReferenceType::line;
-  const ClosedLoopOutcome outcome =
-      runClosedLoop(plant, controller, ReferenceTrajectory(line), sensor, SafetyLimiter(SafetyLimits{}),
-                    loopSettings(0.02, 8), recorder);
-  ASSERT_FALSE(outcome.stopped_early) << outcome.stop_reason;
-  std::vector<double> jitter(recorder.loop_jitter_s.begin() + 1, recorder.loop_jitter_s.end());
+  const RunAlongZ run(plant, 0.02, 8);
+  ASSERT_FALSE(run.outcome.stopped_early) << run.outcome.stop_reason;
+  std::vector<double> jitter(run.recorder.loop_jitter_s.begin() + 1, run.recorder.loop_jitter_s.end());
   ASSERT_EQ(jitter.size(), 8u);
   std::nth_element(jitter.begin(), jitter.begin() + 4, jitter.end());
   EXPECT_LT(jitter[4], 0.02);
