@@ -166,13 +166,16 @@ class BenchDriver final : public sdk::Driver {
 
   void read(stylet_measurement& m) override {
     guard([&] {
-      // The run's first step begins on a STATE as it arrives: its command then follows the device's clock by
-      // the link's round trip, not by up to a state period more (the phase at which activation ended).
-      const double since = monotonicSeconds();
-      do {
-        session_->pump(deadline_device_s_ ? 0.0 : 0.0002);
+      session_->pump(0.0);
+      checkHealth();
+      // The run's first step begins on a STATE as it arrives, not on one that was waiting (up to a state
+      // period old, by the phase at which activation ended): its command then follows the device's clock by
+      // the link's round trip.
+      for (const double drained_s = monotonicSeconds();
+           !deadline_device_s_ && session_->lastFreshStateHostS() <= drained_s;) {
+        session_->pump(0.0002);
         checkHealth();
-      } while (!deadline_device_s_ && session_->lastFreshStateHostS() < since);
+      }
       return 0;
     });
     const ReceivedState& r = *session_->latestState();
