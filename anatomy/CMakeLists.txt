@@ -18,7 +18,7 @@ target_link_libraries(stylet_anatomy PUBLIC Eigen3::Eigen PRIVATE stylet_warning
 target_compile_definitions(stylet_anatomy PUBLIC $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
 
 add_library(stylet_anatomy_mesh STATIC mesh_organ.cpp mesh_file.cpp)
-target_link_libraries(stylet_anatomy_mesh PUBLIC stylet_anatomy PRIVATE fcl assimp::assimp stylet_warnings)
+target_link_libraries(stylet_anatomy_mesh PUBLIC stylet_anatomy PRIVATE fcl assimp::assimp stylet_regular_input_file stylet_warnings)
 
 stylet_add_test(organ_geometry_test organ_geometry_test.cpp stylet_anatomy_mesh)
 stylet_add_test(insertion_template_test insertion_template_test.cpp stylet_anatomy)

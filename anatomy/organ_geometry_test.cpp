@@ -186,6 +186,17 @@ TEST(OrganGeometry, AMeshThatBoundsNoSolidIsRefusedWithWhy) {
   EXPECT_EQ(meshProblem(ellipsoidMesh({0, 0, 0}, {1, 2, 3}, 12, 16)), "");
 }
 
+TEST(OrganGeometry, AnInsideOutOrPartlyFlippedMeshIsRefusedSayingWhich) {
+  TriangleMesh inside_out = ellipsoidMesh({5, 0, 0}, {1, 2, 3}, 12, 16);
+  for (auto& triangle : inside_out.triangles) std::swap(triangle[1], triangle[2]);
+  EXPECT_NE(meshProblem(inside_out).find("inside out"), std::string::npos) << meshProblem(inside_out);
+  EXPECT_THROW(makeMeshOrgan(inside_out), std::invalid_argument);
+  TriangleMesh partly = boxMesh({1, 1, 1});
+  std::swap(partly.triangles[2][1], partly.triangles[2][2]);
+  EXPECT_NE(meshProblem(partly).find("not wound consistently"), std::string::npos) << meshProblem(partly);
+  EXPECT_EQ(meshProblem(boxMesh({1, 1, 1})), "");
+}
+
 TEST(AnatomyScene, TheNeedlesClearanceIsItsSurfacesDistanceAlongTheWholeCenterline) {
   std::vector<OrganAtRisk> organs;
   OrganShape sphere;

@@ -31,6 +31,26 @@ std::string meshProblem(const TriangleMesh& mesh) {
       return "it is not a closed surface: the edge between vertices " + std::to_string(edge.first) + " and " +
              std::to_string(edge.second) + " borders " + std::to_string(uses) + " triangle" +
              (uses == 1 ? "" : "s") + " instead of 2";
+  // Inside and outside come from the winding: the two triangles of an edge must run along it in opposite
+  // directions, and the whole must turn counter-clockwise seen from outside (a positive enclosed volume).
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> directed;
+  double volume_mm3 = 0.0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const auto [seen, inserted] = directed.emplace(std::make_pair(tri[k], tri[(k + 1) % 3]), t);
+      if (!inserted)
+        return "its triangles are not wound consistently: triangles " + std::to_string(seen->second) +
+               " and " + std::to_string(t) + " both run from vertex " + std::to_string(tri[k]) + " to " +
+               std::to_string(tri[(k + 1) % 3]) + " (part of the surface is flipped)";
+    }
+    volume_mm3 +=
+        mesh.vertices_mm[tri[0]].dot(mesh.vertices_mm[tri[1]].cross(mesh.vertices_mm[tri[2]])) / 6.0;
+  }
+  if (!(volume_mm3 > 0.0))
+    return "it is inside out: its triangles turn clockwise seen from outside (enclosed volume " +
+           std::to_string(volume_mm3) +
+           " mm^3 in the file's units); reverse the order of every triangle's vertices";
   return "";
 }
 

@@ -17,7 +17,9 @@ struct TriangleMesh {
 };
 
 /// Why `mesh` cannot bound an organ: no triangles, a non-finite vertex, an index out of range, a degenerate
-/// triangle, or an edge not shared by exactly two triangles (not closed, so no inside). Empty when it can.
+/// triangle, an edge not shared by exactly two triangles (not closed, so no inside), two triangles wound
+/// against each other (part of it flipped), or the whole wound clockwise from outside (inside out, so inside
+/// and outside would swap: refused, not turned, so the file is fixed where it was made). Empty when it can.
 std::string meshProblem(const TriangleMesh& mesh);
 
 /// The mesh moved: every vertex p becomes rotation * p + translation_mm.

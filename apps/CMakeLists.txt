@@ -10,9 +10,9 @@ add_custom_target(stylet_version_source
 # Uses io/interruption.hpp, implemented by stylet_interruption in the host and by media/forwarded_interruption
 # in stylet-media.so.
 add_library(stylet_app_io STATIC io/helper_program.cpp io/run_folder.cpp io/sha256.cpp
-  io/output_is_input.cpp io/child_process.cpp)
+  io/output_is_input.cpp io/child_process.cpp io/private_temporary_folder.cpp)
 target_include_directories(stylet_app_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stylet_app_io PUBLIC stylet_checked_output PRIVATE stylet_warnings)
+target_link_libraries(stylet_app_io PUBLIC stylet_checked_output stylet_regular_input_file PRIVATE stylet_warnings)
 # Finds and opens the host's modules (stylet-media.so, stylet-mesh.so).
 add_library(stylet_host_module STATIC io/host_module.cpp)
 target_compile_definitions(stylet_host_module PRIVATE STYLET_INSTALL_MODULE_DIR="${STYLET_INSTALL_PLUGIN_DIR}"
@@ -173,6 +173,7 @@ stylet_add_test(scenario_runner_test run/scenario_runner_test.cpp stylet_app)
 stylet_add_test(organ_surfaces_file_test run/organ_surfaces_file_test.cpp stylet_organ_surfaces)
 stylet_add_test(sha256_test io/sha256_test.cpp stylet_app_io)
 stylet_add_test(run_folder_test io/run_folder_test.cpp stylet_app_io)
+stylet_add_test(private_temporary_folder_test io/private_temporary_folder_test.cpp stylet_app_io)
 stylet_add_test(sweep_grid_test sweep/sweep_grid_test.cpp stylet_app)
 stylet_add_test(factor_distribution_test study/factor_distribution_test.cpp stylet_app)
 stylet_add_test(study_definition_test study/study_definition_test.cpp stylet_app)

@@ -66,7 +66,7 @@ def report(folder):
         print("  reading - true tip when acquired, per axis x, y, z: mean "
               f"{np.round(error.mean(axis=0), 4).tolist()} mm, standard deviation "
               f"{np.round(error.std(axis=0), 4).tolist()} mm")
-    iterations, times = log["solver_iterations"][:-1], log["solve_time_us"][:-1]
+    iterations, times = log["solver_iterations"][:-1], run.timing["solve_time_us"][:-1]
     counts = sorted(np.unique(iterations[np.isfinite(iterations)]), key=lambda n: -np.sum(iterations == n))
     shown = ", ".join(f"{int(n)}: {np.sum(iterations == n)} solves, median {np.median(times[iterations == n]):.1f} us"
                       for n in counts[:4])

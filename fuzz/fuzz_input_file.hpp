@@ -12,14 +12,20 @@
 
 namespace stylet::fuzz {
 
-/// Writes data to a file in a folder of this process (under /tmp) and returns its path.
-inline std::filesystem::path writeInputFile(const uint8_t* data, std::size_t size, const char* name) {
+/// The folder of this process's input files (under /tmp).
+inline const std::filesystem::path& inputFolder() {
   static const std::filesystem::path dir = [] {
     const std::filesystem::path d =
         std::filesystem::temp_directory_path() / ("stylet_fuzz_" + std::to_string(getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
+  return dir;
+}
+
+/// Writes data to a file named `name` in `dir` (default: inputFolder()) and returns its path.
+inline std::filesystem::path writeInputFile(const uint8_t* data, std::size_t size, const char* name,
+                                            const std::filesystem::path& dir = inputFolder()) {
   const std::filesystem::path file = dir / name;
   if (FILE* f = std::fopen(file.c_str(), "wb")) {
     if (size > 0) std::fwrite(data, 1, size, f);

@@ -20,7 +20,8 @@ cmake --build build-fuzz --target stylet_fuzzers -j "$(nproc)"
 rm -f build-fuzz.configure.log
 
 corpus=build-fuzz/corpus
-mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera" "$corpus/protocol"
+mkdir -p "$corpus/scenario" "$corpus/csv" "$corpus/calibration" "$corpus/camera" "$corpus/protocol" \
+  "$corpus/study" "$corpus/expression" "$corpus/plan"
 # Named by their paths: scenarios in different folders share file names.
 for file in scenarios/*/*.yaml scenarios/*/*/*.yaml tests/broken_scenarios/*.yaml; do
   cp "$file" "$corpus/scenario/${file//\//_}"
@@ -37,11 +38,22 @@ cp scenarios/camera/calibrated/*.yaml tests/broken_scenarios/camera_files/*.yaml
 # The protocol decoder's seed: a heartbeat frame's header and payload without its CRC (the fuzzer finds frames).
 printf '\xa5\x5a\x01\x0a\x01\x00\x08\x00\x00\x00\x00\x00\x00\x00\x00\x00' > "$corpus/protocol/heartbeat"
 
+# Study files (read beside links to scenarios/*, so their relative paths resolve), their derived
+# expressions, and plan options as texts.
+cp scenarios/studies/*.yaml tests/broken_studies/*.yaml "$corpus/study/"
+i=0
+for expression in 'depth_mm * side' 'sqrt(abs(side)) + max(depth_mm, 2) ^ 2' \
+    '-(-(1 + depth_mm)) / atan2(side, 3)' 'round(depth_mm / 10) * 10 - floor(1.5e1)'; do
+  printf '%s' "$expression" > "$corpus/expression/seed$((i += 1))"
+done
+printf '\0014\00410.0\0030.5\00425.0' > "$corpus/plan/defaults"
+printf '\0012\003inf\003nan\0041e99' > "$corpus/plan/not_finite"
+
 export STYLET_PLUGIN_PATH=$PWD/build-fuzz/bin
 export ASAN_OPTIONS=detect_leaks=0  # libFuzzer's own bookkeeping; leaks are the sanitizer build's job
 status=0
 for target in scenario_loader:scenario csv_readers:csv calibration_file:calibration camera_file:camera \
-    bench_protocol:protocol; do
+    bench_protocol:protocol study_file:study study_expression:expression plan_options:plan; do
   name=${target%%:*}
   echo "fuzz: ${name}_fuzzer ${limit[*]}"
   if ! build-fuzz/bin/${name}_fuzzer "${limit[@]}" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \

@@ -47,6 +47,7 @@ ClosedLoopOutcome runClosedLoop(PlantDriver& plant, TipController& controller,
 ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
                                 const ReferenceTrajectory& reference, TipSensor& sensor,
                                 const ClosedLoopSettings& settings, StepObserver& observer) {
+  plant.guardOrgans(settings.anatomy);
   const auto& event = settings.event;
   const auto finish = [&](int steps, bool stopped, std::string reason) {
     if (stopped && event) event("stopping: " + reason);
@@ -92,7 +93,6 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
   };
   const double deadline_s = plant.limits().controller_deadline_s;
   const int max_overruns = plant.limits().max_consecutive_overruns;
-  const ClearanceGuard guard(plant.limits().stop_before_organ_margin ? settings.anatomy : nullptr);
   std::optional<Command> previous_command;
   int overruns_in_a_row = 0;
   // Paced runs measure their jitter against the schedule origin + k Ts: the loop's start when the host paces
@@ -195,8 +195,11 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
       return finish(k, true, *problem);
     }
     // A late controller: its command answers an old measurement, so the previous one is held for this period;
-    // too many in a row and the run stops.
-    if (deadline_s > 0.0 && wall_s > deadline_s) {
+    // too many in a row and the run stops. Only where time is real: an unpaced simulation waits for its
+    // controller, so its results depend on the scenario alone, not on the machine's load (a slow update is
+    // counted, not acted on).
+    record.slow_solve = !paced && deadline_s > 0.0 && wall_s > deadline_s;
+    if (paced && deadline_s > 0.0 && wall_s > deadline_s) {
       ++overruns_in_a_row;
       record.overrun = true;
       std::ostringstream what;
@@ -215,7 +218,7 @@ ClosedLoopOutcome runClosedLoop(SafePlant& plant, TipController& controller,
       overruns_in_a_row = 0;
     }
     const LimitedCommand limited = record.overrun ? LimitedCommand{command, false} : plant.limit(command, ts);
-    if (auto problem = guard.refusal(record.truth, limited.command, ts)) {
+    if (auto problem = plant.organRefusal(record.truth, limited.command, ts)) {
       notify(record);
       return finish(k, true, *problem);
     }

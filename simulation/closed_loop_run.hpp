@@ -41,6 +41,7 @@ struct StepRecord {
   double loop_jitter_s = 0.0;    ///< paced runs: how late this step began against t0 + k Ts
   bool deadline_missed = false;  ///< paced runs: the command went out after the next period had begun
   bool overrun = false;          ///< the controller was late: the previous command was held instead
+  bool slow_solve = false;       ///< unpaced: the update took longer than the deadline (not enforced)
   bool final_row = false;        ///< the state after the last command; no command was computed
 };
 

@@ -31,7 +31,8 @@ struct ReferenceSpec {
   std::vector<double> times_s;                                 ///< waypoints_csv
   std::vector<Eigen::Vector3d> points_mm;                      ///< waypoints_csv
   double end_time_s = std::numeric_limits<double>::infinity();  ///< hold after this
-  std::string file;  ///< waypoints_csv: the CSV times_s and points_mm are read from
+  double tolerance_mm = 0.0;  ///< fixed targets: a run ending farther from it failed; 0: not judged
+  std::string file;           ///< waypoints_csv: the CSV times_s and points_mm are read from
 
   /// Its `reference` keys (apps/scenario/settings_keys.hpp); defaults are the initialisers above.
   template <typename Keys>
@@ -97,6 +98,11 @@ struct ReferenceSpec {
         .required()
         .when(type, {"csv"});
     k.number("end_time_s", &S::end_time_s, "s", "After this the reference holds still.").atLeast(0);
+    k.number("tolerance_mm", &S::tolerance_mm, "mm",
+             "How close to the fixed target the tip must end: a run ending farther is failed (exit 1), "
+             "whatever else went well; 0: the end is not judged.")
+        .atLeast(0)
+        .when(type, {"fixed", "anatomy_target"});
   }
 };
 

@@ -29,6 +29,7 @@ void RunMetrics::onStep(const StepRecord& r) {
   if (r.step > 0) stats_.loop_jitter_s.push_back(r.loop_jitter_s);
   if (r.deadline_missed) ++stats_.deadline_misses;
   if (r.overrun) ++stats_.overrun_steps;
+  if (r.slow_solve) ++stats_.slow_solves;
   if (t.has_insertion_force)
     stats_.max_insertion_force_N = std::max(stats_.max_insertion_force_N.value_or(0.0), t.insertion_force_N);
   if (r.final_row || status.empty()) return;

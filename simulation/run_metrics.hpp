@@ -45,6 +45,7 @@ struct RunStatistics {
   int sensed_rows = 0, sensor_invalid_rows = 0;
   std::vector<double> loop_jitter_s;  ///< paced runs, from step 1: lateness against the schedule
   int deadline_misses = 0, overrun_steps = 0;
+  int slow_solves = 0;  ///< unpaced runs: updates past the controller deadline (not enforced)
   std::array<TensionSmoothness, 3> tension_smoothness{};  ///< per tendon, of the commands as sent
 };
 

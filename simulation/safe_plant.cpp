@@ -52,9 +52,15 @@ Measurement SafePlant::readChecked() {
   return measurement;
 }
 
+void SafePlant::guardOrgans(std::shared_ptr<const AnatomyScene> scene) {
+  organ_guard_.reset();
+  if (scene && supervisor_.limits().stop_before_organ_margin) organ_guard_.emplace(std::move(scene));
+}
+
 LimitedCommand SafePlant::step(const Command& wanted, const Measurement& answered, double period_s) {
   if (auto problem = supervisor_.checkCommand(wanted)) throw SafetyStop(*problem);
   LimitedCommand limited = supervisor_.limit(wanted, period_s);
+  if (auto problem = organRefusal(answered, limited.command, period_s)) throw SafetyStop(*problem);
   limited.command = stamp(limited.command, answered.time_s, period_s);
   send(limited.command);
   plant_.advance(period_s);

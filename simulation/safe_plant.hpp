@@ -9,10 +9,12 @@
 /// itself when the host goes quiet. The destructor shuts a still-running plant down.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "simulation/clearance_guard.hpp"
 #include "simulation/plant_lifecycle.hpp"
 #include "simulation/safety_supervisor.hpp"
 
@@ -54,6 +56,15 @@ class SafePlant final {
   LimitedCommand limit(const Command& command, double period_s) const {
     return supervisor_.limit(command, period_s);
   }
+  /// The organs at risk this plant must not carry the tip into (null: none); with
+  /// safety.stop_before_organ_margin (the default) every step is checked against their margins.
+  void guardOrgans(std::shared_ptr<const AnatomyScene> scene);
+  /// Why the limited command, sent after `measured` for period_s, would cross an organ's margin: the stop's
+  /// reason; nothing when it may go out (or no organ is guarded).
+  std::optional<std::string> organRefusal(const Measurement& measured, const Command& limited,
+                                          double period_s) const {
+    return organ_guard_ ? organ_guard_->refusal(measured, limited, period_s) : std::nullopt;
+  }
   /// The command stamped for sending: the next sequence number, valid for safety.command_lifetime_periods x
   /// period_s after answered_time_s (the plant-clock time of the measurement it answers).
   Command stamp(const Command& command, double answered_time_s, double period_s) const;
@@ -64,8 +75,9 @@ class SafePlant final {
 
   /// For open-loop users: the measurement read and checked. Throws SafetyStop with the reason.
   Measurement readChecked();
-  /// For open-loop users: one period: the command checked, limited, sent and the plant advanced by
-  /// period_s. Throws SafetyStop with the reason. Returns what was sent and whether it was clamped.
+  /// For open-loop and stepping users: one period: the command checked, limited, checked against the
+  /// guarded organs, sent and the plant advanced by period_s. Throws SafetyStop with the reason. Returns what
+  /// was sent and whether it was clamped.
   LimitedCommand step(const Command& wanted, const Measurement& answered, double period_s);
 
   /// Release, deactivate, cleanup (once; later calls return the first answer). Returns the failures, ""
@@ -85,6 +97,7 @@ class SafePlant final {
   std::uint64_t next_sequence_ = 1;
   bool started_ = false;
   std::optional<std::string> shut_down_problems_;
+  std::optional<ClearanceGuard> organ_guard_;
 };
 
 }  // namespace stylet

@@ -51,7 +51,10 @@ struct SafetyLimits {
         .above(0);
     k.number(
          "controller_deadline_s", &S::controller_deadline_s, "s",
-         "Wall time allowed per controller update before a safe stop; defaults to sample_time_s; 0 = none.")
+         "Wall time allowed per controller update, in a run paced by the wall clock or by a device (a late "
+         "command is held, see max_consecutive_overruns); defaults to sample_time_s; 0 = none. An unpaced "
+         "simulated run is not held to it (its results would depend on the machine's load): the updates "
+         "past it are counted in summary.json realtime.slow_solves.")
         .atLeast(0)
         .derivedDefault();
     k.number(

@@ -43,6 +43,12 @@ target_compile_definitions(stylet_driver_test_release_fails PRIVATE STYLET_TEST_
 set_target_properties(stylet_driver_test_release_fails PROPERTIES PREFIX "lib" C_STANDARD 99 C_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY ${STYLET_TEST_PLUGIN_DIR})
 list(APPEND STYLET_TEST_PLUGINS stylet_driver_test_release_fails)
+add_library(stylet_driver_test_faults_past_5_mm MODULE plugins/test_driver_plugin.c)
+target_link_libraries(stylet_driver_test_faults_past_5_mm PRIVATE stylet_plugin_sdk m)
+target_compile_definitions(stylet_driver_test_faults_past_5_mm PRIVATE STYLET_TEST_FAULTS_PAST_5_MM)
+set_target_properties(stylet_driver_test_faults_past_5_mm PROPERTIES PREFIX "lib" C_STANDARD 99
+                      C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${STYLET_TEST_PLUGIN_DIR})
+list(APPEND STYLET_TEST_PLUGINS stylet_driver_test_faults_past_5_mm)
 
 stylet_add_test(plugin_loader_test plugin_loader_test.cpp stylet_app)
 target_compile_definitions(plugin_loader_test PRIVATE STYLET_TEST_PLUGIN_DIR="${STYLET_TEST_PLUGIN_DIR}")
@@ -95,6 +101,13 @@ add_test(NAME SlurmStudy.AJobArrayGivesTheLocalTableAndAResubmissionRunsOnlyWhat
 set_tests_properties(SlurmStudy.AJobArrayGivesTheLocalTableAndAResubmissionRunsOnlyWhatIsMissing PROPERTIES
                      ENVIRONMENT "STYLET=$<TARGET_FILE:stylet>;STYLET_PLUGIN_PATH=${STYLET_OUTPUT_DIR}"
                      SKIP_RETURN_CODE 77 TIMEOUT 1500)
+stylet_add_test(hostile_input_cli_test hostile_input_cli_test.cpp stylet_app)
+target_compile_definitions(hostile_input_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>"
+                           STYLET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(hostile_input_cli_test stylet)
+stylet_add_realtime_test(determinism_cli_test determinism_cli_test.cpp stylet_app)
+target_compile_definitions(determinism_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
+add_dependencies(determinism_cli_test stylet)
 stylet_add_test(anatomy_cli_test anatomy_cli_test.cpp stylet_app stylet_camera_app)
 target_compile_definitions(anatomy_cli_test PRIVATE STYLET_BINARY="$<TARGET_FILE:stylet>")
 add_dependencies(anatomy_cli_test stylet)

@@ -123,8 +123,11 @@ TEST(AnatomyCli, WithNoHoleReachingTheTargetThePlanSaysSoPerHoleAndTheRunKeepsEv
 // names every organ in 3-D and in both camera planes.
 TEST(AnatomyCli, TheVideoAndThePathPlotDrawEveryOrganTranslucentAndNamed) {
   const fs::path dir = freshDir("anatomy_drawings");
-  const auto run = runStylet("run " + kCervix + " --set duration_s=1 --set outputs.video=true --out " +
-                             (dir / "run").string());
+  // One second of the run (far from the target: its end is not judged here).
+  const auto run =
+      runStylet("run " + kCervix +
+                " --set duration_s=1 --set anatomy.target_radius_mm=0 --set outputs.video=true --out " +
+                (dir / "run").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::vector<OrganDrawing> organs = readOrganSurfaces(dir / "run" / "organs.csv");
   ASSERT_EQ(organs.size(), 4u);

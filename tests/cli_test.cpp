@@ -338,7 +338,7 @@ TEST(Cli, SummarizeTabulatesFinishedRunsFromTheirSummaries) {
       << table.output;
   const Result missing = runStylet("summarize " + out.string());  // the parent holds no summary.json
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
-  EXPECT_NE(missing.output.find("summary.json: cannot be read"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("summary.json: no such file"), std::string::npos) << missing.output;
 }
 
 }  // namespace

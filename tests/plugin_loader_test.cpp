@@ -258,6 +258,27 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   EXPECT_LT((plant->readMeasurement().tip_position_mm - before.tip_position_mm).norm(), 1e-12);
 }
 
+TEST(HostSafety, AnUnpacedSimulationIsNotHeldToTheWallClockDeadlineButCountsTheSlowSolves) {
+  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
+  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
+  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+  IdealTipSensor sensor;
+  SafetyLimits limits = s.safety;
+  limits.controller_deadline_s = 1e-9;  // no solve is that fast
+  limits.max_consecutive_overruns = 2;
+  RecordingObserver observer;
+  const ClosedLoopOutcome outcome =
+      runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(limits),
+                    loopSettings(0.05, 10), observer);
+  EXPECT_FALSE(outcome.stopped_early) << outcome.stop_reason;
+  ASSERT_EQ(observer.records.size(), 11u);
+  for (std::size_t k = 0; k + 1 < observer.records.size(); ++k) {
+    EXPECT_FALSE(observer.records[k].overrun);  // every command is the controller's own
+    EXPECT_TRUE(observer.records[k].slow_solve);
+    EXPECT_GT(observer.records[k].command.insertionSpeed(), 0.0);
+  }
+}
+
 TEST(HostSafety, MissedDeadlinesHoldThePreviousCommandThenStopSafely) {
   const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
   auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
@@ -269,6 +290,7 @@ TEST(HostSafety, MissedDeadlinesHoldThePreviousCommandThenStopSafely) {
   RecordingObserver observer;
   std::vector<std::string> events;
   ClosedLoopSettings settings = loopSettings(0.05, 10);
+  settings.wall_clock_pacing = true;  // the deadline holds where time is real
   settings.event = [&](const std::string& e) { events.push_back(e); };
   const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
                                                   sensor, SafetyLimiter(limits), settings, observer);

@@ -364,7 +364,9 @@ int runCalibrateCommand(const CalibrateOptions& options) {
     return kExitBadInput;
   }
   try {
-    const RunFolder folder(options.out_dir);
+    // Neither the scenario nor the paths read may be an earlier calibration's file the claim removes.
+    const RunFolder folder(options.out_dir, FolderClaim::exclusive,
+                           {options.scenario_file, options.trajectories_csv});
     writeResults(folder.path(), scenario, source, paths, results);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -38,7 +38,8 @@ void writeCalibrationSummary(const std::filesystem::path& dir, const Calibration
           {"second_half_curvature_per_mm", orNull(path.second_half_curvature_per_mm)},
           {"curvature_ratio_halves", orNull(path.curvature_ratio_halves)}}}};
   }
-  writeFileAtomically(dir / "summary.json", out.dump(2) + "\n");
+  writeFileAtomically(dir / "summary.json",
+                      out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace stylet

@@ -21,6 +21,28 @@ std::string listed(const std::vector<std::string>& modes) {
   return text;
 }
 
+// The files a scenario was read from or names (the scenario, its waypoints, meshes and emulated plant): none
+// may be an earlier run's file that claiming the run folder would remove.
+void collectNamedFiles(const YAML::Node& node, const std::filesystem::path& base,
+                       std::vector<std::filesystem::path>& files, int depth = 0) {
+  if (depth > 16 || !node.IsMap()) return;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+    if (entry.second.IsScalar() && (key == "file" || key == "plant_scenario") &&
+        !entry.second.Scalar().empty()) {
+      files.push_back(entry.second.Scalar());
+      files.push_back(base / entry.second.Scalar());
+    }
+    collectNamedFiles(entry.second, base, files, depth + 1);
+  }
+}
+
+std::vector<std::filesystem::path> scenarioInputFiles(const Scenario& s) {
+  std::vector<std::filesystem::path> files = {s.source_file};
+  collectNamedFiles(s.resolved, std::filesystem::path(s.source_file).parent_path(), files);
+  return files;
+}
+
 }  // namespace
 
 void reportScenarioError(const ScenarioError& error) {
@@ -71,9 +93,14 @@ bool claimRunFolders(const std::vector<Scenario>& scenarios, const std::string& 
                      std::vector<RunFolder>& folders) {
   const bool several = scenarios.size() > 1;
   try {
+    std::vector<std::filesystem::path> inputs;  // of every scenario: one run's folder may hold another's file
+    for (const Scenario& s : scenarios) {
+      const auto files = scenarioInputFiles(s);
+      inputs.insert(inputs.end(), files.begin(), files.end());
+    }
     for (const Scenario& s : scenarios)
-      folders.emplace_back(several ? std::filesystem::path(out_dir) / s.name
-                                   : std::filesystem::path(out_dir));
+      folders.emplace_back(several ? std::filesystem::path(out_dir) / s.name : std::filesystem::path(out_dir),
+                           FolderClaim::exclusive, inputs);
   } catch (const RunFolderError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return false;

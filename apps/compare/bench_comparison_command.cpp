@@ -163,10 +163,13 @@ int runBenchComparisonCommand(const BenchComparisonOptions& options) {
       const double tracked_then =
           (position(b, bench) - simulatedTipAt(readRunLog(sim / "log.csv"), sim, run_s - tip_age_s)).norm();
       const double truth = (trueTipAt(bench / "emulator.csv", steps.back().time_s) - sim_tip).norm();
-      const bool same =
-          b.value("plugins_sha256", nlohmann::json::object()).value("controller", nlohmann::json()) ==
-              s.value("plugins_sha256", nlohmann::json::object()).value("controller", nlohmann::json()) &&
-          !b["plugins_sha256"]["controller"].is_null();
+      // A summary without the plugins' fingerprints (or of another shape) cannot show the same controller.
+      const auto controllerSha = [](const nlohmann::json& summary) {
+        const nlohmann::json plugins = summary.value("plugins_sha256", nlohmann::json::object());
+        return plugins.is_object() ? plugins.value("controller", nlohmann::json()) : nlohmann::json();
+      };
+      const nlohmann::json bench_controller = controllerSha(b);
+      const bool same = bench_controller.is_string() && bench_controller == controllerSha(s);
       const auto& rt = b.value("realtime", nlohmann::json::object());
       const double jitter = rt.contains("loop_jitter_ms") ? rt["loop_jitter_ms"].value("p99", NAN) : NAN;
       std::printf("%-26s %-9s %14.3f %14.3f %18.3f %18.3f %18.3f %8.3f ms %7d\n",

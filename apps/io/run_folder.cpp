@@ -4,9 +4,11 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <string_view>
 #include <vector>
 
@@ -15,7 +17,8 @@ namespace {
 
 constexpr const char* kLockFileName = ".stylet.lock";
 
-constexpr std::array<std::string_view, 32> kResultFiles = {"log.csv",
+constexpr std::array<std::string_view, 33> kResultFiles = {"log.csv",
+                                                           "timing.csv",
                                                            "events.log",
                                                            "emulator.csv",
                                                            "emulator.log",
@@ -61,6 +64,41 @@ std::size_t utf8Length(const std::string& s, std::size_t i) {
   return n;
 }
 
+std::vector<std::string> allResultFileNames() {
+  std::vector<std::string> names(kResultFiles.begin(), kResultFiles.end());
+  names.emplace_back("sweep.csv");
+  return names;
+}
+
+// The names the folder's record holds; none when there is no record. Only result names count: a record
+// edited to name a user's file cannot make a run remove it.
+std::vector<std::string> readWrittenFilesRecord(const std::filesystem::path& dir) {
+  const std::filesystem::path record = dir / kWrittenFilesRecordName;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(record, ec)) return {};
+  std::ifstream in(record);
+  std::vector<std::string> names;
+  for (std::string line; names.size() <= kResultFiles.size() && std::getline(in, line);)
+    if (isResultFileName(line)) names.push_back(line);
+  return names;
+}
+
+// Written whole under another name and renamed into place: a record is never half written.
+void writeWrittenFilesRecord(const std::filesystem::path& dir, const std::vector<std::string>& names) {
+  const std::filesystem::path record = dir / kWrittenFilesRecordName;
+  const std::filesystem::path temporary = dir / (std::string(kWrittenFilesRecordName) + ".tmp");
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << "# result files stylet runs wrote into this folder; a run removes only these\n";
+    for (const std::string& name : names) out << name << "\n";
+    out.close();
+    if (!out) throw RunFolderError(temporary.string() + ": cannot be written");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, record, ec);
+  if (ec) throw RunFolderError(record.string() + ": cannot be written: " + ec.message());
+}
+
 }  // namespace
 
 bool runFolderIsLocked(const std::filesystem::path& dir) {
@@ -94,8 +132,9 @@ std::string runNameProblem(const std::string& name) {
   return {};
 }
 
-RunFolder::RunFolder(const std::filesystem::path& dir, FolderClaim claim)
-    : dir_(dir), remove_lock_file_(claim == FolderClaim::exclusive) {
+RunFolder::RunFolder(const std::filesystem::path& dir, FolderClaim claim,
+                     const std::vector<std::filesystem::path>& inputs)
+    : dir_(dir), remove_lock_file_(claim != FolderClaim::shared) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
     throw RunFolderError(dir.string() + ": exists and is not a folder");
@@ -105,38 +144,79 @@ RunFolder::RunFolder(const std::filesystem::path& dir, FolderClaim claim)
   lock_fd_ = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
     throw RunFolderError(dir.string() + ": cannot write into the folder: " + std::strerror(errno));
-  if (flock(lock_fd_, (claim == FolderClaim::exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+  if (flock(lock_fd_, (claim == FolderClaim::shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
     const int error = errno;
     close(lock_fd_);
     lock_fd_ = -1;
-    const std::string holder = claim == FolderClaim::exclusive
+    const std::string holder = claim != FolderClaim::shared
                                    ? ": another stylet run is writing into this folder"
                                    : ": a stylet process that holds it alone is writing into this folder";
     throw RunFolderError(
         dir.string() +
         (error == EWOULDBLOCK ? holder : ": cannot lock the folder: " + std::string(std::strerror(error))));
   }
-  if (claim == FolderClaim::shared) return;
+  if (claim != FolderClaim::exclusive) return;
+  // Every check first: a refused folder is left as it was.
+  const std::vector<std::string> recorded = readWrittenFilesRecord(dir);
   std::vector<std::filesystem::path> earlier;
   for (auto it = std::filesystem::directory_iterator(dir, ec);
        !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-    if (isResultFileName(it->path().filename().string())) earlier.push_back(it->path());
+    const std::string name = it->path().filename().string();
+    if (!isResultFileName(name)) continue;
+    for (const auto& input : inputs) {
+      std::error_code same_ec;
+      if (std::filesystem::equivalent(it->path(), input, same_ec))
+        refuse(it->path().string() + " is an input of this command (" + input.string() +
+               "), and the run would replace it: copy it elsewhere or choose another output folder");
+    }
+    if (std::find(recorded.begin(), recorded.end(), name) == recorded.end())
+      refuse(it->path().string() + " was not written by a stylet run into this folder (" +
+             kWrittenFilesRecordName + " does not name it), and the run would replace it: move it away or " +
+             "choose another output folder");
+    earlier.push_back(it->path());
   }
-  if (ec) throw RunFolderError(dir.string() + ": cannot list the folder: " + ec.message());
+  if (ec) refuse(dir.string() + ": cannot list the folder: " + ec.message());
+  // Before anything is written: a run killed outright leaves a record of every name it might have written.
+  writeWrittenFilesRecord(dir, allResultFileNames());
+  record_written_ = true;
   for (const auto& file : earlier) {
     std::filesystem::remove(file, ec);
-    if (ec) throw RunFolderError(file.string() + ": cannot remove the earlier run's file: " + ec.message());
+    if (ec) refuse(file.string() + ": cannot remove the earlier run's file: " + ec.message());
+    removed_.push_back(file.filename().string());
   }
 }
 
+void RunFolder::refuse(const std::string& why) {
+  std::error_code ec;
+  std::filesystem::remove(dir_ / kLockFileName, ec);  // held alone: no one else is using it
+  close(lock_fd_);
+  lock_fd_ = -1;
+  throw RunFolderError(why);
+}
+
 RunFolder::RunFolder(RunFolder&& other) noexcept
-    : dir_(std::move(other.dir_)), lock_fd_(other.lock_fd_), remove_lock_file_(other.remove_lock_file_) {
+    : dir_(std::move(other.dir_)),
+      lock_fd_(other.lock_fd_),
+      remove_lock_file_(other.remove_lock_file_),
+      removed_(std::move(other.removed_)),
+      record_written_(other.record_written_) {
   other.lock_fd_ = -1;
 }
 
 RunFolder::~RunFolder() {
   if (lock_fd_ < 0) return;
   std::error_code ec;
+  if (record_written_) {
+    // Narrowed to what the run did write (all of them were absent when it began).
+    std::vector<std::string> written;
+    for (const std::string& name : allResultFileNames())
+      if (std::filesystem::exists(dir_ / name, ec)) written.push_back(name);
+    try {
+      writeWrittenFilesRecord(dir_, written);
+    } catch (const RunFolderError&) {
+      // The wider record of the claim stays: it still names only files of results.
+    }
+  }
   if (remove_lock_file_) std::filesystem::remove(dir_ / kLockFileName, ec);
   close(lock_fd_);
 }

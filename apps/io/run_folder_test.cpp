@@ -41,14 +41,62 @@ TEST(RunFolder, AnExclusiveClaimRefusesEveryOtherAndSharedClaimsShare) {
 
 TEST(RunFolder, OnlyAnExclusiveClaimRemovesTheEarlierRunsResults) {
   const fs::path dir = emptyFolder("results");
-  fs::create_directories(dir);
-  std::ofstream(dir / "summary.json") << "{}";
+  { const RunFolder first(dir); }  // a run that claimed the folder and wrote its summary
+  {
+    const RunFolder writing(dir);
+    std::ofstream(dir / "summary.json") << "{}";
+  }
   std::ofstream(dir / "notes.txt") << "mine";
   { const RunFolder shared(dir, FolderClaim::shared); }
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
-  { const RunFolder alone(dir); }
+  { const RunFolder keeping(dir, FolderClaim::exclusive_keeping_files); }
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  {
+    const RunFolder alone(dir);
+    EXPECT_TRUE(alone.removedEarlier("summary.json"));
+  }
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+}
+
+TEST(RunFolder, AResultNamedFileNoRunWroteRefusesTheFolderAndNothingIsRemoved) {
+  const fs::path dir = emptyFolder("foreign");
+  fs::create_directories(dir);
+  for (const char* name : {"log.csv", "summary.json", "calibration.yaml", "events.log"})
+    std::ofstream(dir / name) << "the user's";
+  try {
+    RunFolder folder(dir);
+    FAIL() << "the user's files were taken for an earlier run's";
+  } catch (const RunFolderError& e) {
+    EXPECT_NE(std::string(e.what()).find("was not written by a stylet run"), std::string::npos) << e.what();
+  }
+  for (const char* name : {"log.csv", "summary.json", "calibration.yaml", "events.log"})
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  EXPECT_FALSE(fs::exists(dir / ".stylet.lock"));
+  EXPECT_FALSE(runFolderIsLocked(dir));
+  // A record edited to name a file that is no result's cannot make a claim remove it.
+  std::ofstream(dir / kWrittenFilesRecordName) << "notes.txt\n../outside\n";
+  std::ofstream(dir / "notes.txt") << "mine";
+  EXPECT_THROW(RunFolder folder(dir), RunFolderError);
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+}
+
+TEST(RunFolder, AnInputInsideTheFolderIsNeverRemoved) {
+  const fs::path dir = emptyFolder("input");
+  {
+    const RunFolder run(dir);
+    std::ofstream(dir / "scenario.resolved.yaml") << "name: x\n";
+  }
+  const fs::path input = dir / "scenario.resolved.yaml";
+  try {
+    RunFolder folder(dir, FolderClaim::exclusive, {fs::path("/no/such/input"), dir / "." / input.filename()});
+    FAIL() << "the input was to be removed";
+  } catch (const RunFolderError& e) {
+    EXPECT_NE(std::string(e.what()).find("is an input of this command"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(input));
+  EXPECT_NO_THROW(RunFolder folder(dir));  // without it among the inputs, it is the earlier run's
+  EXPECT_FALSE(fs::exists(input));
 }
 
 TEST(RunFolder, AFileInTheWayIsNamed) {

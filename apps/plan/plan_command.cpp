@@ -82,11 +82,29 @@ void writePlannedScenario(const std::filesystem::path& file, const Scenario& s, 
 
 }  // namespace
 
+std::string planOptionsProblem(const PlanOptions& o, double max_speed_mm_per_s) {
+  if (o.segments < 1 || o.segments > kMaxPlanSegments)
+    return "--segments " + std::to_string(o.segments) + ": expected a whole number from 1 to " +
+           std::to_string(kMaxPlanSegments);
+  // A NaN compares false with everything: each test is written so that NaN fails it.
+  if (!(o.speed_mm_per_s >= kMinPlanSpeedMmPerS && o.speed_mm_per_s <= max_speed_mm_per_s))
+    return "--speed " + fixed(o.speed_mm_per_s, 3) + ": expected mm/s from " + fixed(kMinPlanSpeedMmPerS, 1) +
+           " to the scenario's safety.max_insertion_speed_mm_per_s (" + fixed(max_speed_mm_per_s, 3) + ")";
+  if (!(o.buffer_mm >= 0.0 && o.buffer_mm <= kMaxPlanBufferMm))
+    return "--buffer " + fixed(o.buffer_mm, 3) + ": expected mm from 0 to " + fixed(kMaxPlanBufferMm, 0);
+  return {};
+}
+
 int runPlanCommand(const PlanOptions& o) {
   std::vector<Scenario> scenarios;
   if (!prepareScenarioBatch({{o.scenario}, o.overrides, "plan", {"closed_loop"}}, scenarios))
     return kExitBadInput;
   const Scenario& s = scenarios.front();
+  if (const std::string problem = planOptionsProblem(o, s.safety.max_insertion_speed_mm_per_s);
+      !problem.empty()) {
+    std::cerr << "error: " << problem << "\n";
+    return kExitBadInput;
+  }
   if (s.anatomy.target_mm.size() != 3) {
     std::cerr << "error: " << s.source_file << ": anatomy.target_mm: stylet plan needs the target\n";
     return kExitBadInput;
@@ -168,7 +186,8 @@ int runPlanCommand(const PlanOptions& o) {
       o.out_dir.empty() ? std::filesystem::path("results/plan") / s.name : std::filesystem::path(o.out_dir);
   try {
     std::filesystem::create_directories(out);
-    writeFileAtomically(out / "plan.json", report.dump(2) + "\n");
+    writeFileAtomically(out / "plan.json",
+                        report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     if (best) {
       writeReference(out / "reference.csv", best->plan);
       writePlannedScenario(out / "planned.yaml", s, *best,

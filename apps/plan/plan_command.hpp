@@ -19,7 +19,16 @@ struct PlanOptions {
   double buffer_mm = 0.5;  ///< kept beyond each margin, for the controller's own buffer and the plant
 };
 
-/// 0: a hole reaches the target; 1: none does (each said); 2: bad input.
+/// The options' ranges: segments 1-64, speed 0.1 mm/s up to the scenario's
+/// safety.max_insertion_speed_mm_per_s (a faster reference is one the run would clamp), buffer 0-100 mm.
+constexpr int kMaxPlanSegments = 64;
+constexpr double kMinPlanSpeedMmPerS = 0.1;
+constexpr double kMaxPlanBufferMm = 100.0;
+
+/// Why the options are out of range (empty: they are not); NaN is out of every range.
+std::string planOptionsProblem(const PlanOptions& options, double max_speed_mm_per_s);
+
+/// 0: a hole reaches the target; 1: none does (each said); 2: bad input (an option out of its range too).
 int runPlanCommand(const PlanOptions& options);
 
 }  // namespace stylet

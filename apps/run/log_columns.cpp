@@ -26,11 +26,16 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 class MappedFile final {
  public:
   explicit MappedFile(const std::filesystem::path& file) {
-    const int fd = open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: a FIFO is opened without waiting for a writer, and then refused as not a file.
+    const int fd = open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     struct stat status {};
     if (fd < 0 || fstat(fd, &status) != 0) {
       if (fd >= 0) close(fd);
       throw LogColumnsError(file.string() + ": cannot be read");
+    }
+    if (!S_ISREG(status.st_mode)) {
+      close(fd);
+      throw LogColumnsError(file.string() + ": not a regular file (a folder, a FIFO or a device)");
     }
     size_ = static_cast<std::size_t>(status.st_size);
     if (size_ > 0) {

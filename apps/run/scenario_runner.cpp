@@ -205,6 +205,7 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
                    {"memory", r.memory},
                    {"deadline_misses", st.deadline_misses},
                    {"controller_overruns", st.overrun_steps},
+                   {"slow_solves", st.slow_solves},
                    {"max_consecutive_overruns", s.safety.max_consecutive_overruns}};
   if (r.pacing != "none")
     realtime["loop_jitter_ms"] = {{"median", percentile(jitter_ms, 0.5)},
@@ -246,6 +247,10 @@ void writeSummary(const std::filesystem::path& file, const Scenario& s, const Lo
     }
     summary["anatomy"] = anatomy;
   }
+  if ((s.reference.type == ReferenceType::fixed || s.reference.type == ReferenceType::anatomy_target) &&
+      s.reference.tolerance_mm > 0.0 && !s.openLoop())
+    summary["target"] = {{"tolerance_mm", s.reference.tolerance_mm},
+                         {"reached", st.final_error_mm <= s.reference.tolerance_mm}};
   json paper = json::object();
   if (s.paper_final_error_mm) paper["final_error_mm"] = *s.paper_final_error_mm;
   if (s.paper_max_error_mm) paper["max_error_mm"] = *s.paper_max_error_mm;
@@ -292,6 +297,31 @@ void closeOrStop(ClosedLoopOutcome& outcome, Close&& close) {
   }
 }
 
+std::string millimetres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f mm", value);
+  return text;
+}
+
+// A run that was to end on a target of some size, and ended outside it: what a table must not call ok.
+std::optional<std::string> targetMissed(const Scenario& s, const RunStatistics& st) {
+  if (s.openLoop() || st.rows == 0) return std::nullopt;
+  if (s.anatomy_target_mm && s.anatomy.target_radius_mm > 0.0) {
+    const double error_mm = (st.final_position_mm - *s.anatomy_target_mm).norm();
+    if (!(error_mm <= s.anatomy.target_radius_mm))
+      return "the tip ended " + millimetres(error_mm) +
+             " from the target, outside anatomy.target_radius_mm = " +
+             millimetres(s.anatomy.target_radius_mm);
+  }
+  const bool fixed =
+      s.reference.type == ReferenceType::fixed || s.reference.type == ReferenceType::anatomy_target;
+  if (fixed && s.reference.tolerance_mm > 0.0 && !(st.final_error_mm <= s.reference.tolerance_mm))
+    return "the tip ended " + millimetres(st.final_error_mm) +
+           " from the fixed target, outside reference.tolerance_mm = " +
+           millimetres(s.reference.tolerance_mm);
+  return std::nullopt;
+}
+
 // What a finished loop amounts to: finished, stopped (a safe stop), interrupted, or failed (the loop ran to
 // the end but its results cannot be trusted).
 void judge(const Scenario& scenario, RunReport& r) {
@@ -316,6 +346,9 @@ void judge(const Scenario& scenario, RunReport& r) {
     r.state = "failed";
     r.reason = "the controller found no converged solution on " + std::to_string(st.solver_failures) +
                " of " + std::to_string(steps) + " steps (more than safety.max_solver_failure_fraction)";
+  } else if (const std::optional<std::string> missed = targetMissed(scenario, st)) {
+    r.state = "failed";
+    r.reason = *missed;
   } else {
     r.state = "finished";
   }
@@ -356,7 +389,7 @@ void runAndJudge(const Scenario& scenario, LoadedPlugins& plugins, const std::fi
   const std::unique_ptr<TipSensor> sensor = makeTipSensor(scenario);
   const SafetyLimiter limiter(scenario.safety);
   RunMetrics metrics;
-  StepLog log(out_dir / "log.csv", metrics);
+  StepLog log(out_dir / "log.csv", out_dir / "timing.csv", metrics);
   ClosedLoopSettings settings;
   settings.sample_time_s = scenario.sample_time_s;
   settings.steps = scenario.steps;

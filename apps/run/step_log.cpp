@@ -2,15 +2,19 @@
 
 namespace stylet {
 
-StepLog::StepLog(const std::filesystem::path& csv_path, StepObserver& next) : csv_(csv_path), next_(next) {
+StepLog::StepLog(const std::filesystem::path& csv_path, const std::filesystem::path& timing_csv_path,
+                 StepObserver& next)
+    : csv_(csv_path), timing_(timing_csv_path), next_(next) {
   csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
           "z_mm,"
           "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
-          "solver_iterations,solve_time_us,cost,status,unreachable,clamped,insertion_force_N,sensor_status,"
+          "solver_iterations,cost,status,unreachable,clamped,insertion_force_N,sensor_status,"
           "sensor_"
           "latency_s,sensed_true_x_mm,sensed_true_y_mm,sensed_true_z_mm,measured_tension1_N,"
-          "measured_tension2_N,measured_tension3_N,wall_time_s,loop_jitter_s,deadline_missed,overrun\n";
+          "measured_tension2_N,measured_tension3_N\n";
   csv_.stream().precision(10);
+  timing_ << "step,solve_time_us,wall_time_s,loop_jitter_s,deadline_missed,overrun\n";
+  timing_.stream().precision(10);
 }
 
 void StepLog::onStep(const StepRecord& r) {
@@ -24,7 +28,7 @@ void StepLog::onStep(const StepRecord& r) {
        << r.measured.tip_position_mm.y() << ',' << r.measured.tip_position_mm.z() << ',' << c.virtual_input(0)
        << ',' << c.virtual_input(1) << ',' << c.virtual_input(2) << ',' << c.tendon_tensions_N(0) << ','
        << c.tendon_tensions_N(1) << ',' << c.tendon_tensions_N(2) << ',' << t.stage_position_mm << ','
-       << r.report.iterations << ',' << r.solve_time_us << ',' << r.report.cost << ',' << status << ','
+       << r.report.iterations << ',' << r.report.cost << ',' << status << ','
        << int(r.report.tensions_unreachable) << ',' << int(r.clamped) << ',';
   if (t.has_insertion_force) csv_ << t.insertion_force_N;  // empty when the plant does not measure it
   csv_ << ',' << r.sensor_status << ',' << r.sensor_latency_s << ',';
@@ -37,9 +41,11 @@ void StepLog::onStep(const StepRecord& r) {
     csv_ << t.tendon_tensions_N(0) << ',' << t.tendon_tensions_N(1) << ',' << t.tendon_tensions_N(2);
   else
     csv_ << ",,";
-  csv_ << ',' << r.wall_time_s << ',' << r.loop_jitter_s << ',' << int(r.deadline_missed) << ','
-       << int(r.overrun) << '\n';
+  csv_ << '\n';
   csv_.flush();  // an interrupted run keeps its rows
+  timing_ << r.step << ',' << r.solve_time_us << ',' << r.wall_time_s << ',' << r.loop_jitter_s << ','
+          << int(r.deadline_missed) << ',' << int(r.overrun) << '\n';
+  timing_.flush();
 
   next_.onStep(r);
 }

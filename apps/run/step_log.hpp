@@ -1,6 +1,9 @@
 #pragma once
 /// @file
 /// Writes log.csv as the run goes (a row per step, flushed), then hands the step on (to the run's metrics).
+/// What the host's own clock measured (solve time, wall time, loop jitter, deadlines) goes beside it into
+/// timing.csv, row for row: log.csv of a simulated run depends on the scenario alone, not on the machine's
+/// load, so two runs of one scenario give the same file byte for byte.
 
 #include <filesystem>
 
@@ -12,15 +15,19 @@ namespace stylet {
 
 class StepLog final : public StepObserver {
  public:
-  /// Throws OutputError if the file cannot be created.
-  StepLog(const std::filesystem::path& csv_path, StepObserver& next);
+  /// Throws OutputError if a file cannot be created.
+  StepLog(const std::filesystem::path& csv_path, const std::filesystem::path& timing_csv_path,
+          StepObserver& next);
   /// Writes and flushes the row; throws OutputError when the file cannot take it.
   void onStep(const StepRecord& record) override;
   /// Flushes and closes, checked.
-  void close() { csv_.close(); }
+  void close() {
+    csv_.close();
+    timing_.close();
+  }
 
  private:
-  CheckedFile csv_;
+  CheckedFile csv_, timing_;
   StepObserver& next_;
 };
 

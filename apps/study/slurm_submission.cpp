@@ -125,7 +125,7 @@ int submitStudy(const StudyPlan& plan, const std::filesystem::path& dir, const S
     CheckedFile file(script);
     file << "#!/bin/bash\n"
          << "# Written by `stylet study submit`: array task I runs shard I of " << tasks << " of study "
-         << study.name << " (" << runs << " runs, about " << per_task << " per task).\n"
+         << shellWord(study.name) << " (" << runs << " runs, about " << per_task << " per task).\n"
          << "exec " << shellWord(thisExecutable().string()) << " study run "
          << shellWord(std::filesystem::absolute(study.file).string()) << " --out " << shellWord(dir.string())
          << " --shard \"${SLURM_ARRAY_TASK_ID}/" << tasks << "\" -j " << o.cpus_per_task << "\n";

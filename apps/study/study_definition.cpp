@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include "apps/io/run_folder.hpp"
 #include "apps/study/study_folder.hpp"
 #include "apps/study/tip_path_metrics.hpp"
 #include "common/strict_yaml.hpp"
@@ -16,9 +17,21 @@
 namespace stylet {
 namespace {
 
-// Reads `file`; `reading` holds the study files whose uses are being read (a circle of uses is refused).
-StudyDefinition readStudyFileUsing(const std::filesystem::path& file,
-                                   std::vector<std::filesystem::path>& reading);
+// Every walk over a study (its fingerprint, its plan, its submission) visits each use as often as the uses
+// reach it: a diamond of uses read twenty deep would be a million studies. The expanded count is bounded, and
+// each file is read once.
+constexpr std::uint64_t kMaxExpandedUses = 64;
+
+// The study files of one readStudyFile call: those whose uses are being read (a circle of uses is refused),
+// and those already read, with the count of studies each expands to (itself and its uses, each time reached).
+struct UsesReading {
+  std::vector<std::filesystem::path> stack;
+  std::map<std::filesystem::path, std::pair<std::shared_ptr<const StudyDefinition>, std::uint64_t>> read;
+};
+
+// Reads `file` into `reading.read` (once), and returns it with its expanded count.
+const std::pair<std::shared_ptr<const StudyDefinition>, std::uint64_t>& readStudyFileUsing(
+    const std::filesystem::path& file, UsesReading& reading);
 
 // Products saturate: a study of 10^9 combinations must be refused, not wrap around to a small count.
 std::uint64_t times(std::uint64_t a, std::uint64_t b) {
@@ -47,7 +60,7 @@ class StudyReader : public YamlFileReader<StudyFileError> {
  public:
   using YamlFileReader::YamlFileReader;
 
-  StudyDefinition read(const std::filesystem::path& file, std::vector<std::filesystem::path>& reading) const {
+  StudyDefinition read(const std::filesystem::path& file, UsesReading& reading) const {
     const YAML::Node& top = root();
     if (!top.IsMap()) fail(top, "(top level)", "expected a mapping with format, scenarios and factors");
     onlyKnownKeys(
@@ -59,6 +72,11 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     StudyDefinition study;
     study.file = file;
     study.name = top["name"] ? text(top, "", "name") : file.stem().string();
+    // The name names the study's folder below results/ and its Slurm jobs: a name, never a path or a line.
+    if (const std::string problem = runNameProblem(study.name); !problem.empty())
+      fail(top["name"] ? top["name"] : top, "name",
+           "expected a name (no '/', no control characters, printable UTF-8, at most 100 bytes); '" +
+               study.name.substr(0, 100) + "' " + problem);
     readScenarios(top, file, study);
     if (const YAML::Node set = top["set"]) {
       if (!set.IsMap()) fail(set, "set", "expected a mapping of scenario keys to values");
@@ -106,7 +124,15 @@ class StudyReader : public YamlFileReader<StudyFileError> {
   std::string keyText(const YAML::Node& key, const std::string& where) const {
     if (!key.IsScalar() || key.Scalar().empty())
       fail(key, where, "expected a scenario key path such as sensor.noise_mm");
-    return key.Scalar();
+    // A key is joined to its value as key=value (and so labels the run's row): no '=' or space in it.
+    const std::string& path = key.Scalar();
+    if (path.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
+            std::string::npos ||
+        path.front() == '.' || path.back() == '.' || path.find("..") != std::string::npos)
+      fail(key, where,
+           "expected a scenario key path such as sensor.noise_mm (letters, digits, '_', '-' and '.'): '" +
+               path.substr(0, 100) + "'");
+    return path;
   }
 
   void readScenarios(const YAML::Node& top, const std::filesystem::path& file, StudyDefinition& study) const {
@@ -117,6 +143,11 @@ class StudyReader : public YamlFileReader<StudyFileError> {
     const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
     const auto add = [&](const YAML::Node& entry, const std::string& where) {
       if (!entry.IsScalar() || entry.Scalar().empty()) fail(entry, where, "expected a scenario file path");
+      // Each run's row of runs.csv names its scenario: a line break or other control character in the
+      // path would cut the row.
+      if (std::any_of(entry.Scalar().begin(), entry.Scalar().end(),
+                      [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7F; }))
+        fail(entry, where, "a scenario file path holds a control character (a line break?)");
       const std::filesystem::path path = (base / entry.Scalar()).lexically_normal();
       std::error_code ec;
       if (!std::filesystem::is_regular_file(path, ec))
@@ -131,12 +162,13 @@ class StudyReader : public YamlFileReader<StudyFileError> {
   }
 
   void readUses(const YAML::Node& top, const std::filesystem::path& file, StudyDefinition& study,
-                std::vector<std::filesystem::path>& reading) const {
+                UsesReading& reading) const {
     const YAML::Node uses = top["uses"];
     if (!uses) return;
     if (!uses.IsMap() || uses.size() == 0)
       fail(uses, "uses", "expected a mapping of names to study files (relative to this file)");
     const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
+    std::uint64_t expanded = 0;
     for (const auto& entry : uses) {
       const std::string name = keyText(entry.first, "uses");
       if (name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
@@ -148,9 +180,16 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       if (!std::filesystem::is_regular_file(used, ec))
         fail(entry.second, "uses." + name, "no such study file: " + used.string());
       const std::filesystem::path canonical = std::filesystem::weakly_canonical(used, ec);
-      if (std::find(reading.begin(), reading.end(), canonical) != reading.end())
+      if (std::find(reading.stack.begin(), reading.stack.end(), canonical) != reading.stack.end())
         fail(entry.second, "uses." + name, used.string() + " uses this study: the uses go round in a circle");
-      study.uses.push_back({name, std::make_shared<StudyDefinition>(readStudyFileUsing(used, reading))});
+      const auto& [definition, count] = readStudyFileUsing(used, reading);
+      expanded = std::min(expanded + count, kMaxExpandedUses + 1);
+      if (expanded > kMaxExpandedUses)
+        fail(entry.second, "uses." + name,
+             "the uses reach more than " + std::to_string(kMaxExpandedUses) +
+                 " studies, counting each as often as it is reached (a study used by several others counts "
+                 "once for each)");
+      study.uses.push_back({name, definition});
     }
   }
 
@@ -170,7 +209,7 @@ class StudyReader : public YamlFileReader<StudyFileError> {
              "expected a variable name of lower-case letters, digits and _ (a scenario key takes key:)");
       return {name};
     }
-    if (f["key"]) return {text(f, where + ".", "key")};
+    if (f["key"]) return {keyText(f["key"], where + ".key")};
     const YAML::Node keys = f["keys"];
     if (!keys || !keys.IsSequence() || keys.size() == 0)
       fail(keys ? keys : f, where + ".keys", "expected a key, or keys: a list of scenario keys set together");
@@ -487,15 +526,16 @@ class StudyReader : public YamlFileReader<StudyFileError> {
       const std::string path = text(entry.second, where + ".", "key");
       YAML::Node node;
       try {
-        node = YAML::LoadFile(source.string());
-      } catch (const YAML::Exception& e) {
-        fail(entry.second["file"], where + ".file", source.string() + ": cannot be read: " + e.what());
+        node = loadStrictYamlFile(source.string());  // a regular file (not a folder or a FIFO), bounded
+      } catch (const StrictYamlError& e) {
+        fail(entry.second["file"], where + ".file", std::string("cannot be read: ") + e.what());
       }
       // Down the path: a mapping's key, or a list's index.
       for (std::size_t start = 0; start <= path.size();) {
         const std::size_t dot = std::min(path.find('.', start), path.size());
         const std::string part = path.substr(start, dot - start);
-        const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+        const bool index = !part.empty() && part.size() <= 9 &&  // std::stoul cannot overflow
+                           part.find_first_not_of("0123456789") == std::string::npos;
         YAML::Node next;
         if (node.IsSequence() && index && std::stoul(part) < node.size()) {
           next = node[std::stoul(part)];
@@ -599,19 +639,25 @@ class StudyReader : public YamlFileReader<StudyFileError> {
 
 namespace {
 
-StudyDefinition readStudyFileUsing(const std::filesystem::path& file,
-                                   std::vector<std::filesystem::path>& reading) {
+const std::pair<std::shared_ptr<const StudyDefinition>, std::uint64_t>& readStudyFileUsing(
+    const std::filesystem::path& file, UsesReading& reading) {
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  if (const auto known = reading.read.find(canonical); known != reading.read.end()) return known->second;
   YAML::Node root;
   try {
     root = loadStrictYamlFile(file.string());
   } catch (const StrictYamlError& e) {
     throw StudyFileError(std::string("study file ") + e.what());
   }
-  std::error_code ec;
-  reading.push_back(std::filesystem::weakly_canonical(file, ec));
-  StudyDefinition study = StudyReader(file.string(), root).read(file, reading);
-  reading.pop_back();
-  return study;
+  reading.stack.push_back(canonical);
+  auto study = std::make_shared<StudyDefinition>(StudyReader(file.string(), root).read(file, reading));
+  reading.stack.pop_back();
+  std::uint64_t expanded = 1;  // readUses has bounded the sum
+  for (const UsedStudy& u : study->uses)
+    for (const auto& [path, entry] : reading.read)
+      if (entry.first == u.study) expanded += entry.second;
+  return reading.read.emplace(canonical, std::make_pair(std::move(study), expanded)).first->second;
 }
 
 }  // namespace
@@ -653,8 +699,8 @@ std::uint64_t StudyDefinition::runCount() const {
 }
 
 StudyDefinition readStudyFile(const std::filesystem::path& file) {
-  std::vector<std::filesystem::path> reading;
-  return readStudyFileUsing(file, reading);
+  UsesReading reading;
+  return *readStudyFileUsing(file, reading).first;
 }
 
 }  // namespace stylet

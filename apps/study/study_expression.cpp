@@ -1,5 +1,6 @@
 #include "apps/study/study_expression.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -13,12 +14,18 @@ struct StudyExpression::Node {
   std::size_t variable = 0;
   std::string function;
   std::vector<std::shared_ptr<const Node>> operands;
+  int depth = 1;  ///< of the tree below and including this node
 };
 
 namespace {
 
 using Node = StudyExpression::Node;
 using NodePointer = std::shared_ptr<const Node>;
+
+// Evaluation and destruction recurse over the tree, as the parser over the text: a deep tree is refused
+// before it can exhaust the stack. No derived key of a study is nearly this deep.
+constexpr int kMaxExpressionDepth = 64;
+constexpr std::size_t kMaxExpressionLength = 4096;
 
 // Functions by name and their argument count.
 const std::map<std::string, std::size_t>& functionArity() {
@@ -54,6 +61,8 @@ class Parser {
   Parser(const std::string& text, const std::vector<std::string>& names) : text_(text), names_(names) {}
 
   NodePointer parseAll() {
+    if (text_.size() > kMaxExpressionLength)
+      fail("longer than " + std::to_string(kMaxExpressionLength) + " characters");
     NodePointer root = sum();
     skipSpace();
     if (at_ != text_.size()) fail("expected an operator or the end");
@@ -62,7 +71,8 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw StudyExpressionError("at character " + std::to_string(at_ + 1) + " of '" + text_ + "': " + what);
+    const std::string shown = text_.size() > 80 ? text_.substr(0, 77) + "..." : text_;
+    throw StudyExpressionError("at character " + std::to_string(at_ + 1) + " of '" + shown + "': " + what);
   }
   void skipSpace() {
     while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
@@ -75,8 +85,10 @@ class Parser {
     }
     return false;
   }
-  static NodePointer make(Node::Kind kind, std::vector<NodePointer> operands) {
+  NodePointer make(Node::Kind kind, std::vector<NodePointer> operands) const {
     auto node = std::make_shared<Node>();
+    for (const NodePointer& operand : operands) node->depth = std::max(node->depth, operand->depth + 1);
+    if (node->depth > kMaxExpressionDepth) tooDeep();
     node->kind = kind;
     node->operands = std::move(operands);
     return node;
@@ -105,12 +117,23 @@ class Parser {
       }
     }
   }
+  [[noreturn]] void tooDeep() const {
+    fail("nested deeper than " + std::to_string(kMaxExpressionDepth) + " operations");
+  }
+  // Every recursion of the parser goes through here, so its depth is bounded like the tree's.
   NodePointer unary() {
-    if (take('-')) return make(Node::Kind::negate, {unary()});
-    if (take('+')) return unary();
-    NodePointer base = primary();
-    if (take('^')) return make(Node::Kind::power, {base, unary()});  // right associative: 2^3^2 = 2^9
-    return base;
+    if (++nesting_ > kMaxExpressionDepth) tooDeep();
+    NodePointer node;
+    if (take('-')) {
+      node = make(Node::Kind::negate, {unary()});
+    } else if (take('+')) {
+      node = unary();
+    } else {
+      node = primary();
+      if (take('^')) node = make(Node::Kind::power, {node, unary()});  // right associative: 2^3^2 = 2^9
+    }
+    --nesting_;
+    return node;
   }
   NodePointer primary() {
     skipSpace();
@@ -154,6 +177,9 @@ class Parser {
       if (!take(')')) fail("expected ')' after the arguments of " + word);
       if (node->operands.size() != arity->second)
         fail(word + " takes " + std::to_string(arity->second) + " argument(s)");
+      for (const NodePointer& operand : node->operands)
+        node->depth = std::max(node->depth, operand->depth + 1);
+      if (node->depth > kMaxExpressionDepth) tooDeep();
       return node;
     }
     for (std::size_t i = 0; i < names_.size(); ++i) {
@@ -173,6 +199,7 @@ class Parser {
   const std::string& text_;
   const std::vector<std::string>& names_;
   std::size_t at_ = 0;
+  int nesting_ = 0;
 };
 
 double evaluateNode(const Node& n, const std::vector<double>& values) {

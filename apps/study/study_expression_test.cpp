@@ -54,5 +54,26 @@ TEST(StudyExpression, SyntaxErrorsNameTheCharacterAndWhatWasExpected) {
   EXPECT_NE(refusal("a # 2").find("expected an operator or the end"), std::string::npos);
 }
 
+TEST(StudyExpression, ADeepExpressionIsRefusedNotAStackOverflow) {
+  const auto repeated = [](const std::string& part, int n) {
+    std::string text;
+    for (int i = 0; i < n; ++i) text += part;
+    return text;
+  };
+  // Each shape of depth: parentheses, signs, powers, function calls and a long chain of one operator.
+  for (const std::string& deep :
+       {repeated("(", 100000) + "1" + repeated(")", 100000), repeated("-", 100000) + "1",
+        "2" + repeated("^2", 3000), repeated("abs(", 3000) + "a" + repeated(")", 3000),
+        "1" + repeated("+1", 2000)}) {
+    const std::string why = refusal(deep);
+    EXPECT_TRUE(why.find("nested deeper than 64") != std::string::npos ||
+                why.find("longer than 4096 characters") != std::string::npos)
+        << why.substr(0, 200);
+    EXPECT_LT(why.size(), 300u);  // the message shows the start of the text, not all of it
+  }
+  EXPECT_DOUBLE_EQ(value(repeated("(", 60) + "a" + repeated(")", 60)), 2);
+  EXPECT_DOUBLE_EQ(value("1" + repeated("+1", 60)), 61);
+}
+
 }  // namespace
 }  // namespace stylet

@@ -92,7 +92,7 @@ StudyFolder::StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan
         path() / ("study.json." + std::to_string(static_cast<long>(getpid())) + ".tmp");
     try {
       CheckedFile file(temporary);
-      file << out.dump(2) << "\n";
+      file << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
       file.close();
       const std::filesystem::path copy = temporary.string() + ".yaml";
       std::filesystem::copy_file(plan.study().file, copy, std::filesystem::copy_options::overwrite_existing);
@@ -136,7 +136,13 @@ StudyRecord readStudyRecord(const std::filesystem::path& study_dir) {
     record.study = json.at("study").get<std::string>();
     record.study_file = json.at("study_file").get<std::string>();
     record.fingerprint = json.at("fingerprint").get<std::string>();
-    record.runs = json.at("runs").get<std::uint64_t>();
+    // A count read before anything is walked: an integer no larger than any study may hold (a number past
+    // 2^64 reads as a float and would wrap to a small count, a huge one would walk for hours).
+    const nlohmann::json& runs = json.at("runs");
+    if (!runs.is_number_unsigned() || runs.get<std::uint64_t>() > kMaxStudyRuns)
+      throw StudyFolderError(file.string() + ": runs: expected a whole number of runs from 0 to " +
+                             std::to_string(kMaxStudyRuns) + ", not " + runs.dump().substr(0, 40));
+    record.runs = runs.get<std::uint64_t>();
     record.state_column = json.value("state_column", std::size_t{0});  // 0: written before 0.11
     for (const auto& r : json.value("refinements", nlohmann::json::array())) {
       record.refinements.push_back({r.at("keys").get<std::vector<std::string>>(),

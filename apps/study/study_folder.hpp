@@ -33,7 +33,7 @@ class StudyFolder final {
   /// Claims `dir` for `plan` (alone, or shared with the study's other shards) and records the study in
   /// study.json, or checks that the record there is of this study. Throws StudyFolderError.
   StudyFolder(const std::filesystem::path& dir, const StudyPlan& plan,
-              FolderClaim claim = FolderClaim::exclusive);
+              FolderClaim claim = FolderClaim::exclusive_keeping_files);
 
   const std::filesystem::path& path() const { return folder_.path(); }  ///< absolute
   std::filesystem::path runDirectory(std::uint64_t index) const;

@@ -101,7 +101,7 @@ void writeSummaryJson(const std::filesystem::path& file, const RunsTable& table,
          {"metrics", metrics}});
   }
   CheckedFile json(file);
-  json << out.dump(2) << "\n";
+  json << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   json.close();
 }
 

@@ -316,7 +316,8 @@ int runStudy(const StudyPlan& plan, const StudyRunOptions& options) {
   }
   std::optional<StudyFolder> folder;
   try {
-    folder.emplace(options.out_dir, plan, sharded ? FolderClaim::shared : FolderClaim::exclusive);
+    folder.emplace(options.out_dir, plan,
+                   sharded ? FolderClaim::shared : FolderClaim::exclusive_keeping_files);
   } catch (const StudyFolderError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,14 +1,14 @@
 #include "apps/study/study_status.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "apps/exit_codes.hpp"
 #include "apps/io/helper_program.hpp"
+#include "apps/io/private_temporary_folder.hpp"
 #include "apps/io/run_folder.hpp"
 #include "apps/study/slurm_submission.hpp"
 #include "apps/study/study_folder.hpp"
@@ -32,8 +32,15 @@ struct QueueState {
 
 QueueState askSqueue(const std::vector<SlurmJobRecord>& jobs) {
   QueueState state;
-  const std::filesystem::path log = std::filesystem::temp_directory_path() /
-                                    ("stylet-squeue-" + std::to_string(static_cast<long>(getpid())) + ".log");
+  if (jobs.empty()) return state;
+  std::optional<PrivateTemporaryFolder> folder;
+  try {
+    folder.emplace("stylet-squeue");
+  } catch (const std::exception& e) {
+    state.problem = e.what();
+    return state;
+  }
+  const std::filesystem::path log = folder->path() / "squeue.log";
   for (const auto& job : jobs) {  // one at a time: squeue refuses a whole list for one id it has forgotten
     const HelperResult r =
         runHelperProgram({"squeue", "--noheader", "--array", "--jobs=" + job.job_id, "--format=%T"},
@@ -54,8 +61,6 @@ QueueState askSqueue(const std::vector<SlurmJobRecord>& jobs) {
     }
     for (const auto& task : lines) ++state.tasks[task];
   }
-  std::error_code ec;
-  std::filesystem::remove(log, ec);
   return state;
 }
 

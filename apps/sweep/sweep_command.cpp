@@ -159,13 +159,21 @@ int runSweepCommand(const SweepOptions& options) {
   std::optional<RunFolder> folder;
   std::unique_ptr<CheckedFile> csv;
   try {
-    folder.emplace(out);
-    // Run folders of an earlier, larger sweep into the same folder would pass for this one's.
+    folder.emplace(out, FolderClaim::exclusive, std::vector<std::filesystem::path>{options.scenario_file});
+    // Run folders of an earlier, larger sweep into the same folder would pass for this one's; a runs/ that
+    // no sweep left here is not ours to remove.
     std::error_code ec;
-    std::filesystem::remove_all(out / "runs", ec);
-    if (ec)
-      throw RunFolderError((out / "runs").string() +
-                           ": cannot remove the earlier sweep's runs: " + ec.message());
+    if (std::filesystem::exists(out / "runs", ec)) {
+      if (!folder->removedEarlier("sweep.csv"))
+        throw RunFolderError(
+            (out / "runs").string() +
+            " was not left by an earlier sweep into this folder (no sweep.csv of one): move it "
+            "away or choose another --out");
+      std::filesystem::remove_all(out / "runs", ec);
+      if (ec)
+        throw RunFolderError((out / "runs").string() +
+                             ": cannot remove the earlier sweep's runs: " + ec.message());
+    }
     csv = std::make_unique<CheckedFile>(out / "sweep.csv");
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -108,7 +108,7 @@ py::tuple run(const ScenarioPointer& scenario, const std::string& out_dir) {
   {
     py::gil_scoped_release release;
     LoadedPlugins plugins = loadScenarioPlugins(*scenario);
-    const RunFolder folder(out_dir);
+    const RunFolder folder(out_dir, FolderClaim::exclusive, {scenario->source_file});
     report = runScenario(*scenario, plugins, folder, false);
   }
   if (restorePythonInterruption()) throw py::error_already_set();

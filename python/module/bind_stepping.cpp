@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "apps/run/scenario_runner.hpp"
@@ -39,6 +40,7 @@ class Simulation final {
         plant_(loadScenarioPlant(*scenario_)),
         reference_(scenario_->reference) {
     safe_ = std::make_unique<SafePlant>(*plant_.plant, scenario_->safety);
+    safe_->guardOrgans(scenario_->anatomy_scene);  // the host's organ guard, as in `stylet run`
   }
   ~Simulation() { safe_->shutDown(); }
   Simulation(const Simulation&) = delete;
@@ -52,7 +54,11 @@ class Simulation final {
       safe_->reset();
     } else {
       // A start after a stop is a new run's: the supervisor's history and the command sequence start over.
-      if (started_before_) safe_ = std::make_unique<SafePlant>(*plant_.plant, scenario_->safety);
+      if (started_before_) {
+        if (safe_->capabilities().can_reset) leaveLatchedFault();
+        safe_ = std::make_unique<SafePlant>(*plant_.plant, scenario_->safety);
+        safe_->guardOrgans(scenario_->anatomy_scene);
+      }
       safe_->start();
       running_ = started_before_ = true;
     }
@@ -119,6 +125,19 @@ class Simulation final {
   }
 
  private:
+  // A simulator that stopped itself holds its fault latched, and the shut-down could not close it: reset()
+  // is the person's asking, so the fault is cleared and the plant closed, to be started as new. (Hardware
+  // keeps its fault for a person at the device: its start then refuses, saying so.)
+  void leaveLatchedFault() {
+    for (auto call : {&PlantDriver::clearFault, &PlantDriver::cleanup}) {
+      try {
+        (plant_.plant.get()->*call)();
+      } catch (const PlantError&) {
+        // Not in that state (a plant that stopped cleanly is closed already).
+      }
+    }
+  }
+
   Measurement readChecked() {
     try {
       return safe_->readChecked();
@@ -154,16 +173,24 @@ class Controller final {
     if (auto problem = timingProblem(timing_, scenario_->sample_time_s))
       throw PluginLoadError(file_ + ": " + *problem);
   }
-  void reset() { controller_->reset(); }
+  void reset() {
+    py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> turn(busy_);
+    controller_->reset();
+  }
   std::pair<Command, py::dict> solve(const Measurement& measurement, const Eigen::Matrix3Xd& preview) {
     if (preview.cols() != timing_.preview_length)
       throw py::value_error("reference_preview: expected 3 x " + std::to_string(timing_.preview_length) +
                             " points (timing.preview_length), got 3 x " + std::to_string(preview.cols()));
     ControllerReport report;
     Command command;
-    const auto start = std::chrono::steady_clock::now();
+    auto start = std::chrono::steady_clock::now();
     {
       py::gil_scoped_release release;
+      // A plugin instance is one controller's state: threads sharing it take turns (released before the GIL
+      // is taken back, so no thread waits for the other's GIL while holding this).
+      const std::lock_guard<std::mutex> turn(busy_);
+      start = std::chrono::steady_clock::now();  // the solve, not the wait for a turn
       command = controller_->update(measurement, preview, report);
     }
     const double solve_us =
@@ -188,6 +215,7 @@ class Controller final {
   std::string file_;
   std::unique_ptr<TipController> controller_;
   ControllerTiming timing_;
+  std::mutex busy_;  ///< held by the thread in reset() or solve()
 };
 
 Measurement makeMeasurement(const Eigen::Vector3d& tip_mm, const Eigen::Vector3d& direction, double time_s,

@@ -18,6 +18,7 @@ import json
 import os
 import re
 import shutil
+import stat
 import tempfile
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
@@ -200,17 +201,21 @@ class Run:
     """A run: its outcome, its summary.json as a dict and its log.csv as NumPy arrays.
 
     ``log`` maps each log.csv column to an array (numbers as float64, empty cells NaN; text columns such as
-    ``status`` as fixed-width str arrays). ``shapes``, where the plant reported its shape
+    ``status`` as fixed-width str arrays). ``timing`` maps timing.csv's columns the same way: what the
+    host's clock measured per step (``solve_time_us``, ``wall_time_s``, ``loop_jitter_s``,
+    ``deadline_missed``, ``overrun``), kept out of log.csv so that a simulated run's log depends on the
+    scenario alone. ``shapes``, where the plant reported its shape
     (centerline.csv), is a list of (step, time_s, points) with points an N x 3 array [mm], base first; it is
     read on first use, so a run whose shapes are not needed loads at the speed of its log.
     ``dir`` is the run folder (None for a run held in memory).
     """
 
     def __init__(self, folder: str, summary: Dict[str, Any], log: Dict[str, np.ndarray],
-                 shapes_file: Optional[str] = None):
+                 shapes_file: Optional[str] = None, timing: Optional[Dict[str, np.ndarray]] = None):
         self.dir: Optional[str] = folder
         self.summary = summary
         self.log = log
+        self.timing: Dict[str, np.ndarray] = timing if timing is not None else {}
         self._shapes_file = shapes_file
         self._shapes: Optional[List[Tuple[int, float, np.ndarray]]] = None
 
@@ -249,13 +254,24 @@ def load_run(folder: str) -> Run:
     """Reads a run folder written by ``stylet run`` (or by :meth:`Scenario.run`) into a :class:`Run`."""
     summary_file = os.path.join(folder, "summary.json")
     try:
-        with open(summary_file, encoding="utf-8") as f:
-            summary = json.load(f)
+        # Opened without waiting (a FIFO would block open() until someone writes), then refused if not a file.
+        descriptor = os.open(summary_file, os.O_RDONLY | os.O_NONBLOCK)
+        try:
+            if not stat.S_ISREG(os.fstat(descriptor).st_mode):
+                raise OutputError(f"{summary_file}: not a regular file (a folder, a FIFO or a device)")
+            os.set_blocking(descriptor, True)
+            with open(descriptor, encoding="utf-8", closefd=False) as f:
+                summary = json.load(f)
+        finally:
+            os.close(descriptor)
     except (OSError, ValueError) as error:
         raise OutputError(f"{summary_file}: not a run's summary: {error}") from None
-    log_file = os.path.join(folder, "log.csv")
+    if not isinstance(summary, dict):
+        raise OutputError(f"{summary_file}: not a run's summary (expected a JSON object)")
+    log_file, timing_file = os.path.join(folder, "log.csv"), os.path.join(folder, "timing.csv")
     log = _read_columns(log_file) if os.path.exists(log_file) else {}
-    return Run(folder, summary, log, os.path.join(folder, "centerline.csv"))
+    timing = _read_columns(timing_file) if os.path.exists(timing_file) else {}
+    return Run(folder, summary, log, os.path.join(folder, "centerline.csv"), timing)
 
 
 class Observation:

@@ -44,6 +44,7 @@ class Run:
     dir: Optional[str]
     summary: Dict[str, Any]
     log: Dict[str, np.ndarray]
+    timing: Dict[str, np.ndarray]
     @property
     def shapes(self) -> Optional[List[Tuple[int, float, np.ndarray]]]: ...
     state: str  # read-only

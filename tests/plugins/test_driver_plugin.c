@@ -31,7 +31,10 @@ static stylet_status to(void* instance, uint32_t from, uint32_t next) {
   p->state = next;
   return STYLET_OK;
 }
-static stylet_status configure(void* i) { return to(i, STYLET_DRIVER_UNCONFIGURED, STYLET_DRIVER_INACTIVE); }
+static stylet_status configure(void* i) {
+  ((test_plant*)i)->last_command = 0; /* a new session's commands count from 1 again */
+  return to(i, STYLET_DRIVER_UNCONFIGURED, STYLET_DRIVER_INACTIVE);
+}
 static stylet_status activate(void* i) { return to(i, STYLET_DRIVER_INACTIVE, STYLET_DRIVER_ACTIVE); }
 static stylet_status deactivate(void* i) {
   ((test_plant*)i)->speed_mm_per_s = 0.0;
@@ -79,6 +82,14 @@ static stylet_status advance(void* i, double duration_s) {
   test_plant* p = (test_plant*)i;
   p->depth_mm += p->speed_mm_per_s * duration_s;
   p->time_s += duration_s;
+#ifdef STYLET_TEST_FAULTS_PAST_5_MM
+  /* A plant that stops itself: its fault latches until clear_fault. */
+  if (p->depth_mm > 5.0) {
+    p->state = STYLET_DRIVER_FAULT;
+    p->error = "the stage stalled past 5 mm";
+    return STYLET_DEVICE_FAILURE;
+  }
+#endif
   return STYLET_OK;
 }
 static stylet_status release(void* i) {

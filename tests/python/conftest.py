@@ -11,8 +11,6 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 STYLET = os.environ.get("STYLET_BINARY", os.path.join(ROOT, "build", "bin", "stylet"))
 
-# log.csv columns that measure the host's own time: they differ between any two runs.
-TIMING_COLUMNS = {"solve_time_us", "wall_time_s", "loop_jitter_s", "deadline_missed", "overrun"}
 
 
 def scenario_path(relative):
@@ -28,12 +26,9 @@ def run_command(*args, check=True):
 
 
 def log_text_rows(folder):
-    """log.csv's rows as texts, the timing columns left out."""
+    """log.csv's rows as texts (the host's own timings are in timing.csv: log.csv is the same every run)."""
     with open(os.path.join(folder, "log.csv")) as f:
-        lines = f.read().splitlines()
-    header = lines[0].split(",")
-    keep = [i for i, name in enumerate(header) if name not in TIMING_COLUMNS]
-    return [[row.split(",")[i] for i in keep] for row in lines]
+        return [row.split(",") for row in f.read().splitlines()]
 
 
 def printed(value):
@@ -46,4 +41,4 @@ def python():
     return sys.executable
 
 
-__all__ = ["ROOT", "STYLET", "TIMING_COLUMNS", "scenario_path", "run_command", "log_text_rows", "printed", "np"]
+__all__ = ["ROOT", "STYLET", "scenario_path", "run_command", "log_text_rows", "printed", "np"]

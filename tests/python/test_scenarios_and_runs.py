@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import stylet
-from conftest import ROOT, STYLET, TIMING_COLUMNS, log_text_rows, run_command, scenario_path
+from conftest import ROOT, STYLET, log_text_rows, run_command, scenario_path
 
 
 def test_the_version_and_the_abi_are_the_commands():

@@ -1,5 +1,8 @@
 """The plant and the controller stepped from Python, against `stylet run` and the safety layer."""
 
+import os
+import threading
+
 import numpy as np
 import pytest
 
@@ -105,3 +108,78 @@ def test_every_public_name_is_documented():
         for member, value in vars(cls).items():
             if not member.startswith("_") and (callable(value) or isinstance(value, property)):
                 assert value.__doc__, f"{cls.__name__}.{member}"
+
+
+def test_stepping_an_anatomy_scenario_straight_at_an_organ_stops_before_its_margin_as_a_run_does():
+    scenario = stylet.load_scenario(scenario_path("anatomy/cervix_geometric.yaml"))
+    with stylet.Simulation(scenario) as sim:
+        sim.reset()
+        with pytest.raises(stylet.SafetyStop, match="before crossing") as stop:
+            for _ in range(scenario.steps):
+                last = sim.step(tensions_N=(0.0, 0.0, 0.0), insertion_speed_mm_per_s=20.0)
+        assert "tensions released, insertion stopped" in str(stop.value)
+    assert last.tip_mm[2] < 120.0  # stopped at the first organ in the way, far from the depth limit
+
+
+def test_reset_restarts_a_simulated_plant_that_stopped_itself(tmp_path):
+    driver = os.path.join(os.environ["STYLET_TEST_PLUGIN_DIR"], "libstylet_driver_test_faults_past_5_mm.so")
+    (tmp_path / "stalls.yaml").write_text(
+        f"steps: 40\nplant: {{driver: '{driver}'}}\nreference: {{type: fixed, target_mm: [0, 0, 100]}}\n")
+    scenario = stylet.load_scenario(str(tmp_path / "stalls.yaml"))
+    with stylet.Simulation(scenario) as sim:
+        for attempt in range(3):  # not once: every time
+            first = sim.reset()
+            assert first.tip_mm[2] == pytest.approx(0.0)
+            with pytest.raises(stylet.PlantError, match="stalled past 5 mm"):
+                for _ in range(20):
+                    sim.step(virtual_inputs=(20.0, 0.0, 0.0))
+
+
+def test_two_threads_solving_on_one_controller_take_turns_and_get_what_one_thread_gets():
+    scenario = stylet.load_scenario(scenario_path("paper/fixed_target_1.yaml"))
+    controller = stylet.Controller(scenario)
+    with stylet.Simulation(scenario) as sim:
+        observation = sim.reset()
+        preview = sim.reference_preview(controller)
+    states = [stylet.Observation(tip_mm=(0.0, 0.0, float(z))) for z in range(0, 40, 2)]
+    alone = stylet.Controller(scenario)
+    expected = []
+    for state in states:
+        alone.reset()  # each solve from a cold start, so the order of the threads does not matter
+        expected.append(alone.solve(state, preview)[0].virtual_inputs)
+    results, errors = {}, []
+
+    def work(offset):
+        try:
+            for i in range(offset, len(states), 2):
+                for _ in range(50):
+                    controller.reset()
+                    command, _ = controller.solve(states[i], preview)
+                results[i] = command.virtual_inputs
+        except Exception as error:  # noqa: BLE001 - reported below
+            errors.append(error)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    # A thread's reset and solve may interleave with the other's: each solve then warm-starts from the
+    # other's state, so the answers agree to the solver's tolerance, not bit for bit.
+    for i, want in enumerate(expected):
+        assert np.all(np.isfinite(results[i])) and np.allclose(results[i], want, atol=1e-2), i
+    assert observation is not None
+
+
+def test_load_run_on_a_fifo_is_an_output_error_not_a_wait(tmp_path):
+    run_command("run", scenario_path("paper/fixed_target_1.yaml"), "--out", str(tmp_path / "run"),
+                "--set", "steps=5", "--set", "outputs.plots=false")
+    os.remove(tmp_path / "run" / "log.csv")
+    os.mkfifo(tmp_path / "run" / "log.csv")
+    with pytest.raises(stylet.OutputError, match="not a regular file"):
+        stylet.load_run(str(tmp_path / "run"))
+    os.rename(tmp_path / "run" / "summary.json", tmp_path / "run" / "kept.json")
+    os.mkfifo(tmp_path / "run" / "summary.json")
+    with pytest.raises(stylet.OutputError, match="not a regular file"):
+        stylet.load_run(str(tmp_path / "run"))

@@ -1,0 +1,2 @@
+format: stylet-study/1
+scenarios: [../../../scenarios/paper/fixed_target_1.yaml]

@@ -1,0 +1,5 @@
+format: stylet-study/1
+scenarios: [../../../scenarios/paper/fixed_target_1.yaml]
+uses:
+  left: diamond_5.yaml
+  right: diamond_5.yaml
