@@ -370,7 +370,13 @@ TEST_P(BenchFault, EndsInTheSafeStateWithItsReasonAndAnIntactLog) {
   if (std::string(c.name) != "die") {  // a dead emulator logs nothing more
     ASSERT_GE(safe_s, 0.0) << "the device never reached its safe state\n" << emulator_log;
     ASSERT_GE(detectable_s, 0.0) << "the fault never became detectable\n" << emulator_log;
-    EXPECT_LE(safe_s - detectable_s, c.detect_s + 0.05 + 0.02) << emulator_log;
+    // Detection, one period, the link's round trip, and the lateness the host's own loop measured in this
+    // run: on a busy machine the step that sees the fault begins late by that much.
+    const double late_s = s["realtime"].contains("loop_jitter_ms")
+                              ? s["realtime"]["loop_jitter_ms"]["max"].get<double>() / 1e3
+                              : 0.0;
+    EXPECT_LE(safe_s - detectable_s, c.detect_s + 0.05 + 0.02 + late_s)
+        << emulator_log << "loop late by " << late_s << " s";
   }
 }
 

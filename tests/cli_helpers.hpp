@@ -31,6 +31,18 @@ inline Result runStylet(const std::string& arguments) {
   return shell(std::string(STYLET_BINARY) + " " + arguments);
 }
 
+/// `stylet ARGS` killed after `seconds`: a hang shows as exit 137 instead of a test that never ends.
+inline Result runStyletWithin(const std::string& arguments, int seconds) {
+  return shell("timeout -s KILL " + std::to_string(seconds) + " " + std::string(STYLET_BINARY) + " " +
+               arguments);
+}
+
+/// A file's bytes.
+inline std::string fileText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 /// An empty folder below the temporary folder (created when create is true).
 inline std::filesystem::path freshDir(const std::string& name, bool create = false) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("stylet_cli_test_" + name);

@@ -15,19 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using ::stylet::test::fileText;
 using ::stylet::test::freshDir;
 using ::stylet::test::Result;
-using ::stylet::test::shell;
 using ::stylet::test::summary;
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-Result runBounded(const std::string& arguments, int seconds) {
-  return shell("timeout -s KILL " + std::to_string(seconds) + " " + STYLET_BINARY + " " + arguments);
-}
 
 // Two CPU-bound processes beside a simulated run with a controller deadline no solve meets: the run is not
 // held to the wall clock, so its log is the idle run's byte for byte.
@@ -36,7 +27,7 @@ TEST(Determinism, ASimulatedRunBesideTwoBusyProcessesWritesTheIdleRunsLogByteFor
       "run scenarios/multibody/closed_loop_fixed_target_plus_y.yaml --set duration_s=2 "
       "--set safety.controller_deadline_s=0.00001 --set outputs.plots=false --out ";
   const fs::path idle = freshDir("determinism_idle"), busy = freshDir("determinism_busy");
-  ASSERT_EQ(runBounded(run + idle.string(), 300).exit_code, 0);
+  ASSERT_EQ(::stylet::test::runStyletWithin(run + idle.string(), 300).exit_code, 0);
   std::vector<pid_t> hogs;
   for (int i = 0; i < 2; ++i) {
     const pid_t pid = fork();
@@ -46,13 +37,13 @@ TEST(Determinism, ASimulatedRunBesideTwoBusyProcessesWritesTheIdleRunsLogByteFor
     }
     hogs.push_back(pid);
   }
-  const Result loaded = runBounded(run + busy.string(), 300);
+  const Result loaded = ::stylet::test::runStyletWithin(run + busy.string(), 300);
   for (pid_t pid : hogs) {
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   }
   ASSERT_EQ(loaded.exit_code, 0) << loaded.output;
-  EXPECT_EQ(slurp(idle / "log.csv"), slurp(busy / "log.csv"));
+  EXPECT_EQ(fileText(idle / "log.csv"), fileText(busy / "log.csv"));
   EXPECT_GT(summary(busy)["realtime"]["slow_solves"].get<int>(), 0);  // counted, not acted on
   EXPECT_EQ(summary(busy)["realtime"]["controller_overruns"].get<int>(), 0);
 }

@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using ::stylet::test::fileText;
 using ::stylet::test::freshDir;
 using ::stylet::test::Result;
 using ::stylet::test::runStylet;
@@ -29,14 +30,8 @@ using ::stylet::test::summary;
 
 const fs::path kSource = STYLET_SOURCE_DIR;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// `stylet ARGS` bounded in time: a hang shows as exit 124 instead of a test that never ends.
 Result runBounded(const std::string& arguments, int seconds = 60) {
-  return shell("timeout -s KILL " + std::to_string(seconds) + " " + STYLET_BINARY + " " + arguments);
+  return ::stylet::test::runStyletWithin(arguments, seconds);
 }
 
 bool aKnownExit(int code) { return code == 0 || code == 1 || code == 2; }
@@ -153,7 +148,7 @@ TEST(HostileStudy, StudyStatusWritesThroughNoLinkPlantedInTheTemporaryFolder) {
                          STYLET_BINARY + " study status " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("1 task(s) in the queue"), std::string::npos) << r.output;
-  EXPECT_EQ(slurp(dir / "precious.txt"), "keep");
+  EXPECT_EQ(fileText(dir / "precious.txt"), "keep");
   std::size_t left = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir / "tmp")) ++left;
   EXPECT_EQ(left, 3000u) << "the private temporary folder is removed";
@@ -178,7 +173,7 @@ TEST(OwnFilesOnly, AStudyIntoAFolderOfTheUsersFilesKeepsThemWhetherItRunsOrIsRef
       runBounded("study run " + (dir / "study.yaml").string() + " --out " + (dir / "mine").string());
   EXPECT_EQ(ran.exit_code, 0) << ran.output;
   for (const fs::path& out : {dir / "mine", dir / "other_study"})
-    for (const auto& name : names) EXPECT_EQ(slurp(out / name), "the user's " + name) << out / name;
+    for (const auto& name : names) EXPECT_EQ(fileText(out / name), "the user's " + name) << out / name;
 }
 
 TEST(OwnFilesOnly, ARunIntoTheFolderOfItsOwnInputKeepsTheInput) {
@@ -189,18 +184,18 @@ TEST(OwnFilesOnly, ARunIntoTheFolderOfItsOwnInputKeepsTheInput) {
           .exit_code,
       0);
   // The earlier run's resolved scenario, run again into its own folder: it would be removed as a result.
-  const std::string resolved = slurp(dir / "scenario.resolved.yaml");
+  const std::string resolved = fileText(dir / "scenario.resolved.yaml");
   const Result again =
       runBounded("run " + (dir / "scenario.resolved.yaml").string() + " --out " + dir.string());
   EXPECT_EQ(again.exit_code, 2) << again.output;
   EXPECT_NE(again.output.find("is an input of this command"), std::string::npos) << again.output;
-  EXPECT_EQ(slurp(dir / "scenario.resolved.yaml"), resolved);
+  EXPECT_EQ(fileText(dir / "scenario.resolved.yaml"), resolved);
   // A user's scenario that happens to bear a result's name, in a folder no run wrote.
   const fs::path mine = freshDir("run_into_users_folder", true);
   fs::copy_file("scenarios/paper/fixed_target_1.yaml", mine / "calibration.yaml");
   const Result users = runBounded("run " + (mine / "calibration.yaml").string() + " --out " + mine.string());
   EXPECT_EQ(users.exit_code, 2) << users.output;
-  EXPECT_EQ(slurp(mine / "calibration.yaml"), slurp("scenarios/paper/fixed_target_1.yaml"));
+  EXPECT_EQ(fileText(mine / "calibration.yaml"), fileText("scenarios/paper/fixed_target_1.yaml"));
   // Calibration paths read from the folder the calibration writes into.
   const fs::path cal = freshDir("calibrate_into_input", true);
   std::ofstream(cal / "paths.csv") << "tendon,tension_N,x_mm,y_mm,z_mm\n1,2,0,0,0\n1,2,0,0.5,20\n";
@@ -257,19 +252,19 @@ TEST(ShapeOfFiles, SummariesOfAnotherShapeAreBadInputForSummarizeAndBenchCompare
 
 TEST(ShapeOfFiles, AStudyReportOfANonUtf8LevelWritesItsSummary) {
   const fs::path dir = freshDir("report_utf8", true);
-  std::ofstream(dir / "study.yaml") << kStudyHead << "set: {steps: 5, outputs.plots: false}\n";
+  std::ofstream(dir / "study.yaml") << kStudyHead << "set: {steps: 5, outputs.plots: false}\n"
+                                    << "factors:\n  - {key: controller.horizon, values: [3, 5]}\n";
   const fs::path out = dir / "out";
   ASSERT_EQ(runBounded("study run " + (dir / "study.yaml").string() + " --out " + out.string()).exit_code, 0);
-  std::string table = slurp(out / "runs.csv");
-  const std::size_t row = table.find('\n') + 1;
-  const std::size_t comma = table.find(',', row);
-  table.insert(comma, "\xff\xfe");  // the scenario's label, now not UTF-8
+  // The first run's level of the factor (column 6: after run, scenario, sample, replicate, seed), now not UTF-8.
+  std::string table = fileText(out / "runs.csv");
+  std::size_t at = table.find('\n') + 1;
+  for (int comma = 0; comma < 5; ++comma) at = table.find(',', at) + 1;
+  table.insert(table.find(',', at), "\xff\xfe");
   std::ofstream(out / "runs.csv", std::ios::binary) << table;
   const Result r = runBounded("study report " + out.string(), 30);
-  EXPECT_TRUE(aKnownExit(r.exit_code)) << r.output;
-  if (r.exit_code == 0) {
-    EXPECT_TRUE(nlohmann::json::accept(slurp(out / "study_summary.json")));
-  }
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(nlohmann::json::accept(fileText(out / "study_summary.json")));
 }
 
 TEST(MeshWinding, AnInsideOutMeshIsRefusedSayingSoAndAPartlyFlippedOneToo) {

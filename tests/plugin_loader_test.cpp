@@ -258,18 +258,26 @@ TEST(HostSafety, NanCommandStopsSafelyAndClampsBeforeIt) {
   EXPECT_LT((plant->readMeasurement().tip_position_mm - before.tip_position_mm).norm(), 1e-12);
 }
 
-TEST(HostSafety, AnUnpacedSimulationIsNotHeldToTheWallClockDeadlineButCountsTheSlowSolves) {
-  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
+// Paper target 1's loop with a controller deadline no solve meets, two overruns in a row allowed.
+struct LoopPastItsDeadline {
+  Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
+  std::unique_ptr<TipController> controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
+  std::unique_ptr<PlantDriver> plant = loadDriverPlugin(s.plant_driver, s.plant_config);
   IdealTipSensor sensor;
-  SafetyLimits limits = s.safety;
-  limits.controller_deadline_s = 1e-9;  // no solve is that fast
-  limits.max_consecutive_overruns = 2;
   RecordingObserver observer;
-  const ClosedLoopOutcome outcome =
-      runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(limits),
-                    loopSettings(0.05, 10), observer);
+  ClosedLoopOutcome run(const ClosedLoopSettings& settings) {
+    SafetyLimits limits = s.safety;
+    limits.controller_deadline_s = 1e-9;  // no solve is that fast
+    limits.max_consecutive_overruns = 2;
+    return runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference), sensor, SafetyLimiter(limits),
+                         settings, observer);
+  }
+};
+
+TEST(HostSafety, AnUnpacedSimulationIsNotHeldToTheWallClockDeadlineButCountsTheSlowSolves) {
+  LoopPastItsDeadline loop;
+  const ClosedLoopOutcome outcome = loop.run(loopSettings(0.05, 10));
+  const RecordingObserver& observer = loop.observer;
   EXPECT_FALSE(outcome.stopped_early) << outcome.stop_reason;
   ASSERT_EQ(observer.records.size(), 11u);
   for (std::size_t k = 0; k + 1 < observer.records.size(); ++k) {
@@ -280,20 +288,13 @@ TEST(HostSafety, AnUnpacedSimulationIsNotHeldToTheWallClockDeadlineButCountsTheS
 }
 
 TEST(HostSafety, MissedDeadlinesHoldThePreviousCommandThenStopSafely) {
-  const Scenario s = loadScenario("scenarios/paper/fixed_target_1.yaml");
-  auto controller = loadControllerPlugin(s.controller_plugin, s.controller_config);
-  auto plant = loadDriverPlugin(s.plant_driver, s.plant_config);
-  IdealTipSensor sensor;
-  SafetyLimits limits = s.safety;
-  limits.controller_deadline_s = 1e-9;  // no solve is that fast
-  limits.max_consecutive_overruns = 2;
-  RecordingObserver observer;
+  LoopPastItsDeadline loop;
   std::vector<std::string> events;
   ClosedLoopSettings settings = loopSettings(0.05, 10);
   settings.wall_clock_pacing = true;  // the deadline holds where time is real
   settings.event = [&](const std::string& e) { events.push_back(e); };
-  const ClosedLoopOutcome outcome = runClosedLoop(*plant, *controller, ReferenceTrajectory(s.reference),
-                                                  sensor, SafetyLimiter(limits), settings, observer);
+  const ClosedLoopOutcome outcome = loop.run(settings);
+  const RecordingObserver& observer = loop.observer;
   EXPECT_TRUE(outcome.stopped_early);
   EXPECT_EQ(outcome.steps_completed, 2);  // two held periods, the third overrun stops
   EXPECT_NE(outcome.stop_reason.find("missed its deadline"), std::string::npos);
