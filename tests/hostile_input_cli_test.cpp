@@ -256,7 +256,8 @@ TEST(ShapeOfFiles, AStudyReportOfANonUtf8LevelWritesItsSummary) {
                                     << "factors:\n  - {key: controller.horizon, values: [3, 5]}\n";
   const fs::path out = dir / "out";
   ASSERT_EQ(runBounded("study run " + (dir / "study.yaml").string() + " --out " + out.string()).exit_code, 0);
-  // The first run's level of the factor (column 6: after run, scenario, sample, replicate, seed), now not UTF-8.
+  // The first run's level of the factor (column 6: after run, scenario, sample, replicate, seed), now not
+  // UTF-8.
   std::string table = fileText(out / "runs.csv");
   std::size_t at = table.find('\n') + 1;
   for (int comma = 0; comma < 5; ++comma) at = table.find(',', at) + 1;
