@@ -27,12 +27,12 @@ target_link_libraries(stylet_interruption PRIVATE stylet_warnings)
 # log.csv read back by column name: for `stylet video` (in stylet-media.so) and `stylet bench-compare`.
 add_library(stylet_run_log STATIC video/run_log.cpp)
 target_include_directories(stylet_run_log PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stylet_run_log PUBLIC stylet_simulation PRIVATE stylet_warnings)
+target_link_libraries(stylet_run_log PUBLIC stylet_simulation PRIVATE stylet_regular_input_file stylet_warnings)
 
 # organs.csv, the organs' surfaces a run writes and `stylet video` (in stylet-media.so) draws.
 add_library(stylet_organ_surfaces STATIC run/organ_surfaces_file.cpp)
 target_include_directories(stylet_organ_surfaces PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stylet_organ_surfaces PUBLIC stylet_anatomy PRIVATE stylet_checked_output stylet_warnings)
+target_link_libraries(stylet_organ_surfaces PUBLIC stylet_anatomy PRIVATE stylet_checked_output stylet_regular_input_file stylet_warnings)
 
 # The camera commands (camera-calibrate, track, video) and image files. OpenCV and OSMesa stay behind these
 # files and the libraries below.
@@ -186,6 +186,8 @@ stylet_add_test(study_status_test study/study_status_test.cpp stylet_app)
 stylet_add_test(tip_path_metrics_test study/tip_path_metrics_test.cpp stylet_app)
 stylet_add_test(column_memory_test run/column_memory_test.cpp stylet_app)
 stylet_add_test(log_columns_test run/log_columns_test.cpp stylet_app)
+stylet_add_test(step_log_test run/step_log_test.cpp stylet_app)
+stylet_add_test(plan_command_test plan/plan_command_test.cpp stylet_app)
 stylet_add_test(convergence_analysis_test study/convergence_analysis_test.cpp stylet_app)
 stylet_add_test(study_expression_test study/study_expression_test.cpp stylet_app)
 stylet_add_test(start_state_confirmation_test command/start_state_confirmation_test.cpp stylet_app)

@@ -8,6 +8,7 @@ add_library(stylet_checked_output STATIC checked_output.cpp)
 target_include_directories(stylet_checked_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stylet_checked_output PRIVATE stylet_warnings)
 stylet_add_test(strict_yaml_test strict_yaml_test.cpp stylet_strict_yaml)
+stylet_add_test(checked_output_test checked_output_test.cpp stylet_checked_output)
 
 # The check every input passes before it is opened: a regular file, not a FIFO, a folder or a device.
 add_library(stylet_regular_input_file STATIC regular_input_file.cpp)

@@ -9,8 +9,18 @@
 namespace stylet {
 
 CheckedFile::CheckedFile(std::filesystem::path path) : path_(std::move(path)) {
-  fd_ = open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // O_NONBLOCK: a FIFO in the file's place that no one reads would block the open for ever (ENXIO instead);
+  // one with a reader (`--out /dev/stdout | ...`) is written as usual, blocking again.
+  fd_ = open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NONBLOCK, 0644);
+  if (fd_ < 0 && errno == ENXIO) fail("is a FIFO that no one reads", 0);
   if (fd_ < 0) fail("cannot create", errno);
+  const int flags = fcntl(fd_, F_GETFL);
+  if (flags < 0 || fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    fail("cannot create", error);
+  }
 }
 
 CheckedFile::~CheckedFile() {

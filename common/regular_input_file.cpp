@@ -16,4 +16,13 @@ std::string regularInputFileProblem(const std::filesystem::path& file) {
   return {};
 }
 
+std::ifstream openRegularInputFile(const std::filesystem::path& file, std::ios::openmode mode) {
+  std::ifstream in;
+  if (regularInputFileProblem(file).empty())
+    in.open(file, mode);
+  else
+    in.setstate(std::ios::failbit);  // a stream never opened is otherwise good: `!in` must hold
+  return in;
+}
+
 }  // namespace stylet

@@ -21,6 +21,9 @@ TEST(RegularInputFile, OnlyARegularFileIsAnInputAndEveryOtherKindIsNamed) {
   EXPECT_EQ(regularInputFileProblem(dir), "is a folder, not a file");
   EXPECT_NE(regularInputFileProblem(dir / "fifo").find("FIFO"), std::string::npos);
   EXPECT_NE(regularInputFileProblem("/dev/zero").find("not a regular file"), std::string::npos);
+  EXPECT_TRUE(openRegularInputFile(dir / "link.csv").is_open());
+  for (const auto& other : {dir / "fifo", dir, dir / "missing.csv", std::filesystem::path("/dev/zero")})
+    EXPECT_FALSE(openRegularInputFile(other)) << other;  // returns at once: the FIFO is never opened
   std::filesystem::remove_all(dir);
 }
 

@@ -19,7 +19,7 @@ stylet_add_test(video_encoder_test video_encoder_test.cpp stylet_video)
 # shapes.csv, the shape at every step that a video is rendered from.
 add_library(stylet_shape_frames STATIC shape_frames.cpp)
 target_include_directories(stylet_shape_frames PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(stylet_shape_frames PUBLIC stylet_checked_output Eigen3::Eigen PRIVATE stylet_warnings)
+target_link_libraries(stylet_shape_frames PUBLIC stylet_checked_output Eigen3::Eigen PRIVATE stylet_regular_input_file stylet_warnings)
 
 # What a video shows over the render: text, the tips and the strip of error and tensions (OpenCV drawing).
 add_library(stylet_video_overlay STATIC video_overlay.cpp)

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/regular_input_file.hpp"
+
 namespace stylet {
 
 ShapeFramesWriter::ShapeFramesWriter(const std::filesystem::path& file) : file_(file) {
@@ -29,7 +31,7 @@ void ShapeFramesWriter::write(int step, double time_s, const PlantShape& shape) 
 }
 
 std::vector<ShapeFrame> readShapeFrames(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   if (!in) throw RunDataError(file.string() + ": cannot be opened");
   std::string line;
   if (!std::getline(in, line) || line.rfind("step,time_s,part,index,", 0) != 0)

@@ -48,6 +48,7 @@ for expression in 'depth_mm * side' 'sqrt(abs(side)) + max(depth_mm, 2) ^ 2' \
 done
 printf '\0014\00410.0\0030.5\00425.0' > "$corpus/plan/defaults"
 printf '\0012\003inf\003nan\0041e99' > "$corpus/plan/not_finite"
+cp fuzz/seeds/plan/* "$corpus/plan/"  # inputs the fuzzer once found, kept as regressions
 
 export STYLET_PLUGIN_PATH=$PWD/build-fuzz/bin
 export ASAN_OPTIONS=detect_leaks=0  # libFuzzer's own bookkeeping; leaks are the sanitizer build's job

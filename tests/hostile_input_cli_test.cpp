@@ -268,6 +268,43 @@ TEST(ShapeOfFiles, AStudyReportOfANonUtf8LevelWritesItsSummary) {
   EXPECT_TRUE(nlohmann::json::accept(fileText(out / "study_summary.json")));
 }
 
+// A run or study folder whose files are FIFOs (or folders): each reader and writer says so and ends, none
+// waits for a writer or a reader that never comes.
+TEST(ShapeOfFiles, FilesOfAFolderThatAreFifosAreBadInputNotAWait) {
+  const fs::path dir = freshDir("fifo_folders", true);
+  ASSERT_EQ(
+      runBounded("run scenarios/paper/fixed_target_1.yaml --set steps=5 --set outputs.plots=false --out " +
+                 (dir / "run").string())
+          .exit_code,
+      0);
+  std::ofstream(dir / "study.yaml") << kStudyHead << "set: {steps: 5, outputs.plots: false}\n";
+  ASSERT_EQ(runBounded("study run " + (dir / "study.yaml").string() + " --out " + (dir / "study").string())
+                .exit_code,
+            0);
+  const auto fifoIn = [&](const fs::path& folder, const std::string& file) {
+    const fs::path copy = dir / (folder.filename().string() + "_" + fs::path(file).filename().string());
+    fs::remove_all(copy);
+    fs::copy(folder, copy, fs::copy_options::recursive);
+    fs::remove(copy / file);
+    EXPECT_EQ(mkfifo((copy / file).c_str(), 0600), 0);
+    return copy.string();
+  };
+  const std::string run = (dir / "run").string();
+  const std::vector<std::string> commands = {
+      "video " + fifoIn(dir / "run", "log.csv"),
+      "summarize " + fifoIn(dir / "run", "summary.json"),
+      "bench-compare " + fifoIn(dir / "run", "log.csv") + " " + run,
+      "bench-compare " + run + " " + fifoIn(dir / "run", "log.csv"),
+      "study status " + fifoIn(dir / "study", "study.json"),
+      "study report " + fifoIn(dir / "study", "runs.csv"),
+      "study run " + (dir / "study.yaml").string() + " --out " + fifoIn(dir / "study", "runs.csv"),
+      "study run " + (dir / "study.yaml").string() + " --out " + fifoIn(dir / "study", "study.json")};
+  for (const std::string& command : commands) {
+    const Result r = runBounded(command, 30);
+    EXPECT_TRUE(r.exit_code == 1 || r.exit_code == 2) << command << "\n" << r.output;
+  }
+}
+
 TEST(MeshWinding, AnInsideOutMeshIsRefusedSayingSoAndAPartlyFlippedOneToo) {
   const fs::path dir = freshDir("inside_out", true);
   // A tetrahedron wound inward, and the same with one face turned.

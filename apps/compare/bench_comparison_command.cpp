@@ -13,6 +13,7 @@
 #include "apps/io/command_input_error.hpp"
 #include "apps/run/summary_file.hpp"
 #include "apps/video/run_log.hpp"
+#include "common/regular_input_file.hpp"
 #include "common/strict_yaml.hpp"
 
 namespace stylet {
@@ -32,7 +33,7 @@ Eigen::Vector3d position(const nlohmann::json& summary, const fs::path& run) {
 // their line (the row after it may already hold the stop the host's release caused), or is the nearest row
 // when there are not two.
 Eigen::Vector3d trueTipAt(const fs::path& csv, double time_s) {
-  std::ifstream in(csv);
+  std::ifstream in = openRegularInputFile(csv);
   if (!in)
     throw CommandInputError(csv.string() +
                             ": cannot be read (run the bench scenario with scripts/run_on_emulator.sh)");

@@ -87,7 +87,8 @@ std::string planOptionsProblem(const PlanOptions& o, double max_speed_mm_per_s) 
     return "--segments " + std::to_string(o.segments) + ": expected a whole number from 1 to " +
            std::to_string(kMaxPlanSegments);
   // A NaN compares false with everything: each test is written so that NaN fails it.
-  if (!(o.speed_mm_per_s >= kMinPlanSpeedMmPerS && o.speed_mm_per_s <= max_speed_mm_per_s))
+  if (!(std::isfinite(o.speed_mm_per_s) && o.speed_mm_per_s >= kMinPlanSpeedMmPerS &&
+        o.speed_mm_per_s <= max_speed_mm_per_s))
     return "--speed " + fixed(o.speed_mm_per_s, 3) + ": expected mm/s from " + fixed(kMinPlanSpeedMmPerS, 1) +
            " to the scenario's safety.max_insertion_speed_mm_per_s (" + fixed(max_speed_mm_per_s, 3) + ")";
   if (!(o.buffer_mm >= 0.0 && o.buffer_mm <= kMaxPlanBufferMm))

@@ -6,6 +6,7 @@
 
 #include "anatomy/organ_surface.hpp"
 #include "common/checked_output.hpp"
+#include "common/regular_input_file.hpp"
 #include "common/run_data_error.hpp"
 
 namespace stylet {
@@ -34,7 +35,7 @@ void writeOrganSurfaces(const std::filesystem::path& file, const std::vector<Org
 }
 
 std::vector<OrganDrawing> readOrganSurfaces(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   if (!in) throw RunDataError(file.string() + ": cannot be opened");
   std::string line;
   if (!std::getline(in, line) || line != kHeader)

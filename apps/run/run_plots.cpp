@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "apps/run/gnuplot.hpp"
+#include "apps/run/step_log.hpp"
 #include "common/checked_output.hpp"
 #include "common/organ_colours.hpp"
 
@@ -61,8 +62,13 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
   const std::filesystem::path script = run_dir / "plots.gp";
   CheckedFile file(script);  // a script that cannot be written is a write failure, not a missing plot
   std::ostream& gp = file.stream();
-  // Columns of log.csv: 2 time, 3-5 tip, 9-11 reference, 12 error, 16-18 virtual inputs, 19-21 tensions,
-  // 22 stage travel, 29 insertion force.
+  // log.csv's columns by name ("x_mm:y_mm" -> "3:4"): a column added or moved cannot shift a plot.
+  const auto cols = [](std::initializer_list<const char*> names) {
+    std::string spec;
+    for (const char* name : names) spec += (spec.empty() ? "" : ":") + std::to_string(logCsvColumn(name));
+    return spec;
+  };
+  const std::string time = cols({"time_s"}), error = std::to_string(logCsvColumn("error_mm"));
   gp << "set datafile separator ','\n"
         "set terminal pngcairo size 1200,420 font 'Sans,10' noenhanced\n"
         "set grid\nset key top left\n"
@@ -79,11 +85,10 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
     rings += ", $" + n + "_rings u 1:2:3 w l lw 1 lc rgb '" + colourOf(i) + "' t '" + organs[i].name + "'";
   }
   // The tip (black) and the reference (blue, dashed) over the organs, in 3-D and in the cameras' planes.
-  const auto path = [&](const char* tip, const char* reference) {
-    std::string curves = std::string("log u ") + tip + " every ::1 w l lw 2 lc rgb 'black' t 'tip'";
+  const auto path = [&](const std::string& tip, const std::string& reference) {
+    std::string curves = "log u " + tip + " every ::1 w l lw 2 lc rgb 'black' t 'tip'";
     if (has_reference)
-      curves +=
-          std::string(", log u ") + reference + " every ::1 w l dt 2 lw 2 lc rgb '#1f77b4' t 'reference'";
+      curves += ", log u " + reference + " every ::1 w l dt 2 lw 2 lc rgb '#1f77b4' t 'reference'";
     return curves;
   };
   gp << "set output 'path_3d.png'\nset multiplot layout 1,3 title '" << title << " - tip path'\n"
@@ -93,36 +98,42 @@ std::string writeRunPlots(const std::filesystem::path& run_dir, const std::strin
     gp << "set label " << i + 1 << " '" << organs[i].name << "' at " << at.x() << ',' << at.y() << ','
        << at.z() << " center front tc rgb '" << colourOf(i) << "'\n";
   }
-  gp << "splot " << path("3:4:5", "9:10:11") << rings << "\n";
+  gp << "splot " << path(cols({"x_mm", "y_mm", "z_mm"}), cols({"ref_x_mm", "ref_y_mm", "ref_z_mm"})) << rings
+     << "\n";
   organPanel(gp, organs, true);
   gp << "set title 'side camera plane'\nset xlabel 'z [mm]'\nset ylabel 'x [mm]'\nplot "
-     << organCurves(organs, "zx") << path("5:3", "11:9") << "\n";
+     << organCurves(organs, "zx") << path(cols({"z_mm", "x_mm"}), cols({"ref_z_mm", "ref_x_mm"})) << "\n";
   organPanel(gp, organs, false);
   gp << "set title 'top camera plane'\nset ylabel 'y [mm]'\nplot " << organCurves(organs, "zy")
-     << path("5:4", "11:10") << "\nunset title\nunset label\n";
+     << path(cols({"z_mm", "y_mm"}), cols({"ref_z_mm", "ref_y_mm"})) << "\nunset title\nunset label\n";
   gp << "unset multiplot\n"
         "set terminal pngcairo size 900,420 font 'Sans,10' noenhanced\n";
   if (has_reference) {
     gp << "set output 'error.png'\nset title '" << title
        << " - tracking error'\nset xlabel 't [s]'\nset ylabel '|p - p_ref| [mm]'\nset logscale y\n"
-          "plot log u 2:($12>0?$12:1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n";
+       << "plot log u " << time << ":($" << error << ">0?$" << error
+       << ":1e-6) every ::1 w l lw 2 t 'error'\nunset logscale y\n";
   }
   gp << "set output 'virtual_inputs.png'\nset multiplot layout 1,2 title '" << title
      << " - virtual inputs'\nunset title\n"
-        "set ylabel 'u_s [mm/s]'\nplot log u 2:16 every ::1 w steps lw 2 t 'u_s'\n"
-        "set ylabel 'bend rate [rad/s]'\n"
-        "plot log u 2:17 every ::1 w steps lw 2 t 'u_x', log u 2:18 every ::1 w steps lw 2 t 'u_y'\n"
+        "set ylabel 'u_s [mm/s]'\nplot log u "
+     << cols({"time_s", "u_s_mm_per_s"})
+     << " every ::1 w steps lw 2 t 'u_s'\n"
+        "set ylabel 'bend rate [rad/s]'\nplot log u "
+     << cols({"time_s", "u_x_rad_per_s"}) << " every ::1 w steps lw 2 t 'u_x', log u "
+     << cols({"time_s", "u_y_rad_per_s"})
+     << " every ::1 w steps lw 2 t 'u_y'\n"
         "unset multiplot\n"
         "set output 'tensions.png'\nset title '"
-     << title
-     << " - tendon tensions'\nset ylabel 'tension [N]'\n"
-        "plot log u 2:19 every ::1 w steps lw 2 t 'tendon 1', log u 2:20 every ::1 w steps lw 2 t 'tendon "
-        "2', "
-        "log u 2:21 every ::1 w steps lw 2 t 'tendon 3'\n";
+     << title << " - tendon tensions'\nset ylabel 'tension [N]'\nplot log u "
+     << cols({"time_s", "tension1_N"}) << " every ::1 w steps lw 2 t 'tendon 1', log u "
+     << cols({"time_s", "tension2_N"}) << " every ::1 w steps lw 2 t 'tendon 2', log u "
+     << cols({"time_s", "tension3_N"}) << " every ::1 w steps lw 2 t 'tendon 3'\n";
   if (content.insertion_force) {
     gp << "set output 'insertion_force.png'\nset title '" << title
        << " - insertion force'\nset xlabel 'stage travel [mm]'\nset ylabel 'force [N]'\n"
-          "plot log u 22:29 every ::1 w l lw 2 t 'insertion force'\n";
+       << "plot log u " << cols({"stage_mm", "insertion_force_N"})
+       << " every ::1 w l lw 2 t 'insertion force'\n";
   }
   if (!content.organs.empty()) {
     // clearance.csv: 1 time, then one column per organ; each organ's margin dashed in its colour.

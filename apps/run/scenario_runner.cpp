@@ -303,22 +303,25 @@ std::string millimetres(double value) {
   return text;
 }
 
-// A run that was to end on a target of some size, and ended outside it: what a table must not call ok.
+// A run that was to end on a target of some size, and ended outside it: what a table must not call ok. The
+// reason says where the tip stopped (the target's frame: the entry hole's), so a run held behind an organ
+// shows where it could get no nearer.
 std::optional<std::string> targetMissed(const Scenario& s, const RunStatistics& st) {
   if (s.openLoop() || st.rows == 0) return std::nullopt;
+  char at[96];
+  std::snprintf(at, sizeof(at), " at [%.3f, %.3f, %.3f] mm", st.final_position_mm.x(),
+                st.final_position_mm.y(), st.final_position_mm.z());
   if (s.anatomy_target_mm && s.anatomy.target_radius_mm > 0.0) {
     const double error_mm = (st.final_position_mm - *s.anatomy_target_mm).norm();
     if (!(error_mm <= s.anatomy.target_radius_mm))
-      return "the tip ended " + millimetres(error_mm) +
-             " from the target, outside anatomy.target_radius_mm = " +
-             millimetres(s.anatomy.target_radius_mm);
+      return "the tip ended " + millimetres(error_mm) + " from the target" + at +
+             ", outside anatomy.target_radius_mm = " + millimetres(s.anatomy.target_radius_mm);
   }
   const bool fixed =
       s.reference.type == ReferenceType::fixed || s.reference.type == ReferenceType::anatomy_target;
   if (fixed && s.reference.tolerance_mm > 0.0 && !(st.final_error_mm <= s.reference.tolerance_mm))
-    return "the tip ended " + millimetres(st.final_error_mm) +
-           " from the fixed target, outside reference.tolerance_mm = " +
-           millimetres(s.reference.tolerance_mm);
+    return "the tip ended " + millimetres(st.final_error_mm) + " from the fixed target" + at +
+           ", outside reference.tolerance_mm = " + millimetres(s.reference.tolerance_mm);
   return std::nullopt;
 }
 

@@ -1,17 +1,38 @@
 #include "apps/run/step_log.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 namespace stylet {
+namespace {
+
+// log.csv's columns, in order.
+constexpr const char* kLogCsvHeader =
+    "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
+    "z_mm,"
+    "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
+    "solver_iterations,cost,status,unreachable,clamped,insertion_force_N,sensor_status,"
+    "sensor_"
+    "latency_s,sensed_true_x_mm,sensed_true_y_mm,sensed_true_z_mm,measured_tension1_N,"
+    "measured_tension2_N,measured_tension3_N";
+
+}  // namespace
+
+int logCsvColumn(std::string_view name) {
+  std::string_view header = kLogCsvHeader;
+  for (int column = 1; !header.empty(); ++column) {
+    const std::size_t comma = std::min(header.find(','), header.size());
+    if (header.substr(0, comma) == name) return column;
+    header.remove_prefix(std::min(comma + 1, header.size()));
+  }
+  throw std::out_of_range("log.csv has no column " + std::string(name));
+}
 
 StepLog::StepLog(const std::filesystem::path& csv_path, const std::filesystem::path& timing_csv_path,
                  StepObserver& next)
     : csv_(csv_path), timing_(timing_csv_path), next_(next) {
-  csv_ << "step,time_s,x_mm,y_mm,z_mm,dx,dy,dz,ref_x_mm,ref_y_mm,ref_z_mm,error_mm,meas_x_mm,meas_y_mm,meas_"
-          "z_mm,"
-          "u_s_mm_per_s,u_x_rad_per_s,u_y_rad_per_s,tension1_N,tension2_N,tension3_N,stage_mm,"
-          "solver_iterations,cost,status,unreachable,clamped,insertion_force_N,sensor_status,"
-          "sensor_"
-          "latency_s,sensed_true_x_mm,sensed_true_y_mm,sensed_true_z_mm,measured_tension1_N,"
-          "measured_tension2_N,measured_tension3_N\n";
+  csv_ << kLogCsvHeader << "\n";
   csv_.stream().precision(10);
   timing_ << "step,solve_time_us,wall_time_s,loop_jitter_s,deadline_missed,overrun\n";
   timing_.stream().precision(10);

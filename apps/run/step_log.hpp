@@ -6,12 +6,17 @@
 /// load, so two runs of one scenario give the same file byte for byte.
 
 #include <filesystem>
+#include <string_view>
 
 #include "common/checked_output.hpp"
 #include "simulation/closed_loop_run.hpp"
 #include "simulation/run_metrics.hpp"
 
 namespace stylet {
+
+/// The 1-based column (gnuplot's numbering) of log.csv's column `name`. Throws std::out_of_range for a name
+/// log.csv does not have: plots name what they draw, so a column moved or removed cannot shift them.
+int logCsvColumn(std::string_view name);
 
 class StepLog final : public StepObserver {
  public:

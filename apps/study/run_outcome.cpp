@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/study/factor_distribution.hpp"
+#include "common/regular_input_file.hpp"
 
 namespace stylet {
 namespace {
@@ -46,7 +47,7 @@ std::optional<double> numberOf(const std::string& text) {
 
 std::optional<SummaryFields> readSummaryFields(const std::filesystem::path& run_dir,
                                                const std::vector<std::string>& paths) {
-  std::ifstream in(run_dir / "summary.json");
+  std::ifstream in = openRegularInputFile(run_dir / "summary.json");
   if (!in) return std::nullopt;
   nlohmann::json summary;
   try {

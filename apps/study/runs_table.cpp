@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/regular_input_file.hpp"
+
 namespace stylet {
 
 std::optional<double> cellNumber(const std::string& text) {
@@ -69,7 +71,7 @@ std::optional<std::size_t> RunsTable::column(const std::string& name) const {
 
 RunsTable readRunsTable(const std::filesystem::path& study_dir) {
   const std::filesystem::path file = study_dir / "runs.csv";
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   if (!in) throw RunsTableError(file.string() + ": cannot be read (is this a study folder?)");
   std::ostringstream text;
   text << in.rdbuf();

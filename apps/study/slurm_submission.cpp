@@ -14,6 +14,7 @@
 #include "apps/study/study_folder.hpp"
 #include "apps/study/study_status.hpp"
 #include "common/checked_output.hpp"
+#include "common/regular_input_file.hpp"
 
 namespace stylet {
 namespace {
@@ -29,7 +30,7 @@ std::string shellWord(const std::string& text) {
 }
 
 std::string lastLines(const std::filesystem::path& file, std::size_t count) {
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line))
@@ -42,7 +43,7 @@ std::string lastLines(const std::filesystem::path& file, std::size_t count) {
 
 // The job id `sbatch --parsable` printed ("ID" or "ID;cluster"), or nothing.
 std::optional<std::string> parsableJobId(const std::filesystem::path& log) {
-  std::ifstream in(log);
+  std::ifstream in = openRegularInputFile(log);
   std::string line;
   while (std::getline(in, line)) {
     const std::string id = line.substr(0, line.find(';'));
@@ -56,7 +57,7 @@ std::optional<std::string> parsableJobId(const std::filesystem::path& log) {
 std::vector<SlurmJobRecord> readSlurmJobs(const std::filesystem::path& study_dir) {
   const std::filesystem::path file = study_dir / "slurm" / "jobs.txt";
   std::vector<SlurmJobRecord> jobs;
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.empty()) continue;

@@ -14,6 +14,7 @@
 #include "apps/io/sha256.hpp"
 #include "apps/study/runs_table.hpp"
 #include "common/checked_output.hpp"
+#include "common/regular_input_file.hpp"
 
 namespace stylet {
 namespace {
@@ -29,7 +30,7 @@ RunFolder claim(const std::filesystem::path& dir, FolderClaim how) {
 }
 
 std::string fileBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in = openRegularInputFile(file, std::ios::binary);
   if (!in) throw StudyFolderError(file.string() + ": cannot be read");
   std::ostringstream bytes;
   bytes << in.rdbuf();
@@ -127,7 +128,7 @@ StudyRecord readStudyRecord(const std::filesystem::path& study_dir) {
   const std::filesystem::path file = study_dir / "study.json";
   nlohmann::json json;
   try {
-    std::ifstream in(file);
+    std::ifstream in = openRegularInputFile(file);
     if (!in) throw StudyFolderError(file.string() + ": cannot be read (not a study folder?)");
     json = nlohmann::json::parse(in);
     if (!json.is_object() || json.value("format", "") != "stylet-study-folder/1")
@@ -161,7 +162,7 @@ StudyRecord readStudyRecord(const std::filesystem::path& study_dir) {
 }
 
 std::optional<std::string> readRunRow(const std::filesystem::path& run_dir) {
-  std::ifstream in(run_dir / kStudyRowFileName);
+  std::ifstream in = openRegularInputFile(run_dir / kStudyRowFileName);
   std::string row;
   if (!in || !std::getline(in, row) || row.empty()) return std::nullopt;
   return row;

@@ -28,6 +28,7 @@
 #include "apps/video/run_log.hpp"
 #include "common/checked_output.hpp"
 #include "common/csv_field.hpp"
+#include "common/regular_input_file.hpp"
 
 namespace stylet {
 namespace {
@@ -57,7 +58,7 @@ std::string scenarioLabel(const StudyDefinition& study, std::size_t scenario) {
 }
 
 std::string lastLineOf(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
@@ -183,7 +184,7 @@ void writeRunsTable(const StudyPlan& plan, const StudyFolder& folder) {
     CheckedFile table(temporary);
     table << runsTableHeader(plan.study());
     for (std::uint64_t i = 0; i < plan.size(); ++i) {
-      std::ifstream in(folder.runDirectory(i) / kStudyRowFileName);
+      std::ifstream in = openRegularInputFile(folder.runDirectory(i) / kStudyRowFileName);
       std::string row;
       if (in && std::getline(in, row) && !row.empty()) table << row << '\n';
       if (i % 4096 == 4095) table.flush();

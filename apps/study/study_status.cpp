@@ -13,6 +13,7 @@
 #include "apps/study/slurm_submission.hpp"
 #include "apps/study/study_folder.hpp"
 #include "apps/study/study_plan.hpp"
+#include "common/regular_input_file.hpp"
 
 namespace stylet {
 namespace {
@@ -45,7 +46,7 @@ QueueState askSqueue(const std::vector<SlurmJobRecord>& jobs) {
     const HelperResult r =
         runHelperProgram({"squeue", "--noheader", "--array", "--jobs=" + job.job_id, "--format=%T"},
                          std::filesystem::current_path(), log);
-    std::ifstream in(log);
+    std::ifstream in = openRegularInputFile(log);
     std::string line;
     std::vector<std::string> lines;
     while (std::getline(in, line))

@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include "common/regular_input_file.hpp"
+
 namespace stylet {
 namespace {
 
@@ -20,7 +22,7 @@ std::vector<std::string> splitCells(const std::string& line) {
 }  // namespace
 
 std::vector<LoggedStep> readRunLog(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in = openRegularInputFile(file);
   if (!in) throw RunDataError(file.string() + ": cannot be opened");
   std::string line;
   if (!std::getline(in, line)) throw RunDataError(file.string() + ":1: empty, no header");
