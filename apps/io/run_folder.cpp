@@ -176,9 +176,11 @@ RunFolder::RunFolder(const std::filesystem::path& dir, FolderClaim claim,
     earlier.push_back(it->path());
   }
   if (ec) refuse(dir.string() + ": cannot list the folder: " + ec.message());
-  // Before anything is written: a run killed outright leaves a record of every name it might have written.
+  // Before anything is written, and for every result name: the folder is a run's from here on. Each file of a
+  // result's name that comes into it later came from this run or from the commands that add to a run's
+  // folder (`stylet video`, the emulator's log that scripts/run_on_emulator.sh copies in), so a later claim
+  // may replace it; a run killed outright leaves the record too.
   writeWrittenFilesRecord(dir, allResultFileNames());
-  record_written_ = true;
   for (const auto& file : earlier) {
     std::filesystem::remove(file, ec);
     if (ec) refuse(file.string() + ": cannot remove the earlier run's file: " + ec.message());
@@ -198,25 +200,13 @@ RunFolder::RunFolder(RunFolder&& other) noexcept
     : dir_(std::move(other.dir_)),
       lock_fd_(other.lock_fd_),
       remove_lock_file_(other.remove_lock_file_),
-      removed_(std::move(other.removed_)),
-      record_written_(other.record_written_) {
+      removed_(std::move(other.removed_)) {
   other.lock_fd_ = -1;
 }
 
 RunFolder::~RunFolder() {
   if (lock_fd_ < 0) return;
   std::error_code ec;
-  if (record_written_) {
-    // Narrowed to what the run did write (all of them were absent when it began).
-    std::vector<std::string> written;
-    for (const std::string& name : allResultFileNames())
-      if (std::filesystem::exists(dir_ / name, ec)) written.push_back(name);
-    try {
-      writeWrittenFilesRecord(dir_, written);
-    } catch (const RunFolderError&) {
-      // The wider record of the claim stays: it still names only files of results.
-    }
-  }
   if (remove_lock_file_) std::filesystem::remove(dir_ / kLockFileName, ec);
   close(lock_fd_);
 }

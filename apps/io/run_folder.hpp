@@ -50,7 +50,6 @@ class RunFolder final {
   int lock_fd_ = -1;
   bool remove_lock_file_ = true;      ///< exclusive: no one else holds it; shared: others may still
   std::vector<std::string> removed_;  ///< names of the earlier run's files the claim removed
-  bool record_written_ = false;       ///< exclusive: the record is brought up to what the run left
 };
 
 /// Whether a stylet process holds `dir` as its run folder right now.

@@ -59,6 +59,21 @@ TEST(RunFolder, OnlyAnExclusiveClaimRemovesTheEarlierRunsResults) {
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
 }
 
+// What commands add to a run's folder after the run (`stylet video`'s video.mp4, the emulator's log that
+// scripts/run_on_emulator.sh copies in) belongs to the run: the next run into the folder replaces it.
+TEST(RunFolder, FilesAddedToARunsFolderAfterTheRunAreTheRunsToReplace) {
+  const fs::path dir = emptyFolder("added_after");
+  { const RunFolder run(dir); }
+  std::ofstream(dir / "emulator.csv") << "time_s\n";
+  std::ofstream(dir / "video.mp4") << "frames";
+  {
+    const RunFolder again(dir);
+    EXPECT_TRUE(again.removedEarlier("emulator.csv"));
+    EXPECT_TRUE(again.removedEarlier("video.mp4"));
+  }
+  EXPECT_FALSE(fs::exists(dir / "emulator.csv"));
+}
+
 TEST(RunFolder, AResultNamedFileNoRunWroteRefusesTheFolderAndNothingIsRemoved) {
   const fs::path dir = emptyFolder("foreign");
   fs::create_directories(dir);
