@@ -176,6 +176,16 @@ TEST(OwnFilesOnly, AStudyIntoAFolderOfTheUsersFilesKeepsThemWhetherItRunsOrIsRef
     for (const auto& name : names) EXPECT_EQ(fileText(out / name), "the user's " + name) << out / name;
 }
 
+TEST(OwnFilesOnly, AStudyIntoTheFolderOfItsOwnFileKeepsTheFile) {
+  const fs::path dir = freshDir("study_into_input", true);
+  // A study file that bears a result's name, run with --out its own folder.
+  const std::string study = kStudyHead + "set: {steps: 5, outputs.plots: false}\n";
+  std::ofstream(dir / "calibration.yaml") << study;
+  const Result r = runBounded("study run " + (dir / "calibration.yaml").string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(fileText(dir / "calibration.yaml"), study);
+}
+
 TEST(OwnFilesOnly, ARunIntoTheFolderOfItsOwnInputKeepsTheInput) {
   const fs::path dir = freshDir("run_into_input", true);
   ASSERT_EQ(
