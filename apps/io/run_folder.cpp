@@ -12,12 +12,14 @@
 #include <string_view>
 #include <vector>
 
+#include "common/regular_input_file.hpp"
+
 namespace stylet {
 namespace {
 
 constexpr const char* kLockFileName = ".stylet.lock";
 
-constexpr std::array<std::string_view, 33> kResultFiles = {"log.csv",
+constexpr std::array<std::string_view, 34> kResultFiles = {"log.csv",
                                                            "timing.csv",
                                                            "events.log",
                                                            "emulator.csv",
@@ -49,7 +51,8 @@ constexpr std::array<std::string_view, 33> kResultFiles = {"log.csv",
                                                            "calibration.gp",
                                                            "calibration.gp.log",
                                                            "calibration.png",
-                                                           "sweep_summary.csv"};
+                                                           "sweep_summary.csv",
+                                                           "sweep.csv"};
 
 // Length of the UTF-8 sequence starting at s[i], or 0 if it is not valid.
 std::size_t utf8Length(const std::string& s, std::size_t i) {
@@ -64,19 +67,12 @@ std::size_t utf8Length(const std::string& s, std::size_t i) {
   return n;
 }
 
-std::vector<std::string> allResultFileNames() {
-  std::vector<std::string> names(kResultFiles.begin(), kResultFiles.end());
-  names.emplace_back("sweep.csv");
-  return names;
-}
+std::vector<std::string> allResultFileNames() { return {kResultFiles.begin(), kResultFiles.end()}; }
 
 // The names the folder's record holds; none when there is no record. Only result names count: a record
 // edited to name a user's file cannot make a run remove it.
 std::vector<std::string> readWrittenFilesRecord(const std::filesystem::path& dir) {
-  const std::filesystem::path record = dir / kWrittenFilesRecordName;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(record, ec)) return {};
-  std::ifstream in(record);
+  std::ifstream in = openRegularInputFile(dir / kWrittenFilesRecordName);
   std::vector<std::string> names;
   for (std::string line; names.size() <= kResultFiles.size() && std::getline(in, line);)
     if (isResultFileName(line)) names.push_back(line);
@@ -111,10 +107,7 @@ bool runFolderIsLocked(const std::filesystem::path& dir) {
 }
 
 bool isResultFileName(const std::string& name) {
-  for (std::string_view known : kResultFiles) {
-    if (name == known) return true;
-  }
-  return name == "sweep.csv";
+  return std::find(kResultFiles.begin(), kResultFiles.end(), name) != kResultFiles.end();
 }
 
 std::string runNameProblem(const std::string& name) {
