@@ -183,17 +183,21 @@ TEST(BenchCli, TheSameControllerBinaryReachesTheTargetDirectlyAndThroughTheEmula
     const std::vector<EmulatorRow> rows = emulatorRows(emulator.csv());
     ASSERT_FALSE(rows.empty());
     const std::vector<double> final_direct = d["final_position_mm"];
-    double distance = 1e9;  // at the row of the bench run's last step, on the device's clock
+    // At the emulator's row nearest the bench run's last step, on the device's clock. Its plant steps every
+    // 5 ms; on a busy machine a step may come late by as much as the host's own loop was (its measured
+    // jitter), so the nearest row is looked for within that, not within a fixed window.
     std::ifstream log(dir / "bench" / "log.csv");
     std::string line, last;
     while (std::getline(log, line)) last = line;
     const double last_time = std::stod(last.substr(last.find(',') + 1));
-    for (const EmulatorRow& r : rows) {
-      if (std::abs(r.time_s - last_time) > 0.003) continue;
-      distance = std::hypot(r.tip_mm[0] - final_direct[0], r.tip_mm[1] - final_direct[1],
-                            r.tip_mm[2] - final_direct[2]);
-    }
-    EXPECT_LT(distance, 1.0);
+    const EmulatorRow* nearest = &rows.front();
+    for (const EmulatorRow& r : rows)
+      if (std::abs(r.time_s - last_time) < std::abs(nearest->time_s - last_time)) nearest = &r;
+    const double late_s = b["realtime"]["loop_jitter_ms"]["max"].get<double>() / 1e3;
+    EXPECT_LE(std::abs(nearest->time_s - last_time), 0.003 + late_s) << "loop late by " << late_s << " s";
+    EXPECT_LT(std::hypot(nearest->tip_mm[0] - final_direct[0], nearest->tip_mm[1] - final_direct[1],
+                         nearest->tip_mm[2] - final_direct[2]),
+              1.0);
   }
   // The tracker's tip comes with its age (protocol STATE tip_age_us): its 33 ms latency plus up to a frame
   // (30 Hz) and a STATE period (5 ms) since; the simulated plant's tip is current.
