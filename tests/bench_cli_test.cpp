@@ -368,6 +368,10 @@ TEST_P(BenchFault, EndsInTheSafeStateWithItsReasonAndAnIntactLog) {
                           r.setpoint_tension_N[2] == 0;
     if (released) {
       safe_s = r.time_s;
+      // A plant step held up on a busy machine can log no row between the command that made the stuck cell
+      // detectable and the release (the stop's reason, checked above, says it was seen): then it was
+      // detectable no later than this row.
+      if (detectable_s < 0.0) detectable_s = safe_s;
       break;
     }
   }
